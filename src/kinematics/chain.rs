@@ -1,0 +1,380 @@
+//! The finger as a planar serial chain: phalanx lengths, joint limits and the joint model.
+//!
+//! A [`ChainSpec`] is what a person edits (it may be invalid); [`ChainSpec::build`] checks it
+//! once and returns a [`Chain`], after which forward kinematics and the Jacobian cannot fail.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+use super::error::InputError;
+
+/// The most joints a chain has (MCP, PIP, DIP). The thumb has two (MCP, IP).
+pub const MAX_JOINTS: usize = 3;
+
+/// One angle per physical joint, in radians, from the palm outwards: (θM, θP, θD).
+///
+/// For the two-joint thumb the third entry is unused and kept at 0.
+pub type JointAngles = Vector3<f64>;
+
+/// The independent variables the solver moves, in radians.
+///
+/// In the free model these are the joint angles themselves; in the coupled model they are
+/// (θM, θP), θD being derived as k·θP; the third entry is then unused and kept at 0.
+pub type Variables = Vector3<f64>;
+
+/// The report's coupling ratio: θD = 2/3 · θP.
+pub const REPORT_COUPLING: f64 = 2.0 / 3.0;
+
+/// The five fingers of the catalogue (Buryanov & Kotiuk, 2010; the report's figure 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Finger {
+    /// Index finger: 39.8 / 22.4 / 15.8 mm.
+    Index,
+    /// Middle finger: 44.6 / 26.3 / 17.4 mm.
+    Middle,
+    /// Ring finger: 41.4 / 25.7 / 17.3 mm.
+    Ring,
+    /// Little finger: 32.7 / 18.1 / 16.0 mm.
+    Little,
+    /// Thumb, a two-link chain (MCP + IP): 31.6 / 21.7 mm.
+    Thumb,
+}
+
+impl Finger {
+    /// Every finger, in the catalogue's order.
+    pub const ALL: [Finger; 5] = [Self::Index, Self::Middle, Self::Ring, Self::Little, Self::Thumb];
+
+    /// The lower-case name used by the CLI and the UI.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Index => "index",
+            Self::Middle => "middle",
+            Self::Ring => "ring",
+            Self::Little => "little",
+            Self::Thumb => "thumb",
+        }
+    }
+
+    /// Looks a finger up by its [`name`](Self::name).
+    pub fn from_name(name: &str) -> Option<Finger> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// Average phalanx lengths in mm, proximal first.
+    ///
+    /// ```
+    /// use finger_ik::kinematics::Finger;
+    /// assert_eq!(Finger::Index.phalanx_lengths(), &[39.8, 22.4, 15.8]);
+    /// assert_eq!(Finger::Thumb.phalanx_lengths(), &[31.6, 21.7]);
+    /// ```
+    pub fn phalanx_lengths(self) -> &'static [f64] {
+        match self {
+            Self::Index => &[39.8, 22.4, 15.8],
+            Self::Middle => &[44.6, 26.3, 17.4],
+            Self::Ring => &[41.4, 25.7, 17.3],
+            Self::Little => &[32.7, 18.1, 16.0],
+            Self::Thumb => &[31.6, 21.7],
+        }
+    }
+
+    /// Number of hinge joints (3, or 2 for the thumb).
+    pub fn joint_count(self) -> usize {
+        self.phalanx_lengths().len()
+    }
+
+    /// Default joint limits in radians.
+    ///
+    /// Fingers use the report's: θM ∈ [−π/3, π/3], θP ∈ [−2π/3, 0], θD ∈ [−2π/3, 0]
+    /// (flexion is clockwise, hence negative). The report does not treat the thumb; we use
+    /// typical active ranges of motion: MCP flexion 60° and extension 10°, IP flexion 80° and
+    /// hyperextension 10°.
+    pub fn default_limits(self) -> Vec<JointLimit> {
+        match self {
+            Self::Thumb => vec![
+                JointLimit { min: -PI / 3.0, max: 10f64.to_radians() },
+                JointLimit { min: -80f64.to_radians(), max: 10f64.to_radians() },
+            ],
+            _ => vec![
+                JointLimit { min: -PI / 3.0, max: PI / 3.0 },
+                JointLimit { min: -2.0 * PI / 3.0, max: 0.0 },
+                JointLimit { min: -2.0 * PI / 3.0, max: 0.0 },
+            ],
+        }
+    }
+}
+
+/// Names of the joints of an `n`-joint chain, palm first.
+pub fn joint_names(n: usize) -> &'static [&'static str] {
+    if n == 2 { &["MCP", "IP"] } else { &["MCP", "PIP", "DIP"] }
+}
+
+/// Names of the phalanges (links) of an `n`-link chain, palm first.
+pub fn link_names(n: usize) -> &'static [&'static str] {
+    if n == 2 { &["proximal", "distal"] } else { &["proximal", "intermediate", "distal"] }
+}
+
+/// Symbols of the joint angles of an `n`-joint chain, as the report writes them.
+pub fn angle_symbols(n: usize) -> &'static [&'static str] {
+    if n == 2 { &["θM", "θI"] } else { &["θM", "θP", "θD"] }
+}
+
+/// The range a hinge joint may turn through, in radians (`min ≤ max`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLimit {
+    /// Lower bound (rad).
+    pub min: f64,
+    /// Upper bound (rad).
+    pub max: f64,
+}
+
+impl JointLimit {
+    /// Puts `angle` inside the limit (the report's "the joint will resist").
+    pub fn clamp(&self, angle: f64) -> f64 {
+        angle.clamp(self.min, self.max)
+    }
+
+    /// Whether `angle` lies inside the limit, allowing `slack` radians either side.
+    pub fn contains(&self, angle: f64, slack: f64) -> bool {
+        angle >= self.min - slack && angle <= self.max + slack
+    }
+
+    fn validate(&self, joint: &'static str) -> Result<(), InputError> {
+        if !self.min.is_finite() || !self.max.is_finite() {
+            return Err(InputError::LimitNotFinite { joint, min: self.min, max: self.max });
+        }
+        if self.min > self.max {
+            return Err(InputError::LimitReversed { joint, min: self.min, max: self.max });
+        }
+        Ok(())
+    }
+}
+
+/// How the joints move together.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Model {
+    /// Every joint independent (3 DOF; the report's "unconstrained joint angles").
+    Free,
+    /// θD = ratio·θP (2 DOF; the report's constrained model with ratio 2/3).
+    Coupled {
+        /// The ratio k in θD = k·θP.
+        ratio: f64,
+    },
+}
+
+impl Model {
+    /// The report's constrained model, θD = 2/3 · θP.
+    pub const REPORT_COUPLED: Model = Model::Coupled { ratio: REPORT_COUPLING };
+
+    /// "free" or "coupled".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Free => "free",
+            Self::Coupled { .. } => "coupled",
+        }
+    }
+}
+
+/// An editable description of a chain; checked by [`build`](Self::build).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainSpec {
+    /// Phalanx lengths in mm, proximal first (3, or 2 for the thumb).
+    pub lengths: Vec<f64>,
+    /// One limit per joint, palm first.
+    pub limits: Vec<JointLimit>,
+    /// Free or coupled.
+    pub model: Model,
+}
+
+impl ChainSpec {
+    /// A finger of the catalogue with its default limits.
+    pub fn finger(finger: Finger, model: Model) -> ChainSpec {
+        ChainSpec { lengths: finger.phalanx_lengths().to_vec(), limits: finger.default_limits(), model }
+    }
+
+    /// Checks every rule and returns the chain.
+    ///
+    /// ```
+    /// use finger_ik::kinematics::{ChainSpec, Finger, Model, JointLimit};
+    /// let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
+    /// spec.limits[1] = JointLimit { min: 0.0, max: -2.0 };
+    /// let err = spec.build().unwrap_err();
+    /// assert_eq!(err.to_string(), "joint PIP: limit [0.0°, -114.6°] has min above max (swap them?)");
+    /// ```
+    pub fn build(&self) -> Result<Chain, InputError> {
+        let n = self.lengths.len();
+        if !(2..=MAX_JOINTS).contains(&n) {
+            return Err(InputError::LinkCount { expected: if n < 2 { 2 } else { MAX_JOINTS }, got: n });
+        }
+        if self.limits.len() != n {
+            return Err(InputError::ValueCount {
+                what: "joint limits",
+                expected: n,
+                got: self.limits.len(),
+                names: joint_names(n).join(","),
+            });
+        }
+        let mut lengths = [0.0; MAX_JOINTS];
+        for (i, &l) in self.lengths.iter().enumerate() {
+            if !(l.is_finite() && l > 0.0) {
+                return Err(InputError::LinkLength { link: link_names(n)[i], value: l });
+            }
+            lengths[i] = l;
+        }
+        let zero = JointLimit { min: 0.0, max: 0.0 };
+        let mut limits = [zero; MAX_JOINTS];
+        for (i, limit) in self.limits.iter().enumerate() {
+            limit.validate(joint_names(n)[i])?;
+            limits[i] = *limit;
+        }
+        let mut variable_limits = limits;
+        if let Model::Coupled { ratio } = self.model {
+            if !ratio.is_finite() {
+                return Err(InputError::CouplingRatio { value: ratio });
+            }
+            if n != 3 {
+                return Err(InputError::CouplingNeedsThreeJoints { joints: n });
+            }
+            // θP must keep both itself and θD = k·θP inside their limits.
+            let (pip, dip) = (limits[1], limits[2]);
+            let from_dip = if ratio > 0.0 {
+                (dip.min / ratio, dip.max / ratio)
+            } else if ratio < 0.0 {
+                (dip.max / ratio, dip.min / ratio)
+            } else if dip.contains(0.0, 0.0) {
+                (f64::NEG_INFINITY, f64::INFINITY)
+            } else {
+                (f64::INFINITY, f64::NEG_INFINITY)
+            };
+            let lo = pip.min.max(from_dip.0);
+            let hi = pip.max.min(from_dip.1);
+            if !(lo <= hi) {
+                return Err(InputError::CouplingInfeasible {
+                    ratio,
+                    pip: (pip.min, pip.max),
+                    dip: (dip.min, dip.max),
+                });
+            }
+            variable_limits[1] = JointLimit { min: lo, max: hi };
+            variable_limits[2] = zero;
+        }
+        Ok(Chain { lengths, joints: n, limits, variable_limits, model: self.model })
+    }
+}
+
+/// A validated chain. The MCP joint M sits at the origin; all angles are counter-clockwise
+/// positive and measured from the extension of the previous link (θM from the x-axis).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chain {
+    lengths: [f64; MAX_JOINTS],
+    joints: usize,
+    limits: [JointLimit; MAX_JOINTS],
+    variable_limits: [JointLimit; MAX_JOINTS],
+    model: Model,
+}
+
+impl Chain {
+    /// A catalogue finger with its default limits.
+    ///
+    /// ```
+    /// use finger_ik::kinematics::{Chain, Finger, Model};
+    /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+    /// assert_eq!(index.dof(), 2);
+    /// ```
+    pub fn finger(finger: Finger, model: Model) -> Result<Chain, InputError> {
+        ChainSpec::finger(finger, model).build()
+    }
+
+    /// Number of hinge joints (3, or 2 for the thumb).
+    pub fn joint_count(&self) -> usize {
+        self.joints
+    }
+
+    /// Phalanx lengths in mm, proximal first.
+    pub fn lengths(&self) -> &[f64] {
+        &self.lengths[..self.joints]
+    }
+
+    /// Sum of the phalanx lengths: the reach of the straight finger.
+    pub fn total_length(&self) -> f64 {
+        self.lengths().iter().sum()
+    }
+
+    /// One limit per joint.
+    pub fn limits(&self) -> &[JointLimit] {
+        &self.limits[..self.joints]
+    }
+
+    /// The joint model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// Number of independent variables (degrees of freedom): joints, or 2 when coupled.
+    pub fn dof(&self) -> usize {
+        match self.model {
+            Model::Free => self.joints,
+            Model::Coupled { .. } => 2,
+        }
+    }
+
+    /// Symbols of the variables, e.g. `["θM", "θP"]` in the coupled model.
+    pub fn variable_symbols(&self) -> &'static [&'static str] {
+        &angle_symbols(self.joints)[..self.dof()]
+    }
+
+    /// The limits of the variables. In the coupled model θP's limit is narrowed so that
+    /// θD = k·θP also stays inside the DIP limit (with the report's k = 2/3 nothing changes).
+    pub fn variable_limits(&self) -> &[JointLimit] {
+        &self.variable_limits[..self.dof()]
+    }
+
+    /// Joint angles from the model's variables (derives θD = k·θP when coupled).
+    pub fn joint_angles(&self, u: &Variables) -> JointAngles {
+        match self.model {
+            Model::Free => {
+                let mut q = *u;
+                q.as_mut_slice()[self.joints..].fill(0.0);
+                q
+            }
+            Model::Coupled { ratio } => JointAngles::new(u.x, u.y, ratio * u.y),
+        }
+    }
+
+    /// Puts every variable inside its limit (the report's clamp).
+    pub fn clamp(&self, u: &Variables) -> Variables {
+        let mut out = Variables::zeros();
+        for (i, limit) in self.variable_limits().iter().enumerate() {
+            out[i] = limit.clamp(u[i]);
+        }
+        out
+    }
+
+    /// Whether every joint angle lies inside its limit, allowing `slack` radians.
+    pub fn within_limits(&self, q: &JointAngles, slack: f64) -> bool {
+        self.limits().iter().zip(q.iter()).all(|(l, &a)| l.contains(a, slack))
+    }
+
+    /// Reads the model's variables from a slice, checking their count and finiteness.
+    ///
+    /// `what` names the values in the error message, e.g. "start pose".
+    pub fn variables_from(&self, values: &[f64], what: &'static str) -> Result<Variables, InputError> {
+        let symbols = self.variable_symbols();
+        if values.len() != symbols.len() {
+            return Err(InputError::ValueCount {
+                what,
+                expected: symbols.len(),
+                got: values.len(),
+                names: symbols.join(","),
+            });
+        }
+        let mut u = Variables::zeros();
+        for (i, &v) in values.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(InputError::ValueNotFinite { what, name: symbols[i], value: v });
+            }
+            u[i] = v;
+        }
+        Ok(u)
+    }
+}

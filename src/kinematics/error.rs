@@ -1,0 +1,174 @@
+//! Typed errors for invalid input: each names the input, the rule it broke and a hint.
+//!
+//! Not converging is never an error (see [`crate::kinematics::solver`]); these are only for
+//! input that cannot be computed with at all: a NaN target, a negative length, a reversed limit.
+
+use std::fmt;
+
+/// Formats an angle in radians as degrees with one decimal, the way people read limits.
+pub(crate) fn deg(rad: f64) -> String {
+    format!("{:.1}°", rad.to_degrees())
+}
+
+/// Why an input was rejected.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InputError {
+    /// A link (phalanx) length is not a finite positive number of millimetres.
+    LinkLength {
+        /// Which phalanx, e.g. "proximal".
+        link: &'static str,
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// The number of link lengths does not match the finger.
+    LinkCount {
+        /// How many the finger has.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// A joint limit bound is NaN or infinite.
+    LimitNotFinite {
+        /// Which joint, e.g. "PIP".
+        joint: &'static str,
+        /// Lower bound (rad).
+        min: f64,
+        /// Upper bound (rad).
+        max: f64,
+    },
+    /// A joint limit has its lower bound above its upper bound.
+    LimitReversed {
+        /// Which joint.
+        joint: &'static str,
+        /// Lower bound (rad).
+        min: f64,
+        /// Upper bound (rad).
+        max: f64,
+    },
+    /// The coupling ratio k of θD = k·θP is NaN or infinite.
+    CouplingRatio {
+        /// The rejected ratio.
+        value: f64,
+    },
+    /// The coupled model was asked of a chain without a DIP joint (the thumb).
+    CouplingNeedsThreeJoints {
+        /// How many joints the chain has.
+        joints: usize,
+    },
+    /// With this ratio no θP inside the PIP limits gives a θD = k·θP inside the DIP limits.
+    CouplingInfeasible {
+        /// The ratio k.
+        ratio: f64,
+        /// The PIP limit (rad).
+        pip: (f64, f64),
+        /// The DIP limit (rad).
+        dip: (f64, f64),
+    },
+    /// The wrong number of joint values was given.
+    ValueCount {
+        /// What the values are, e.g. "start pose".
+        what: &'static str,
+        /// How many the model needs.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+        /// Names of the expected values, e.g. "θM,θP".
+        names: String,
+    },
+    /// A joint value is NaN or infinite.
+    ValueNotFinite {
+        /// What the values are, e.g. "start pose".
+        what: &'static str,
+        /// Which value, e.g. "θP".
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+    /// A target point has a NaN or infinite coordinate.
+    TargetNotFinite {
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+    },
+    /// The convergence tolerance is not a finite positive distance.
+    Tolerance {
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// The iteration cap is zero.
+    MaxIterations {
+        /// The rejected value.
+        value: u64,
+    },
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::LinkLength { link, value } => write!(
+                f,
+                "{link} phalanx length {value} mm: a length must be a finite number above 0 mm \
+                 (e.g. 39.8 for the index finger's proximal phalanx)"
+            ),
+            Self::LinkCount { expected, got } => write!(
+                f,
+                "{got} link lengths given: this finger has {expected} phalanges \
+                 (give {expected} comma-separated lengths in mm)"
+            ),
+            Self::LimitNotFinite { joint, min, max } => write!(
+                f,
+                "joint {joint}: limit [{min}, {max}] is not a pair of finite angles \
+                 (give two numbers in radians, or with a deg suffix)"
+            ),
+            Self::LimitReversed { joint, min, max } => write!(
+                f,
+                "joint {joint}: limit [{}, {}] has min above max (swap them?)",
+                deg(*min),
+                deg(*max)
+            ),
+            Self::CouplingRatio { value } => write!(
+                f,
+                "coupling ratio k = {value}: k in θD = k·θP must be a finite number \
+                 (the report uses k = 2/3 ≈ 0.6667)"
+            ),
+            Self::CouplingNeedsThreeJoints { joints } => write!(
+                f,
+                "coupled model on a {joints}-joint chain: θD = k·θP needs a DIP joint, \
+                 and the thumb has none (use the free model)"
+            ),
+            Self::CouplingInfeasible { ratio, pip, dip } => write!(
+                f,
+                "coupling ratio k = {ratio}: no θP in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}] \
+                 (widen a limit or change k)",
+                deg(pip.0),
+                deg(pip.1),
+                deg(dip.0),
+                deg(dip.1)
+            ),
+            Self::ValueCount { what, expected, got, names } => write!(
+                f,
+                "{what}: {got} values given, this model needs {expected} ({names})"
+            ),
+            Self::ValueNotFinite { what, name, value } => write!(
+                f,
+                "{what}: {name} = {value} is not a finite angle (give radians, or degrees with a deg suffix)"
+            ),
+            Self::TargetNotFinite { x, y } => write!(
+                f,
+                "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
+                 (e.g. 12,-18 on the report's wall)"
+            ),
+            Self::Tolerance { value } => write!(
+                f,
+                "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)"
+            ),
+            Self::MaxIterations { value } => write!(
+                f,
+                "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for InputError {}

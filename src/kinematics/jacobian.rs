@@ -1,0 +1,54 @@
+//! The position Jacobian J = ∂(x, y)/∂u of the fingertip with respect to the model's variables.
+//!
+//! For joint j, moving θⱼ turns everything beyond it about joint j, so its column is the sum
+//! over the later links of Lᵢ·(−sin φᵢ, cos φᵢ). In the coupled model θD = k·θP, so the θP
+//! column gains k times the θD column: the report's (5/3)·DE terms for k = 2/3.
+
+use nalgebra::{Matrix2x3, Vector2};
+
+use super::chain::{Chain, Model, Variables};
+
+impl Chain {
+    /// The 2×3 Jacobian of the tip with respect to the variables `u`. Only the first
+    /// [`dof`](Chain::dof) columns are used; the rest are zero (2×2 in the coupled model).
+    ///
+    /// At the straight finger every column is parallel, so J loses rank (a singular pose):
+    /// ```
+    /// use finger_ik::kinematics::{Chain, Finger, Model, Variables};
+    /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+    /// let j = index.jacobian(&Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0));
+    /// let det = j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)];
+    /// assert!(det.abs() < 1e-9);
+    /// ```
+    #[doc(alias = "jacob0")]
+    pub fn jacobian(&self, u: &Variables) -> Matrix2x3<f64> {
+        let q = self.joint_angles(u);
+        // Perpendicular of each link, scaled by its length: Lᵢ·(−sin φᵢ, cos φᵢ).
+        let mut phi = 0.0;
+        let mut perp = [Vector2::zeros(); 3];
+        for (i, &l) in self.lengths().iter().enumerate() {
+            phi += q[i];
+            perp[i] = l * Vector2::new(-phi.sin(), phi.cos());
+        }
+        // Column j of the joint-space Jacobian sums the perpendiculars of links j and beyond.
+        let mut joint_columns = [Vector2::zeros(); 3];
+        let mut sum = Vector2::zeros();
+        for j in (0..self.joint_count()).rev() {
+            sum += perp[j];
+            joint_columns[j] = sum;
+        }
+        let mut jac = Matrix2x3::zeros();
+        match self.model() {
+            Model::Free => {
+                for (j, col) in joint_columns.iter().enumerate() {
+                    jac.set_column(j, col);
+                }
+            }
+            Model::Coupled { ratio } => {
+                jac.set_column(0, &joint_columns[0]);
+                jac.set_column(1, &(joint_columns[1] + ratio * joint_columns[2]));
+            }
+        }
+        jac
+    }
+}

@@ -1,0 +1,33 @@
+//! The kinematics core: a finger as a planar chain of hinge joints.
+//!
+//! Pure Rust and nalgebra: no DOM, no clock, no IO, no randomness from the OS, so everything
+//! here is tested natively and runs the same in the browser.
+//!
+//! Units: lengths in millimetres, angles in radians, counter-clockwise positive (flexion is
+//! negative). The MCP joint M sits at the origin; the straight finger lies along +x.
+//!
+//! | report | code |
+//! |---|---|
+//! | θM, θP, θD | [`JointAngles`] `q` (x, y, z) |
+//! | (θM, θP) of the constrained model | [`Variables`] `u` |
+//! | MP, PD, DE | [`Chain::lengths`] |
+//! | eq. (1) / (3) | [`Chain::tip`], [`Chain::pose`] |
+//! | T₀³ | [`Chain::chain_transform`] |
+//! | J(θM, θP) | [`Chain::jacobian`] |
+//! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
+
+mod chain;
+mod error;
+mod fk;
+mod jacobian;
+mod solver;
+
+pub use chain::{
+    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols,
+    joint_names, link_names,
+};
+pub use error::InputError;
+pub use fk::Pose;
+pub use solver::{
+    Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,
+};

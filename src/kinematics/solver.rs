@@ -1,0 +1,189 @@
+//! Inverse kinematics: the report's iterative Newton step with the Jacobian's pseudo-inverse.
+//!
+//! Not converging is an outcome ([`Status`]), never an error; `Err` only means the input
+//! could not be computed with (a NaN target, a zero tolerance, the wrong number of angles).
+
+use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
+
+use super::chain::{Chain, JointAngles, Variables};
+use super::error::InputError;
+
+/// The report's convergence tolerance: 0.01 mm.
+pub const REPORT_TOLERANCE: f64 = 0.01;
+/// The report's iteration cap: 10 000.
+pub const REPORT_MAX_ITERATIONS: u64 = 10_000;
+
+/// Options of the report's solver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReportOptions {
+    /// Stop as converged when the tip is closer than this to the target (mm). Smaller is
+    /// more precise and needs more iterations. Default 0.01 mm, as in the report.
+    pub tolerance: f64,
+    /// Stop as "iteration limit" at this many passes. Default 10 000, as in the report.
+    pub max_iterations: u64,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        Self { tolerance: REPORT_TOLERANCE, max_iterations: REPORT_MAX_ITERATIONS }
+    }
+}
+
+impl ReportOptions {
+    /// Checks the options: a finite positive tolerance and at least one iteration.
+    pub fn validate(&self) -> Result<(), InputError> {
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(InputError::Tolerance { value: self.tolerance });
+        }
+        if self.max_iterations == 0 {
+            return Err(InputError::MaxIterations { value: 0 });
+        }
+        Ok(())
+    }
+}
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// The tip came within the tolerance of the target.
+    Converged,
+    /// The iteration cap was reached first (the report's "solution not found").
+    IterationLimit,
+}
+
+impl Status {
+    /// The machine-readable name used in JSON: "converged", "iteration_limit".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Converged => "converged",
+            Self::IterationLimit => "iteration_limit",
+        }
+    }
+}
+
+/// One pass of the loop: the (clamped) pose, where its tip is, and how far from the target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Iterate {
+    /// The model's variables at this pass, after clamping to the limits.
+    pub variables: Variables,
+    /// The joint angles (θD derived in the coupled model).
+    pub q: JointAngles,
+    /// The fingertip (mm).
+    pub tip: Point2<f64>,
+    /// target − tip (mm).
+    pub error: Vector2<f64>,
+}
+
+/// The outcome of a solve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Why it stopped.
+    pub status: Status,
+    /// As the report counts: the pass at which it converged (= steps taken), or the cap.
+    pub iterations: u64,
+    /// The final variables.
+    pub variables: Variables,
+    /// The final joint angles.
+    pub q: JointAngles,
+    /// The final tip (mm).
+    pub tip: Point2<f64>,
+    /// The final distance to the target (mm).
+    pub residual: f64,
+    /// Every pass, from the start pose on. When a pass reproduces the previous one exactly
+    /// (a fixed point: every moving joint held at its limit), the loop cannot change any
+    /// more; the trace then ends there and [`repeats_from`](Self::repeats_from) says which
+    /// entry every later pass repeats, up to [`iterations`](Self::iterations).
+    pub trace: Vec<Iterate>,
+    /// The trace entry that all remaining passes repeat exactly, if the loop reached a fixed point.
+    pub repeats_from: Option<usize>,
+}
+
+/// The Moore–Penrose pseudo-inverse J⁺ by nalgebra's SVD, with NumPy's default cut-off
+/// (singular values at most 1e-15 × the largest are dropped), as the report's `np.linalg.pinv`.
+pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
+    let svd = SVD::new(*jacobian, true, true);
+    let cutoff = 1e-15 * svd.singular_values.max();
+    svd.pseudo_inverse(cutoff).unwrap_or_else(|_| Matrix3x2::zeros())
+}
+
+fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
+    if target.x.is_finite() && target.y.is_finite() {
+        Ok(())
+    } else {
+        Err(InputError::TargetNotFinite { x: target.x, y: target.y })
+    }
+}
+
+impl Chain {
+    /// One pass of the report's loop at `u` (already clamped): tip and error.
+    fn iterate(&self, u: Variables, target: Point2<f64>) -> Iterate {
+        let q = self.joint_angles(&u);
+        let tip = self.tip(&q);
+        Iterate { variables: u, q, tip, error: target - tip }
+    }
+
+    /// The report's solver, exactly as its appendix code runs. Each pass:
+    /// clamp the variables to their limits; compute the error target − FK(u); stop as
+    /// [`Status::IterationLimit`] when the pass index reaches `max_iterations − 1`; stop as
+    /// [`Status::Converged`] when |error| < tolerance; otherwise step u += J⁺(u)·error.
+    ///
+    /// Run (1) of the report, coupled index finger, from (−π/6, 0) to (12, −18):
+    /// ```
+    /// use finger_ik::kinematics::{Chain, Finger, Model, ReportOptions, Status, Variables};
+    /// use nalgebra::Point2;
+    /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+    /// let start = Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0);
+    /// let run = index.solve_report(&start, Point2::new(12.0, -18.0), &ReportOptions::default()).unwrap();
+    /// assert_eq!((run.status, run.iterations), (Status::Converged, 5));
+    /// assert!((run.variables.x + 0.1439013).abs() < 1e-6 && (run.variables.y + 2.03578803).abs() < 1e-6);
+    /// ```
+    #[doc(alias = "ikine")]
+    pub fn solve_report(
+        &self,
+        start: &Variables,
+        target: Point2<f64>,
+        options: &ReportOptions,
+    ) -> Result<Solution, InputError> {
+        options.validate()?;
+        validate_target(target)?;
+        self.variables_from(&start.as_slice()[..self.dof()], "start pose")?;
+        let mut u = *start;
+        let mut trace: Vec<Iterate> = Vec::new();
+        let mut iteration: u64 = 0;
+        loop {
+            u = self.clamp(&u);
+            if let Some(previous) = trace.last()
+                && previous.variables == u
+            {
+                // This pass is the previous one again, so every later pass is too:
+                // the loop can only end at the iteration cap, with this very pose.
+                let last = *previous;
+                return Ok(self.finish(Status::IterationLimit, options.max_iterations, last, trace, true));
+            }
+            let now = self.iterate(u, target);
+            trace.push(now);
+            if iteration + 1 >= options.max_iterations {
+                return Ok(self.finish(Status::IterationLimit, options.max_iterations, now, trace, false));
+            }
+            if now.error.norm() < options.tolerance {
+                return Ok(self.finish(Status::Converged, iteration, now, trace, false));
+            }
+            u += pseudo_inverse(&self.jacobian(&u)) * now.error;
+            iteration += 1;
+        }
+    }
+
+    fn finish(&self, status: Status, iterations: u64, last: Iterate, trace: Vec<Iterate>, repeats: bool) -> Solution {
+        let repeats_from = repeats.then(|| trace.len() - 1);
+        Solution {
+            status,
+            iterations,
+            variables: last.variables,
+            q: last.q,
+            tip: last.tip,
+            residual: last.error.norm(),
+            trace,
+            repeats_from,
+        }
+    }
+}
