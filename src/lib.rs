@@ -1,12 +1,14 @@
 //! Finger IK: an interactive kinematics lab for human fingers.
 //!
 //! - [`kinematics`]: the pure core (finger chains, forward kinematics, Jacobian, solvers).
+//! - [`analysis`]: pure analysis on top of the core (workspace, wall contact).
 //! - [`syntax`]: the number and list syntax shared by the CLI and (later) the URL state.
 //! - [`scene`]: what to draw, as plain data, and the world ↔ pixel mapping.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
 //! See ARCHITECTURE.md for the map and its invariants.
 
+pub mod analysis;
 pub mod kinematics;
 pub mod scene;
 pub mod syntax;

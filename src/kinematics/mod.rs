@@ -20,6 +20,7 @@ mod chain;
 mod error;
 mod fk;
 mod jacobian;
+mod rng;
 mod solver;
 
 pub use chain::{
@@ -27,6 +28,7 @@ pub use chain::{
     joint_names, link_names,
 };
 pub use error::InputError;
+pub use rng::SplitMix64;
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,

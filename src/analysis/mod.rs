@@ -1,0 +1,4 @@
+//! The analysis engine: exact answers to the report's geometric questions (reachable
+//! workspace, fingertip on the wall) for every finger and both models.
+//!
+//! Pure, like the kinematics core: no DOM, no clock, no IO, no randomness from the OS.
