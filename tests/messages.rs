@@ -1,0 +1,120 @@
+//! Snapshots of the error messages a student sees: each names the input, the rule and a hint.
+//!
+//! Every rejection is produced through the public API, so these also test the validation.
+
+use finger_ik::kinematics::{Chain, ChainSpec, Finger, JointLimit, Model, ReportOptions, Variables};
+use finger_ik::syntax::{parse_angle, parse_point, parse_points};
+use nalgebra::Point2;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn build_error(edit: impl FnOnce(&mut ChainSpec)) -> String {
+    let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
+    edit(&mut spec);
+    spec.build().map(|_| ()).expect_err("the spec is invalid").to_string()
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chain_messages() {
+    let snapshots = [
+        (
+            build_error(|s| s.lengths[0] = 0.0),
+            "proximal phalanx length 0 mm: a length must be a finite number above 0 mm (e.g. 39.8 for the index finger's proximal phalanx)",
+        ),
+        (
+            build_error(|s| s.lengths[2] = f64::NAN),
+            "distal phalanx length NaN mm: a length must be a finite number above 0 mm (e.g. 39.8 for the index finger's proximal phalanx)",
+        ),
+        (
+            build_error(|s| s.lengths.push(10.0)),
+            "4 link lengths given: this finger has 3 phalanges (give 3 comma-separated lengths in mm)",
+        ),
+        (
+            build_error(|s| s.limits[0] = JointLimit { min: f64::NEG_INFINITY, max: 1.0 }),
+            "joint MCP: limit [-inf, 1] is not a pair of finite angles (give two numbers in radians, or with a deg suffix)",
+        ),
+        (
+            build_error(|s| s.limits[2] = JointLimit { min: 0.5, max: -0.5 }),
+            "joint DIP: limit [28.6°, -28.6°] has min above max (swap them?)",
+        ),
+        (
+            build_error(|s| s.limits.pop().map(drop).unwrap_or(())),
+            "joint limits: 2 values given, this model needs 3 (MCP,PIP,DIP)",
+        ),
+        (
+            build_error(|s| s.model = Model::Coupled { ratio: f64::INFINITY }),
+            "coupling ratio k = inf: k in θD = k·θP must be a finite number (the report uses k = 2/3 ≈ 0.6667)",
+        ),
+        (
+            build_error(|s| {
+                s.model = Model::Coupled { ratio: -1.0 };
+                s.limits[2] = JointLimit { min: -2.0, max: -0.1 };
+            }),
+            "coupling ratio k = -1: no θP in PIP [-120.0°, 0.0°] gives θD = k·θP inside DIP [-114.6°, -5.7°] (widen a limit or change k)",
+        ),
+        (
+            ChainSpec::finger(Finger::Thumb, Model::REPORT_COUPLED).build().map(|_| ()).expect_err("thumb").to_string(),
+            "coupled model on a 2-joint chain: θD = k·θP needs a DIP joint, and the thumb has none (use the free model)",
+        ),
+    ];
+    for (got, want) in snapshots {
+        assert_eq!(got, want);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn coupling_zero_is_valid_when_the_dip_limit_holds_zero() {
+    // θD = 0·θP = 0 lies inside [−2π/3, 0], so k = 0 is a rigid DIP, not an error.
+    let chain = Chain::finger(Finger::Index, Model::Coupled { ratio: 0.0 }).expect("k = 0 is valid");
+    assert_eq!(chain.variable_limits()[1], chain.limits()[1]);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn solver_messages() {
+    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("valid");
+    let start = Variables::zeros();
+    let solve = |target: Point2<f64>, options: ReportOptions| {
+        chain.solve_report(&start, target, &options).map(|_| ()).expect_err("invalid").to_string()
+    };
+    assert_eq!(
+        solve(Point2::new(f64::NAN, -18.0), ReportOptions::default()),
+        "target (NaN, -18): both coordinates must be finite numbers of millimetres (e.g. 12,-18 on the report's wall)"
+    );
+    assert_eq!(
+        solve(Point2::new(12.0, -18.0), ReportOptions { tolerance: -1.0, ..ReportOptions::default() }),
+        "tolerance -1 mm: it must be a finite distance above 0 mm (the report uses 0.01)"
+    );
+    assert_eq!(
+        solve(Point2::new(12.0, -18.0), ReportOptions { max_iterations: 0, ..ReportOptions::default() }),
+        "max iterations 0: at least 1 iteration is needed (the report uses 10000)"
+    );
+    assert_eq!(
+        chain.solve_report(&Variables::new(f64::NAN, 0.0, 0.0), Point2::new(1.0, 1.0), &ReportOptions::default())
+            .map(|_| ())
+            .expect_err("NaN start")
+            .to_string(),
+        "start pose: θM = NaN is not a finite angle (give radians, or degrees with a deg suffix)"
+    );
+    assert_eq!(
+        chain.variables_from(&[0.1, 0.2, 0.3], "--start").map(|_| ()).expect_err("three values").to_string(),
+        "--start: 3 values given, this model needs 2 (θM,θP)"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn syntax_messages() {
+    let err = |r: Result<f64, finger_ik::syntax::SyntaxError>| r.expect_err("invalid").to_string();
+    assert_eq!(
+        err(parse_angle("-30 degrees", "--q")),
+        "--q \"-30 degrees\": is not an angle (write radians like -0.52, or degrees like -30deg)"
+    );
+    assert_eq!(err(parse_angle("1e999deg", "--q")), "--q \"1e999deg\": must be a finite angle");
+    assert_eq!(
+        parse_point("1,2,3", "--target").expect_err("three").to_string(),
+        "--target \"1,2,3\": needs exactly two numbers x,y in mm, got 3 (e.g. 12,-18)"
+    );
+    assert_eq!(
+        parse_points("  ", "--targets").expect_err("empty").to_string(),
+        "--targets \"  \": is empty (give points like \"13,-18 14,-18\")"
+    );
+    assert_eq!(parse_points("13,-18 14,-18;15,-18", "--targets"), Ok(vec![[13.0, -18.0], [14.0, -18.0], [15.0, -18.0]]));
+}
