@@ -2,6 +2,9 @@
 //!
 //! Expected values are the report's printed ones. Runs natively and under `wasm-pack test --node`.
 
+// The report prints −π/3 as −1.04719755; the literal is its number, not an approximation of ours.
+#![allow(clippy::approx_constant)]
+
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{Chain, Finger, Model, ReportOptions, Solution, Status, Variables, pseudo_inverse};

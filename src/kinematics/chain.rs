@@ -248,7 +248,7 @@ impl ChainSpec {
             };
             let lo = pip.min.max(from_dip.0);
             let hi = pip.max.min(from_dip.1);
-            if !(lo <= hi) {
+            if lo > hi {
                 return Err(InputError::CouplingInfeasible {
                     ratio,
                     pip: (pip.min, pip.max),
