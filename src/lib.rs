@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod kinematics;
 pub mod scene;
+pub mod state;
 pub mod syntax;
 
 #[cfg(target_arch = "wasm32")]

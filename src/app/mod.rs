@@ -3,18 +3,13 @@
 //! For now the page shows the report's run (1): the coupled index finger solved from its
 //! initial guess to (12, −18), with the tip path of the iterations.
 
-use std::f64::consts::PI;
-
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use nalgebra::Point2;
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::kinematics::{Chain, Finger, Model, ReportOptions, Status, Variables};
+use crate::kinematics::Status;
 use crate::scene::Scene;
-
-/// The report's wall: the object O = {y ≤ −18 mm}.
-const REPORT_WALL_Y: f64 = -18.0;
+use crate::state::AppState;
 
 /// Entry point called by the wasm-bindgen glue when the module loads.
 #[wasm_bindgen(start)]
@@ -23,46 +18,39 @@ pub fn start() {
     leptos::mount::mount_to_body(App);
 }
 
-/// Run (1) of the report, as data for the page.
-struct Demo {
+/// What the page shows of the state: the scene and two readouts.
+struct View {
     scene: Scene,
     status: String,
-    tip: Point2<f64>,
+    tip: String,
 }
 
-fn report_run_1() -> Result<Demo, String> {
-    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).map_err(|e| e.to_string())?;
-    let target = Point2::new(12.0, REPORT_WALL_Y);
-    let solution = chain
-        .solve_report(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &ReportOptions::default())
-        .map_err(|e| e.to_string())?;
-    let status = match solution.status {
-        Status::Converged => format!("converged after {} iterations", solution.iterations),
-        Status::IterationLimit => format!("not found after {} iterations", solution.iterations),
+fn view_of(state: &AppState) -> View {
+    let q = state.chain.joint_angles(&state.pose);
+    let scene = Scene::new(&state.chain, &q, state.wall_y, Some(state.target), state.solution.as_ref());
+    let status = match &state.solution {
+        Some(s) if s.status == Status::Converged => format!("converged after {} iterations", s.iterations),
+        Some(s) => format!("not found after {} iterations", s.iterations),
+        None => "no solve yet".to_string(),
     };
-    let scene = Scene::new(&chain, &solution.q, REPORT_WALL_Y, Some([target.x, target.y]), Some(&solution));
-    Ok(Demo { scene, status, tip: solution.tip })
+    let tip = state.chain.tip(&q);
+    View { scene, status, tip: format!("x = {:.3} mm, y = {:.3} mm", tip.x, tip.y) }
 }
 
 #[component]
 fn App() -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
-    let demo = report_run_1();
+    let View { scene, status, tip } = view_of(&AppState::default());
     let (ready, set_ready) = signal(false);
     let (draw_error, set_draw_error) = signal(None::<String>);
-    let scene = demo.as_ref().ok().map(|d| d.scene.clone());
     Effect::new(move |_| {
-        if let (Some(element), Some(scene)) = (canvas.get(), scene.as_ref()) {
-            match crate::render::draw(&element, scene) {
+        if let Some(element) = canvas.get() {
+            match crate::render::draw(&element, &scene) {
                 Ok(()) => set_ready.set(true),
                 Err(e) => set_draw_error.set(Some(e)),
             }
         }
     });
-    let (status, tip) = match &demo {
-        Ok(d) => (d.status.clone(), format!("x = {:.3} mm, y = {:.3} mm", d.tip.x, d.tip.y)),
-        Err(e) => (format!("error: {e}"), String::new()),
-    };
     view! {
         <main data-testid="app" data-ready=move || ready.get().to_string()>
             <header>

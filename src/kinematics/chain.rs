@@ -285,6 +285,23 @@ impl Chain {
         ChainSpec::finger(finger, model).build()
     }
 
+    /// The report's chain, which needs no validation: the index finger, coupled θD = 2/3·θP,
+    /// the report's limits. Equal to `Chain::finger(Finger::Index, Model::REPORT_COUPLED)`.
+    pub fn report_index() -> Chain {
+        let [m, p, d] = [
+            JointLimit { min: -PI / 3.0, max: PI / 3.0 },
+            JointLimit { min: -2.0 * PI / 3.0, max: 0.0 },
+            JointLimit { min: -2.0 * PI / 3.0, max: 0.0 },
+        ];
+        Chain {
+            lengths: [39.8, 22.4, 15.8],
+            joints: 3,
+            limits: [m, p, d],
+            variable_limits: [m, p, JointLimit { min: 0.0, max: 0.0 }],
+            model: Model::REPORT_COUPLED,
+        }
+    }
+
     /// Number of hinge joints (3, or 2 for the thumb).
     pub fn joint_count(&self) -> usize {
         self.joints
@@ -376,5 +393,15 @@ impl Chain {
             u[i] = v;
         }
         Ok(u)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_report_index_chain_is_the_validated_catalogue_one() {
+        assert_eq!(Ok(Chain::report_index()), Chain::finger(Finger::Index, Model::REPORT_COUPLED));
     }
 }

@@ -1,0 +1,370 @@
+//! The application state, its typed actions and the pure update function [`AppState::apply`].
+//!
+//! The page keeps one `AppState`; components dispatch [`Action`]s and read slices of it, and
+//! never do kinematics themselves. Because `apply` is pure it is tested natively. Bad input is
+//! never applied half-way: the state keeps its last good values and carries a [`Notice`] that
+//! names the input, the rule and a hint.
+
+use std::f64::consts::PI;
+
+use nalgebra::Point2;
+
+use crate::kinematics::{
+    Chain, ChainSpec, Finger, InputError, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
+    REPORT_TOLERANCE, ReportOptions, Solution, Variables, joint_names,
+};
+
+/// The report's wall: the object O = {y ≤ −18 mm}.
+pub const REPORT_WALL_Y: f64 = -18.0;
+
+/// The report's initial guess for its IK runs: θM = −π/6, θP = 0 (θD = 0).
+pub const REPORT_START: [f64; 3] = [-PI / 6.0, 0.0, 0.0];
+
+/// Which joint model the user chose (the ratio is kept separately so it survives a switch).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    /// Every joint independent.
+    Free,
+    /// θD = k·θP.
+    Coupled,
+}
+
+/// Where a solve starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StartPose {
+    /// From the pose currently shown.
+    Current,
+    /// From the report's initial guess (−π/6, 0, 0).
+    ReportGuess,
+}
+
+/// Which end of a joint limit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bound {
+    /// The lower bound.
+    Min,
+    /// The upper bound.
+    Max,
+}
+
+/// Something the user should read: an input that was refused, with why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Notice {
+    /// The control the input came from, e.g. "PIP min".
+    pub input: String,
+    /// The message: the rule broken and a hint.
+    pub message: String,
+}
+
+/// Everything the user can change, as typed actions.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// Choose a finger of the catalogue (limits reset to its defaults).
+    SelectFinger(Finger),
+    /// Choose the joint model.
+    SelectModel(ModelKind),
+    /// Set the coupling ratio k of θD = k·θP.
+    SetCoupling(f64),
+    /// Set one bound of one joint's limit (radians).
+    SetLimit {
+        /// Joint index, palm first.
+        joint: usize,
+        /// Which bound.
+        bound: Bound,
+        /// The new value (rad).
+        value: f64,
+    },
+    /// Set one joint angle directly (forward kinematics mode; radians).
+    SetJointAngle {
+        /// Variable index, palm first.
+        joint: usize,
+        /// The new angle (rad).
+        value: f64,
+    },
+    /// Move the target (mm) and solve.
+    SetTarget([f64; 2]),
+    /// Place the target on the wall line at this x (mm) and solve.
+    SnapTargetToWall(f64),
+    /// Set the solver tolerance (mm).
+    SetTolerance(f64),
+    /// Set the solver's iteration cap.
+    SetMaxIterations(u64),
+    /// Choose where solves start.
+    SelectStart(StartPose),
+    /// Show iteration `n` of the current trace (clamped to the trace).
+    ShowIteration(usize),
+    /// Back to the report's defaults.
+    Reset,
+}
+
+/// The whole state of the page.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AppState {
+    /// The chosen finger.
+    pub finger: Finger,
+    /// The chosen model.
+    pub model: ModelKind,
+    /// The coupling ratio k (used when the model is coupled).
+    pub coupling: f64,
+    /// One limit per joint (rad).
+    pub limits: Vec<JointLimit>,
+    /// The validated chain built from the fields above.
+    pub chain: Chain,
+    /// The pose shown (the model's variables, rad).
+    pub pose: Variables,
+    /// The wall line y = h (mm).
+    pub wall_y: f64,
+    /// The IK target (mm).
+    pub target: [f64; 2],
+    /// The report solver's options.
+    pub options: ReportOptions,
+    /// Where solves start.
+    pub start: StartPose,
+    /// The last solve, if any.
+    pub solution: Option<Solution>,
+    /// The iteration of `solution` shown.
+    pub shown: usize,
+    /// The last refused input, if any.
+    pub notice: Option<Notice>,
+}
+
+impl Default for AppState {
+    /// The report's scene: the coupled index finger solving run (1) to (12, −18).
+    fn default() -> Self {
+        let finger = Finger::Index;
+        let chain = Chain::report_index();
+        let mut state = AppState {
+            finger,
+            model: ModelKind::Coupled,
+            coupling: REPORT_COUPLING,
+            limits: chain.limits().to_vec(),
+            chain,
+            pose: Variables::from(REPORT_START),
+            wall_y: REPORT_WALL_Y,
+            target: [12.0, REPORT_WALL_Y],
+            options: ReportOptions { tolerance: REPORT_TOLERANCE, max_iterations: REPORT_MAX_ITERATIONS },
+            start: StartPose::ReportGuess,
+            solution: None,
+            shown: 0,
+            notice: None,
+        };
+        state.solve();
+        state
+    }
+}
+
+impl AppState {
+    /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
+    pub fn apply(&mut self, action: Action) {
+        self.notice = None;
+        match action {
+            Action::SelectFinger(finger) => {
+                let model = if finger == Finger::Thumb { ModelKind::Free } else { self.model };
+                self.rebuild(finger, model, self.coupling, finger.default_limits(), "finger");
+            }
+            Action::SelectModel(model) => {
+                self.rebuild(self.finger, model, self.coupling, self.limits.clone(), "model");
+            }
+            Action::SetCoupling(k) => {
+                self.rebuild(self.finger, self.model, k, self.limits.clone(), "coupling ratio k");
+            }
+            Action::SetLimit { joint, bound, value } => {
+                let names = joint_names(self.limits.len());
+                let Some(&name) = names.get(joint) else {
+                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger"));
+                };
+                let mut limits = self.limits.clone();
+                let label = match bound {
+                    Bound::Min => {
+                        limits[joint].min = value;
+                        format!("{name} min")
+                    }
+                    Bound::Max => {
+                        limits[joint].max = value;
+                        format!("{name} max")
+                    }
+                };
+                self.rebuild(self.finger, self.model, self.coupling, limits, &label);
+            }
+            Action::SetJointAngle { joint, value } => {
+                let symbols = self.chain.variable_symbols();
+                let Some(&symbol) = symbols.get(joint) else {
+                    return self.refuse("joint angle", format!("this model has no variable number {joint}"));
+                };
+                if !value.is_finite() {
+                    return self.refuse(symbol, format!("{value} is not a finite angle (give degrees like -30)"));
+                }
+                let mut pose = self.pose;
+                pose[joint] = value;
+                self.pose = self.chain.clamp(&pose);
+                self.solution = None;
+                self.shown = 0;
+            }
+            Action::SetTarget(target) => {
+                if let Err(e) = self.check_target(target) {
+                    return self.refuse("target", e.to_string());
+                }
+                self.target = target;
+                self.solve();
+            }
+            Action::SnapTargetToWall(x) => self.apply(Action::SetTarget([x, self.wall_y])),
+            Action::SetTolerance(tolerance) => {
+                let options = ReportOptions { tolerance, ..self.options };
+                match options.validate() {
+                    Ok(()) => {
+                        self.options = options;
+                        self.solve();
+                    }
+                    Err(e) => self.refuse("tolerance", e.to_string()),
+                }
+            }
+            Action::SetMaxIterations(max_iterations) => {
+                let options = ReportOptions { max_iterations, ..self.options };
+                match options.validate() {
+                    Ok(()) => {
+                        self.options = options;
+                        self.solve();
+                    }
+                    Err(e) => self.refuse("max iterations", e.to_string()),
+                }
+            }
+            Action::SelectStart(start) => {
+                self.start = start;
+                self.solve();
+            }
+            Action::ShowIteration(n) => {
+                if let Some(s) = &self.solution {
+                    self.shown = n.min(s.trace.len().saturating_sub(1));
+                    if let Some(it) = s.trace.get(self.shown) {
+                        self.pose = it.variables;
+                    }
+                }
+            }
+            Action::Reset => *self = AppState::default(),
+        }
+    }
+
+    fn refuse(&mut self, input: &str, message: String) {
+        self.notice = Some(Notice { input: input.to_string(), message });
+    }
+
+    fn check_target(&self, target: [f64; 2]) -> Result<(), InputError> {
+        if target.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
+        }
+    }
+
+    /// Builds the chain for new settings; on success adopts them and re-solves.
+    fn rebuild(&mut self, finger: Finger, model: ModelKind, coupling: f64, limits: Vec<JointLimit>, input: &str) {
+        let model_value = match model {
+            ModelKind::Free => Model::Free,
+            ModelKind::Coupled => Model::Coupled { ratio: coupling },
+        };
+        let spec = ChainSpec { lengths: finger.phalanx_lengths().to_vec(), limits, model: model_value };
+        match spec.build() {
+            Ok(chain) => {
+                // Keep the joint angles the new model shares with the old one.
+                let q = self.chain.joint_angles(&self.pose);
+                let mut pose = Variables::zeros();
+                pose.as_mut_slice()[..chain.dof()].copy_from_slice(&q.as_slice()[..chain.dof()]);
+                self.pose = chain.clamp(&pose);
+                self.finger = finger;
+                self.model = model;
+                self.coupling = coupling;
+                self.limits = spec.limits;
+                self.chain = chain;
+                self.solve();
+            }
+            Err(e) => self.refuse(input, e.to_string()),
+        }
+    }
+
+    /// Solves for the current target from the chosen start and shows the final iteration.
+    fn solve(&mut self) {
+        let start = match self.start {
+            StartPose::Current => self.pose,
+            StartPose::ReportGuess => Variables::from(REPORT_START),
+        };
+        let target = Point2::new(self.target[0], self.target[1]);
+        match self.chain.solve_report(&self.chain.clamp(&start), target, &self.options) {
+            Ok(solution) => {
+                self.shown = solution.trace.len().saturating_sub(1);
+                self.pose = solution.variables;
+                self.solution = Some(solution);
+            }
+            Err(e) => self.refuse("solve", e.to_string()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::Status;
+
+    #[test]
+    fn the_default_scene_is_the_reports_run_1() {
+        let s = AppState::default();
+        let solution = s.solution.as_ref().expect("solved");
+        assert_eq!((solution.status, solution.iterations), (Status::Converged, 5));
+        assert_eq!(s.shown, 5);
+        assert_eq!(s.pose, solution.variables);
+    }
+
+    #[test]
+    fn a_reversed_limit_is_refused_and_nothing_is_lost() {
+        let mut s = AppState::default();
+        let before = s.clone();
+        s.apply(Action::SetLimit { joint: 1, bound: Bound::Min, value: 0.5 });
+        let notice = s.notice.clone().expect("a notice");
+        assert_eq!(notice.input, "PIP min");
+        assert!(notice.message.contains("min above max (swap them?)"), "{}", notice.message);
+        s.notice = None;
+        assert_eq!(s, before);
+    }
+
+    #[test]
+    fn a_nan_target_is_refused_and_the_old_target_kept() {
+        let mut s = AppState::default();
+        s.apply(Action::SetTarget([f64::NAN, 1.0]));
+        assert_eq!(s.target, [12.0, REPORT_WALL_Y]);
+        assert_eq!(s.notice.map(|n| n.input), Some("target".to_string()));
+    }
+
+    #[test]
+    fn snapping_puts_the_target_exactly_on_the_wall() {
+        let mut s = AppState::default();
+        s.apply(Action::SnapTargetToWall(15.0));
+        assert_eq!(s.target, [15.0, REPORT_WALL_Y]);
+        assert!(s.solution.as_ref().is_some_and(|x| x.status == Status::Converged));
+    }
+
+    #[test]
+    fn choosing_the_thumb_switches_to_the_free_model() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectFinger(Finger::Thumb));
+        assert_eq!((s.model, s.chain.joint_count()), (ModelKind::Free, 2));
+        assert!(s.notice.is_none());
+    }
+
+    #[test]
+    fn scrubbing_shows_an_iteration_and_is_clamped_to_the_trace() {
+        let mut s = AppState::default();
+        s.apply(Action::ShowIteration(2));
+        let trace = s.solution.clone().expect("solved").trace;
+        assert_eq!((s.shown, s.pose), (2, trace[2].variables));
+        s.apply(Action::ShowIteration(1_000_000));
+        assert_eq!(s.shown, trace.len() - 1);
+    }
+
+    #[test]
+    fn joint_angles_are_kept_inside_their_limits() {
+        let mut s = AppState::default();
+        s.apply(Action::SetJointAngle { joint: 1, value: 1.0 });
+        assert_eq!(s.pose.y, 0.0, "PIP max is 0");
+        s.apply(Action::SetJointAngle { joint: 7, value: 0.0 });
+        assert!(s.notice.is_some());
+    }
+}
