@@ -109,3 +109,51 @@ impl Viewport {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::{Finger, Model};
+
+    #[test]
+    fn pixel_and_world_are_inverse_maps() {
+        let vp = Viewport {
+            view: ViewBox { x_min: -80.0, x_max: 90.0, y_min: -70.0, y_max: 40.0 },
+            left: 72.0,
+            top: 14.0,
+            width: 700.0,
+            height: 452.9,
+        };
+        for p in [[0.0, 0.0], [12.0, -18.0], [-80.0, 40.0], [90.0, -70.0]] {
+            let back = vp.to_world(vp.to_pixel(p));
+            assert!((back[0] - p[0]).abs() < 1e-12 && (back[1] - p[1]).abs() < 1e-12, "{p:?} → {back:?}");
+        }
+        // y grows downwards on screen: the top edge of the view is the top pixel row.
+        assert_eq!(vp.to_pixel([-80.0, 40.0]), [72.0, 14.0]);
+    }
+
+    #[test]
+    fn fitting_the_aspect_keeps_the_centre_and_contains_the_box() {
+        let b = ViewBox { x_min: -10.0, x_max: 30.0, y_min: -5.0, y_max: 5.0 };
+        for (w, h) in [(800.0, 600.0), (300.0, 900.0), (400.0, 100.0)] {
+            let f = b.fit_aspect(w, h);
+            assert!(((f.x_max - f.x_min) / (f.y_max - f.y_min) - w / h).abs() < 1e-12);
+            assert!(f.x_min <= b.x_min && f.x_max >= b.x_max && f.y_min <= b.y_min && f.y_max >= b.y_max);
+            assert!(((f.x_min + f.x_max) - (b.x_min + b.x_max)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_scene_labels_every_joint_and_ends_at_the_tip() {
+        for finger in Finger::ALL {
+            let chain = crate::kinematics::Chain::finger(finger, Model::Free).expect("catalogue");
+            let q = crate::kinematics::JointAngles::new(-0.3, -0.4, -0.2);
+            let scene = Scene::new(&chain, &q, -18.0, None, None);
+            assert_eq!(scene.joints.len(), chain.joint_count() + 1);
+            assert_eq!(scene.joints.first().map(|j| j.label), Some("M"));
+            assert_eq!(scene.joints.last().map(|j| j.label), Some("E"));
+            let tip = chain.tip(&chain.joint_angles(&q));
+            assert_eq!(scene.joints.last().map(|j| j.at), Some([tip.x, tip.y]));
+        }
+    }
+}
