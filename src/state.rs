@@ -209,24 +209,10 @@ impl AppState {
             }
             Action::SnapTargetToWall(x) => self.apply(Action::SetTarget([x, self.wall_y])),
             Action::SetTolerance(tolerance) => {
-                let options = ReportOptions { tolerance, ..self.options };
-                match options.validate() {
-                    Ok(()) => {
-                        self.options = options;
-                        self.solve();
-                    }
-                    Err(e) => self.refuse("tolerance", e.to_string()),
-                }
+                self.set_options(ReportOptions { tolerance, ..self.options }, "tolerance");
             }
             Action::SetMaxIterations(max_iterations) => {
-                let options = ReportOptions { max_iterations, ..self.options };
-                match options.validate() {
-                    Ok(()) => {
-                        self.options = options;
-                        self.solve();
-                    }
-                    Err(e) => self.refuse("max iterations", e.to_string()),
-                }
+                self.set_options(ReportOptions { max_iterations, ..self.options }, "max iterations");
             }
             Action::SelectStart(start) => {
                 self.start = start;
@@ -241,6 +227,17 @@ impl AppState {
                 }
             }
             Action::Reset => *self = AppState::default(),
+        }
+    }
+
+    /// Adopts valid solver options and re-solves; refuses invalid ones.
+    fn set_options(&mut self, options: ReportOptions, input: &str) {
+        match options.validate() {
+            Ok(()) => {
+                self.options = options;
+                self.solve();
+            }
+            Err(e) => self.refuse(input, e.to_string()),
         }
     }
 
@@ -339,6 +336,17 @@ mod tests {
         s.apply(Action::SnapTargetToWall(15.0));
         assert_eq!(s.target, [15.0, REPORT_WALL_Y]);
         assert!(s.solution.as_ref().is_some_and(|x| x.status == Status::Converged));
+    }
+
+    #[test]
+    fn a_zero_tolerance_is_refused_and_a_valid_cap_adopted() {
+        let mut s = AppState::default();
+        s.apply(Action::SetTolerance(0.0));
+        assert_eq!(s.notice.as_ref().map(|n| n.input.as_str()), Some("tolerance"));
+        assert_eq!(s.options.tolerance, REPORT_TOLERANCE);
+        s.apply(Action::SetMaxIterations(3));
+        assert_eq!((s.notice.is_none(), s.options.max_iterations), (true, 3));
+        assert!(s.solution.as_ref().is_some_and(|x| x.status == crate::kinematics::Status::IterationLimit));
     }
 
     #[test]
