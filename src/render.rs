@@ -30,13 +30,14 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
 
     let px = |v: f64| (v * dpr).round() as u32;
     let (margin, x_label, y_label) = (px(14.0), px(48.0), px(72.0));
-    let plot_w = f64::from(root.dim_in_pixel().0.saturating_sub(2 * margin + y_label));
+    let plot_w = f64::from(root.dim_in_pixel().0.saturating_sub(margin + px(28.0) + y_label));
     let plot_h = f64::from(root.dim_in_pixel().1.saturating_sub(2 * margin + x_label));
     let view = scene.view.fit_aspect(plot_w, plot_h);
 
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
     let mut chart = ChartBuilder::on(&root)
         .margin(margin)
+        .margin_right(px(28.0))
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
@@ -44,6 +45,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
     chart
         .configure_mesh()
         .x_desc("x (mm)")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .y_desc("y (mm)")
         .label_style(label_font.clone())
         .axis_desc_style(label_font.clone())
@@ -65,6 +68,15 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
             [(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)],
             WALL.stroke_width(px(2.0)),
         ))
+        .map_err(|e| e.to_string())?;
+
+    let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
+    chart
+        .draw_series(std::iter::once(Text::new(
+            format!("wall O: y ≤ {} mm", scene.wall_y),
+            (view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)),
+            wall_font,
+        )))
         .map_err(|e| e.to_string())?;
 
     // The tip path of the iterations, numbered as in the report's figure 15.
