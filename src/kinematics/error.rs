@@ -101,6 +101,50 @@ pub enum InputError {
         /// The rejected value.
         value: u64,
     },
+    /// The closed form of the free 3-joint finger needs the tip angle φ (one pose per φ).
+    TipAngleRequired,
+    /// A tip angle was given where it follows from the target (coupled model, thumb).
+    TipAngleNotApplicable {
+        /// The model's name.
+        model: &'static str,
+        /// How many joints the chain has.
+        joints: usize,
+    },
+    /// The tip angle φ is NaN or infinite.
+    TipAngleNotFinite {
+        /// The rejected value.
+        value: f64,
+    },
+    /// A path step length is not a finite positive distance.
+    StepSize {
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// A bound on the joint jump per step is not a finite positive angle.
+    JointJumpBound {
+        /// The rejected value in radians.
+        value: f64,
+    },
+    /// A sliding path needs at least one target.
+    NoTargets,
+    /// The wall height is NaN or infinite.
+    WallNotFinite {
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// A point that must lie on the wall line y = h does not.
+    OffWall {
+        /// What the point is, e.g. "target 3" or "start tip".
+        what: String,
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+        /// The wall height h in mm.
+        wall_y: f64,
+        /// How far off the wall a point may be (mm).
+        tolerance: f64,
+    },
 }
 
 impl fmt::Display for InputError {
@@ -166,6 +210,38 @@ impl fmt::Display for InputError {
             Self::MaxIterations { value } => write!(
                 f,
                 "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
+            ),
+            Self::TipAngleRequired => write!(
+                f,
+                "tip angle: the free 3-joint finger reaches a point with a whole range of distal phalanx \
+                 angles, so the closed form needs one (give φ = θM+θP+θD, e.g. -90deg for a vertical distal phalanx)"
+            ),
+            Self::TipAngleNotApplicable { model, joints } => write!(
+                f,
+                "tip angle: the {model} {joints}-joint chain has only two degrees of freedom, so its tip angle \
+                 follows from the target (leave the tip angle out)"
+            ),
+            Self::TipAngleNotFinite { value } => write!(
+                f,
+                "tip angle {value}: φ must be a finite angle (give radians, or degrees with a deg suffix)"
+            ),
+            Self::StepSize { value } => write!(
+                f,
+                "step {value} mm: the path step must be a finite distance above 0 mm (e.g. 0.1)"
+            ),
+            Self::JointJumpBound { value } => write!(
+                f,
+                "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)"
+            ),
+            Self::NoTargets => write!(f, "targets: the path needs at least one target (e.g. \"13,-18 14,-18\")"),
+            Self::WallNotFinite { value } => write!(
+                f,
+                "wall height {value} mm: it must be a finite number of millimetres (the report's wall is y = -18)"
+            ),
+            Self::OffWall { what, x, y, wall_y, tolerance } => write!(
+                f,
+                "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance} mm \
+                 (sliding along the wall starts and ends on it)"
             ),
         }
     }

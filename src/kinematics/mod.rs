@@ -15,8 +15,10 @@
 //! | T₀³ | [`Chain::chain_transform`] |
 //! | J(θM, θP) | [`Chain::jacobian`] |
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
+//! | (exact reference, not in the report) | [`Chain::solve_closed`] |
 
 mod chain;
+mod closed_form;
 mod error;
 mod fk;
 mod jacobian;
@@ -27,6 +29,7 @@ pub use chain::{
     Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols,
     joint_names, link_names,
 };
+pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use error::InputError;
 pub use rng::SplitMix64;
 pub use fk::Pose;
