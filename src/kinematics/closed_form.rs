@@ -135,8 +135,8 @@ impl fmt::Display for Unreachable {
             ),
             Self::JointLimit { joint, angle, limit, excess, candidates } => write!(
                 f,
-                "held by a joint limit: each of the {candidates} poses reaching the target breaks a limit; \
-                 the closest needs {joint} = {} outside its limit [{}, {}] by {}",
+                "held by a joint limit: every pose reaching the target ({candidates} without limits) breaks \
+                 a limit; the closest needs {joint} = {}, outside its limit [{}, {}] by {}",
                 deg(*angle),
                 deg(limit.min),
                 deg(limit.max),

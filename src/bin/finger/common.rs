@@ -41,6 +41,10 @@ pub fn lengths(text: &str) -> Result<Lengths, String> {
     parse_list(text, "lengths", parse_number).map(Lengths).map_err(|e| e.to_string())
 }
 
+pub fn angle(text: &str) -> Result<f64, String> {
+    parse_angle(text, "angle").map_err(|e| e.to_string())
+}
+
 pub fn point(text: &str) -> Result<[f64; 2], String> {
     parse_point(text, "point").map_err(|e| e.to_string())
 }

@@ -1,16 +1,21 @@
 //! `finger ik`: inverse kinematics, joint angles that put the tip on a target.
 
 use clap::{Args, ValueEnum};
-use finger_ik::kinematics::{Chain, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Variables};
+use finger_ik::kinematics::{
+    Chain, ClosedForm, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Unreachable, Variables,
+    joint_jump,
+};
 use nalgebra::Point2;
 use serde_json::{Value, json};
 
-use crate::common::{Angles, ChainArgs, Output, angles, joints, number, point, xy};
+use crate::common::{Angles, ChainArgs, Output, angle, angles, joints, number, point, xy};
 
 #[derive(Clone, Copy, ValueEnum)]
 pub enum SolverArg {
     /// The report's Newton step with the pseudo-inverse and a clamp.
     Report,
+    /// The exact closed form: every solution inside the limits, or why there is none.
+    Closed,
 }
 
 /// A comma-separated list of angles.
@@ -33,6 +38,9 @@ pub struct IkArgs {
     /// Iteration cap.
     #[arg(long = "max-iter", default_value_t = REPORT_MAX_ITERATIONS)]
     pub max_iter: u64,
+    /// Closed solver, free 3-joint model: the distal phalanx angle φ = θM+θP+θD (e.g. -90deg).
+    #[arg(long = "tip-angle", value_parser = angle, allow_hyphen_values = true)]
+    pub tip_angle: Option<f64>,
 }
 
 pub fn run(args: &IkArgs) -> Output {
@@ -42,9 +50,17 @@ pub fn run(args: &IkArgs) -> Output {
         None => Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0),
     };
     let target = Point2::new(args.target[0], args.target[1]);
+    if let SolverArg::Closed = args.solver {
+        return closed(args, &chain, &start, target);
+    }
+    if args.tip_angle.is_some() {
+        return Err("--tip-angle: only the closed solver takes a tip angle (add --solver closed)".into());
+    }
     let options = ReportOptions { tolerance: args.tol, max_iterations: args.max_iter };
     let solution = match args.solver {
-        SolverArg::Report => chain.solve_report(&start, target, &options).map_err(|e| e.to_string())?,
+        SolverArg::Report | SolverArg::Closed => {
+            chain.solve_report(&start, target, &options).map_err(|e| e.to_string())?
+        }
     };
     let mut out = args.chain.describe(&chain);
     out.insert("solver".into(), json!("report"));
@@ -103,3 +119,79 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
     )
 }
 
+
+/// The reason of an unreachable target as JSON: its kind, a sentence, and its numbers.
+pub fn reason_json(reason: &Unreachable) -> Value {
+    let mut r = match *reason {
+        Unreachable::BeyondReach { distance, r_max } => json!({"distance": distance, "r_max": r_max}),
+        Unreachable::InsideInnerRadius { distance, r_min } => json!({"distance": distance, "r_min": r_min}),
+        Unreachable::JointLimit { joint, angle, limit, excess, candidates } => json!({
+            "joint": joint, "angle": angle, "limit": [limit.min, limit.max], "excess": excess, "candidates": candidates
+        }),
+        Unreachable::WristOutOfReach { wrist, distance, inner, outer } => {
+            json!({"wrist": xy(wrist), "distance": distance, "inner": inner, "outer": outer})
+        }
+    };
+    r["kind"] = json!(reason.name());
+    r["message"] = json!(reason.to_string());
+    r
+}
+
+/// `--solver closed`: every exact solution; "q" is the one nearest the start pose.
+fn closed(args: &IkArgs, chain: &Chain, start: &Variables, target: Point2<f64>) -> Output {
+    let form: ClosedForm = chain.solve_closed(target, args.tip_angle).map_err(|e| match e {
+        finger_ik::kinematics::InputError::TipAngleRequired => {
+            format!("--tip-angle is required with --solver closed and --model free: {e}")
+        }
+        finger_ik::kinematics::InputError::TipAngleNotApplicable { .. } => format!("--tip-angle: {e}"),
+        other => other.to_string(),
+    })?;
+    let start_q = chain.joint_angles(start);
+    let best = form.nearest(&start_q);
+    let mut out = args.chain.describe(chain);
+    out.insert("solver".into(), json!("closed"));
+    out.insert("target".into(), json!(args.target));
+    out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
+    if let Some(phi) = args.tip_angle {
+        out.insert("tip_angle".into(), json!(phi));
+    }
+    out.insert("status".into(), json!(if best.is_some() { "converged" } else { "unreachable" }));
+    out.insert("q".into(), best.map_or(Value::Null, |s| joints(chain, &s.q)));
+    out.insert("tip".into(), best.map_or(Value::Null, |s| xy(s.tip)));
+    out.insert("residual".into(), best.map_or(Value::Null, |s| json!(s.residual)));
+    let solutions = form
+        .solutions
+        .iter()
+        .map(|s| json!({"q": joints(chain, &s.q), "tip": xy(s.tip), "tip_angle": s.tip_angle, "residual": s.residual}))
+        .collect();
+    out.insert("solutions".into(), Value::Array(solutions));
+    if let Some(reason) = &form.reason {
+        out.insert("reason".into(), reason_json(reason));
+    }
+    let names = finger_ik::kinematics::angle_symbols(chain.joint_count());
+    let mut text = format!(
+        "closed form, target ({:.4}, {:.4}) mm: {} solution(s) inside the joint limits\n",
+        target.x,
+        target.y,
+        form.solutions.len()
+    );
+    for (i, s) in form.solutions.iter().enumerate() {
+        let mark = if best.is_some_and(|b| joint_jump(&b.q, &s.q) == 0.0) { "*" } else { " " };
+        text += &format!("{mark}{i:>2}:");
+        for (n, a) in names.iter().zip(s.q.iter()) {
+            text += &format!(" {n} = {a:+.8} rad ({:+8.3}°)", a.to_degrees());
+        }
+        text += &format!(
+            ", φ = {:+.3}°, tip ({:.6}, {:.6}) mm, residual {:.1e} mm\n",
+            s.tip_angle.to_degrees(),
+            s.tip.x,
+            s.tip.y,
+            s.residual
+        );
+    }
+    match &form.reason {
+        Some(reason) => text += &format!("unreachable: {reason}"),
+        None => text += "* nearest to the start pose",
+    }
+    Ok((Value::Object(out), text))
+}
