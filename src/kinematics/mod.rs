@@ -16,6 +16,7 @@
 //! | J(θM, θP) | [`Chain::jacobian`] |
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
 //! | (exact reference, not in the report) | [`Chain::solve_closed`] |
+//! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
 
 mod chain;
 mod closed_form;
@@ -23,6 +24,7 @@ mod error;
 mod fk;
 mod jacobian;
 mod rng;
+mod slide;
 mod solver;
 
 pub use chain::{
@@ -32,6 +34,10 @@ pub use chain::{
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use error::InputError;
 pub use rng::SplitMix64;
+pub use slide::{
+    CartesianOptions, CartesianRun, Departure, REPORT_WALL_Y, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
+    WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
+};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,
