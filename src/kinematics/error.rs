@@ -240,7 +240,7 @@ impl fmt::Display for InputError {
             ),
             Self::OffWall { what, x, y, wall_y, tolerance } => write!(
                 f,
-                "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance} mm \
+                "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance:e} mm \
                  (sliding along the wall starts and ends on it)"
             ),
         }

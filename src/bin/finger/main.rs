@@ -10,6 +10,8 @@ mod common;
 mod fk;
 #[cfg(not(target_arch = "wasm32"))]
 mod ik;
+#[cfg(not(target_arch = "wasm32"))]
+mod slide;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
@@ -32,12 +34,15 @@ fn main() -> std::process::ExitCode {
         Fk(fk::FkArgs),
         /// Inverse kinematics: joint angles that put the tip on a target.
         Ik(ik::IkArgs),
+        /// The fingertip along a wall: the report's waypoints (with their departure) or true sliding.
+        Slide(slide::SlideArgs),
     }
 
     let cli = Cli::parse();
     let (json_wanted, result) = match &cli.command {
         Command::Fk(a) => (a.chain.json, fk::run(a)),
         Command::Ik(a) => (a.chain.json, ik::run(a)),
+        Command::Slide(a) => (a.chain.json, slide::run(a)),
     };
     match result {
         Ok((value, text)) => {
