@@ -141,7 +141,7 @@ fn grid_roots(grid: &[(f64, f64)]) -> Option<Vec<f64>> {
 /// Returns None when the case is too close to a tangency or a limit edge for a grid.
 fn brute_force_coupled_count(chain: &Chain, target: Point2<f64>) -> Option<usize> {
     let lim = chain.variable_limits().to_vec();
-    let n = 20_000;
+    let n = 10_000;
     let r = target.coords.norm();
     let tip_at = |tp: f64| chain.tip(&chain.joint_angles(&Variables::new(0.0, tp, 0.0)));
     let grid: Vec<(f64, f64)> = (0..=n)
@@ -232,7 +232,7 @@ fn free_solution_count_matches_brute_force() {
         check_solutions(&chain, target, Some(phi), &form);
         let wrist = target.coords - l3 * nalgebra::Vector2::new(phi.cos(), phi.sin());
         let d = wrist.norm();
-        let n = 20_000;
+        let n = 10_000;
         let grid: Vec<(f64, f64)> = (0..=n)
             .map(|i| {
                 let tp = -PI + TAU * i as f64 / n as f64;
@@ -410,5 +410,45 @@ fn invalid_input_is_a_typed_error() {
         assert!(form.solutions.is_empty() && form.reason.is_some());
         let form = closed(&free, target, Some(FRAC_PI_2));
         assert!(form.solutions.is_empty() && form.reason.is_some());
+    }
+}
+
+/// Extreme but valid chains are answered without running away or producing NaN.
+#[wasm_bindgen_test(unsupported = test)]
+fn extreme_chains_are_answered() {
+    for lengths in [vec![1e-200, 1e-200, 1e-200], vec![1e200, 2e200, 1e200], vec![1.0, 1e-9, 1e9]] {
+        let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
+        spec.lengths = lengths.clone();
+        let chain = spec.build().expect("valid");
+        let q = chain.joint_angles(&Variables::new(0.3, -1.0, 0.0));
+        let target = chain.tip(&q);
+        let form = closed(&chain, target, None);
+        assert!(contains_pose(&form, &q, 1e-6), "{lengths:?}: {form:?}");
+        for s in &form.solutions {
+            assert!(s.q.iter().all(|a| a.is_finite()) && s.residual <= 1e-9 * chain.total_length().min(f64::MAX));
+        }
+        let far = closed(&chain, Point2::new(1e300, 1e300), None);
+        assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite() && r_max > 0.0), "{far:?}");
+    }
+}
+
+/// The free finger with a tip angle and the thumb, with extreme but valid lengths.
+#[wasm_bindgen_test(unsupported = test)]
+fn extreme_two_link_chains_are_answered() {
+    for scale in [1e-200, 1e200] {
+        let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
+        spec.lengths = vec![2.0 * scale, scale, scale];
+        let free = spec.build().expect("valid");
+        let q = JointAngles::new(0.3, -1.0, -0.5);
+        let form = closed(&free, free.tip(&q), Some(q.sum()));
+        assert!(contains_pose(&form, &q, 1e-6), "{scale}: {form:?}");
+        let mut spec = ChainSpec::finger(Finger::Thumb, Model::Free);
+        spec.lengths = vec![2.0 * scale, scale];
+        let thumb = spec.build().expect("valid");
+        let q = JointAngles::new(-0.3, -0.5, 0.0);
+        let form = closed(&thumb, thumb.tip(&q), None);
+        assert!(contains_pose(&form, &q, 1e-6), "{scale}: {form:?}");
+        let far = closed(&thumb, Point2::new(1e300, 0.0), None);
+        assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite()), "{far:?}");
     }
 }

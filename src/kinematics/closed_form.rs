@@ -38,6 +38,8 @@ use super::error::{InputError, deg};
 
 /// Cells narrower than this (rad) are not split further by the root search.
 const CRITICAL_CELL: f64 = 1e-10;
+/// The root search gives up splitting beyond this many cells (a guard, see `monotone_cells`).
+const MAX_CELLS: usize = 100_000;
 /// Bisection stops when the bracket is narrower than this (rad).
 const POLISH_WIDTH: f64 = 1e-15;
 /// Two solutions closer than this in every joint (rad) are the same solution.
@@ -295,7 +297,7 @@ impl<'a> Collector<'a> {
             q,
             tip,
             tip_angle: pose.tip_angle,
-            residual: (tip - self.target).norm(),
+            residual: (tip.x - self.target.x).hypot(tip.y - self.target.y),
         });
     }
 
@@ -360,7 +362,11 @@ impl SubChain {
         while let Some((l, r)) = stack.pop() {
             let h = r - l;
             let m = 0.5 * (l + r);
-            if self.dg(m).abs() > 0.5 * bound * h * (1.0 + 1e-12) + 1e-300 {
+            if out.len() > MAX_CELLS {
+                // Never reached for a physical chain (a few hundred cells); kept so that no
+                // input can make the search run away. Leftover cells are treated as critical.
+                out.push((l, r, false));
+            } else if self.dg(m).abs() > 0.5 * bound * h + 1e-12 * bound {
                 out.push((l, r, true));
             } else if h <= CRITICAL_CELL {
                 out.push((l, r, false));
@@ -437,49 +443,45 @@ impl Chain {
 
     /// (a) The coupled model: roots of |w(θP)| = |p| over the θP limits, then θM.
     fn closed_coupled(&self, target: Point2<f64>, k: f64) -> ClosedForm {
+        // Work in units of the longest phalanx, so that no square overflows or underflows
+        // (the margin 10⁻¹² · G2 in the monotonicity test then covers the rounding of g′).
         let l = self.lengths();
-        let sub = SubChain { l: [l[0], l[1], l[2]], k };
+        let unit = l.iter().fold(0.0_f64, |a, &b| a.max(b));
+        let sub = SubChain { l: [l[0] / unit, l[1] / unit, l[2] / unit], k };
         let tp_limit = self.variable_limits()[1];
-        let r = target.coords.norm();
+        let distance = target.x.hypot(target.y);
+        let r = distance / unit;
         let r2 = r * r;
-        let scale = self.total_length() * self.total_length();
-        let tangency = 1e-13 * scale;
+        let reach: f64 = sub.l.iter().sum();
+        let tangency = 1e-13 * reach * reach;
         let f = |tp: f64| sub.g(tp) - r2;
         let mut roots: Vec<f64> = Vec::new();
         let (mut g_min, mut g_max) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut note = |g: f64| {
+        let mut note = |tp: f64| {
+            let g = sub.g(tp);
             g_min = g_min.min(g);
             g_max = g_max.max(g);
         };
-        if tp_limit.max - tp_limit.min <= CRITICAL_CELL {
-            let tp = 0.5 * (tp_limit.min + tp_limit.max);
-            note(sub.g(tp));
-            if f(tp).abs() <= tangency {
-                roots.push(tp);
-            }
-        } else {
-            // Each root lies in exactly one cell where the sign of g − |p|² changes (a zero
-            // counts as positive); a tangency (no sign change) can only sit in a critical
-            // cell or at an end of the θP limit, where it is accepted within rounding.
-            for (a, b, monotone) in sub.monotone_cells(tp_limit.min, tp_limit.max) {
-                let (fa, fb) = (f(a), f(b));
-                note(fa + r2);
-                note(fb + r2);
-                if (fa < 0.0) != (fb < 0.0) {
-                    roots.push(bisect(f, a, b));
-                } else if !monotone {
-                    let m = 0.5 * (a + b);
-                    let fm = f(m);
-                    note(fm + r2);
-                    if fm.abs() <= tangency {
-                        roots.push(m);
-                    }
+        // Each root lies in exactly one cell where the sign of g − |p|² changes (a zero
+        // counts as positive); a tangency (no sign change) can only sit in a critical cell or
+        // at an end of the θP limit, where it is accepted within rounding.
+        for (a, b, monotone) in sub.monotone_cells(tp_limit.min, tp_limit.max) {
+            let (fa, fb) = (f(a), f(b));
+            note(a);
+            note(b);
+            if (fa < 0.0) != (fb < 0.0) {
+                roots.push(bisect(f, a, b));
+            } else if !monotone {
+                let m = 0.5 * (a + b);
+                note(m);
+                if f(m).abs() <= tangency {
+                    roots.push(m);
                 }
             }
-            for end in [tp_limit.min, tp_limit.max] {
-                if f(end).abs() <= tangency {
-                    roots.push(end);
-                }
+        }
+        for end in [tp_limit.min, tp_limit.max] {
+            if f(end).abs() <= tangency {
+                roots.push(end);
             }
         }
         roots.sort_by(f64::total_cmp);
@@ -494,14 +496,14 @@ impl Chain {
             let tp = tp_limit.clamp(tp);
             let w = sub.w(tp);
             // At p = 0 with w = 0 every θM works; MCP's angle nearest 0 stands for them all.
-            let theta_m = if r == 0.0 && w.norm() == 0.0 { 0.0 } else { direction - w.y.atan2(w.x) };
+            let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 { 0.0 } else { direction - w.y.atan2(w.x) };
             collector.offer([theta_m, tp, k * tp], [true, false, false]);
         }
-        let (r_min, r_max) = (g_min.max(0.0).sqrt(), g_max.max(0.0).sqrt());
-        let otherwise = if r > r_max {
-            Unreachable::BeyondReach { distance: r, r_max }
+        let (r_min, r_max) = (unit * g_min.max(0.0).sqrt(), unit * g_max.max(0.0).sqrt());
+        let otherwise = if distance > r_max {
+            Unreachable::BeyondReach { distance, r_max }
         } else {
-            Unreachable::InsideInnerRadius { distance: r, r_min }
+            Unreachable::InsideInnerRadius { distance, r_min }
         };
         collector.finish(otherwise)
     }
@@ -509,17 +511,25 @@ impl Chain {
     /// The two-link law of cosines: the joint-2 angles (both branches) that put a link of
     /// length `l2` at distance `d` from the base, after a link of length `l1`, aimed at `at`.
     fn two_link(l1: f64, l2: f64, at: Vector2<f64>) -> Option<Vec<[f64; 2]>> {
-        let d = at.norm();
+        let d = at.x.hypot(at.y);
         // A distance within rounding of the full stretch or the full fold is on it.
         let rounding = 1e-12 * (l1 + l2);
         if d > l1 + l2 + rounding || d < (l1 - l2).abs() - rounding {
             return None;
         }
-        let c = ((d * d - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
+        // In units of the longer link, so that no square overflows.
+        let unit = l1.max(l2);
+        let (a, b, r) = (l1 / unit, l2 / unit, d / unit);
+        let c = ((r * r - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
+        // Within rounding of the full stretch or fold the two branches are one: acos would
+        // turn a rounding error of 10⁻¹⁶ in c into a spurious pair of angles ±10⁻⁸ apart.
+        let c = if 1.0 - c.abs() <= 8.0 * f64::EPSILON { c.signum() } else { c };
         let bend = c.acos();
         let direction = at.y.atan2(at.x);
         let mut out = Vec::with_capacity(2);
-        for t2 in [bend, -bend] {
+        // At the full stretch (bend 0) or fold (bend π = −π) there is one branch, not two.
+        let branches = if c.abs() == 1.0 { 1 } else { 2 };
+        for t2 in [bend, -bend].into_iter().take(branches) {
             let t1 = direction - (l2 * t2.sin()).atan2(l1 + l2 * t2.cos());
             out.push([t1, t2]);
         }
@@ -532,13 +542,13 @@ impl Chain {
         let (l1, l2, l3) = (l[0], l[1], l[2]);
         let mut collector = Collector::new(self, target);
         let wrist = target.coords - l3 * e(phi);
-        let distance = target.coords.norm();
+        let distance = target.x.hypot(target.y);
         let otherwise = if distance > self.total_length() {
             Unreachable::BeyondReach { distance, r_max: self.total_length() }
         } else {
             Unreachable::WristOutOfReach {
                 wrist: Point2::from(wrist),
-                distance: wrist.norm(),
+                distance: wrist.x.hypot(wrist.y),
                 inner: (l1 - l2).abs(),
                 outer: l1 + l2,
             }
@@ -566,8 +576,10 @@ impl Chain {
         let contains = |a: f64| ((ip.min - a) / TAU).ceil() * TAU + a <= ip.max;
         let cos_max = if contains(0.0) { 1.0 } else { ip.min.cos().max(ip.max.cos()) };
         let cos_min = if contains(PI) { -1.0 } else { ip.min.cos().min(ip.max.cos()) };
-        let reach = |c: f64| (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * c).max(0.0).sqrt();
-        let distance = target.coords.norm();
+        let unit = l1.max(l2);
+        let (a, b) = (l1 / unit, l2 / unit);
+        let reach = |c: f64| unit * (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt();
+        let distance = target.x.hypot(target.y);
         let (r_min, r_max) = (reach(cos_min), reach(cos_max));
         let otherwise = if distance > r_max {
             Unreachable::BeyondReach { distance, r_max }
