@@ -284,9 +284,11 @@ fn beyond_the_reach_names_r_max() {
     let coupled = chain(Finger::Index, Model::REPORT_COUPLED);
     let form = closed(&coupled, Point2::new(60.0, 60.0), None);
     match form.reason {
-        Some(Unreachable::BeyondReach { distance, r_max }) => {
+        Some(Unreachable::BeyondReach { distance, r_max, set_by }) => {
             assert!((distance - 60.0 * 2f64.sqrt()).abs() < 1e-12);
             assert!((r_max - 78.0).abs() < 1e-9);
+            // The straight finger is the sub-chain's own maximum (g′(0) = 0), not a limit's.
+            assert_eq!(set_by, None);
         }
         other => panic!("expected beyond the reach, got {other:?}"),
     }
@@ -301,8 +303,24 @@ fn inside_the_inner_radius_names_r_min() {
     let tp = -2.0 * PI / 3.0;
     let w = nalgebra::Vector2::new(39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(), 22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin());
     match form.reason {
-        Some(Unreachable::InsideInnerRadius { r_min, .. }) => assert!((r_min - w.norm()).abs() < 1e-9, "{r_min} vs {}", w.norm()),
+        Some(Unreachable::InsideInnerRadius { r_min, set_by, .. }) => {
+            assert!((r_min - w.norm()).abs() < 1e-9, "{r_min} vs {}", w.norm());
+            assert_eq!(set_by, Some("PIP"));
+        }
         other => panic!("expected inside the inner radius, got {other:?}"),
+    }
+    // With the PIP kept flexed (θP ≤ −0.5) the outer radius is |w(−0.5)|, held by the PIP limit.
+    let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
+    spec.limits[1].max = -0.5;
+    let held = spec.build().expect("valid");
+    let tp: f64 = -0.5;
+    let w = nalgebra::Vector2::new(39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(), 22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin());
+    match closed(&held, Point2::new(77.0, 0.0), None).reason {
+        Some(Unreachable::BeyondReach { r_max, set_by, .. }) => {
+            assert!((r_max - w.norm()).abs() < 1e-9, "{r_max} vs {}", w.norm());
+            assert_eq!(set_by, Some("PIP"));
+        }
+        other => panic!("expected beyond the reach, got {other:?}"),
     }
 }
 
@@ -366,7 +384,10 @@ fn thumb_identities() {
     let r_min = (31.6f64.powi(2) + 21.7f64.powi(2) + 2.0 * 31.6 * 21.7 * a.cos()).sqrt();
     let form = closed(&thumb, Point2::new(0.0, -(r_min - 1.0)), None);
     match form.reason {
-        Some(Unreachable::InsideInnerRadius { r_min: got, .. }) => assert!((got - r_min).abs() < 1e-9),
+        Some(Unreachable::InsideInnerRadius { r_min: got, set_by, .. }) => {
+            assert!((got - r_min).abs() < 1e-9);
+            assert_eq!(set_by, Some("IP"));
+        }
         other => panic!("expected inside the inner radius, got {other:?}"),
     }
 }

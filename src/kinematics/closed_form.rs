@@ -74,6 +74,9 @@ pub enum Unreachable {
         distance: f64,
         /// The largest reachable distance from M (mm).
         r_max: f64,
+        /// The joint whose limit sets r_max (the finger could reach farther if it turned
+        /// further), or None when r_max is the finger's own extreme (e.g. fully straight).
+        set_by: Option<&'static str>,
     },
     /// The target is closer to M than the finger can curl (the inner radius r_min, with the
     /// joint limits of the joints beyond the MCP).
@@ -82,6 +85,9 @@ pub enum Unreachable {
         distance: f64,
         /// The smallest reachable distance from M (mm).
         r_min: f64,
+        /// The joint whose limit sets r_min (the finger could curl closer if it flexed
+        /// further), or None when r_min is the finger's own extreme (fully folded).
+        set_by: Option<&'static str>,
     },
     /// The target is at a reachable distance, but every pose that reaches it turns a joint
     /// past its limit. Named here: the worst joint of the pose that breaks its limits least.
@@ -126,15 +132,27 @@ impl Unreachable {
 impl fmt::Display for Unreachable {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::BeyondReach { distance, r_max } => write!(
-                f,
-                "beyond the reach: the target is {distance:.4} mm from M, the finger reaches at most {r_max:.4} mm"
-            ),
-            Self::InsideInnerRadius { distance, r_min } => write!(
-                f,
-                "inside the inner radius: the target is {distance:.4} mm from M, the finger cannot curl \
-                 closer than {r_min:.4} mm (its PIP/DIP limits)"
-            ),
+            Self::BeyondReach { distance, r_max, set_by } => {
+                write!(
+                    f,
+                    "beyond the reach: the target is {distance:.4} mm from M, the finger reaches at most {r_max:.4} mm"
+                )?;
+                match set_by {
+                    Some(joint) => write!(f, " (held there by the {joint} limit)"),
+                    None => Ok(()),
+                }
+            }
+            Self::InsideInnerRadius { distance, r_min, set_by } => {
+                write!(
+                    f,
+                    "inside the inner radius: the target is {distance:.4} mm from M, the finger cannot curl \
+                     closer than {r_min:.4} mm"
+                )?;
+                match set_by {
+                    Some(joint) => write!(f, " (held there by the {joint} limit)"),
+                    None => Ok(()),
+                }
+            }
             Self::JointLimit { joint, angle, limit, excess, candidates } => write!(
                 f,
                 "held by a joint limit: every pose reaching the target ({candidates} without limits) breaks \
@@ -456,11 +474,16 @@ impl Chain {
         let tangency = 1e-13 * reach * reach;
         let f = |tp: f64| sub.g(tp) - r2;
         let mut roots: Vec<f64> = Vec::new();
-        let (mut g_min, mut g_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        // The extremes of g over the θP limit, and where: the inner and outer radii.
+        let (mut g_min, mut g_max) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
         let mut note = |tp: f64| {
             let g = sub.g(tp);
-            g_min = g_min.min(g);
-            g_max = g_max.max(g);
+            if g < g_min.0 {
+                g_min = (g, tp);
+            }
+            if g > g_max.0 {
+                g_max = (g, tp);
+            }
         };
         // Each root lies in exactly one cell where the sign of g − |p|² changes (a zero
         // counts as positive); a tangency (no sign change) can only sit in a critical cell or
@@ -499,11 +522,20 @@ impl Chain {
             let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 { 0.0 } else { direction - w.y.atan2(w.x) };
             collector.offer([theta_m, tp, k * tp], [true, false, false]);
         }
-        let (r_min, r_max) = (unit * g_min.max(0.0).sqrt(), unit * g_max.max(0.0).sqrt());
+        let (r_min, r_max) = (unit * g_min.0.max(0.0).sqrt(), unit * g_max.0.max(0.0).sqrt());
+        // An extreme at an end of the θP interval where g still changes is held by the limit
+        // of that end: the PIP's own, or the DIP's divided by k (when that is narrower).
+        let pip = self.limits()[1];
+        let set_by = |tp: f64| {
+            let at_end = tp == tp_limit.min || tp == tp_limit.max;
+            let slope = sub.dg(tp).abs() > 1e-9 * sub.second_derivative_bound();
+            let pip_end = tp == pip.min || tp == pip.max;
+            (at_end && slope).then_some(if pip_end { "PIP" } else { "DIP" })
+        };
         let otherwise = if distance > r_max {
-            Unreachable::BeyondReach { distance, r_max }
+            Unreachable::BeyondReach { distance, r_max, set_by: set_by(g_max.1) }
         } else {
-            Unreachable::InsideInnerRadius { distance, r_min }
+            Unreachable::InsideInnerRadius { distance, r_min, set_by: set_by(g_min.1) }
         };
         collector.finish(otherwise)
     }
@@ -544,7 +576,7 @@ impl Chain {
         let wrist = target.coords - l3 * e(phi);
         let distance = target.x.hypot(target.y);
         let otherwise = if distance > self.total_length() {
-            Unreachable::BeyondReach { distance, r_max: self.total_length() }
+            Unreachable::BeyondReach { distance, r_max: self.total_length(), set_by: None }
         } else {
             Unreachable::WristOutOfReach {
                 wrist: Point2::from(wrist),
@@ -581,10 +613,11 @@ impl Chain {
         let reach = |c: f64| unit * (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt();
         let distance = target.x.hypot(target.y);
         let (r_min, r_max) = (reach(cos_min), reach(cos_max));
+        let held = |interior: bool| (!interior).then_some("IP");
         let otherwise = if distance > r_max {
-            Unreachable::BeyondReach { distance, r_max }
+            Unreachable::BeyondReach { distance, r_max, set_by: held(contains(0.0)) }
         } else {
-            Unreachable::InsideInnerRadius { distance, r_min }
+            Unreachable::InsideInnerRadius { distance, r_min, set_by: held(contains(PI)) }
         };
         let mut form = collector.finish(otherwise);
         // A branch whose IP angle breaks its limit means the distance is outside the reach of

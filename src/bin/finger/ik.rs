@@ -123,8 +123,12 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
 /// The reason of an unreachable target as JSON: its kind, a sentence, and its numbers.
 pub fn reason_json(reason: &Unreachable) -> Value {
     let mut r = match *reason {
-        Unreachable::BeyondReach { distance, r_max } => json!({"distance": distance, "r_max": r_max}),
-        Unreachable::InsideInnerRadius { distance, r_min } => json!({"distance": distance, "r_min": r_min}),
+        Unreachable::BeyondReach { distance, r_max, set_by } => {
+            json!({"distance": distance, "r_max": r_max, "set_by": set_by})
+        }
+        Unreachable::InsideInnerRadius { distance, r_min, set_by } => {
+            json!({"distance": distance, "r_min": r_min, "set_by": set_by})
+        }
         Unreachable::JointLimit { joint, angle, limit, excess, candidates } => json!({
             "joint": joint, "angle": angle, "limit": [limit.min, limit.max], "excess": excess, "candidates": candidates
         }),
