@@ -81,8 +81,20 @@ fn ik_report_solver_output_is_unchanged() {
     let mut keys: Vec<&str> = v.as_object().expect("object").keys().map(String::as_str).collect();
     keys.sort_unstable();
     let expected = [
-        "coupling", "finger", "iterations", "lengths", "model", "q", "repeats_from", "residual", "solver", "start",
-        "status", "target", "tip", "trace",
+        "coupling",
+        "finger",
+        "iterations",
+        "lengths",
+        "model",
+        "q",
+        "repeats_from",
+        "residual",
+        "solver",
+        "start",
+        "status",
+        "target",
+        "tip",
+        "trace",
     ];
     assert_eq!(keys, expected);
     assert_eq!(v["iterations"], 5);
@@ -91,8 +103,15 @@ fn ik_report_solver_output_is_unchanged() {
 #[test]
 fn slide_waypoints_departure_matches_its_printed_iterates() {
     let (code, v, _) = finger(&[
-        "slide", "--model", "coupled", "--start=-0.1439013,-2.03578803", "--targets", "13,-18 14,-18 15,-18 16,-18 17,-18 18,-18",
-        "--mode", "waypoints", "--json",
+        "slide",
+        "--model",
+        "coupled",
+        "--start=-0.1439013,-2.03578803",
+        "--targets",
+        "13,-18 14,-18 15,-18 16,-18 17,-18 18,-18",
+        "--mode",
+        "waypoints",
+        "--json",
     ]);
     assert_eq!(code, 0);
     let steps = v["steps"].as_array().expect("steps");

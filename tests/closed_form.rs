@@ -4,7 +4,8 @@
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use finger_ik::kinematics::{
-    Chain, ChainSpec, ClosedForm, Finger, JointLimit, InputError, JointAngles, Model, SplitMix64, Unreachable, Variables,
+    Chain, ChainSpec, ClosedForm, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Unreachable,
+    Variables,
 };
 use nalgebra::Point2;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -188,7 +189,8 @@ fn coupled_solution_count_matches_brute_force() {
                 let target = if case % 2 == 0 {
                     Point2::new(rng.uniform(-reach, reach), rng.uniform(-reach, reach))
                 } else {
-                    let u = Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
+                    let u =
+                        Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
                     chain.tip(&chain.joint_angles(&u))
                 };
                 let form = closed(&chain, target, None);
@@ -301,7 +303,10 @@ fn inside_the_inner_radius_names_r_min() {
     let coupled = chain(Finger::Index, Model::REPORT_COUPLED);
     let form = closed(&coupled, Point2::new(5.0, -5.0), None);
     let tp = -2.0 * PI / 3.0;
-    let w = nalgebra::Vector2::new(39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(), 22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin());
+    let w = nalgebra::Vector2::new(
+        39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(),
+        22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin(),
+    );
     match form.reason {
         Some(Unreachable::InsideInnerRadius { r_min, set_by, .. }) => {
             assert!((r_min - w.norm()).abs() < 1e-9, "{r_min} vs {}", w.norm());
@@ -314,7 +319,10 @@ fn inside_the_inner_radius_names_r_min() {
     spec.limits[1].max = -0.5;
     let held = spec.build().expect("valid");
     let tp: f64 = -0.5;
-    let w = nalgebra::Vector2::new(39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(), 22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin());
+    let w = nalgebra::Vector2::new(
+        39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(),
+        22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin(),
+    );
     match closed(&held, Point2::new(77.0, 0.0), None).reason {
         Some(Unreachable::BeyondReach { r_max, set_by, .. }) => {
             assert!((r_max - w.norm()).abs() < 1e-9, "{r_max} vs {}", w.norm());
@@ -420,11 +428,23 @@ fn invalid_input_is_a_typed_error() {
     let free = chain(Finger::Index, Model::Free);
     let coupled = chain(Finger::Index, Model::REPORT_COUPLED);
     let thumb = chain(Finger::Thumb, Model::Free);
-    assert!(matches!(free.solve_closed(Point2::new(f64::NAN, 0.0), Some(0.0)), Err(InputError::TargetNotFinite { .. })));
+    assert!(matches!(
+        free.solve_closed(Point2::new(f64::NAN, 0.0), Some(0.0)),
+        Err(InputError::TargetNotFinite { .. })
+    ));
     assert_eq!(free.solve_closed(Point2::new(10.0, 0.0), None), Err(InputError::TipAngleRequired));
-    assert!(matches!(free.solve_closed(Point2::new(10.0, 0.0), Some(f64::INFINITY)), Err(InputError::TipAngleNotFinite { .. })));
-    assert!(matches!(coupled.solve_closed(Point2::new(10.0, 0.0), Some(0.0)), Err(InputError::TipAngleNotApplicable { .. })));
-    assert!(matches!(thumb.solve_closed(Point2::new(10.0, 0.0), Some(0.0)), Err(InputError::TipAngleNotApplicable { .. })));
+    assert!(matches!(
+        free.solve_closed(Point2::new(10.0, 0.0), Some(f64::INFINITY)),
+        Err(InputError::TipAngleNotFinite { .. })
+    ));
+    assert!(matches!(
+        coupled.solve_closed(Point2::new(10.0, 0.0), Some(0.0)),
+        Err(InputError::TipAngleNotApplicable { .. })
+    ));
+    assert!(matches!(
+        thumb.solve_closed(Point2::new(10.0, 0.0), Some(0.0)),
+        Err(InputError::TipAngleNotApplicable { .. })
+    ));
     // The origin and huge targets are answered, not rejected.
     for target in [Point2::origin(), Point2::new(1e300, -1e300)] {
         let form = closed(&coupled, target, None);
@@ -449,7 +469,10 @@ fn extreme_chains_are_answered() {
             assert!(s.q.iter().all(|a| a.is_finite()) && s.residual <= 1e-9 * chain.total_length().min(f64::MAX));
         }
         let far = closed(&chain, Point2::new(1e300, 1e300), None);
-        assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite() && r_max > 0.0), "{far:?}");
+        assert!(
+            matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite() && r_max > 0.0),
+            "{far:?}"
+        );
     }
 }
 

@@ -238,10 +238,19 @@ fn leaving_the_reachable_set_is_reported_where_it_happens() {
     }
     let last = run.steps.last().expect("steps").point.x;
     assert!(last <= x_out && last > x_out - options.step);
-    check_on_wall_and_path(&chain, &run, chain.tip(&chain.joint_angles(&report_start())).x, &[Point2::new(80.0, WALL)], options.step);
+    check_on_wall_and_path(
+        &chain,
+        &run,
+        chain.tip(&chain.joint_angles(&report_start())).x,
+        &[Point2::new(80.0, WALL)],
+        options.step,
+    );
 
     let tp = -2.0 * PI / 3.0;
-    let w = Vector2::new(39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(), 22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin());
+    let w = Vector2::new(
+        39.8 + 22.4 * tp.cos() + 15.8 * (5.0 * tp / 3.0).cos(),
+        22.4 * tp.sin() + 15.8 * (5.0 * tp / 3.0).sin(),
+    );
     let x_in = (w.norm_squared() - 18.0 * 18.0).sqrt();
     let run = slide_cartesian(&chain, &report_start(), &[Point2::new(0.0, WALL)], &options).expect("valid");
     match run.failure {

@@ -320,7 +320,8 @@ impl<'a> Collector<'a> {
     }
 
     fn finish(mut self, otherwise: Unreachable) -> ClosedForm {
-        self.solutions.sort_by(|a, b| a.q.y.total_cmp(&b.q.y).then(a.q.x.total_cmp(&b.q.x)).then(a.q.z.total_cmp(&b.q.z)));
+        self.solutions
+            .sort_by(|a, b| a.q.y.total_cmp(&b.q.y).then(a.q.x.total_cmp(&b.q.x)).then(a.q.z.total_cmp(&b.q.z)));
         self.solutions.dedup_by(|a, b| joint_jump(&a.q, &b.q) < SAME_SOLUTION);
         if !self.solutions.is_empty() {
             return ClosedForm { solutions: self.solutions, reason: None };
@@ -353,7 +354,9 @@ impl SubChain {
     fn g(&self, tp: f64) -> f64 {
         let [l1, l2, l3] = self.l;
         let k = self.k;
-        l1 * l1 + l2 * l2 + l3 * l3
+        l1 * l1
+            + l2 * l2
+            + l3 * l3
             + 2.0 * l1 * l2 * tp.cos()
             + 2.0 * l1 * l3 * ((1.0 + k) * tp).cos()
             + 2.0 * l2 * l3 * (k * tp).cos()
@@ -362,7 +365,9 @@ impl SubChain {
     fn dg(&self, tp: f64) -> f64 {
         let [l1, l2, l3] = self.l;
         let k = self.k;
-        -2.0 * l1 * l2 * tp.sin() - 2.0 * l1 * l3 * (1.0 + k) * ((1.0 + k) * tp).sin() - 2.0 * l2 * l3 * k * (k * tp).sin()
+        -2.0 * l1 * l2 * tp.sin()
+            - 2.0 * l1 * l3 * (1.0 + k) * ((1.0 + k) * tp).sin()
+            - 2.0 * l2 * l3 * k * (k * tp).sin()
     }
 
     /// The bound on |g″| that makes the monotonicity test rigorous.

@@ -100,7 +100,9 @@ fn default_start(chain: &Chain) -> Result<Variables, String> {
     match (chain.model(), chain.joint_count()) {
         (Model::Coupled { .. }, _) => Ok(Variables::new(tm, tp, 0.0)),
         (Model::Free, 3) => Ok(Variables::new(tm, tp, 2.0 / 3.0 * tp)),
-        _ => Err("--start: the thumb has no default start pose (give --start=θM,θI, e.g. --start=-20deg,-30deg)".into()),
+        _ => {
+            Err("--start: the thumb has no default start pose (give --start=θM,θI, e.g. --start=-20deg,-30deg)".into())
+        }
     }
 }
 
@@ -146,11 +148,7 @@ fn failure_json(f: &SlideFailure) -> Value {
 
 /// The step with the largest wall error.
 fn worst_wall_step(run: &CartesianRun) -> usize {
-    run.steps
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.wall_error.total_cmp(&b.1.wall_error))
-        .map_or(0, |(i, _)| i)
+    run.steps.iter().enumerate().max_by(|a, b| a.1.wall_error.total_cmp(&b.1.wall_error)).map_or(0, |(i, _)| i)
 }
 
 fn cartesian_json(chain: &Chain, run: &CartesianRun, out: &mut serde_json::Map<String, Value>) {
@@ -181,7 +179,11 @@ fn cartesian_json(chain: &Chain, run: &CartesianRun, out: &mut serde_json::Map<S
 }
 
 fn angles_deg(chain: &Chain, q: &nalgebra::Vector3<f64>) -> String {
-    q.as_slice()[..chain.joint_count()].iter().map(|a| format!("{:+9.3}°", a.to_degrees())).collect::<Vec<_>>().join(" ")
+    q.as_slice()[..chain.joint_count()]
+        .iter()
+        .map(|a| format!("{:+9.3}°", a.to_degrees()))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn waypoints_text(chain: &Chain, run: &WaypointRun) -> String {
@@ -190,7 +192,10 @@ fn waypoints_text(chain: &Chain, run: &WaypointRun) -> String {
         "the report's waypoints along the wall y = {} mm (each target solved from the previous result)\n",
         run.wall_y
     );
-    text += &format!("{:>4} {:>4}  {:>11} {:>11} {:>10}   joints ({names})\n", "step", "pass", "tip x (mm)", "tip y (mm)", "|y-h| (mm)");
+    text += &format!(
+        "{:>4} {:>4}  {:>11} {:>11} {:>10}   joints ({names})\n",
+        "step", "pass", "tip x (mm)", "tip y (mm)", "|y-h| (mm)"
+    );
     for (s, step) in run.steps.iter().enumerate() {
         for (i, it) in step.solution.trace.iter().enumerate() {
             text += &format!(
@@ -212,15 +217,16 @@ fn waypoints_text(chain: &Chain, run: &WaypointRun) -> String {
     }
     let d = &run.departure;
     let o = &run.overshoot;
-    let side = if d.tip.y > run.wall_y { "above the wall: the tip lifts off the object" } else { "below the wall: inside the object" };
+    let side = if d.tip.y > run.wall_y {
+        "above the wall: the tip lifts off the object"
+    } else {
+        "below the wall: inside the object"
+    };
     text += &format!(
         "largest departure from the wall: {:.6} mm, at step {} pass {} (tip ({:.6}, {:.6}) mm, {side})\n",
         d.distance, d.step, d.iterate, d.tip.x, d.tip.y
     );
-    text += &format!(
-        "largest overshoot past a target: {:.6} mm, at step {} pass {}\n",
-        o.distance, o.step, o.iterate
-    );
+    text += &format!("largest overshoot past a target: {:.6} mm, at step {} pass {}\n", o.distance, o.step, o.iterate);
     let j = &run.joint_path_departure;
     text + &format!(
         "with the joints moving linearly between passes the tip departs up to {:.6} mm (step {} pass {})",
@@ -236,7 +242,10 @@ fn cartesian_text(chain: &Chain, run: &CartesianRun, options: &CartesianOptions)
         options.step,
         options.max_joint_jump.to_degrees()
     );
-    text += &format!("{:>5}  {:>11} {:>11} {:>10} {:>9}   joints ({names})\n", "step", "tip x (mm)", "tip y (mm)", "|y-h| (mm)", "jump");
+    text += &format!(
+        "{:>5}  {:>11} {:>11} {:>10} {:>9}   joints ({names})\n",
+        "step", "tip x (mm)", "tip y (mm)", "|y-h| (mm)", "jump"
+    );
     let n = run.steps.len();
     for (i, s) in run.steps.iter().enumerate() {
         if n <= 40 || i < 10 || i + 10 >= n || i % 10 == 0 {
