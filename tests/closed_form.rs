@@ -496,3 +496,34 @@ fn extreme_two_link_chains_are_answered() {
         assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite()), "{far:?}");
     }
 }
+
+/// A second method: wherever the report's iterative solver converges (from its start
+/// (−π/6, 0), within 0.01 mm), its pose lies next to one of the exact solutions, within the
+/// first-order distance ‖J⁻¹‖·residual that its leftover error allows.
+#[wasm_bindgen_test(unsupported = test)]
+fn report_solver_converges_next_to_an_exact_solution() {
+    let chain = chain(Finger::Index, Model::REPORT_COUPLED);
+    let lim = chain.variable_limits().to_vec();
+    let mut rng = SplitMix64::new(36);
+    let mut converged = 0;
+    // A few hundred passes are plenty for the runs that converge at all.
+    let options = finger_ik::kinematics::ReportOptions { max_iterations: 300, ..Default::default() };
+    for _ in 0..200 {
+        let u = Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
+        let target = chain.tip(&chain.joint_angles(&u));
+        let run = chain.solve_report(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options).expect("valid");
+        if run.status != finger_ik::kinematics::Status::Converged {
+            continue;
+        }
+        converged += 1;
+        let form = closed(&chain, target, None);
+        let near = form.solutions.iter().any(|s| {
+            let j = chain.jacobian(&s.variables);
+            let m = nalgebra::Matrix2::new(j[(0, 0)], j[(0, 1)], j[(1, 0)], j[(1, 1)]);
+            let inverse_norm = 1.0 / m.singular_values().min();
+            (s.q - run.q).amax() <= 1.5 * inverse_norm * run.residual + 1e-9
+        });
+        assert!(near, "report pose {:?} (residual {}) not next to {:?}", run.q, run.residual, form.solutions);
+    }
+    assert!(converged >= 20, "only {converged} runs converged");
+}

@@ -307,6 +307,10 @@ fn invalid_input_is_a_typed_error() {
         Err(InputError::JointJumpBound { .. })
     ));
     assert!(matches!(
+        slide_cartesian(&chain, &start, &targets, &CartesianOptions { step: 1e-9, ..options }),
+        Err(InputError::PathTooLong { .. })
+    ));
+    assert!(matches!(
         slide_cartesian(&chain, &start, &[Point2::new(14.0, -17.0)], &options),
         Err(InputError::OffWall { .. })
     ));

@@ -127,6 +127,13 @@ pub enum InputError {
     },
     /// A sliding path needs at least one target.
     NoTargets,
+    /// The path would need more steps than a run renders.
+    PathTooLong {
+        /// The steps the path and step length need.
+        steps: f64,
+        /// The most steps allowed.
+        max: usize,
+    },
     /// The wall height is NaN or infinite.
     WallNotFinite {
         /// The rejected value in mm.
@@ -232,6 +239,10 @@ impl fmt::Display for InputError {
             Self::JointJumpBound { value } => write!(
                 f,
                 "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)"
+            ),
+            Self::PathTooLong { steps, max } => write!(
+                f,
+                "path: {steps:.0} steps of this length are needed, at most {max} are rendered (use a longer step)"
             ),
             Self::NoTargets => write!(f, "targets: the path needs at least one target (e.g. \"13,-18 14,-18\")"),
             Self::WallNotFinite { value } => write!(

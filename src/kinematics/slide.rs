@@ -42,6 +42,8 @@ pub const TARGET_ON_WALL: f64 = 1e-9;
 const TIP_ANGLE_TRIES: i32 = 12;
 /// The spacing of the full-circle tip-angle scan that tells "unreachable" from "a flip".
 const TIP_ANGLE_SCAN: f64 = 1e-3;
+/// The most steps a Cartesian run renders.
+pub const MAX_STEPS: usize = 1_000_000;
 /// Samples per iterate-to-iterate segment for [`WaypointRun::joint_path_departure`].
 const JOINT_PATH_SAMPLES: usize = 64;
 
@@ -304,6 +306,10 @@ pub fn slide_cartesian(
         xs.push(t.x);
     }
     // The path points: the start tip's foot on the wall, then each segment subdivided.
+    let steps: f64 = xs.windows(2).map(|p| ((p[1] - p[0]).abs() / options.step).ceil().max(1.0)).sum();
+    if !(steps <= MAX_STEPS as f64) {
+        return Err(InputError::PathTooLong { steps, max: MAX_STEPS });
+    }
     let mut points = vec![xs[0]];
     for pair in xs.windows(2) {
         let (a, b) = (pair[0], pair[1]);
