@@ -445,6 +445,13 @@ fn invalid_input_is_a_typed_error() {
         thumb.solve_closed(Point2::new(10.0, 0.0), Some(0.0)),
         Err(InputError::TipAngleNotApplicable { .. })
     ));
+    // A tip angle given with many turns is the same tip angle.
+    let q = JointAngles::new(0.1, -0.7, -0.4);
+    let turned = closed(&free, free.tip(&q), Some(q.sum() + 1e6 * TAU));
+    assert!(contains_pose(&turned, &q, 1e-6), "{turned:?}");
+    for s in &turned.solutions {
+        assert!(s.residual < 1e-9);
+    }
     // The origin and huge targets are answered, not rejected.
     for target in [Point2::origin(), Point2::new(1e300, -1e300)] {
         let form = closed(&coupled, target, None);

@@ -578,6 +578,12 @@ impl Chain {
         let l = self.lengths();
         let (l1, l2, l3) = (l[0], l[1], l[2]);
         let mut collector = Collector::new(self, target);
+        // Only φ modulo 2π matters; reducing it first keeps θD = φ − θM − θP exact in floating
+        // point however many turns φ was given with.
+        let phi = {
+            let reduced = phi.rem_euclid(TAU);
+            if reduced > PI { reduced - TAU } else { reduced }
+        };
         let wrist = target.coords - l3 * e(phi);
         let distance = target.x.hypot(target.y);
         let otherwise = if distance > self.total_length() {
