@@ -35,7 +35,7 @@ pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use error::InputError;
 pub use rng::SplitMix64;
 pub use slide::{
-    CartesianOptions, CartesianRun, Departure, MAX_STEPS, REPORT_WALL_Y, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
+    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, REPORT_WALL_Y, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
     WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
 };
 pub use fk::Pose;

@@ -42,6 +42,10 @@ pub const TARGET_ON_WALL: f64 = 1e-9;
 const TIP_ANGLE_TRIES: i32 = 12;
 /// The spacing of the full-circle tip-angle scan that tells "unreachable" from "a flip".
 const TIP_ANGLE_SCAN: f64 = 1e-3;
+/// The default joint jump bound per mm of path step (rad/mm): a continuous motion of the
+/// report's fingers along the wall turns its joints by at most about 0.05 rad per mm away from
+/// singular poses, so this leaves a margin of ten.
+pub const JUMP_PER_MM: f64 = 0.5;
 /// The most steps a Cartesian run renders.
 pub const MAX_STEPS: usize = 1_000_000;
 /// Samples per iterate-to-iterate segment for [`WaypointRun::joint_path_departure`].
@@ -166,11 +170,17 @@ pub struct CartesianOptions {
 
 impl Default for CartesianOptions {
     fn default() -> Self {
-        Self { wall_y: REPORT_WALL_Y, step: 0.1, max_joint_jump: 0.05 }
+        Self::with_step(REPORT_WALL_Y, 0.1)
     }
 }
 
 impl CartesianOptions {
+    /// The options for a wall and a step, with the default jump bound
+    /// [`JUMP_PER_MM`] × step.
+    pub fn with_step(wall_y: f64, step: f64) -> Self {
+        Self { wall_y, step, max_joint_jump: JUMP_PER_MM * step }
+    }
+
     /// Checks every option.
     pub fn validate(&self) -> Result<(), InputError> {
         check_wall(self.wall_y)?;

@@ -80,11 +80,10 @@ pub fn run(args: &SlideArgs) -> Output {
             Ok((Value::Object(out), waypoints_text(&chain, &run)))
         }
         ModeArg::Cartesian => {
-            let options = CartesianOptions {
-                wall_y: args.wall_y,
-                step: args.step,
-                max_joint_jump: args.max_jump.unwrap_or(0.5 * args.step),
-            };
+            let mut options = CartesianOptions::with_step(args.wall_y, args.step);
+            if let Some(bound) = args.max_jump {
+                options.max_joint_jump = bound;
+            }
             let run = slide_cartesian(&chain, &start, &targets, &options).map_err(|e| e.to_string())?;
             out.insert("mode".into(), json!("cartesian"));
             out.insert("step".into(), json!(options.step));
