@@ -317,7 +317,7 @@ pub fn slide_cartesian(
     }
     // The path points: the start tip's foot on the wall, then each segment subdivided.
     let steps: f64 = xs.windows(2).map(|p| ((p[1] - p[0]).abs() / options.step).ceil().max(1.0)).sum();
-    if !(steps <= MAX_STEPS as f64) {
+    if steps.is_nan() || steps > MAX_STEPS as f64 {
         return Err(InputError::PathTooLong { steps, max: MAX_STEPS });
     }
     let mut points = vec![xs[0]];
