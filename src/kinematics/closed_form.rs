@@ -25,8 +25,15 @@
 //! test or is narrower than 10⁻¹⁰ rad (a cell around a critical point of g). On a monotone
 //! cell the equation g = |p|² has at most one root, bracketed exactly when g − |p|² changes
 //! sign between the cell's ends, then polished by bisection to 10⁻¹⁵ rad. Inside a critical
-//! cell g varies by at most G2·h² ≈ 10⁻¹⁶ mm², so a root there is a tangency (the target on
-//! an extreme circle) and is accepted when |g − |p|²| is within rounding.
+//! cell |g′| ≤ G2·h, so g varies by at most G2·h² (about 10⁻¹⁹ in units of the longest
+//! phalanx, where the computation is done): a sign change there is bisected like any other,
+//! and without one a root can only be a tangency (the target on an extreme circle), accepted
+//! when |g − |p|²| is within rounding; so is a root at an end of the θP limit. Rounding noise
+//! near a tangency can split one root into several 10⁻⁸ rad apart; neighbouring roots with g
+//! within rounding of |p|² between them are merged.
+//!
+//! The cost is a few hundred evaluations of g′ per critical point (about 35 halvings from the
+//! θP range down to 10⁻¹⁰ rad, a few cells each), so a solve takes microseconds.
 
 use std::f64::consts::{PI, TAU};
 use std::fmt;
