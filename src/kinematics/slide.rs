@@ -95,6 +95,19 @@ pub struct WaypointRun {
 /// Runs the report's waypoint sequence: from `start`, each target in order by
 /// [`Chain::solve_report`], warm-started from the previous result (as the report's code does,
 /// also after a solve that did not converge).
+///
+/// The report's run: every solve converges onto the wall, yet its first Newton step lifts the
+/// tip almost 0.03 mm off it, three times the report's own tolerance.
+/// ```
+/// use finger_ik::kinematics::{Chain, Finger, Model, ReportOptions, Variables, slide_waypoints};
+/// use nalgebra::Point2;
+/// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+/// let start = Variables::new(-0.1439013, -2.03578803, 0.0);
+/// let targets: Vec<_> = (13..=18).map(|x| Point2::new(f64::from(x), -18.0)).collect();
+/// let run = slide_waypoints(&index, &start, &targets, -18.0, &ReportOptions::default()).unwrap();
+/// assert!(run.steps.iter().all(|s| s.solution.residual < 0.01));
+/// assert!(run.departure.distance > 0.02);
+/// ```
 pub fn slide_waypoints(
     chain: &Chain,
     start: &Variables,
@@ -288,6 +301,18 @@ pub struct CartesianRun {
 
 /// True sliding: from `start` (whose tip must be within 0.01 mm of the wall) along the wall
 /// through `targets` (each on the wall), in steps of at most `options.step` mm.
+///
+/// The same targets as the report's, truly: every step's tip on the wall to rounding.
+/// ```
+/// use finger_ik::kinematics::{CartesianOptions, Chain, Finger, Model, Variables, slide_cartesian};
+/// use nalgebra::Point2;
+/// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+/// let start = Variables::new(-0.1439013, -2.03578803, 0.0);
+/// let targets: Vec<_> = (13..=18).map(|x| Point2::new(f64::from(x), -18.0)).collect();
+/// let run = slide_cartesian(&index, &start, &targets, &CartesianOptions::default()).unwrap();
+/// assert!(run.failure.is_none() && run.max_wall_error < 1e-9);
+/// assert!(run.max_joint_jump.0 < CartesianOptions::default().max_joint_jump);
+/// ```
 pub fn slide_cartesian(
     chain: &Chain,
     start: &Variables,

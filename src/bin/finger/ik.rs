@@ -14,7 +14,7 @@ use crate::common::{Angles, ChainArgs, Output, angle, angles, joints, number, po
 pub enum SolverArg {
     /// The report's Newton step with the pseudo-inverse and a clamp.
     Report,
-    /// The exact closed form: every solution inside the limits, or why there is none.
+    /// The exact closed form: every solution inside the limits (q = the one nearest --start), or why there is none.
     Closed,
 }
 
