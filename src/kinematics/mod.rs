@@ -15,20 +15,29 @@
 //! | T₀³ | [`Chain::chain_transform`] |
 //! | J(θM, θP) | [`Chain::jacobian`] |
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
+//! | (exact reference, not in the report) | [`Chain::solve_closed`] |
+//! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
 
 mod chain;
+mod closed_form;
 mod error;
 mod fk;
 mod jacobian;
 mod rng;
+mod slide;
 mod solver;
 
 pub use chain::{
     Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols,
     joint_names, link_names,
 };
+pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use error::InputError;
 pub use rng::SplitMix64;
+pub use slide::{
+    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, REPORT_WALL_Y, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
+    WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
+};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,
