@@ -101,6 +101,16 @@ pub enum InputError {
         /// The rejected value.
         value: u64,
     },
+    /// The wall height h of the wall line y = h is NaN or infinite.
+    WallHeight {
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// Too few curves were asked for to draw the free model's wall-contact surface.
+    ContactCurveCount {
+        /// The rejected count.
+        value: usize,
+    },
 }
 
 impl fmt::Display for InputError {
@@ -166,6 +176,16 @@ impl fmt::Display for InputError {
             Self::MaxIterations { value } => write!(
                 f,
                 "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
+            ),
+            Self::WallHeight { value } => write!(
+                f,
+                "wall height {value} mm: the wall line y = h needs a finite height in mm \
+                 (the report's object is y ≤ -18)"
+            ),
+            Self::ContactCurveCount { value } => write!(
+                f,
+                "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
+                 curves at fixed θD, so at least 1 is needed (e.g. 9)"
             ),
         }
     }

@@ -1,0 +1,1 @@
+//! Report claims checked against exact values: "the report says … / computed here …".
