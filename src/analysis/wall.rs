@@ -60,7 +60,7 @@ const LIMIT_SLACK: f64 = 1e-9;
 /// How far from the wall a tip may be and still be on it (mm).
 const ON_WALL: f64 = 1e-9;
 /// Largest angle step (rad, times the fastest rotation rate) between samples of a root search.
-const SAMPLE_STEP: f64 = 2e-3;
+const SAMPLE_STEP: f64 = 4e-3;
 
 /// The report's three special cases of the fingertip on the wall, under all joint limits.
 #[derive(Debug, Clone, PartialEq)]
@@ -396,6 +396,18 @@ impl Piece {
         }
     }
 
+    /// Whether some pose of this piece inside the box that passes `keep` has its tip at `p`.
+    fn reaches(&self, chain: &Chain, bx: &LimitBox, p: Point2<f64>, keep: &dyn Fn(&JointAngles) -> bool) -> bool {
+        match self {
+            // Face by face, stopping at the first hit (the common case is a hit on the first face).
+            Piece::Solid => {
+                solid_faces(chain, bx).iter().any(|f| f.fiber(chain, bx, p).iter().any(keep))
+                    || solid_extremes(chain, bx, p).iter().any(keep)
+            }
+            _ => self.fiber(chain, bx, p).iter().any(keep),
+        }
+    }
+
     /// Poses of this piece, inside the box, whose tip is exactly at `p` (finitely many, or for
     /// the redundant solid enough poses to meet every part of its self-motion).
     fn fiber(&self, chain: &Chain, bx: &LimitBox, p: Point2<f64>) -> Vec<JointAngles> {
@@ -438,6 +450,14 @@ fn solid_faces(chain: &Chain, bx: &LimitBox) -> Vec<Sheet> {
 /// part of the self-motion inside the box contains at least one of them.
 fn solid_fiber(chain: &Chain, bx: &LimitBox, p: Point2<f64>) -> Vec<JointAngles> {
     let mut out: Vec<JointAngles> = solid_faces(chain, bx).iter().flat_map(|f| f.fiber(chain, bx, p)).collect();
+    out.extend(solid_extremes(chain, bx, p));
+    out
+}
+
+/// The poses with the tip at `p` that are extreme in θD along the self-motion (M, P and the
+/// tip collinear: |p| = L₁ ± |P→E|).
+fn solid_extremes(chain: &Chain, bx: &LimitBox, p: Point2<f64>) -> Vec<JointAngles> {
+    let mut out = Vec::new();
     let l = chain.lengths();
     if let [l1, l2, l3] = *l {
         let r = p.coords.norm();
@@ -722,7 +742,7 @@ fn touch_set(
     }
     let reachable = |x: f64| {
         let p = Point2::new(x, h);
-        pieces.iter().any(|piece| piece.fiber(chain, bx, p).iter().any(keep))
+        pieces.iter().any(|piece| piece.reaches(chain, bx, p, keep))
     };
     assemble(xs, &reachable)
 }

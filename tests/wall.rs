@@ -1,0 +1,438 @@
+//! Fingertip on the wall, checked against independent computations: dense seeded sampling of
+//! joint space with the last joint solved in closed form (so every sample is exactly on the
+//! wall), brute-force sweeps of each report case, and forward kinematics of the contact curves.
+//!
+//! Tolerances: sampled contacts must lie inside the computed intervals within 1e-7 mm; every
+//! computed interval end must be approached by a sample within `APPROACH` mm and no stretch of
+//! an interval may lack samples for more than `APPROACH` mm.
+
+use std::f64::consts::{PI, TAU};
+
+use finger_ik::analysis::wall::{
+    Interval, contact_curves, touch_intervals, touch_intervals_without_penetration, wall_cases,
+};
+use nalgebra::Vector2;
+use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64};
+
+/// How close samples come to every computed interval end, and the largest sample gap (mm).
+const APPROACH: f64 = 0.5;
+/// How far outside the computed intervals a sample may be (mm).
+const INSIDE: f64 = 1e-7;
+
+fn chain(finger: Finger, model: Model) -> Chain {
+    Chain::finger(finger, model).expect("catalogue fingers are valid")
+}
+
+/// Puts `angle` into [lo, hi] by whole turns if possible.
+fn wrap_into(angle: f64, lo: f64, hi: f64) -> Option<f64> {
+    (-3..=3).map(|k| angle + TAU * f64::from(k)).find(|a| *a >= lo - 1e-12 && *a <= hi + 1e-12)
+}
+
+/// The MCP angles (inside the limit) that put the tip on the wall, the other joints fixed:
+/// turning θM swings the tip about M, so sin(θM + γ) = h/ρ in closed form.
+fn solve_mcp(chain: &Chain, rest: JointAngles, h: f64) -> Vec<JointAngles> {
+    let lim = chain.limits()[0];
+    let g = chain.tip(&JointAngles::new(0.0, rest.y, rest.z));
+    let v = h / g.coords.norm();
+    if v.abs() > 1.0 {
+        return Vec::new();
+    }
+    let gamma = g.y.atan2(g.x);
+    [v.asin() - gamma, PI - v.asin() - gamma]
+        .into_iter()
+        .filter_map(|s| wrap_into(s, lim.min, lim.max))
+        .map(|m| JointAngles::new(m, rest.y, rest.z))
+        .collect()
+}
+
+/// A random angle in a limit; one draw in eight sits exactly on a bound (samples the faces).
+fn draw(rng: &mut SplitMix64, lim: JointLimit) -> f64 {
+    match rng.next_u64() % 16 {
+        0 => lim.min,
+        1 => lim.max,
+        _ => rng.uniform(lim.min, lim.max),
+    }
+}
+
+/// Poses exactly on the wall, found by sampling joint space (faces included) and solving one
+/// joint in closed form. Free model: (θM, θP) random → sin φ = (h − y_D)/L₃, and (θP, θD)
+/// random → θM. Coupled and thumb: θP random → θM, and θM random → θP by a root sweep.
+fn wall_samples(chain: &Chain, h: f64, count: usize, seed: u64) -> Vec<JointAngles> {
+    let mut rng = SplitMix64::new(seed);
+    let limits = chain.limits().to_vec();
+    let lengths = chain.lengths().to_vec();
+    let mut out = Vec::new();
+    for i in 0..count {
+        match chain.model() {
+            Model::Free if lengths.len() == 3 => {
+                if i % 2 == 0 {
+                    let m = draw(&mut rng, limits[0]);
+                    let p = draw(&mut rng, limits[1]);
+                    let yd = lengths[0] * m.sin() + lengths[1] * (m + p).sin();
+                    let v = (h - yd) / lengths[2];
+                    if v.abs() > 1.0 {
+                        continue;
+                    }
+                    for phi in [v.asin(), PI - v.asin()] {
+                        if let Some(d) = wrap_into(phi - m - p, limits[2].min, limits[2].max) {
+                            out.push(JointAngles::new(m, p, d));
+                        }
+                    }
+                } else {
+                    let rest = JointAngles::new(0.0, draw(&mut rng, limits[1]), draw(&mut rng, limits[2]));
+                    out.extend(solve_mcp(chain, rest, h));
+                }
+            }
+            _ => {
+                let j = chain.variable_limits()[1];
+                if i % 64 != 0 {
+                    let t = draw(&mut rng, j);
+                    out.extend(solve_mcp(chain, chain.joint_angles(&JointAngles::new(0.0, t, 0.0)), h));
+                } else {
+                    let m = draw(&mut rng, limits[0]);
+                    let q = |t: f64| chain.joint_angles(&JointAngles::new(m, t, 0.0));
+                    for t in sweep_roots(|t| chain.tip(&q(t)).y - h, j.min, j.max, 400) {
+                        out.push(q(t));
+                    }
+                }
+            }
+        }
+    }
+    for q in &out {
+        assert!((chain.tip(q).y - h).abs() < 1e-9, "sampler is off the wall");
+        assert!(chain.within_limits(q, 1e-9));
+    }
+    out
+}
+
+fn inside(intervals: &[Interval], x: f64, slack: f64) -> bool {
+    intervals.iter().any(|i| x >= i[0] - slack && x <= i[1] + slack)
+}
+
+/// Every sample inside the intervals; every interval end approached and no interval stretch
+/// without samples longer than `APPROACH`.
+fn check_against_samples(label: &str, intervals: &[Interval], xs: &[f64]) {
+    for &x in xs {
+        assert!(inside(intervals, x, INSIDE), "{label}: sampled contact x = {x} outside {intervals:?}");
+    }
+    for w in intervals.windows(2) {
+        assert!(w[0][1] < w[1][0], "{label}: intervals not sorted and disjoint: {intervals:?}");
+    }
+    for i in intervals {
+        assert!(i[0] <= i[1] && i[0].is_finite() && i[1].is_finite(), "{label}: bad interval {i:?}");
+        let mut within: Vec<f64> = xs.iter().copied().filter(|&x| x >= i[0] - INSIDE && x <= i[1] + INSIDE).collect();
+        within.sort_by(f64::total_cmp);
+        let (Some(first), Some(last)) = (within.first(), within.last()) else {
+            panic!("{label}: no sample in interval {i:?}");
+        };
+        assert!(first - i[0] <= APPROACH, "{label}: lower end {} approached only to {first}", i[0]);
+        assert!(i[1] - last <= APPROACH, "{label}: upper end {} approached only to {last}", i[1]);
+        let (gap, at) = within.windows(2).map(|w| (w[1] - w[0], w[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        assert!(gap <= APPROACH, "{label}: {i:?} has a {gap} mm stretch after x = {at} with no sampled contact");
+    }
+}
+
+fn all_chains() -> Vec<(String, Chain)> {
+    let mut out = Vec::new();
+    for finger in Finger::ALL {
+        out.push((format!("{} free", finger.name()), chain(finger, Model::Free)));
+        if finger != Finger::Thumb {
+            out.push((format!("{} coupled", finger.name()), chain(finger, Model::REPORT_COUPLED)));
+        }
+    }
+    out
+}
+
+#[test]
+fn touch_intervals_agree_with_sampled_wall_contacts() {
+    for (name, chain) in all_chains() {
+        for h in [-18.0, -5.0, -40.0] {
+            let label = format!("{name} h={h}");
+            let touch = touch_intervals(&chain, h).expect("valid");
+            let samples = wall_samples(&chain, h, 40_000, 1);
+            let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
+            check_against_samples(&label, &touch, &xs);
+        }
+    }
+}
+
+#[test]
+fn no_penetration_intervals_agree_with_sampled_contacts_that_keep_joints_out() {
+    for (name, chain) in all_chains() {
+        for h in [-18.0, -5.0, -40.0] {
+            let label = format!("{name} h={h} no penetration");
+            let touch = touch_intervals(&chain, h).expect("valid");
+            let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
+            for i in &clean {
+                assert!(inside(&touch, i[0], 1e-9) && inside(&touch, i[1], 1e-9), "{label}: {i:?} not in {touch:?}");
+            }
+            let xs: Vec<f64> = wall_samples(&chain, h, 40_000, 2)
+                .iter()
+                .filter(|q| {
+                    let pose = chain.pose(q);
+                    pose.points[..pose.points.len() - 1].iter().all(|p| p.y >= h)
+                })
+                .map(|q| chain.tip(q).x)
+                .collect();
+            check_against_samples(&label, &clean, &xs);
+        }
+    }
+}
+
+#[test]
+fn a_wall_out_of_reach_or_above_the_base() {
+    for (name, chain) in all_chains() {
+        let below = -chain.total_length() - 1.0;
+        assert!(touch_intervals(&chain, below).expect("valid").is_empty(), "{name}");
+        assert!(touch_intervals_without_penetration(&chain, below).expect("valid").is_empty(), "{name}");
+        let cases = wall_cases(&chain, below).expect("valid");
+        assert!(cases.proximal_horizontal_distal_vertical.is_empty() && cases.distal_vertical.is_empty());
+        assert!(cases.proximal_horizontal.is_empty());
+        // Above M the base joint is inside the object: no clean contact at all.
+        assert!(touch_intervals_without_penetration(&chain, 5.0).expect("valid").is_empty(), "{name}");
+    }
+    // The index finger reaches y = 5 (θM up to +60°), so the plain touch set is not empty.
+    let index = chain(Finger::Index, Model::Free);
+    let xs: Vec<f64> = wall_samples(&index, 5.0, 20_000, 3).iter().map(|q| index.tip(q).x).collect();
+    check_against_samples("index h=5", &touch_intervals(&index, 5.0).expect("valid"), &xs);
+}
+
+#[test]
+fn invalid_wall_heights_are_typed_errors() {
+    let index = chain(Finger::Index, Model::Free);
+    for h in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert!(matches!(touch_intervals(&index, h), Err(InputError::WallHeight { .. })));
+        assert!(matches!(touch_intervals_without_penetration(&index, h), Err(InputError::WallHeight { .. })));
+        assert!(matches!(wall_cases(&index, h), Err(InputError::WallHeight { .. })));
+        assert!(matches!(contact_curves(&index, h, 5), Err(InputError::WallHeight { .. })));
+    }
+    assert!(matches!(contact_curves(&index, -18.0, 0), Err(InputError::ContactCurveCount { value: 0 })));
+    let message = touch_intervals(&index, f64::NAN).unwrap_err().to_string();
+    assert!(message.contains("wall height") && message.contains("finite"), "{message}");
+}
+
+/// Roots of g on a fine grid, refined by bisection: a brute force independent of the library.
+fn sweep_roots(g: impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    let at = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
+    for i in 0..n {
+        let (mut a, mut b) = (at(i), at(i + 1));
+        let (fa, fb) = (g(a), g(b));
+        if fa == 0.0 {
+            out.push(a);
+        }
+        if fa * fb < 0.0 {
+            for _ in 0..100 {
+                let m = 0.5 * (a + b);
+                if (g(m) < 0.0) == (fa < 0.0) { a = m } else { b = m }
+            }
+            out.push(0.5 * (a + b));
+        }
+    }
+    out
+}
+
+#[test]
+fn case_a_proximal_horizontal_distal_vertical_by_brute_force() {
+    for (name, chain) in all_chains() {
+        for h in [-18.0, -5.0, -40.0] {
+            let cases = wall_cases(&chain, h).expect("valid");
+            let got = &cases.proximal_horizontal_distal_vertical;
+            let lim = chain.limits();
+            let expected: Vec<f64> = match chain.model() {
+                Model::Free if chain.joint_count() == 3 => {
+                    // θM = 0, θD = −π/2 − θP: sweep θP.
+                    let q = |p: f64| JointAngles::new(0.0, p, -PI / 2.0 - p);
+                    sweep_roots(|p| chain.tip(&q(p)).y - h, lim[1].min, lim[1].max, 20_000)
+                        .into_iter()
+                        .filter(|&p| chain.within_limits(&q(p), 1e-9))
+                        .map(|p| chain.tip(&q(p)).x)
+                        .collect()
+                }
+                Model::Coupled { ratio } => {
+                    // No freedom left: θP = −π/(2(1 + k)); touches only by coincidence.
+                    let p = -PI / 2.0 / (1.0 + ratio);
+                    let q = JointAngles::new(0.0, p, ratio * p);
+                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 { vec![chain.tip(&q).x] } else { vec![] }
+                }
+                Model::Free => {
+                    let q = JointAngles::new(0.0, -PI / 2.0, 0.0);
+                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 { vec![chain.tip(&q).x] } else { vec![] }
+                }
+            };
+            assert_eq!(got.len(), expected.len(), "{name} h={h}: {got:?} vs {expected:?}");
+            for (g, e) in got.iter().zip(&expected) {
+                assert!((g - e).abs() < 1e-9, "{name} h={h}: {g} vs {e}");
+            }
+        }
+    }
+    // The closed form for the index finger: sin θP = (h + L₃)/L₂, α = L₁ + L₂ cos θP.
+    let index = chain(Finger::Index, Model::Free);
+    let alpha = 39.8 + (22.4f64.powi(2) - (-18.0f64 + 15.8).powi(2)).sqrt();
+    let got = wall_cases(&index, -18.0).expect("valid").proximal_horizontal_distal_vertical;
+    assert_eq!(got.len(), 1);
+    assert!((got[0] - alpha).abs() < 1e-9, "{} vs {alpha}", got[0]);
+}
+
+/// Free model (b): θM on a grid, y_D = h + L₃ solved for θM + θP, θD = −π/2 − θM − θP.
+fn brute_distal_vertical(chain: &Chain, h: f64, n: usize) -> Vec<f64> {
+    let (l, lim) = (chain.lengths(), chain.limits());
+    let mut xs = Vec::new();
+    for i in 0..=n {
+        let m = lim[0].min + (lim[0].max - lim[0].min) * i as f64 / n as f64;
+        let v = (h + l[2] - l[0] * m.sin()) / l[1];
+        if v.abs() > 1.0 {
+            continue;
+        }
+        for psi in [v.asin(), PI - v.asin()] {
+            let Some(p) = wrap_into(psi - m, lim[1].min, lim[1].max) else { continue };
+            let Some(d) = wrap_into(-PI / 2.0 - m - p, lim[2].min, lim[2].max) else { continue };
+            xs.push(chain.tip(&JointAngles::new(m, p, d)).x);
+        }
+    }
+    xs
+}
+
+/// Free model (c): θM = 0, θP on a grid, sin(θP + θD) = (h − L₂ sin θP)/L₃ (the brief's check).
+fn brute_proximal_horizontal(chain: &Chain, h: f64, n: usize) -> Vec<f64> {
+    let (l, lim) = (chain.lengths(), chain.limits());
+    let mut xs = Vec::new();
+    for i in 0..=n {
+        let p = lim[1].min + (lim[1].max - lim[1].min) * i as f64 / n as f64;
+        let v = (h - l[1] * p.sin()) / l[2];
+        if v.abs() > 1.0 {
+            continue;
+        }
+        for phi in [v.asin(), PI - v.asin()] {
+            let Some(d) = wrap_into(phi - p, lim[2].min, lim[2].max) else { continue };
+            xs.push(chain.tip(&JointAngles::new(0.0, p, d)).x);
+        }
+    }
+    // And θD on a grid: θP swings the tip about P = (L₁, 0), so sin(θP + γ) = h/ρ.
+    for i in 0..=n {
+        let d = lim[2].min + (lim[2].max - lim[2].min) * i as f64 / n as f64;
+        let g = Vector2::new(l[1] + l[2] * d.cos(), l[2] * d.sin());
+        let v = h / g.norm();
+        if v.abs() > 1.0 {
+            continue;
+        }
+        let gamma = g.y.atan2(g.x);
+        for s in [v.asin() - gamma, PI - v.asin() - gamma] {
+            let Some(p) = wrap_into(s, lim[1].min, lim[1].max) else { continue };
+            xs.push(chain.tip(&JointAngles::new(0.0, p, d)).x);
+        }
+    }
+    xs
+}
+
+#[test]
+fn cases_b_and_c_of_the_free_model_by_brute_force() {
+    for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little] {
+        let chain = chain(finger, Model::Free);
+        for h in [-18.0, -5.0, -40.0] {
+            let cases = wall_cases(&chain, h).expect("valid");
+            let label = format!("{} h={h}", finger.name());
+            check_against_samples(&format!("{label} (b)"), &cases.distal_vertical, &brute_distal_vertical(&chain, h, 40_000));
+            check_against_samples(
+                &format!("{label} (c)"),
+                &cases.proximal_horizontal,
+                &brute_proximal_horizontal(&chain, h, 40_000),
+            );
+        }
+    }
+}
+
+#[test]
+fn cases_b_and_c_of_the_coupled_model_and_thumb_are_isolated_points() {
+    let mut chains: Vec<(String, Chain)> = all_chains().into_iter().filter(|(n, _)| !n.ends_with(" free")).collect();
+    chains.push(("thumb".into(), chain(Finger::Thumb, Model::Free)));
+    for (name, chain) in chains {
+        let k = match chain.model() {
+            Model::Coupled { ratio } => ratio,
+            Model::Free => 0.0,
+        };
+        let last = |p: f64| if chain.joint_count() == 3 { k * p } else { 0.0 };
+        let lim = chain.limits()[1];
+        for h in [-18.0, -5.0, -40.0] {
+            let cases = wall_cases(&chain, h).expect("valid");
+            // (b): θM = −π/2 − (1 + k)θP (thumb: −π/2 − θIP), sweep θP.
+            let qb = |p: f64| JointAngles::new(-PI / 2.0 - p - last(p), p, last(p));
+            let b: Vec<f64> = sweep_roots(|p| chain.tip(&qb(p)).y - h, lim.min, lim.max, 20_000)
+                .into_iter()
+                .filter(|&p| chain.within_limits(&qb(p), 1e-9))
+                .map(|p| chain.tip(&qb(p)).x)
+                .collect();
+            // (c): θM = 0, sweep θP.
+            let qc = |p: f64| JointAngles::new(0.0, p, last(p));
+            let c: Vec<f64> = sweep_roots(|p| chain.tip(&qc(p)).y - h, lim.min, lim.max, 20_000)
+                .into_iter()
+                .filter(|&p| chain.within_limits(&qc(p), 1e-9))
+                .map(|p| chain.tip(&qc(p)).x)
+                .collect();
+            for (what, got, expected) in [("b", &cases.distal_vertical, b), ("c", &cases.proximal_horizontal, c)] {
+                assert_eq!(got.len(), expected.len(), "{name} h={h} ({what}): {got:?} vs {expected:?}");
+                for (g, e) in got.iter().zip(&expected) {
+                    assert!((g[0] - g[1]).abs() < 1e-12 && (g[0] - e).abs() < 1e-9, "{name} h={h} ({what}): {g:?} vs {e}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn contact_curves_lie_on_the_wall_inside_the_limits_and_cover_the_contacts() {
+    for (name, chain) in all_chains() {
+        for h in [-18.0, -40.0] {
+            let curves = contact_curves(&chain, h, 7).expect("valid");
+            let expected_curves = if chain.dof() == 3 { 7 } else { 1 };
+            assert_eq!(curves.curves.len(), expected_curves, "{name}");
+            let mut vertices = 0;
+            for curve in &curves.curves {
+                for line in &curve.polylines {
+                    for &v in line {
+                        let q = curve.joint_angles(&chain, v);
+                        assert!((chain.tip(&q).y - h).abs() < 1e-9, "{name} h={h}: vertex {v:?} off the wall");
+                        assert!(chain.within_limits(&q, 1e-9), "{name} h={h}: vertex {v:?} outside the limits");
+                        vertices += 1;
+                    }
+                }
+            }
+            assert!(vertices > 100, "{name} h={h}: only {vertices} vertices");
+            // Two-variable models: every sampled wall pose lies close to a polyline.
+            if chain.dof() == 2 {
+                let curve = &curves.curves[0];
+                for q in wall_samples(&chain, h, 300, 4) {
+                    let d = curve
+                        .polylines
+                        .iter()
+                        .flat_map(|l| l.windows(2))
+                        .map(|w| segment_distance([q.x, q.y], w[0], w[1]))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(d < 2e-3, "{name} h={h}: sampled wall pose {q:?} is {d} rad from the curve");
+                }
+            }
+        }
+    }
+}
+
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
+}
+
+#[test]
+fn changed_limits_change_the_touch_set_consistently() {
+    // A stiff PIP joint (θP ∈ [−30°, 0]) and a user coupling ratio k = 1.
+    let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
+    spec.limits[1] = JointLimit { min: -PI / 6.0, max: 0.0 };
+    let stiff = spec.build().expect("valid");
+    let coupled = Chain::finger(Finger::Middle, Model::Coupled { ratio: 1.0 }).expect("valid");
+    for (name, chain) in [("stiff PIP", stiff), ("middle k=1", coupled)] {
+        for h in [-18.0, -30.0] {
+            let xs: Vec<f64> = wall_samples(&chain, h, 60_000, 5).iter().map(|q| chain.tip(q).x).collect();
+            check_against_samples(&format!("{name} h={h}"), &touch_intervals(&chain, h).expect("valid"), &xs);
+        }
+    }
+}
