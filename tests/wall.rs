@@ -3,8 +3,8 @@
 //! wall), brute-force sweeps of each report case, and forward kinematics of the contact curves.
 //!
 //! Tolerances: sampled contacts must lie inside the computed intervals within 1e-7 mm; every
-//! computed interval end must be approached by a sample within `APPROACH` mm and no stretch of
-//! an interval may lack samples for more than `APPROACH` mm.
+//! computed interval end must be approached by a sample within `END_APPROACH` mm and no stretch
+//! of an interval may lack samples for more than `APPROACH` mm.
 
 use std::f64::consts::{PI, TAU};
 
@@ -14,7 +14,9 @@ use finger_ik::analysis::wall::{
 use nalgebra::Vector2;
 use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64};
 
-/// How close samples come to every computed interval end, and the largest sample gap (mm).
+/// How close samples come to every computed interval end (mm).
+const END_APPROACH: f64 = 0.05;
+/// The largest stretch of a computed interval without a sampled contact (mm).
 const APPROACH: f64 = 0.5;
 /// How far outside the computed intervals a sample may be (mm).
 const INSIDE: f64 = 1e-7;
@@ -45,9 +47,9 @@ fn solve_mcp(chain: &Chain, rest: JointAngles, h: f64) -> Vec<JointAngles> {
         .collect()
 }
 
-/// A random angle in a limit; one draw in eight sits exactly on a bound (samples the faces).
+/// A random angle in a limit; one draw in four sits exactly on a bound (samples the faces).
 fn draw(rng: &mut SplitMix64, lim: JointLimit) -> f64 {
-    match rng.next_u64() % 16 {
+    match rng.next_u64() % 8 {
         0 => lim.min,
         1 => lim.max,
         _ => rng.uniform(lim.min, lim.max),
@@ -85,13 +87,13 @@ fn wall_samples(chain: &Chain, h: f64, count: usize, seed: u64) -> Vec<JointAngl
             }
             _ => {
                 let j = chain.variable_limits()[1];
-                if i % 64 != 0 {
-                    let t = draw(&mut rng, j);
+                if i % 16 != 0 {
+                    let t = rng.uniform(j.min, j.max);
                     out.extend(solve_mcp(chain, chain.joint_angles(&JointAngles::new(0.0, t, 0.0)), h));
                 } else {
                     let m = draw(&mut rng, limits[0]);
                     let q = |t: f64| chain.joint_angles(&JointAngles::new(m, t, 0.0));
-                    for t in sweep_roots(|t| chain.tip(&q(t)).y - h, j.min, j.max, 400) {
+                    for t in sweep_roots(|t| chain.tip(&q(t)).y - h, j.min, j.max, 200) {
                         out.push(q(t));
                     }
                 }
@@ -125,8 +127,8 @@ fn check_against_samples(label: &str, intervals: &[Interval], xs: &[f64]) {
         let (Some(first), Some(last)) = (within.first(), within.last()) else {
             panic!("{label}: no sample in interval {i:?}");
         };
-        assert!(first - i[0] <= APPROACH, "{label}: lower end {} approached only to {first}", i[0]);
-        assert!(i[1] - last <= APPROACH, "{label}: upper end {} approached only to {last}", i[1]);
+        assert!(first - i[0] <= END_APPROACH, "{label}: lower end {} approached only to {first}", i[0]);
+        assert!(i[1] - last <= END_APPROACH, "{label}: upper end {} approached only to {last}", i[1]);
         let (gap, at) = within.windows(2).map(|w| (w[1] - w[0], w[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
         assert!(gap <= APPROACH, "{label}: {i:?} has a {gap} mm stretch after x = {at} with no sampled contact");
     }
@@ -207,7 +209,7 @@ fn invalid_wall_heights_are_typed_errors() {
         assert!(matches!(contact_curves(&index, h, 5), Err(InputError::WallHeight { .. })));
     }
     assert!(matches!(contact_curves(&index, -18.0, 0), Err(InputError::ContactCurveCount { value: 0 })));
-    let message = touch_intervals(&index, f64::NAN).unwrap_err().to_string();
+    let message = touch_intervals(&index, f64::NAN).expect_err("NaN is rejected").to_string();
     assert!(message.contains("wall height") && message.contains("finite"), "{message}");
 }
 
@@ -285,6 +287,22 @@ fn brute_distal_vertical(chain: &Chain, h: f64, n: usize) -> Vec<f64> {
             continue;
         }
         for psi in [v.asin(), PI - v.asin()] {
+            let Some(p) = wrap_into(psi - m, lim[1].min, lim[1].max) else { continue };
+            let Some(d) = wrap_into(-PI / 2.0 - m - p, lim[2].min, lim[2].max) else { continue };
+            xs.push(chain.tip(&JointAngles::new(m, p, d)).x);
+        }
+    }
+    // And ψ = θM + θP on a grid, solving L₁ sin θM = h + L₃ − L₂ sin ψ (covers the poses where
+    // the θM grid is nearly tangent to the contact curve).
+    let (psi_lo, psi_hi) = (lim[0].min + lim[1].min, lim[0].max + lim[1].max);
+    for i in 0..=n {
+        let psi = psi_lo + (psi_hi - psi_lo) * i as f64 / n as f64;
+        let v = (h + l[2] - l[1] * psi.sin()) / l[0];
+        if v.abs() > 1.0 {
+            continue;
+        }
+        for mm in [v.asin(), PI - v.asin()] {
+            let Some(m) = wrap_into(mm, lim[0].min, lim[0].max) else { continue };
             let Some(p) = wrap_into(psi - m, lim[1].min, lim[1].max) else { continue };
             let Some(d) = wrap_into(-PI / 2.0 - m - p, lim[2].min, lim[2].max) else { continue };
             xs.push(chain.tip(&JointAngles::new(m, p, d)).x);
@@ -435,4 +453,65 @@ fn changed_limits_change_the_touch_set_consistently() {
             check_against_samples(&format!("{name} h={h}"), &touch_intervals(&chain, h).expect("valid"), &xs);
         }
     }
+}
+
+fn extremes(xs: &[f64], keep: impl Fn(f64) -> bool) -> (f64, f64) {
+    xs.iter().copied().filter(|&x| keep(x)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+}
+
+/// The verdicts on the report's wall claims follow from brute-force sweeps under all limits and
+/// under the limits the report's derivations used (the others opened to a full turn).
+#[test]
+fn report_wall_claims_match_brute_force_sweeps() {
+    use finger_ik::analysis::claims::{Verdict, wall_claims};
+    let claims = wall_claims(-18.0).expect("valid");
+    let verdict = |id: &str| claims.iter().find(|c| c.id == id).map(|c| c.verdict);
+    let index = chain(Finger::Index, Model::Free);
+    let turn = JointLimit { min: -PI, max: PI };
+    let with = |joints: &[usize]| {
+        let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
+        for &j in joints {
+            spec.limits[j] = turn;
+        }
+        spec.build().expect("valid")
+    };
+
+    // (a): the closed form L₁ + √(L₂² − (h + L₃)²) = 62.0917; the printed 62.094 is 0.0023 off.
+    let alpha = 39.8 + (22.4f64.powi(2) - 2.2f64.powi(2)).sqrt();
+    assert!((alpha - 62.094).abs() > 0.0005 && (alpha - 62.094).abs() < 0.01);
+    assert_eq!(verdict("wall.a"), Some(Verdict::RightUpToRounding));
+
+    // (b) under all limits: x_D ≥ L₁ cos θM − L₂ ≥ 19.9 − 22.4 > −34.48, so no negative range;
+    // the positive range is the report's 34.48…62.16 (34.488 truncated).
+    let all_b = brute_distal_vertical(&index, -18.0, 200_000);
+    let (lo, hi) = extremes(&all_b, |_| true);
+    assert!(lo > 0.0, "{lo}");
+    assert!((lo - 34.4883).abs() < 2e-3 && (hi - 62.1611).abs() < 2e-3, "{lo} {hi}");
+    assert_eq!(verdict("wall.b.positive"), Some(Verdict::RightUpToRounding));
+    // With only θP's limit (θM, θD free) the mirror range exists.
+    let few_b = brute_distal_vertical(&with(&[0, 2]), -18.0, 200_000);
+    let (neg_lo, neg_hi) = extremes(&few_b, |x| x < 0.0);
+    assert!((neg_lo + 62.16).abs() < 0.01 && (neg_hi + 34.48).abs() < 0.01, "{neg_lo} {neg_hi}");
+    assert_eq!(verdict("wall.b.negative"), Some(Verdict::RightOnlyUnderFewerLimits));
+
+    // (c) under all limits: far range 48.372…73.493 (right), near range starts at 12.86, not 6.11.
+    let all_c = brute_proximal_horizontal(&index, -18.0, 200_000);
+    let (far_lo, far_hi) = extremes(&all_c, |x| x > 39.8);
+    let (near_lo, near_hi) = extremes(&all_c, |x| x < 39.8);
+    assert!((far_lo - 48.37).abs() < 0.005 && (far_hi - 73.49).abs() < 0.005, "{far_lo} {far_hi}");
+    assert!((near_lo - 12.8621).abs() < 2e-3 && (near_hi - 31.23).abs() < 0.005, "{near_lo} {near_hi}");
+    assert_eq!(verdict("wall.c.far"), Some(Verdict::Right));
+    // With only θD's limit (θP free) the near range reaches down to 6.11.
+    let few_c = brute_proximal_horizontal(&with(&[1]), -18.0, 200_000);
+    let (few_lo, _) = extremes(&few_c, |x| x < 39.8);
+    assert!((few_lo - 6.11).abs() < 0.005, "{few_lo}");
+    assert_eq!(verdict("wall.c.near"), Some(Verdict::RightOnlyUnderFewerLimits));
+
+    // The claims' exact values are the ones computed by the analysis, not constants.
+    let near = claims.iter().find(|c| c.id == "wall.c.near").map(|c| c.exact.clone()).unwrap_or_default();
+    assert!(near.contains(&format!("{near_lo:.2}")), "{near} vs {near_lo}");
+    // At another wall height the report's formulas are re-run and still judged.
+    let other = wall_claims(-10.0).expect("valid");
+    assert_eq!(other.len(), 5);
+    assert!(other.iter().all(|c| !c.reason.is_empty() && !c.exact.contains("NaN")));
 }

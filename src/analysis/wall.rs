@@ -795,7 +795,7 @@ fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<Int
 /// pairs) found at local minima of |f| by a golden-section search. `rate` scales the sampling to
 /// how fast `f` can turn.
 fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<f64> {
-    if !(lo <= hi) || !lo.is_finite() || !hi.is_finite() {
+    if !lo.is_finite() || !hi.is_finite() || lo > hi {
         return Vec::new();
     }
     let span = hi - lo;

@@ -10,6 +10,8 @@ mod common;
 mod fk;
 #[cfg(not(target_arch = "wasm32"))]
 mod ik;
+#[cfg(not(target_arch = "wasm32"))]
+mod wall;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
@@ -32,12 +34,15 @@ fn main() -> std::process::ExitCode {
         Fk(fk::FkArgs),
         /// Inverse kinematics: joint angles that put the tip on a target.
         Ik(ik::IkArgs),
+        /// Fingertip on the wall y = h: touch intervals, the report's cases and claims.
+        Wall(wall::WallArgs),
     }
 
     let cli = Cli::parse();
     let (json_wanted, result) = match &cli.command {
         Command::Fk(a) => (a.chain.json, fk::run(a)),
         Command::Ik(a) => (a.chain.json, ik::run(a)),
+        Command::Wall(a) => (a.chain.json, wall::run(a)),
     };
     match result {
         Ok((value, text)) => {
