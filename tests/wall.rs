@@ -145,30 +145,22 @@ fn all_chains() -> Vec<(String, Chain)> {
     out
 }
 
+/// One sample set per chain and height checks both the touch set and the no-penetration set
+/// (the samples whose joints all stay at y ≥ h), and that the second lies inside the first.
 #[test]
 fn touch_intervals_agree_with_sampled_wall_contacts() {
     for (name, chain) in all_chains() {
         for h in [-18.0, -5.0, -40.0] {
             let label = format!("{name} h={h}");
             let touch = touch_intervals(&chain, h).expect("valid");
+            let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
             let samples = wall_samples(&chain, h, 40_000, 1);
             let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
             check_against_samples(&label, &touch, &xs);
-        }
-    }
-}
-
-#[test]
-fn no_penetration_intervals_agree_with_sampled_contacts_that_keep_joints_out() {
-    for (name, chain) in all_chains() {
-        for h in [-18.0, -5.0, -40.0] {
-            let label = format!("{name} h={h} no penetration");
-            let touch = touch_intervals(&chain, h).expect("valid");
-            let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
             for i in &clean {
                 assert!(inside(&touch, i[0], 1e-9) && inside(&touch, i[1], 1e-9), "{label}: {i:?} not in {touch:?}");
             }
-            let xs: Vec<f64> = wall_samples(&chain, h, 40_000, 2)
+            let clean_xs: Vec<f64> = samples
                 .iter()
                 .filter(|q| {
                     let pose = chain.pose(q);
@@ -176,7 +168,7 @@ fn no_penetration_intervals_agree_with_sampled_contacts_that_keep_joints_out() {
                 })
                 .map(|q| chain.tip(q).x)
                 .collect();
-            check_against_samples(&label, &clean, &xs);
+            check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs);
         }
     }
 }
@@ -514,4 +506,57 @@ fn report_wall_claims_match_brute_force_sweeps() {
     let other = wall_claims(-10.0).expect("valid");
     assert_eq!(other.len(), 5);
     assert!(other.iter().all(|c| !c.reason.is_empty() && !c.exact.contains("NaN")));
+}
+
+/// Tangent and far walls: the top of the workspace is a single touching point, finite
+/// heights far away give empty sets, and nothing is NaN.
+#[test]
+fn extreme_walls_give_points_or_nothing_and_never_nan() {
+    let index = chain(Finger::Index, Model::Free);
+    // The straight finger at θM = π/3 is the highest pose: y = 78 sin 60°, x = 78 cos 60° = 39.
+    let top = 78.0 * (PI / 3.0).sin();
+    let at_top = touch_intervals(&index, top).expect("valid");
+    assert_eq!(at_top.len(), 1, "{at_top:?}");
+    assert!((at_top[0][0] - 39.0).abs() < 1e-9 && (at_top[0][1] - 39.0).abs() < 1e-9, "{at_top:?}");
+    assert!(touch_intervals(&index, top + 1e-6).expect("valid").is_empty());
+    for (name, chain) in all_chains() {
+        for h in [1e300, -1e300, f64::MAX, f64::MIN, 0.0, 1e-300] {
+            let touch = touch_intervals(&chain, h).expect("valid");
+            let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
+            let cases = wall_cases(&chain, h).expect("valid");
+            let all = touch.iter().chain(&clean).chain(&cases.distal_vertical).chain(&cases.proximal_horizontal);
+            assert!(all.flatten().all(|x| x.is_finite()), "{name} h={h}");
+            if h.abs() > 1e3 {
+                assert!(touch.is_empty() && clean.is_empty(), "{name} h={h}");
+            }
+        }
+    }
+}
+
+/// The command line prints the library's answer in the documented JSON shape.
+#[test]
+fn the_cli_prints_the_wall_json() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_finger"))
+        .args(["wall", "--finger", "middle", "--model", "coupled", "--wall-y", "-25", "--contact-curves", "--json"])
+        .output()
+        .expect("the finger binary runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let middle = chain(Finger::Middle, Model::REPORT_COUPLED);
+    let touch = touch_intervals(&middle, -25.0).expect("valid");
+    let printed: Vec<[f64; 2]> = serde_json::from_value(v["touch"].clone()).expect("intervals");
+    assert_eq!(printed, touch);
+    assert!(v["touch_without_penetration"].is_array());
+    assert!(v["cases"]["proximal_horizontal_distal_vertical"].is_null());
+    assert!(v["cases"]["distal_vertical"].is_array() && v["cases"]["proximal_horizontal"].is_array());
+    let claims = v["claims"].as_array().expect("claims");
+    assert_eq!(claims.len(), 5);
+    assert!(claims.iter().all(|c| c["verdict"].is_string() && c["reason"].is_string()));
+    assert_eq!(v["contact_curves"]["axes"], serde_json::json!(["θM", "θP"]));
+    // Bad input: exit status 2 and a message.
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_finger"))
+        .args(["wall", "--wall-y", "nan", "--json"])
+        .output()
+        .expect("the finger binary runs");
+    assert_eq!(bad.status.code(), Some(2));
 }

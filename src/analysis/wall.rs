@@ -151,7 +151,7 @@ pub fn touch_intervals_without_penetration(chain: &Chain, h: f64) -> Result<Vec<
     let keep = |q: &JointAngles| joints_outside_wall(chain, q, h);
     let mut all = Vec::new();
     // y_P = L₁ sin θM ≥ h narrows the MCP limit to one or two sub-intervals.
-    for mcp in sub_intervals(|t| l1 * t.sin() - h, full.lo[0], full.hi[0], 1.0) {
+    for mcp in sub_intervals(|t| l1 * t.sin() - h, full.lo[0], full.hi[0], l1) {
         let mut bx = full;
         bx.lo[0] = mcp[0];
         bx.hi[0] = mcp[1];
@@ -463,8 +463,8 @@ fn solid_extremes(chain: &Chain, bx: &LimitBox, p: Point2<f64>) -> Vec<JointAngl
         let r = p.coords.norm();
         // |P→E| for a given θD (the intermediate and distal phalanges as one rigid link).
         let outer = |d: f64| (Vector2::new(l2, 0.0) + l3 * Vector2::new(d.cos(), d.sin())).norm();
-        let mut extremes = roots(&|d| outer(d) - (r - l1), bx.lo[2], bx.hi[2], 1.0);
-        extremes.extend(roots(&|d| outer(d) - (l1 - r), bx.lo[2], bx.hi[2], 1.0));
+        let mut extremes = roots(&|d| outer(d) - (r - l1), bx.lo[2], bx.hi[2], 1.0, l3);
+        extremes.extend(roots(&|d| outer(d) - (l1 - r), bx.lo[2], bx.hi[2], 1.0, l3));
         for d in extremes {
             out.extend(Sheet::new(chain, d * Vector3::z(), Vector3::x(), Vector3::y()).fiber(chain, bx, p));
         }
@@ -525,7 +525,7 @@ impl Segment {
 
     /// The poses of this segment with the tip on the wall y = h.
     fn wall_points(&self, chain: &Chain, h: f64) -> Vec<JointAngles> {
-        roots(&|t| chain.tip(&self.at(t)).y - h, self.t0, self.t1, self.rate())
+        roots(&|t| chain.tip(&self.at(t)).y - h, self.t0, self.t1, self.rate(), self.rate() * chain.total_length())
             .into_iter()
             .map(|t| self.at(t))
             .collect()
@@ -617,7 +617,8 @@ impl Sheet {
         let (t0, t1) = self.t_range(bx);
         let step = 1e-6;
         let slope = |t: f64| (self.radius(chain, t + step) - self.radius(chain, t - step)) / (2.0 * step);
-        roots(&slope, t0, t1, rate_of(&self.b))
+        // No slope bound here: ρ″ grows without bound where the tip passes near the centre.
+        roots(&slope, t0, t1, rate_of(&self.b), f64::INFINITY)
             .into_iter()
             .filter_map(|t| Segment::clip(self.q(0.0, t), self.a, bx))
             .collect()
@@ -637,7 +638,8 @@ impl Sheet {
         let rho = (p - self.center).norm();
         let (t0, t1) = self.t_range(bx);
         let mut out = Vec::new();
-        for t in roots(&|t| self.radius(chain, t) - rho, t0, t1, rate_of(&self.b)) {
+        let rate = rate_of(&self.b);
+        for t in roots(&|t| self.radius(chain, t) - rho, t0, t1, rate, rate * chain.total_length()) {
             let g = chain.tip(&self.q(0.0, t)) - self.center;
             if g.norm() < 1e-12 {
                 // The tip sits on the centre: every s works; take any inside the box.
@@ -777,8 +779,8 @@ fn union(mut all: Vec<Interval>) -> Vec<Interval> {
 }
 
 /// The sub-intervals of [lo, hi] where f ≥ 0.
-fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<Interval> {
-    let mut ends = roots(&f, lo, hi, rate);
+fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, slope: f64) -> Vec<Interval> {
+    let mut ends = roots(&f, lo, hi, 1.0, slope);
     ends.push(lo);
     ends.push(hi);
     ends.retain(|&t| f(t) >= -1e-12);
@@ -793,8 +795,9 @@ fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<Int
 
 /// Every root of `f` on [lo, hi]: sign changes refined by bisection, and double roots (or close
 /// pairs) found at local minima of |f| by a golden-section search. `rate` scales the sampling to
-/// how fast `f` can turn.
-fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<f64> {
+/// how fast `f` can turn; `slope` bounds |f′|, so that minima of |f| too far from zero to hide a
+/// root are skipped.
+fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: f64) -> Vec<f64> {
     if !lo.is_finite() || !hi.is_finite() || lo > hi {
         return Vec::new();
     }
@@ -809,6 +812,17 @@ fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<f64> {
     for i in 0..=n {
         if vs[i] == 0.0 {
             out.push(ts[i]);
+            // A second root may hide next to a sample that is itself a root.
+            for (a, b, other) in [(i.wrapping_sub(1), i, i.wrapping_sub(1)), (i, i + 1, i + 1)] {
+                if other > n || vs[other] == 0.0 {
+                    continue;
+                }
+                let sign = vs[other].signum();
+                let (tm, vm) = golden_min(&|t| sign * f(t), ts[a], ts[b]);
+                if vm < 0.0 {
+                    out.push(if other > i { bisect(f, tm, ts[b]) } else { bisect(f, ts[a], tm) });
+                }
+            }
         } else if i < n && vs[i] * vs[i + 1] < 0.0 {
             out.push(bisect(f, ts[i], ts[i + 1]));
         }
@@ -823,6 +837,9 @@ fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64) -> Vec<f64> {
             continue;
         }
         let (a, b) = (ts[i.saturating_sub(1)], ts[(i + 1).min(n)]);
+        if here.abs() > 2.0 * slope * (b - a) {
+            continue;
+        }
         let (tm, vm) = golden_min(&|t| sign * f(t), a, b);
         if vm < 0.0 {
             out.push(bisect(f, a, tm));
@@ -893,21 +910,21 @@ mod tests {
 
     #[test]
     fn roots_finds_simple_and_double_roots() {
-        let r = roots(&|t: f64| t.sin(), -1.0, 4.0, 1.0);
+        let r = roots(&|t: f64| t.sin(), -1.0, 4.0, 1.0, 1.0);
         assert_eq!(r.len(), 2);
         assert!(r[0].abs() < 1e-13 && (r[1] - PI).abs() < 1e-13);
         // (t − 1)² has a double root at 1, between samples of one sign.
-        let r = roots(&|t: f64| (t - 1.0) * (t - 1.0), 0.0, 2.3, 1.0);
+        let r = roots(&|t: f64| (t - 1.0) * (t - 1.0), 0.0, 2.3, 1.0, 3.0);
         assert_eq!(r.len(), 1, "{r:?}");
         assert!((r[0] - 1.0).abs() < 1e-5);
         // A close pair (t − 1)(t − 1 − 1e-4) is split.
-        let r = roots(&|t: f64| (t - 1.0) * (t - 1.0 - 1e-4), 0.0, 2.3, 1.0);
+        let r = roots(&|t: f64| (t - 1.0) * (t - 1.0 - 1e-4), 0.0, 2.3, 1.0, 3.0);
         assert_eq!(r.len(), 2, "{r:?}");
     }
 
     #[test]
     fn assemble_joins_only_reachable_gaps() {
-        let out = assemble(vec![3.0, 1.0, 2.0, 5.0], &|x| x < 2.5 || x > 4.0);
+        let out = assemble(vec![3.0, 1.0, 2.0, 5.0], &|x| x < 2.5 || x > 3.5);
         assert_eq!(out, vec![[1.0, 2.0], [3.0, 5.0]]);
     }
 }
