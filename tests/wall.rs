@@ -560,3 +560,29 @@ fn the_cli_prints_the_wall_json() {
         .expect("the finger binary runs");
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// The pose given at each interval end really puts the tip there, inside the limits (and,
+/// for the no-penetration set, with every joint out of the wall): forward kinematics.
+#[test]
+fn interval_ends_come_with_poses_that_attain_them() {
+    use finger_ik::analysis::wall::{touch_contacts, touch_contacts_without_penetration};
+    for (name, chain) in all_chains() {
+        for h in [-18.0, -40.0] {
+            for (clean, contacts) in [
+                (false, touch_contacts(&chain, h).expect("valid")),
+                (true, touch_contacts_without_penetration(&chain, h).expect("valid")),
+            ] {
+                assert!(!contacts.is_empty(), "{name} h={h}");
+                for end in contacts.iter().flat_map(|t| [t.from, t.to]) {
+                    let pose = chain.pose(&end.q);
+                    let tip = pose.tip();
+                    assert!((tip.x - end.x).abs() < 1e-9 && (tip.y - h).abs() < 1e-9, "{name} h={h}: {end:?} → {tip}");
+                    assert!(chain.within_limits(&end.q, 1e-9), "{name} h={h}: {end:?} outside the limits");
+                    if clean {
+                        assert!(pose.points.iter().all(|p| p.y >= h - 1e-9), "{name} h={h}: {end:?} penetrates");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -62,6 +62,32 @@ const ON_WALL: f64 = 1e-9;
 /// Largest angle step (rad, times the fastest rotation rate) between samples of a root search.
 const SAMPLE_STEP: f64 = 4e-3;
 
+/// One end of a touch interval: its x on the wall and a pose (inside all limits) that puts the
+/// tip there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WallContact {
+    /// x on the wall line (mm).
+    pub x: f64,
+    /// Joint angles (θM, θP, θD) that reach (x, h); the thumb's third entry is 0.
+    pub q: JointAngles,
+}
+
+/// A touch interval with a pose at each end (the ends show which joints sit at limits).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TouchInterval {
+    /// The left end.
+    pub from: WallContact,
+    /// The right end.
+    pub to: WallContact,
+}
+
+impl TouchInterval {
+    /// The plain interval [from.x, to.x].
+    pub fn interval(&self) -> Interval {
+        [self.from.x, self.to.x]
+    }
+}
+
 /// The report's three special cases of the fingertip on the wall, under all joint limits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WallCases {
@@ -80,10 +106,10 @@ pub struct WallCases {
 pub struct WallAnalysis {
     /// The wall line y = h (mm).
     pub wall_y: f64,
-    /// Where the tip can touch with every joint inside its limits.
-    pub touch: Vec<Interval>,
+    /// Where the tip can touch with every joint inside its limits (with the poses at the ends).
+    pub touch: Vec<TouchInterval>,
     /// Where it can touch with no joint inside the wall as well.
-    pub touch_without_penetration: Vec<Interval>,
+    pub touch_without_penetration: Vec<TouchInterval>,
     /// The report's three cases.
     pub cases: WallCases,
 }
@@ -130,16 +156,26 @@ fn check_wall(h: f64) -> Result<(), InputError> {
 /// assert!(touch_intervals(&index, -100.0).unwrap().is_empty());
 /// ```
 pub fn touch_intervals(chain: &Chain, h: f64) -> Result<Vec<Interval>, InputError> {
+    Ok(touch_contacts(chain, h)?.iter().map(TouchInterval::interval).collect())
+}
+
+/// [`touch_intervals`] with a pose attaining each end.
+pub fn touch_contacts(chain: &Chain, h: f64) -> Result<Vec<TouchInterval>, InputError> {
     check_wall(h)?;
     let bx = LimitBox::of(chain);
     let pieces = base_pieces(chain);
-    Ok(touch_set(chain, &bx, h, &pieces, &|_| true))
+    Ok(touch_set_with_poses(chain, &bx, h, &pieces, &|_| true))
 }
 
 /// The x-intervals where the tip touches the wall y = `h` while no joint (M, P, D; thumb: M, IP)
 /// lies inside the wall (y < h). A subset of [`touch_intervals`]. When h > 0 the base joint M
 /// itself is inside the object and the result is empty.
 pub fn touch_intervals_without_penetration(chain: &Chain, h: f64) -> Result<Vec<Interval>, InputError> {
+    Ok(touch_contacts_without_penetration(chain, h)?.iter().map(TouchInterval::interval).collect())
+}
+
+/// [`touch_intervals_without_penetration`] with a pose attaining each end.
+pub fn touch_contacts_without_penetration(chain: &Chain, h: f64) -> Result<Vec<TouchInterval>, InputError> {
     check_wall(h)?;
     if h > 0.0 {
         return Ok(Vec::new());
@@ -155,7 +191,7 @@ pub fn touch_intervals_without_penetration(chain: &Chain, h: f64) -> Result<Vec<
         let mut bx = full;
         bx.lo[0] = mcp[0];
         bx.hi[0] = mcp[1];
-        all.extend(touch_set(chain, &bx, h, &pieces, &keep));
+        all.extend(touch_set_with_poses(chain, &bx, h, &pieces, &keep));
     }
     Ok(union(all))
 }
@@ -216,8 +252,8 @@ pub fn wall_cases(chain: &Chain, h: f64) -> Result<WallCases, InputError> {
 pub fn analyse_wall(chain: &Chain, h: f64) -> Result<WallAnalysis, InputError> {
     Ok(WallAnalysis {
         wall_y: h,
-        touch: touch_intervals(chain, h)?,
-        touch_without_penetration: touch_intervals_without_penetration(chain, h)?,
+        touch: touch_contacts(chain, h)?,
+        touch_without_penetration: touch_contacts_without_penetration(chain, h)?,
         cases: wall_cases(chain, h)?,
     })
 }
@@ -723,21 +759,22 @@ impl Sheet {
 // ---------------------------------------------------------------------------------------------
 // Assembling intervals.
 
-/// The touch set of the union of `pieces` (poses passing `keep`), as sorted disjoint intervals.
-fn touch_set(
+/// The touch set of the union of `pieces` (poses passing `keep`), as sorted disjoint intervals
+/// with a pose at each end.
+fn touch_set_with_poses(
     chain: &Chain,
     bx: &LimitBox,
     h: f64,
     pieces: &[Piece],
     keep: &dyn Fn(&JointAngles) -> bool,
-) -> Vec<Interval> {
-    let mut xs = Vec::new();
+) -> Vec<TouchInterval> {
+    let mut contacts = Vec::new();
     for piece in pieces {
         for q in piece.candidates(chain, bx, h) {
             if bx.contains(&q, LIMIT_SLACK) && keep(&q) {
                 let x = chain.tip(&q).x;
                 if x.is_finite() {
-                    xs.push(x);
+                    contacts.push((x, q));
                 }
             }
         }
@@ -746,32 +783,55 @@ fn touch_set(
         let p = Point2::new(x, h);
         pieces.iter().any(|piece| piece.reaches(chain, bx, p, keep))
     };
-    assemble(xs, &reachable)
+    assemble_with(contacts, &reachable)
+        .into_iter()
+        .map(|[a, b]| TouchInterval { from: WallContact { x: a.0, q: a.1 }, to: WallContact { x: b.0, q: b.1 } })
+        .collect()
 }
 
-/// Intervals from their possible ends: between two neighbouring candidates the set is all in or
-/// all out, decided at the midpoint.
-fn assemble(mut xs: Vec<f64>, member: &dyn Fn(f64) -> bool) -> Vec<Interval> {
-    xs.sort_by(f64::total_cmp);
-    xs.dedup_by(|b, a| (*b - *a).abs() <= SAME_X);
-    let mut out: Vec<Interval> = Vec::new();
-    for (i, &x) in xs.iter().enumerate() {
-        let joined = i > 0 && member(0.5 * (xs[i - 1] + x));
+/// The touch set of the union of `pieces` (poses passing `keep`), as sorted disjoint intervals.
+fn touch_set(
+    chain: &Chain,
+    bx: &LimitBox,
+    h: f64,
+    pieces: &[Piece],
+    keep: &dyn Fn(&JointAngles) -> bool,
+) -> Vec<Interval> {
+    touch_set_with_poses(chain, bx, h, pieces, keep).iter().map(TouchInterval::interval).collect()
+}
+
+/// Intervals from their possible ends, each end carrying its payload: between two neighbouring
+/// candidates the set is all in or all out, decided at the midpoint.
+fn assemble_with<T: Copy>(mut items: Vec<(f64, T)>, member: &dyn Fn(f64) -> bool) -> Vec<[(f64, T); 2]> {
+    items.sort_by(|a, b| a.0.total_cmp(&b.0));
+    items.dedup_by(|b, a| (b.0 - a.0).abs() <= SAME_X);
+    let mut out: Vec<[(f64, T); 2]> = Vec::new();
+    for (i, &item) in items.iter().enumerate() {
+        let joined = i > 0 && member(0.5 * (items[i - 1].0 + item.0));
         match out.last_mut() {
-            Some(last) if joined => last[1] = x,
-            _ => out.push([x, x]),
+            Some(last) if joined => last[1] = item,
+            _ => out.push([item, item]),
         }
     }
     out
 }
 
-/// Sorted disjoint union of intervals.
-fn union(mut all: Vec<Interval>) -> Vec<Interval> {
-    all.sort_by(|a, b| a[0].total_cmp(&b[0]));
-    let mut out: Vec<Interval> = Vec::new();
+/// [`assemble_with`] without payload.
+fn assemble(xs: Vec<f64>, member: &dyn Fn(f64) -> bool) -> Vec<Interval> {
+    assemble_with(xs.into_iter().map(|x| (x, ())).collect(), member).into_iter().map(|[a, b]| [a.0, b.0]).collect()
+}
+
+/// Sorted disjoint union of touch intervals (the ends keep their poses).
+fn union(mut all: Vec<TouchInterval>) -> Vec<TouchInterval> {
+    all.sort_by(|a, b| a.from.x.total_cmp(&b.from.x));
+    let mut out: Vec<TouchInterval> = Vec::new();
     for i in all {
         match out.last_mut() {
-            Some(last) if i[0] <= last[1] + SAME_X => last[1] = last[1].max(i[1]),
+            Some(last) if i.from.x <= last.to.x + SAME_X => {
+                if i.to.x > last.to.x {
+                    last.to = i.to;
+                }
+            }
             _ => out.push(i),
         }
     }

@@ -3,10 +3,13 @@
 
 use clap::Args;
 use finger_ik::analysis::claims::{Claim, wall_claims};
-use finger_ik::analysis::wall::{Interval, REPORT_WALL_Y, WallAnalysis, analyse_wall, contact_curves};
+use finger_ik::analysis::wall::{
+    Interval, REPORT_WALL_Y, TouchInterval, WallAnalysis, WallContact, analyse_wall, contact_curves,
+};
+use finger_ik::kinematics::Chain;
 use serde_json::{Value, json};
 
-use crate::common::{ChainArgs, Output, number};
+use crate::common::{ChainArgs, Output, joints, number};
 
 #[derive(Args)]
 pub struct WallArgs {
@@ -43,8 +46,19 @@ pub fn run(args: &WallArgs) -> Output {
     let claims = wall_claims(REPORT_WALL_Y).map_err(|e| e.to_string())?;
     let mut out = args.chain.describe(&chain);
     out.insert("wall_y".into(), json!(h));
-    out.insert("touch".into(), intervals_json(&analysis.touch));
-    out.insert("touch_without_penetration".into(), intervals_json(&analysis.touch_without_penetration));
+    let plain = |t: &[TouchInterval]| t.iter().map(TouchInterval::interval).collect::<Vec<_>>();
+    let poses = |t: &[TouchInterval]| {
+        Value::Array(t.iter().map(|i| json!([joints(&chain, &i.from.q), joints(&chain, &i.to.q)])).collect())
+    };
+    out.insert("touch".into(), intervals_json(&plain(&analysis.touch)));
+    out.insert("touch_without_penetration".into(), intervals_json(&plain(&analysis.touch_without_penetration)));
+    out.insert(
+        "touch_poses".into(),
+        json!({
+            "touch": poses(&analysis.touch),
+            "touch_without_penetration": poses(&analysis.touch_without_penetration),
+        }),
+    );
     let a = &analysis.cases.proximal_horizontal_distal_vertical;
     let a_json = match a.as_slice() {
         [] => Value::Null,
@@ -60,7 +74,7 @@ pub fn run(args: &WallArgs) -> Output {
         }),
     );
     out.insert("claims".into(), Value::Array(claims.iter().map(claim_json).collect()));
-    let mut text = wall_text(&analysis);
+    let mut text = wall_text(&chain, &analysis);
     if let Some(count) = args.contact_curves {
         let curves = contact_curves(&chain, h, count).map_err(|e| e.to_string())?;
         let list: Vec<Value> = curves
@@ -103,10 +117,32 @@ fn show(intervals: &[Interval]) -> String {
         .join(", ")
 }
 
-fn wall_text(a: &WallAnalysis) -> String {
+/// "x = 5.2798 mm at θM = -60.00°, θP = …" for one interval end.
+fn show_end(chain: &Chain, end: &WallContact) -> String {
+    let names = finger_ik::kinematics::angle_symbols(chain.joint_count());
+    let angles: Vec<String> = names
+        .iter()
+        .zip(end.q.iter())
+        .map(|(n, a)| format!("{n} = {a:+.4} rad ({:+.2}°)", a.to_degrees()))
+        .collect();
+    format!("x = {:.4} mm at {}", end.x, angles.join(", "))
+}
+
+fn show_touch(chain: &Chain, touch: &[TouchInterval]) -> String {
+    if touch.is_empty() {
+        return " none\n".into();
+    }
+    let mut text = String::from("\n");
+    for t in touch {
+        text += &format!("    from {}\n      to {}\n", show_end(chain, &t.from), show_end(chain, &t.to));
+    }
+    text
+}
+
+fn wall_text(chain: &Chain, a: &WallAnalysis) -> String {
     let mut text = format!("wall y = {} mm (object y ≤ {} mm)\n", a.wall_y, a.wall_y);
-    text += &format!("touch (all joints in their limits):       {}\n", show(&a.touch));
-    text += &format!("touch with no joint inside the wall:      {}\n", show(&a.touch_without_penetration));
+    text += &format!("touch (all joints in their limits):{}", show_touch(chain, &a.touch));
+    text += &format!("touch with no joint inside the wall:{}", show_touch(chain, &a.touch_without_penetration));
     let c = &a.cases;
     let alpha = if c.proximal_horizontal_distal_vertical.is_empty() {
         "none".to_string()
