@@ -11,8 +11,8 @@ use std::f64::consts::{PI, TAU};
 use finger_ik::analysis::wall::{
     Interval, contact_curves, touch_intervals, touch_intervals_without_penetration, wall_cases,
 };
-use nalgebra::Vector2;
 use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64};
+use nalgebra::Vector2;
 
 /// How close samples come to every computed interval end (mm).
 const END_APPROACH: f64 = 0.05;
@@ -129,7 +129,8 @@ fn check_against_samples(label: &str, intervals: &[Interval], xs: &[f64]) {
         };
         assert!(first - i[0] <= END_APPROACH, "{label}: lower end {} approached only to {first}", i[0]);
         assert!(i[1] - last <= END_APPROACH, "{label}: upper end {} approached only to {last}", i[1]);
-        let (gap, at) = within.windows(2).map(|w| (w[1] - w[0], w[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        let (gap, at) =
+            within.windows(2).map(|w| (w[1] - w[0], w[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
         assert!(gap <= APPROACH, "{label}: {i:?} has a {gap} mm stretch after x = {at} with no sampled contact");
     }
 }
@@ -145,31 +146,43 @@ fn all_chains() -> Vec<(String, Chain)> {
     out
 }
 
-/// One sample set per chain and height checks both the touch set and the no-penetration set
+/// One sample set per chain and height (h = −18, −5, −40 mm) checks both the touch set and the no-penetration set
 /// (the samples whose joints all stay at y ≥ h), and that the second lies inside the first.
 #[test]
-fn touch_intervals_agree_with_sampled_wall_contacts() {
+fn touch_intervals_agree_with_sampled_wall_contacts_at_the_report_wall() {
+    touch_intervals_agree_with_sampled_wall_contacts(-18.0);
+}
+
+#[test]
+fn touch_intervals_agree_with_sampled_wall_contacts_at_a_high_wall() {
+    touch_intervals_agree_with_sampled_wall_contacts(-5.0);
+}
+
+#[test]
+fn touch_intervals_agree_with_sampled_wall_contacts_at_a_low_wall() {
+    touch_intervals_agree_with_sampled_wall_contacts(-40.0);
+}
+
+fn touch_intervals_agree_with_sampled_wall_contacts(h: f64) {
     for (name, chain) in all_chains() {
-        for h in [-18.0, -5.0, -40.0] {
-            let label = format!("{name} h={h}");
-            let touch = touch_intervals(&chain, h).expect("valid");
-            let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
-            let samples = wall_samples(&chain, h, 40_000, 1);
-            let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
-            check_against_samples(&label, &touch, &xs);
-            for i in &clean {
-                assert!(inside(&touch, i[0], 1e-9) && inside(&touch, i[1], 1e-9), "{label}: {i:?} not in {touch:?}");
-            }
-            let clean_xs: Vec<f64> = samples
-                .iter()
-                .filter(|q| {
-                    let pose = chain.pose(q);
-                    pose.points[..pose.points.len() - 1].iter().all(|p| p.y >= h)
-                })
-                .map(|q| chain.tip(q).x)
-                .collect();
-            check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs);
+        let label = format!("{name} h={h}");
+        let touch = touch_intervals(&chain, h).expect("valid");
+        let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
+        let samples = wall_samples(&chain, h, 40_000, 1);
+        let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
+        check_against_samples(&label, &touch, &xs);
+        for i in &clean {
+            assert!(inside(&touch, i[0], 1e-9) && inside(&touch, i[1], 1e-9), "{label}: {i:?} not in {touch:?}");
         }
+        let clean_xs: Vec<f64> = samples
+            .iter()
+            .filter(|q| {
+                let pose = chain.pose(q);
+                pose.points[..pose.points.len() - 1].iter().all(|p| p.y >= h)
+            })
+            .map(|q| chain.tip(q).x)
+            .collect();
+        check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs);
     }
 }
 
@@ -247,11 +260,19 @@ fn case_a_proximal_horizontal_distal_vertical_by_brute_force() {
                     // No freedom left: θP = −π/(2(1 + k)); touches only by coincidence.
                     let p = -PI / 2.0 / (1.0 + ratio);
                     let q = JointAngles::new(0.0, p, ratio * p);
-                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 { vec![chain.tip(&q).x] } else { vec![] }
+                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 {
+                        vec![chain.tip(&q).x]
+                    } else {
+                        vec![]
+                    }
                 }
                 Model::Free => {
                     let q = JointAngles::new(0.0, -PI / 2.0, 0.0);
-                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 { vec![chain.tip(&q).x] } else { vec![] }
+                    if chain.within_limits(&q, 0.0) && (chain.tip(&q).y - h).abs() < 1e-9 {
+                        vec![chain.tip(&q).x]
+                    } else {
+                        vec![]
+                    }
                 }
             };
             assert_eq!(got.len(), expected.len(), "{name} h={h}: {got:?} vs {expected:?}");
@@ -342,7 +363,11 @@ fn cases_b_and_c_of_the_free_model_by_brute_force() {
         for h in [-18.0, -5.0, -40.0] {
             let cases = wall_cases(&chain, h).expect("valid");
             let label = format!("{} h={h}", finger.name());
-            check_against_samples(&format!("{label} (b)"), &cases.distal_vertical, &brute_distal_vertical(&chain, h, 40_000));
+            check_against_samples(
+                &format!("{label} (b)"),
+                &cases.distal_vertical,
+                &brute_distal_vertical(&chain, h, 40_000),
+            );
             check_against_samples(
                 &format!("{label} (c)"),
                 &cases.proximal_horizontal,
@@ -382,7 +407,10 @@ fn cases_b_and_c_of_the_coupled_model_and_thumb_are_isolated_points() {
             for (what, got, expected) in [("b", &cases.distal_vertical, b), ("c", &cases.proximal_horizontal, c)] {
                 assert_eq!(got.len(), expected.len(), "{name} h={h} ({what}): {got:?} vs {expected:?}");
                 for (g, e) in got.iter().zip(&expected) {
-                    assert!((g[0] - g[1]).abs() < 1e-12 && (g[0] - e).abs() < 1e-9, "{name} h={h} ({what}): {g:?} vs {e}");
+                    assert!(
+                        (g[0] - g[1]).abs() < 1e-12 && (g[0] - e).abs() < 1e-9,
+                        "{name} h={h} ({what}): {g:?} vs {e}"
+                    );
                 }
             }
         }

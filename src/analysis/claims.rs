@@ -286,7 +286,10 @@ fn range_claim(
     let near_all = overlapping(range, all);
     let exact = show_intervals(&near_all);
     let reason = match verdict {
-        Verdict::Right => "Every end of the range is attained by a pose inside all joint limits, as the exact computation confirms.".to_string(),
+        Verdict::Right => {
+            "Every end of the range is attained by a pose inside all joint limits, as the exact computation confirms."
+                .to_string()
+        }
         Verdict::RightUpToRounding => format!(
             "The range is right under all limits; its ends differ from the exact {exact} only by rounding (truncated digits)."
         ),

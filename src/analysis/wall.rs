@@ -213,7 +213,12 @@ pub fn wall_cases(chain: &Chain, h: f64) -> Result<WallCases, InputError> {
             for &phi in &vertical {
                 // θM = 0 and θP + θD = φ: one free angle, θP, with θD = φ − θP.
                 a_pieces.extend(Segment::clip(phi * e_d, Vector3::new(0.0, 1.0, -1.0), &bx).map(Piece::Segment));
-                b_pieces.push(Piece::Sheet(Sheet::new(chain, phi * e_d, Vector3::new(1.0, 0.0, -1.0), Vector3::new(0.0, 1.0, -1.0))));
+                b_pieces.push(Piece::Sheet(Sheet::new(
+                    chain,
+                    phi * e_d,
+                    Vector3::new(1.0, 0.0, -1.0),
+                    Vector3::new(0.0, 1.0, -1.0),
+                )));
             }
         }
         Shape::Coupled(k) => {
@@ -285,7 +290,9 @@ pub fn contact_curves(chain: &Chain, h: f64, distal_count: usize) -> Result<Cont
             let sheets = values.into_iter().map(|d| (Some(d), Sheet::new(chain, d * Vector3::z(), e_m, e_p))).collect();
             (["θM", "θP"], sheets)
         }
-        Shape::Coupled(k) => (["θM", "θP"], vec![(None, Sheet::new(chain, JointAngles::zeros(), e_m, Vector3::new(0.0, 1.0, k)))]),
+        Shape::Coupled(k) => {
+            (["θM", "θP"], vec![(None, Sheet::new(chain, JointAngles::zeros(), e_m, Vector3::new(0.0, 1.0, k)))])
+        }
         Shape::Thumb => (["θM", "θIP"], vec![(None, Sheet::new(chain, JointAngles::zeros(), e_m, e_p))]),
     };
     let curves = sheets
@@ -358,12 +365,19 @@ fn distal_on_wall_pieces(chain: &Chain) -> Vec<Piece> {
         Shape::Free3 => flat
             .into_iter()
             .map(|phi| {
-                Piece::Sheet(Sheet::new(chain, phi * Vector3::z(), Vector3::new(1.0, 0.0, -1.0), Vector3::new(0.0, 1.0, -1.0)))
+                Piece::Sheet(Sheet::new(
+                    chain,
+                    phi * Vector3::z(),
+                    Vector3::new(1.0, 0.0, -1.0),
+                    Vector3::new(0.0, 1.0, -1.0),
+                ))
             })
             .collect(),
         Shape::Coupled(k) => flat
             .into_iter()
-            .filter_map(|phi| Segment::clip(phi * Vector3::x(), Vector3::new(-(1.0 + k), 1.0, k), &bx).map(Piece::Segment))
+            .filter_map(|phi| {
+                Segment::clip(phi * Vector3::x(), Vector3::new(-(1.0 + k), 1.0, k), &bx).map(Piece::Segment)
+            })
             .collect(),
         Shape::Thumb => Vec::new(),
     }
@@ -455,11 +469,9 @@ impl Piece {
                     Vec::new()
                 }
             }
-            Piece::Segment(seg) => seg
-                .wall_points(chain, p.y)
-                .into_iter()
-                .filter(|q| (chain.tip(q).x - p.x).abs() <= SAME_X)
-                .collect(),
+            Piece::Segment(seg) => {
+                seg.wall_points(chain, p.y).into_iter().filter(|q| (chain.tip(q).x - p.x).abs() <= SAME_X).collect()
+            }
             Piece::Sheet(sheet) => sheet.fiber(chain, bx, p),
             Piece::Solid => solid_fiber(chain, bx, p),
         }

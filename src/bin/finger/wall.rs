@@ -77,11 +77,8 @@ pub fn run(args: &WallArgs) -> Output {
     let mut text = wall_text(&chain, &analysis);
     if let Some(count) = args.contact_curves {
         let curves = contact_curves(&chain, h, count).map_err(|e| e.to_string())?;
-        let list: Vec<Value> = curves
-            .curves
-            .iter()
-            .map(|c| json!({"theta_d": c.distal, "polylines": c.polylines}))
-            .collect();
+        let list: Vec<Value> =
+            curves.curves.iter().map(|c| json!({"theta_d": c.distal, "polylines": c.polylines})).collect();
         out.insert("contact_curves".into(), json!({"axes": curves.axes, "curves": list}));
         let lines: usize = curves.curves.iter().map(|c| c.polylines.len()).sum();
         let vertices: usize = curves.curves.iter().flat_map(|c| &c.polylines).map(Vec::len).sum();
@@ -120,11 +117,8 @@ fn show(intervals: &[Interval]) -> String {
 /// "x = 5.2798 mm at θM = -60.00°, θP = …" for one interval end.
 fn show_end(chain: &Chain, end: &WallContact) -> String {
     let names = finger_ik::kinematics::angle_symbols(chain.joint_count());
-    let angles: Vec<String> = names
-        .iter()
-        .zip(end.q.iter())
-        .map(|(n, a)| format!("{n} = {a:+.4} rad ({:+.2}°)", a.to_degrees()))
-        .collect();
+    let angles: Vec<String> =
+        names.iter().zip(end.q.iter()).map(|(n, a)| format!("{n} = {a:+.4} rad ({:+.2}°)", a.to_degrees())).collect();
     format!("x = {:.4} mm at {}", end.x, angles.join(", "))
 }
 
@@ -150,9 +144,7 @@ fn wall_text(chain: &Chain, a: &WallAnalysis) -> String {
         c.proximal_horizontal_distal_vertical.iter().map(|x| format!("x = {x:.4} mm")).collect::<Vec<_>>().join(", ")
     };
     text += "report's cases under all limits:\n";
-    text += &format!(
-        "  (a) proximal horizontal (θM = 0 rad, 0°) and distal vertical (φ = -π/2 rad, -90°): {alpha}\n"
-    );
+    text += &format!("  (a) proximal horizontal (θM = 0 rad, 0°) and distal vertical (φ = -π/2 rad, -90°): {alpha}\n");
     text += &format!("  (b) distal vertical (φ = -1.570796 rad, -90°): {}\n", show(&c.distal_vertical));
     text += &format!("  (c) proximal horizontal (θM = 0 rad, 0°): {}\n", show(&c.proximal_horizontal));
     text
