@@ -469,9 +469,11 @@ impl Piece {
                     Vec::new()
                 }
             }
-            Piece::Segment(seg) => {
-                seg.wall_points(chain, p.y).into_iter().filter(|q| (chain.tip(q).x - p.x).abs() <= SAME_X).collect()
-            }
+            Piece::Segment(seg) => seg
+                .wall_points(chain, p.y)
+                .into_iter()
+                .filter(|q| bx.contains(q, LIMIT_SLACK) && (chain.tip(q).x - p.x).abs() <= SAME_X)
+                .collect(),
             Piece::Sheet(sheet) => sheet.fiber(chain, bx, p),
             Piece::Solid => solid_fiber(chain, bx, p),
         }
@@ -708,7 +710,8 @@ impl Sheet {
         out
     }
 
-    /// The curve of the sheet where the tip is on the wall, as polylines in (s, t).
+    /// The curve of the sheet where the tip is on the wall, as polylines in (s, t); s must be
+    /// θM (the sheet turns the whole finger about M).
     fn wall_polylines(&self, chain: &Chain, bx: &LimitBox, h: f64) -> Vec<Vec<[f64; 2]>> {
         let (t0, t1) = self.t_range(bx);
         let n = 400usize;
