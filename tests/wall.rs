@@ -436,6 +436,25 @@ fn contact_curves_lie_on_the_wall_inside_the_limits_and_cover_the_contacts() {
                 }
             }
             assert!(vertices > 100, "{name} h={h}: only {vertices} vertices");
+            // Free model: on each curve's θD, poses solved from random θP lie close to its polylines.
+            if chain.dof() == 3 {
+                let mut rng = SplitMix64::new(6);
+                let pip = chain.limits()[1];
+                for curve in &curves.curves {
+                    let d = curve.distal.expect("free curves carry θD");
+                    for _ in 0..100 {
+                        for q in solve_mcp(&chain, JointAngles::new(0.0, rng.uniform(pip.min, pip.max), d), h) {
+                            let dist = curve
+                                .polylines
+                                .iter()
+                                .flat_map(|l| l.windows(2))
+                                .map(|w| segment_distance([q.x, q.y], w[0], w[1]))
+                                .fold(f64::INFINITY, f64::min);
+                            assert!(dist < 2e-3, "{name} h={h} θD={d}: wall pose {q:?} is {dist} rad from the curve");
+                        }
+                    }
+                }
+            }
             // Two-variable models: every sampled wall pose lies close to a polyline.
             if chain.dof() == 2 {
                 let curve = &curves.curves[0];
@@ -610,6 +629,23 @@ fn interval_ends_come_with_poses_that_attain_them() {
                         assert!(pose.points.iter().all(|p| p.y >= h - 1e-9), "{name} h={h}: {end:?} penetrates");
                     }
                 }
+            }
+        }
+    }
+}
+
+/// Identity: the farthest contact is the straight finger swung down onto the wall, at
+/// x = √(L² − h²) with L the finger's total length (its θM = asin(h/L) is inside the limit).
+#[test]
+fn the_far_end_is_the_straight_finger_on_the_wall() {
+    for (name, chain) in all_chains() {
+        for h in [-5.0, -18.0, -40.0] {
+            let reach = chain.total_length();
+            let far = (reach * reach - h * h).sqrt();
+            for set in [touch_intervals(&chain, h), touch_intervals_without_penetration(&chain, h)] {
+                let set = set.expect("valid");
+                let last = set.last().map(|i| i[1]).unwrap_or(f64::NAN);
+                assert!((last - far).abs() < 1e-9, "{name} h={h}: far end {last} vs √(L² − h²) = {far}");
             }
         }
     }

@@ -715,6 +715,7 @@ impl Sheet {
     fn wall_polylines(&self, chain: &Chain, bx: &LimitBox, h: f64) -> Vec<Vec<[f64; 2]>> {
         let (t0, t1) = self.t_range(bx);
         let n = 400usize;
+        const FILL: usize = 32;
         let s_mid = 0.5 * (bx.lo[0] + bx.hi[0]);
         // Branch σ ∈ {0, 1} of θM at parameter t, if it exists and lies in the box.
         let branch = |t: f64, sigma: usize| -> Option<[f64; 2]> {
@@ -724,20 +725,43 @@ impl Sheet {
                 return None;
             }
             let v = (h - self.center.y) / rho;
-            if !(-1.0..=1.0).contains(&v) {
+            if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&v) {
                 return None;
             }
+            let v = v.clamp(-1.0, 1.0);
             let gamma = g.y.atan2(g.x);
             let s = if sigma == 0 { v.asin() - gamma } else { PI - v.asin() - gamma };
             let s = s - TAU * ((s - s_mid) / TAU).round();
-            bx.contains(&self.q(s, t), 0.0).then_some([s, t])
+            bx.contains(&self.q(s, t), 1e-12).then_some([s, t])
         };
+        // Besides even samples, every t where the curve turns (ρ(t) = |h − c_y|) or meets the MCP
+        // limits, so that short stretches between two samples are not lost.
+        let mut ts: Vec<f64> = (0..=n).map(|i| t0 + (t1 - t0) * i as f64 / n as f64).collect();
+        let rate = rate_of(&self.b);
+        let slope = rate * chain.total_length();
+        let level = (h - self.center.y).abs();
+        ts.extend(roots(&|t| self.radius(chain, t) - level, t0, t1, rate, slope));
+        for bound in [bx.lo[0], bx.hi[0]] {
+            ts.extend(roots(&|t| chain.tip(&self.q(bound, t)).y - h, t0, t1, rate, slope));
+        }
+        // The limits of joints that move with t alone (coupled: θD = k·θP) are fixed values of t.
+        for j in 0..3 {
+            if self.a[j].abs() < 1e-15 && self.b[j].abs() > 1e-15 {
+                for bound in [bx.lo[j], bx.hi[j]] {
+                    let t = (bound - self.q0[j]) / self.b[j];
+                    if (t0..=t1).contains(&t) {
+                        ts.push(t);
+                    }
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        ts.dedup_by(|b, a| (*b - *a).abs() < 1e-13);
         let mut lines = Vec::new();
         for sigma in 0..2 {
             let mut line: Vec<[f64; 2]> = Vec::new();
             let mut prev: Option<(f64, bool)> = None;
-            for i in 0..=n {
-                let t = t0 + (t1 - t0) * i as f64 / n as f64;
+            for &t in &ts {
                 let here = branch(t, sigma);
                 if let Some((tp, was_in)) = prev
                     && was_in != here.is_some()
@@ -748,16 +772,24 @@ impl Sheet {
                         let mid = 0.5 * (inside + outside);
                         if branch(mid, sigma).is_some() { inside = mid } else { outside = mid }
                     }
-                    let end = branch(inside, sigma);
+                    // Near a turning point θM moves like √(t − t*), so the last step is filled
+                    // with points crowding quadratically towards the end.
+                    let last_inside = if was_in { tp } else { t };
+                    let fill = |k: usize| {
+                        let u = 1.0 - k as f64 / FILL as f64;
+                        branch(inside - (inside - last_inside) * u * u, sigma)
+                    };
                     if was_in {
-                        line.extend(end);
+                        line.extend((1..FILL).filter_map(fill));
+                        line.extend(branch(inside, sigma));
                         if line.len() >= 2 {
                             lines.push(std::mem::take(&mut line));
                         }
                         line.clear();
                     } else {
                         line.clear();
-                        line.extend(end);
+                        line.extend(branch(inside, sigma));
+                        line.extend((1..FILL).rev().filter_map(fill));
                     }
                 }
                 line.extend(here);
