@@ -109,11 +109,17 @@ impl Printed {
     /// [`Verdict::Right`] if `exact` rounds to the printed value, [`Verdict::RightUpToRounding`]
     /// if it is within [`ROUNDING_TOLERANCE`], otherwise `None`.
     pub fn matches(&self, exact: f64) -> Option<Verdict> {
+        self.matches_within(exact, ROUNDING_TOLERANCE)
+    }
+
+    /// Like [`matches`](Self::matches) with another rounding tolerance, for quantities that are
+    /// not lengths in mm (angles, areas, shares).
+    pub fn matches_within(&self, exact: f64, tolerance: f64) -> Option<Verdict> {
         let half_unit = 0.5 * 10f64.powi(-(self.decimals as i32));
         let diff = (self.value - exact).abs();
         if diff <= half_unit + 1e-9 {
             Some(Verdict::Right)
-        } else if diff <= ROUNDING_TOLERANCE.max(half_unit) {
+        } else if diff <= tolerance.max(half_unit) {
             Some(Verdict::RightUpToRounding)
         } else {
             None
