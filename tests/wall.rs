@@ -486,10 +486,22 @@ fn changed_limits_change_the_touch_set_consistently() {
     spec.limits[1] = JointLimit { min: -PI / 6.0, max: 0.0 };
     let stiff = spec.build().expect("valid");
     let coupled = Chain::finger(Finger::Middle, Model::Coupled { ratio: 1.0 }).expect("valid");
-    for (name, chain) in [("stiff PIP", stiff), ("middle k=1", coupled)] {
+    // Every joint free to turn all the way round (the angles wrap).
+    let mut spec = ChainSpec::finger(Finger::Ring, Model::Free);
+    spec.limits = vec![JointLimit { min: -PI, max: PI }; 3];
+    let loose = spec.build().expect("valid");
+    for (name, chain) in [("stiff PIP", stiff), ("middle k=1", coupled), ("ring, full turns", loose)] {
         for h in [-18.0, -30.0] {
-            let xs: Vec<f64> = wall_samples(&chain, h, 60_000, 5).iter().map(|q| chain.tip(q).x).collect();
+            let samples = wall_samples(&chain, h, 60_000, 5);
+            let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
             check_against_samples(&format!("{name} h={h}"), &touch_intervals(&chain, h).expect("valid"), &xs);
+            let clean: Vec<f64> = samples
+                .iter()
+                .filter(|q| chain.pose(q).points.iter().rev().skip(1).all(|p| p.y >= h))
+                .map(|q| chain.tip(q).x)
+                .collect();
+            let computed = touch_intervals_without_penetration(&chain, h).expect("valid");
+            check_against_samples(&format!("{name} h={h} no penetration"), &computed, &clean);
         }
     }
 }
