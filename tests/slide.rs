@@ -321,7 +321,7 @@ fn invalid_input_is_a_typed_error() {
     ));
     assert!(matches!(
         slide_waypoints(&chain, &start, &targets, f64::INFINITY, &ReportOptions::default()),
-        Err(InputError::WallNotFinite { .. })
+        Err(InputError::WallHeight { .. })
     ));
     assert!(matches!(
         slide_waypoints(&chain, &Variables::new(f64::NAN, 0.0, 0.0), &targets, WALL, &ReportOptions::default()),

@@ -134,11 +134,6 @@ pub enum InputError {
         /// The most steps allowed.
         max: usize,
     },
-    /// The wall height is NaN or infinite.
-    WallNotFinite {
-        /// The rejected value in mm.
-        value: f64,
-    },
     /// A point that must lie on the wall line y = h does not.
     OffWall {
         /// What the point is, e.g. "target 3" or "start tip".
@@ -151,6 +146,16 @@ pub enum InputError {
         wall_y: f64,
         /// How far off the wall a point may be (mm).
         tolerance: f64,
+    },
+    /// The wall height h of the wall line y = h is NaN or infinite.
+    WallHeight {
+        /// The rejected value in mm.
+        value: f64,
+    },
+    /// Too few curves were asked for to draw the free model's wall-contact surface.
+    ContactCurveCount {
+        /// The rejected count.
+        value: usize,
     },
 }
 
@@ -245,14 +250,20 @@ impl fmt::Display for InputError {
                 "path: {steps:.0} steps of this length are needed, at most {max} are rendered (use a longer step)"
             ),
             Self::NoTargets => write!(f, "targets: the path needs at least one target (e.g. \"13,-18 14,-18\")"),
-            Self::WallNotFinite { value } => write!(
-                f,
-                "wall height {value} mm: it must be a finite number of millimetres (the report's wall is y = -18)"
-            ),
             Self::OffWall { what, x, y, wall_y, tolerance } => write!(
                 f,
                 "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance:e} mm \
                  (sliding along the wall starts and ends on it)"
+            ),
+            Self::WallHeight { value } => write!(
+                f,
+                "wall height {value} mm: the wall line y = h needs a finite height in mm \
+                 (the report's object is y ≤ -18)"
+            ),
+            Self::ContactCurveCount { value } => write!(
+                f,
+                "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
+                 curves at fixed θD, so at least 1 is needed (e.g. 9)"
             ),
         }
     }

@@ -165,7 +165,7 @@ fn departure_point(distance: f64, step: usize, iterate: usize, tip: Point2<f64>)
 }
 
 fn check_wall(wall_y: f64) -> Result<(), InputError> {
-    if wall_y.is_finite() { Ok(()) } else { Err(InputError::WallNotFinite { value: wall_y }) }
+    if wall_y.is_finite() { Ok(()) } else { Err(InputError::WallHeight { value: wall_y }) }
 }
 
 /// Options of true sliding.

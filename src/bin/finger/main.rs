@@ -12,12 +12,16 @@ mod fk;
 mod ik;
 #[cfg(not(target_arch = "wasm32"))]
 mod slide;
+#[cfg(not(target_arch = "wasm32"))]
+mod wall;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
+    use std::io::Write;
+
     use clap::{Parser, Subcommand};
     use serde_json::json;
 
@@ -36,6 +40,8 @@ fn main() -> std::process::ExitCode {
         Ik(ik::IkArgs),
         /// The fingertip along a wall: the report's waypoints (with their departure) or true sliding.
         Slide(slide::SlideArgs),
+        /// Fingertip on the wall y = h: touch intervals, the report's cases and claims.
+        Wall(wall::WallArgs),
     }
 
     let cli = Cli::parse();
@@ -43,19 +49,18 @@ fn main() -> std::process::ExitCode {
         Command::Fk(a) => (a.chain.json, fk::run(a)),
         Command::Ik(a) => (a.chain.json, ik::run(a)),
         Command::Slide(a) => (a.chain.json, slide::run(a)),
+        Command::Wall(a) => (a.chain.json, wall::run(a)),
     };
     match result {
         Ok((value, text)) => {
-            if json_wanted {
-                println!("{value}");
-            } else {
-                println!("{text}");
-            }
+            // A closed pipe (`finger wall | head`) is not an error worth a panic: ignore it.
+            let out = if json_wanted { value.to_string() } else { text };
+            let _ = writeln!(std::io::stdout(), "{out}");
             std::process::ExitCode::SUCCESS
         }
         Err(message) => {
             if json_wanted {
-                println!("{}", json!({ "error": message }));
+                let _ = writeln!(std::io::stdout(), "{}", json!({ "error": message }));
             }
             eprintln!("error: {message}");
             std::process::ExitCode::from(2)
