@@ -5,20 +5,12 @@
 //! never applied half-way: the state keeps its last good values and carries a [`Notice`] that
 //! names the input, the rule and a hint.
 
-use std::f64::consts::PI;
-
 use nalgebra::Point2;
 
 use crate::kinematics::{
     Chain, ChainSpec, Finger, InputError, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
-    REPORT_TOLERANCE, ReportOptions, Solution, Variables, joint_names,
+    REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Variables, joint_names,
 };
-
-/// The report's wall: the object O = {y ≤ −18 mm}.
-pub const REPORT_WALL_Y: f64 = -18.0;
-
-/// The report's initial guess for its IK runs: θM = −π/6, θP = 0 (θD = 0).
-pub const REPORT_START: [f64; 3] = [-PI / 6.0, 0.0, 0.0];
 
 /// Which joint model the user chose (the ratio is kept separately so it survives a switch).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

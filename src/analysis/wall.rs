@@ -48,8 +48,7 @@ use crate::kinematics::{Chain, InputError, JointAngles, Model, Variables};
 /// A closed interval [a, b] of the wall line, in mm (a = b for a single touching point).
 pub type Interval = [f64; 2];
 
-/// The report's wall: y = −18 mm.
-pub const REPORT_WALL_Y: f64 = -18.0;
+pub use crate::kinematics::REPORT_WALL_Y;
 
 /// Roots are refined until their bracket is this narrow (rad).
 const PARAM_TOL: f64 = 1e-14;

@@ -35,10 +35,10 @@ pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use error::InputError;
 pub use rng::SplitMix64;
 pub use slide::{
-    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, REPORT_WALL_Y, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
+    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
     WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
 };
 pub use fk::Pose;
 pub use solver::{
-    Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,
+    Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Status, pseudo_inverse,
 };

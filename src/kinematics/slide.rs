@@ -29,10 +29,8 @@ use nalgebra::Point2;
 use super::chain::{Chain, JointAngles, Model, Variables};
 use super::closed_form::{ExactPose, Unreachable, joint_jump};
 use super::error::InputError;
-use super::solver::{ReportOptions, Solution};
+use super::solver::{REPORT_WALL_Y, ReportOptions, Solution};
 
-/// The report's wall: the object O is y ≤ −18 mm.
-pub const REPORT_WALL_Y: f64 = -18.0;
 /// A start tip this close to the wall (mm) counts as on it (the report's tolerance).
 pub const START_ON_WALL: f64 = 0.01;
 /// A target this close to the wall (mm) counts as on it.

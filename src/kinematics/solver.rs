@@ -12,6 +12,10 @@ use super::error::InputError;
 pub const REPORT_TOLERANCE: f64 = 0.01;
 /// The report's iteration cap: 10 000.
 pub const REPORT_MAX_ITERATIONS: u64 = 10_000;
+/// The report's initial guess for its IK runs: θM = −π/6, θP = 0 (θD = 0).
+pub const REPORT_START: [f64; 3] = [-std::f64::consts::PI / 6.0, 0.0, 0.0];
+/// The report's wall: the object O = {y ≤ −18 mm}, whose edge is the line y = −18.
+pub const REPORT_WALL_Y: f64 = -18.0;
 
 /// Options of the report's solver.
 #[derive(Debug, Clone, Copy, PartialEq)]

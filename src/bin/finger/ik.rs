@@ -47,7 +47,7 @@ pub fn run(args: &IkArgs) -> Output {
     let chain = args.chain.build()?;
     let start = match &args.start {
         Some(Angles(values)) => chain.variables_from(values, "--start").map_err(|e| e.to_string())?,
-        None => Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0),
+        None => Variables::from(finger_ik::kinematics::REPORT_START),
     };
     let target = Point2::new(args.target[0], args.target[1]);
     if let SolverArg::Closed = args.solver {
