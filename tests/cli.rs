@@ -123,3 +123,19 @@ fn every_subcommand_has_help() {
         assert!(text.contains("--finger") && text.contains("--json"), "{text}");
     }
 }
+
+#[test]
+fn report_lists_every_claim_with_a_verdict_and_every_finger() {
+    let v = json(&["report", "--json"]);
+    let claims = v["claims"].as_array().expect("claims");
+    assert!(claims.len() >= 10, "{} claims", claims.len());
+    let verdicts = ["right", "right_up_to_rounding", "wrong", "right_only_under_fewer_limits"];
+    for c in claims {
+        assert!(verdicts.contains(&c["verdict"].as_str().unwrap_or("")), "{c}");
+        for key in ["id", "statement", "report", "exact", "reason"] {
+            assert!(c[key].as_str().is_some_and(|s| !s.is_empty()), "{key} in {c}");
+        }
+    }
+    // Four fingers in both models, the thumb in the free one.
+    assert_eq!(v["fingers"].as_array().map(Vec::len), Some(9));
+}

@@ -4,4 +4,5 @@
 //! Pure, like the kinematics core: no DOM, no clock, no IO, no randomness from the OS.
 
 pub mod claims;
+pub mod report;
 pub mod wall;

@@ -119,3 +119,15 @@ pub fn joints(chain: &Chain, q: &nalgebra::Vector3<f64>) -> Value {
     json!(q.as_slice()[..chain.joint_count()])
 }
 
+
+/// A checked report claim as JSON: id, statement, the report's value, the exact one, verdict, reason.
+pub fn claim_json(c: &finger_ik::analysis::claims::Claim) -> Value {
+    json!({
+        "id": c.id,
+        "statement": c.statement,
+        "report": c.report,
+        "exact": c.exact,
+        "verdict": c.verdict.name(),
+        "reason": c.reason,
+    })
+}

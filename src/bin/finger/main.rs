@@ -11,6 +11,8 @@ mod fk;
 #[cfg(not(target_arch = "wasm32"))]
 mod ik;
 #[cfg(not(target_arch = "wasm32"))]
+mod report;
+#[cfg(not(target_arch = "wasm32"))]
 mod slide;
 #[cfg(not(target_arch = "wasm32"))]
 mod wall;
@@ -38,6 +40,8 @@ fn main() -> std::process::ExitCode {
         Fk(fk::FkArgs),
         /// Inverse kinematics: joint angles that put the tip on a target.
         Ik(ik::IkArgs),
+        /// Every numeric claim of the report next to the exact value and a verdict.
+        Report(report::ReportArgs),
         /// The fingertip along a wall: the report's waypoints (with their departure) or true sliding.
         Slide(slide::SlideArgs),
         /// Fingertip on the wall y = h: touch intervals, the report's cases and claims.
@@ -48,6 +52,7 @@ fn main() -> std::process::ExitCode {
     let (json_wanted, result) = match &cli.command {
         Command::Fk(a) => (a.chain.json, fk::run(a)),
         Command::Ik(a) => (a.chain.json, ik::run(a)),
+        Command::Report(a) => (a.json, report::run(a)),
         Command::Slide(a) => (a.chain.json, slide::run(a)),
         Command::Wall(a) => (a.chain.json, wall::run(a)),
     };

@@ -2,14 +2,14 @@
 //! the report's claims about them checked against the exact values.
 
 use clap::Args;
-use finger_ik::analysis::claims::{Claim, wall_claims};
+use finger_ik::analysis::claims::wall_claims;
 use finger_ik::analysis::wall::{
     Interval, REPORT_WALL_Y, TouchInterval, WallAnalysis, WallContact, analyse_wall, contact_curves,
 };
 use finger_ik::kinematics::Chain;
 use serde_json::{Value, json};
 
-use crate::common::{ChainArgs, Output, joints, number};
+use crate::common::{ChainArgs, Output, claim_json, joints, number};
 
 #[derive(Args)]
 pub struct WallArgs {
@@ -26,17 +26,6 @@ pub struct WallArgs {
 
 fn intervals_json(intervals: &[Interval]) -> Value {
     json!(intervals)
-}
-
-fn claim_json(c: &Claim) -> Value {
-    json!({
-        "id": c.id,
-        "statement": c.statement,
-        "report": c.report,
-        "exact": c.exact,
-        "verdict": c.verdict.name(),
-        "reason": c.reason,
-    })
 }
 
 pub fn run(args: &WallArgs) -> Output {

@@ -1,0 +1,49 @@
+//! `finger report`'s claims: verdicts that follow from independent computations here.
+
+use std::collections::HashSet;
+
+use finger_ik::analysis::claims::Verdict;
+use finger_ik::analysis::report::{all_claims, fk_claims, ik_claims};
+use finger_ik::kinematics::{Chain, Finger, JointAngles, Model};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_reports_expanded_rotation_is_wrong_and_its_tip_right() {
+    // Independently: the rotation of a planar chain is by the sum of its angles.
+    let free = Chain::finger(Finger::Index, Model::Free).expect("catalogue");
+    let q = JointAngles::new(0.3, -0.8, -0.6);
+    let t = free.chain_transform(&q);
+    assert!((t[(0, 0)] - (q.x + q.y + q.z).cos()).abs() < 1e-12);
+    let claims = fk_claims();
+    let verdict = |id: &str| claims.iter().find(|c| c.id == id).map(|c| c.verdict);
+    assert_eq!(verdict("fk.transform_rotation"), Some(Verdict::Wrong));
+    assert_eq!(verdict("fk.transform_tip"), Some(Verdict::Right));
+    // 78·cos(π/6) = 67.5500…: the report's 67.54 is a truncation, within its tolerance.
+    assert_eq!(verdict("fk.start_tip"), Some(Verdict::RightUpToRounding));
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_reports_ik_runs_are_reproduced() {
+    let claims = ik_claims().expect("valid");
+    assert_eq!(claims.len(), 3);
+    for c in &claims {
+        assert_eq!(c.verdict, Verdict::Right, "{}: {}", c.id, c.exact);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn every_claim_is_complete_and_named_once() {
+    let claims = all_claims().expect("valid");
+    let ids: HashSet<&str> = claims.iter().map(|c| c.id).collect();
+    assert_eq!(ids.len(), claims.len(), "claim ids are unique");
+    for c in &claims {
+        for text in [&c.statement, &c.report, &c.exact, &c.reason] {
+            assert!(!text.is_empty() && !text.contains("NaN") && !text.contains("inf"), "{}: {text:?}", c.id);
+        }
+    }
+    // At least one claim of each verdict the report earns: it is right, rounded, wrong, and
+    // right only when limits are dropped.
+    for v in [Verdict::Right, Verdict::RightUpToRounding, Verdict::Wrong, Verdict::RightOnlyUnderFewerLimits] {
+        assert!(claims.iter().any(|c| c.verdict == v), "no claim judged {}", v.name());
+    }
+}
