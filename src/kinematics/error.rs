@@ -101,6 +101,20 @@ pub enum InputError {
         /// The rejected value.
         value: u64,
     },
+    /// A solver option is outside its allowed range.
+    SolverOption {
+        /// The option's name, e.g. "initial_damping".
+        option: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The rule it broke, with the default as a hint.
+        rule: &'static str,
+    },
+    /// A batch of targets could not be read.
+    TargetList {
+        /// What is wrong, e.g. "entry 3 is not a pair [x, y]".
+        problem: String,
+    },
 }
 
 impl fmt::Display for InputError {
@@ -166,6 +180,11 @@ impl fmt::Display for InputError {
             Self::MaxIterations { value } => write!(
                 f,
                 "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
+            ),
+            Self::SolverOption { option, value, rule } => write!(f, "solver option {option} = {value}: {rule}"),
+            Self::TargetList { problem } => write!(
+                f,
+                "target list: {problem} (give a JSON array of [x, y] pairs in mm, e.g. [[12,-18],[30,-20]])"
             ),
         }
     }

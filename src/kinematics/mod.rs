@@ -15,20 +15,30 @@
 //! | T₀³ | [`Chain::chain_transform`] |
 //! | J(θM, θP) | [`Chain::jacobian`] |
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
+//! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
+//! | "why not found" | [`Diagnosis`] |
 
 mod chain;
+mod diagnosis;
+mod dls;
 mod error;
 mod fk;
 mod jacobian;
+mod reach;
 mod rng;
 mod solver;
+mod weakness;
 
 pub use chain::{
     Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols,
     joint_names, link_names,
 };
+pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
+pub use dls::DlsOptions;
 pub use error::InputError;
+pub use reach::RadialReach;
 pub use rng::SplitMix64;
+pub use weakness::{REPORT_START, WeaknessTally, random_reachable_target, report_weakness};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Status, pseudo_inverse,

@@ -6,6 +6,7 @@
 use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
 
 use super::chain::{Chain, JointAngles, Variables};
+use super::diagnosis::Diagnosis;
 use super::error::InputError;
 
 /// The report's convergence tolerance: 0.01 mm.
@@ -49,14 +50,19 @@ pub enum Status {
     Converged,
     /// The iteration cap was reached first (the report's "solution not found").
     IterationLimit,
+    /// The robust solver's verdict (never the report's): every start settled with the tip
+    /// farther than the tolerance, so the target is out of reach and the tip is the nearest
+    /// reachable point found.
+    OutOfReach,
 }
 
 impl Status {
-    /// The machine-readable name used in JSON: "converged", "iteration_limit".
+    /// The machine-readable name used in JSON: "converged", "iteration_limit", "out_of_reach".
     pub fn name(self) -> &'static str {
         match self {
             Self::Converged => "converged",
             Self::IterationLimit => "iteration_limit",
+            Self::OutOfReach => "out_of_reach",
         }
     }
 }
@@ -96,6 +102,8 @@ pub struct Solution {
     pub trace: Vec<Iterate>,
     /// The trace entry that all remaining passes repeat exactly, if the loop reached a fixed point.
     pub repeats_from: Option<usize>,
+    /// Why the tip did not reach the target; `None` when converged.
+    pub diagnosis: Option<Diagnosis>,
 }
 
 /// The Moore–Penrose pseudo-inverse J⁺ by nalgebra's SVD, with NumPy's default cut-off
@@ -106,7 +114,7 @@ pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
     svd.pseudo_inverse(cutoff).unwrap_or_else(|_| Matrix3x2::zeros())
 }
 
-fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
+pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
     if target.x.is_finite() && target.y.is_finite() {
         Ok(())
     } else {
@@ -158,23 +166,38 @@ impl Chain {
                 // This pass is the previous one again, so every later pass is too:
                 // the loop can only end at the iteration cap, with this very pose.
                 let last = *previous;
-                return Ok(self.finish(Status::IterationLimit, options.max_iterations, last, trace, true));
+                return Ok(self.finish(Status::IterationLimit, options.max_iterations, last, trace, true, target));
             }
             let now = self.iterate(u, target);
             trace.push(now);
             if iteration + 1 >= options.max_iterations {
-                return Ok(self.finish(Status::IterationLimit, options.max_iterations, now, trace, false));
+                return Ok(self.finish(Status::IterationLimit, options.max_iterations, now, trace, false, target));
             }
             if now.error.norm() < options.tolerance {
-                return Ok(self.finish(Status::Converged, iteration, now, trace, false));
+                return Ok(self.finish(Status::Converged, iteration, now, trace, false, target));
             }
             u += pseudo_inverse(&self.jacobian(&u)) * now.error;
             iteration += 1;
         }
     }
 
-    fn finish(&self, status: Status, iterations: u64, last: Iterate, trace: Vec<Iterate>, repeats: bool) -> Solution {
+    fn finish(
+        &self,
+        status: Status,
+        iterations: u64,
+        last: Iterate,
+        trace: Vec<Iterate>,
+        repeats: bool,
+        target: Point2<f64>,
+    ) -> Solution {
         let repeats_from = repeats.then(|| trace.len() - 1);
+        let diagnosis = (status != Status::Converged).then(|| {
+            let last_step = match (repeats, trace.len().checked_sub(2).and_then(|i| trace.get(i))) {
+                (false, Some(before)) => (last.variables - before.variables).norm(),
+                _ => 0.0,
+            };
+            self.diagnose_report(&last.variables, target, last_step)
+        });
         Solution {
             status,
             iterations,
@@ -184,6 +207,7 @@ impl Chain {
             residual: last.error.norm(),
             trace,
             repeats_from,
+            diagnosis,
         }
     }
 }

@@ -93,6 +93,7 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
     let verdict = match s.status {
         finger_ik::kinematics::Status::Converged => format!("converged after {} iterations", s.iterations),
         finger_ik::kinematics::Status::IterationLimit => format!("not found after {} iterations", s.iterations),
+        finger_ik::kinematics::Status::OutOfReach => format!("out of reach (nearest point after {} iterations)", s.iterations),
     };
     text + &format!(
         "{verdict}: q = {:?} rad, tip = ({:.8}, {:.8}) mm, residual {:.6} mm",

@@ -1,0 +1,223 @@
+//! Honest failure: when a solver does not reach its target, a [`Diagnosis`] says why, in
+//! types and in words.
+//!
+//! The reasons a student meets: the target is farther from M than any pose reaches
+//! (outside r_max), closer than any pose reaches (inside r_min, the inner hole the joint
+//! limits leave), beside the limit boundary so that some joints end pressed against their
+//! limits, or the solver sits at a singular pose held there by a joint limit: the report's
+//! weakness, where θP = 0 is both the PIP limit and the straight-finger singularity.
+
+use std::fmt;
+
+use nalgebra::{Matrix2x3, Point2};
+
+use super::chain::{Chain, Variables, joint_names};
+use super::error::deg;
+
+/// Which end of its range a joint is held at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LimitSide {
+    /// The lower bound (the most flexed for the report's limits).
+    Lower,
+    /// The upper bound.
+    Upper,
+}
+
+impl LimitSide {
+    /// "lower" or "upper".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Lower => "lower",
+            Self::Upper => "upper",
+        }
+    }
+}
+
+/// A joint pressed against one of its limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeldJoint {
+    /// The joint's name, e.g. "PIP".
+    pub joint: &'static str,
+    /// Which limit holds it.
+    pub side: LimitSide,
+    /// The joint's angle there (rad), equal to that limit.
+    pub angle: f64,
+}
+
+impl fmt::Display for HeldJoint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} at its {} limit {}", self.joint, self.side.name(), deg(self.angle))
+    }
+}
+
+/// Why a solve did not bring the tip onto the target.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Diagnosis {
+    /// The target is farther from M than any pose inside the limits reaches.
+    OutsideReach {
+        /// The target's distance from M (mm).
+        distance: f64,
+        /// The farthest the tip gets from M (mm); the straight finger's length when straight is allowed.
+        r_max: f64,
+    },
+    /// The target is closer to M than any pose inside the limits reaches (the inner hole).
+    InsideInnerLimit {
+        /// The target's distance from M (mm).
+        distance: f64,
+        /// The nearest the tip gets to M (mm).
+        r_min: f64,
+    },
+    /// The run ended with these joints pressed against their limits, the step pushing them
+    /// further out, so the tip cannot come closer.
+    HeldAtLimit {
+        /// The joints at a limit, palm first.
+        joints: Vec<HeldJoint>,
+    },
+    /// The run ended at a singular pose (the Jacobian has lost rank: every phalanx in line,
+    /// the straight finger) that a joint limit holds it in; the step can only push that joint
+    /// outward and the clamp puts it back, so the solver is stuck there.
+    StuckSingular {
+        /// The joint whose limit is the singularity (PIP at 0 for the report's limits).
+        joint: HeldJoint,
+    },
+    /// The nearest reachable point lies on a fold of the workspace: a singular pose strictly
+    /// inside the limits, where the reachable set ends without any joint at a limit.
+    SingularFold,
+    /// The iteration cap came while the steps were still moving the pose.
+    NotSettled {
+        /// The length of the last step in joint space (rad).
+        last_step: f64,
+    },
+}
+
+impl Diagnosis {
+    /// The machine-readable name used in JSON, e.g. "stuck_singular".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::OutsideReach { .. } => "outside_reach",
+            Self::InsideInnerLimit { .. } => "inside_inner_limit",
+            Self::HeldAtLimit { .. } => "held_at_limit",
+            Self::StuckSingular { .. } => "stuck_singular",
+            Self::SingularFold => "singular_fold",
+            Self::NotSettled { .. } => "not_settled",
+        }
+    }
+
+    /// The explanation in words (the same as `to_string()`).
+    pub fn message(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl fmt::Display for Diagnosis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::OutsideReach { distance, r_max } => write!(
+                f,
+                "target {distance:.1} mm from M, beyond the finger's reach r_max = {r_max:.1} mm \
+                 (no pose inside the joint limits gets that far)"
+            ),
+            Self::InsideInnerLimit { distance, r_min } => write!(
+                f,
+                "target {distance:.1} mm from M, closer than any pose reaches: the joint limits keep \
+                 the tip at least r_min = {r_min:.1} mm from M"
+            ),
+            Self::HeldAtLimit { joints } => {
+                write!(f, "held at a joint limit: ")?;
+                for (i, j) in joints.iter().enumerate() {
+                    if i > 0 {
+                        write!(f, ", ")?;
+                    }
+                    write!(f, "{j}")?;
+                }
+                write!(f, "; the step pushes them further out, so the tip gets no closer")
+            }
+            Self::StuckSingular { joint } => write!(
+                f,
+                "stuck: singular pose held at a joint limit ({joint}): the phalanges are in line, \
+                 the Jacobian has lost rank, the step can only push {} outward and the clamp puts it back",
+                joint.joint
+            ),
+            Self::SingularFold => write!(
+                f,
+                "the nearest reachable point is on a fold of the workspace: a singular pose inside \
+                 the limits, beyond which no pose reaches"
+            ),
+            Self::NotSettled { last_step } => write!(
+                f,
+                "not settled: the iteration cap came while the pose was still moving (last step {last_step:.2e} rad)"
+            ),
+        }
+    }
+}
+
+/// Below this ratio σ_min/σ_max of the Jacobian a pose counts as singular.
+pub(crate) const SINGULAR_RATIO: f64 = 1e-7;
+
+/// σ_min/σ_max of a 2×n Jacobian, from the eigenvalues of J·Jᵀ (2×2, closed form).
+pub(crate) fn singular_ratio(jac: &Matrix2x3<f64>) -> f64 {
+    let jjt = jac * jac.transpose();
+    let (a, b, c) = (jjt[(0, 0)], jjt[(0, 1)], jjt[(1, 1)]);
+    let mean = 0.5 * (a + c);
+    let spread = (0.25 * (a - c) * (a - c) + b * b).sqrt();
+    let (large, small) = (mean + spread, (mean - spread).max(0.0));
+    if large <= 0.0 { 0.0 } else { (small / large).sqrt() }
+}
+
+impl Chain {
+    /// The variables of `u` that sit on a limit (within `slack` rad), named by the joint whose
+    /// limit it is (in the coupled model θP's range may come from the DIP limit through k).
+    pub fn held_joints(&self, u: &Variables, slack: f64) -> Vec<HeldJoint> {
+        let names = joint_names(self.joint_count());
+        let joint_limits = self.limits();
+        let mut held = Vec::new();
+        for (i, limit) in self.variable_limits().iter().enumerate() {
+            let side = if u[i] <= limit.min + slack {
+                LimitSide::Lower
+            } else if u[i] >= limit.max - slack {
+                LimitSide::Upper
+            } else {
+                continue;
+            };
+            let bound = if side == LimitSide::Lower { limit.min } else { limit.max };
+            let own = joint_limits.get(i).is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
+            let (joint, angle) = match (own, self.joint_angles(u).get(2)) {
+                (false, Some(&dip)) => ("DIP", dip),
+                _ => (names.get(i).copied().unwrap_or("?"), u[i]),
+            };
+            held.push(HeldJoint { joint, side, angle });
+        }
+        held
+    }
+
+    /// Whether the Jacobian at `u` has (numerically) lost rank: a singular pose.
+    pub fn is_singular(&self, u: &Variables) -> bool {
+        singular_ratio(&self.jacobian(u)) < SINGULAR_RATIO
+    }
+
+    /// Why the report's solver stopped short at `u` (the last pass) for `target`.
+    ///
+    /// Outside r_max first (no pose could do better); then the mechanism that holds the run:
+    /// a singular pose held by a limit, joints held at limits; then inside r_min; else the
+    /// run had not settled.
+    pub(crate) fn diagnose_report(&self, u: &Variables, target: Point2<f64>, last_step: f64) -> Diagnosis {
+        let reach = self.radial_reach();
+        let distance = target.coords.norm();
+        if distance > reach.r_max {
+            return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
+        }
+        let held = self.held_joints(u, 0.0);
+        if self.is_singular(u)
+            && let Some(joint) = held.iter().rev().find(|h| h.joint != "MCP").or(held.first())
+        {
+            return Diagnosis::StuckSingular { joint: *joint };
+        }
+        if !held.is_empty() {
+            return Diagnosis::HeldAtLimit { joints: held };
+        }
+        if distance < reach.r_min {
+            return Diagnosis::InsideInnerLimit { distance, r_min: reach.r_min };
+        }
+        Diagnosis::NotSettled { last_step }
+    }
+}

@@ -1,0 +1,382 @@
+//! A robust inverse-kinematics solver: damped least squares (Levenberg–Marquardt) with the
+//! joint limits inside the step, adaptive damping and deterministic restarts.
+//!
+//! Each step minimises |target − tip(u + δ)|² to first order plus a damping term λ|δ|²:
+//! (JᵀJ + λI)·δ = Jᵀe. The damping keeps the step short where the Jacobian loses rank (the
+//! straight finger), which is exactly where the report's plain Newton step fails.
+//!
+//! Joint limits: a variable that sits on a limit while the step would push it further out is
+//! fixed there (it joins the *active set*) and the step is solved again for the free ones; a
+//! free variable that would overshoot is put on its limit (projection). So a joint at a limit
+//! stays free to move back inside, unlike the report's clamp, which re-applies every pass.
+//!
+//! Damping follows Nielsen (1999): the gain ratio ρ = actual / predicted decrease of the
+//! squared error decides; a good step (ρ > 0) is taken and λ shrinks by max(1/3, 1 − (2ρ − 1)³),
+//! a bad one is refused and λ grows by a factor that doubles each refusal.
+//!
+//! A run that stops improving (tiny step, λ overflow, or its per-start cap) ends; the solver
+//! then restarts from the next pose of a fixed list (the centre of the limit box, then poses
+//! drawn by a seeded [`SplitMix64`]), so the same input always gives the same answer. If no
+//! start reaches the target within the tolerance, the best end pose is the nearest reachable
+//! point found, and a [`Diagnosis`] says why the target is out of reach.
+//!
+//! The inner loop works on fixed-size nalgebra types and allocates nothing (the trace is
+//! recorded only when asked).
+
+use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
+
+use super::chain::{Chain, Model, Variables};
+use super::diagnosis::{Diagnosis, singular_ratio, SINGULAR_RATIO};
+use super::error::InputError;
+use super::rng::SplitMix64;
+use super::solver::{Iterate, Solution, Status, validate_target};
+
+/// Options of [`Chain::solve_dls`]. Every field has a default (see [`Default`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DlsOptions {
+    /// Converged when the tip is closer than this to the target (mm). Default 0.01 mm, as the
+    /// report. Smaller asks for more precision and costs about one more step per factor 100.
+    pub tolerance: f64,
+    /// Total step budget over all starts. Default 10 000. When it runs out first the status is
+    /// [`Status::IterationLimit`]; a huge value never hangs, since every start also ends on
+    /// stagnation or at [`max_iterations_per_start`](Self::max_iterations_per_start).
+    pub max_iterations: u64,
+    /// Steps one start may take before the solver restarts from the next. Default 100; fewer
+    /// restarts sooner (faster on unreachable targets, less precise nearest points on folds).
+    pub max_iterations_per_start: u64,
+    /// How many starts follow the given one when it stagnates. Default 16. More make the
+    /// nearest point of an unreachable target more surely the global one, and cost time only
+    /// on targets that the first starts cannot reach.
+    pub restarts: u32,
+    /// Seed of the restart poses after the first (the centre of the limit box). Default 1.
+    pub seed: u64,
+    /// τ of the initial damping λ₀ = τ·max diag(JᵀJ). Default 1e-3 (nearly a Gauss–Newton
+    /// step); larger starts with shorter, gradient-like steps.
+    pub initial_damping: f64,
+    /// A start stagnates when its step in joint space is shorter than this (rad). Default
+    /// 1e-12; larger stops earlier with a less precise nearest point.
+    pub min_step: f64,
+    /// Record every accepted iterate of every start in [`Solution::trace`]. Default false,
+    /// which keeps the solve free of allocation.
+    pub record_trace: bool,
+}
+
+impl Default for DlsOptions {
+    fn default() -> Self {
+        Self {
+            tolerance: 0.01,
+            max_iterations: 10_000,
+            max_iterations_per_start: 100,
+            restarts: 16,
+            seed: 1,
+            initial_damping: 1e-3,
+            min_step: 1e-12,
+            record_trace: false,
+        }
+    }
+}
+
+impl DlsOptions {
+    /// Checks the options: finite positive tolerance and damping, non-zero caps, finite
+    /// non-negative minimum step.
+    pub fn validate(&self) -> Result<(), InputError> {
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(InputError::Tolerance { value: self.tolerance });
+        }
+        if self.max_iterations == 0 {
+            return Err(InputError::MaxIterations { value: 0 });
+        }
+        if self.max_iterations_per_start == 0 {
+            return Err(InputError::SolverOption {
+                option: "max_iterations_per_start",
+                value: 0.0,
+                rule: "each start needs at least 1 step (default 100)",
+            });
+        }
+        if !(self.initial_damping.is_finite() && self.initial_damping > 0.0) {
+            return Err(InputError::SolverOption {
+                option: "initial_damping",
+                value: self.initial_damping,
+                rule: "the damping factor τ must be a finite number above 0 (default 1e-3)",
+            });
+        }
+        if !(self.min_step.is_finite() && self.min_step >= 0.0) {
+            return Err(InputError::SolverOption {
+                option: "min_step",
+                value: self.min_step,
+                rule: "the stagnation step must be a finite angle of at least 0 rad (default 1e-12)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// λ beyond this (relative to the scale of JᵀJ) means no step helps any more: stagnation.
+const LAMBDA_OVERFLOW: f64 = 1e16;
+/// Accepted steps that lower the squared error by less than this fraction count as stalling.
+const STALL_FRACTION: f64 = 1e-13;
+/// This many stalling steps in a row end a start.
+const STALL_STEPS: u32 = 8;
+
+/// The best end pose over the starts so far.
+#[derive(Clone, Copy)]
+struct Best {
+    u: Variables,
+    tip: Point2<f64>,
+    cost: f64,
+    last_step: f64,
+}
+
+impl Chain {
+    /// The tip and the Jacobian at `u` in one pass (they share the sines and cosines).
+    #[inline]
+    fn tip_and_jacobian(&self, u: &Variables) -> (Point2<f64>, Matrix2x3<f64>) {
+        let q = self.joint_angles(u);
+        let lengths = self.lengths();
+        let mut phi = 0.0;
+        let mut tip = Vector2::zeros();
+        // Each link's perpendicular, scaled by its length: how the tip moves as that link turns.
+        let mut perp = [Vector2::zeros(); 3];
+        for (i, &l) in lengths.iter().enumerate() {
+            phi += q[i];
+            let (s, c) = phi.sin_cos();
+            tip.x += l * c;
+            tip.y += l * s;
+            perp[i] = Vector2::new(-l * s, l * c);
+        }
+        // Turning joint j moves every link from j on: column j sums their perpendiculars.
+        let c2 = perp[2];
+        let c1 = perp[1] + c2;
+        let c0 = perp[0] + c1;
+        let jac = match self.model() {
+            Model::Free => Matrix2x3::from_columns(&[c0, c1, c2]),
+            Model::Coupled { ratio } => Matrix2x3::from_columns(&[c0, c1 + ratio * c2, Vector2::zeros()]),
+        };
+        (Point2::from(tip), jac)
+    }
+
+    /// The centre of the variables' limit box (a start pose away from every limit).
+    pub fn limit_centre(&self) -> Variables {
+        let mut u = Variables::zeros();
+        for (i, l) in self.variable_limits().iter().enumerate() {
+            u[i] = 0.5 * (l.min + l.max);
+        }
+        u
+    }
+
+    /// Robust inverse kinematics by damped least squares with the limits inside the step,
+    /// adaptive damping and deterministic restarts (see the [module](self) notes).
+    ///
+    /// Converged means |target − tip| < tolerance with every joint inside its limits. Otherwise
+    /// the status is [`Status::OutOfReach`] (or [`Status::IterationLimit`] when the budget ran
+    /// out), the tip is the nearest reachable point found and the diagnosis says why.
+    ///
+    /// From the report's start (−π/6, 0), where its own solver is stuck on the straight-finger
+    /// singularity for this target, and to a target 95 mm away:
+    /// ```
+    /// use finger_ik::kinematics::{Chain, Diagnosis, DlsOptions, Finger, Model, Status, Variables};
+    /// use nalgebra::Point2;
+    /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+    /// let start = Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0);
+    /// let run = index.solve_dls(&start, Point2::new(12.0, -18.0), &DlsOptions::default()).unwrap();
+    /// assert_eq!(run.status, Status::Converged);
+    /// assert!(run.residual < 0.01 && index.within_limits(&run.q, 0.0));
+    /// let far = index.solve_dls(&start, Point2::new(95.0, 0.0), &DlsOptions::default()).unwrap();
+    /// assert_eq!(far.status, Status::OutOfReach);
+    /// assert!((far.tip.x - 78.0).abs() < 1e-6 && far.tip.y.abs() < 1e-6);
+    /// assert!(matches!(far.diagnosis, Some(Diagnosis::OutsideReach { .. })));
+    /// ```
+    pub fn solve_dls(&self, start: &Variables, target: Point2<f64>, options: &DlsOptions) -> Result<Solution, InputError> {
+        options.validate()?;
+        validate_target(target)?;
+        let n = self.dof();
+        let start = self.variables_from(start.as_slice().get(..n).unwrap_or(&[]), "start pose")?;
+        let mut lo = Vector3::zeros();
+        let mut hi = Vector3::zeros();
+        for (i, l) in self.variable_limits().iter().enumerate() {
+            lo[i] = l.min;
+            hi[i] = l.max;
+        }
+        let tol2 = options.tolerance * options.tolerance;
+        let mut rng = SplitMix64::new(options.seed);
+        let mut trace = Vec::new();
+        let mut total: u64 = 0;
+        let mut best: Option<Best> = None;
+        let mut budget_spent = false;
+        'starts: for attempt in 0..=options.restarts {
+            let mut u = match attempt {
+                0 => self.clamp(&start),
+                1 => self.limit_centre(),
+                _ => {
+                    let mut u = Variables::zeros();
+                    for i in 0..n {
+                        u[i] = rng.uniform(lo[i], hi[i]);
+                    }
+                    u
+                }
+            };
+            let (mut tip, mut jac) = self.tip_and_jacobian(&u);
+            let mut e = target - tip;
+            let mut cost = e.norm_squared();
+            if options.record_trace {
+                trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
+            }
+            let mut lambda = -1.0;
+            let mut nu = 2.0;
+            let mut stalls = 0;
+            let mut last_step = 0.0;
+            let mut steps: u64 = 0;
+            loop {
+                if cost < tol2 {
+                    let q = self.joint_angles(&u);
+                    return Ok(Solution {
+                        status: Status::Converged,
+                        iterations: total,
+                        variables: u,
+                        q,
+                        tip,
+                        residual: cost.sqrt(),
+                        trace,
+                        repeats_from: None,
+                        diagnosis: None,
+                    });
+                }
+                if total >= options.max_iterations {
+                    budget_spent = true;
+                }
+                if budget_spent || steps >= options.max_iterations_per_start {
+                    break;
+                }
+                total += 1;
+                steps += 1;
+                let jtj: Matrix3<f64> = jac.transpose() * jac;
+                let jte: Vector3<f64> = jac.transpose() * e;
+                let scale = jtj.diagonal().max().max(f64::MIN_POSITIVE);
+                if lambda < 0.0 {
+                    lambda = options.initial_damping * scale;
+                }
+                // The active set: variables on a limit that the descent direction Jᵀe pushes outward.
+                let mut fixed = [false; 3];
+                for i in 0..3 {
+                    fixed[i] = i >= n || (u[i] <= lo[i] && jte[i] < 0.0) || (u[i] >= hi[i] && jte[i] > 0.0);
+                }
+                let mut delta = Vector3::zeros();
+                let mut solved = false;
+                for _ in 0..3 {
+                    let mut m = jtj;
+                    let mut rhs = jte;
+                    for i in 0..3 {
+                        m[(i, i)] += lambda;
+                        if fixed[i] {
+                            m.fill_row(i, 0.0);
+                            m.fill_column(i, 0.0);
+                            m[(i, i)] = 1.0;
+                            rhs[i] = 0.0;
+                        }
+                    }
+                    let Some(chol) = Cholesky::new(m) else { break };
+                    delta = chol.solve(&rhs);
+                    solved = true;
+                    // A free variable on a limit whose step leaves the box joins the active set.
+                    let mut grew = false;
+                    for i in 0..n {
+                        if !fixed[i] && ((u[i] <= lo[i] && delta[i] < 0.0) || (u[i] >= hi[i] && delta[i] > 0.0)) {
+                            fixed[i] = true;
+                            grew = true;
+                        }
+                    }
+                    if !grew {
+                        break;
+                    }
+                }
+                if !solved || !delta.iter().all(|d| d.is_finite()) {
+                    break;
+                }
+                // Project onto the limit box: an overshooting variable stops on its limit.
+                let mut trial = u + delta;
+                for i in 0..n {
+                    trial[i] = trial[i].clamp(lo[i], hi[i]);
+                }
+                let step = trial - u;
+                let step_norm = step.norm();
+                if step_norm <= options.min_step * (1.0 + u.norm()) {
+                    break;
+                }
+                let (t_tip, t_jac) = self.tip_and_jacobian(&trial);
+                let t_e = target - t_tip;
+                let t_cost = t_e.norm_squared();
+                let jd = jac * step;
+                let predicted = 2.0 * e.dot(&jd) - jd.norm_squared();
+                let actual = cost - t_cost;
+                if predicted > 0.0 && actual > 0.0 {
+                    let rho = actual / predicted;
+                    lambda *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
+                    nu = 2.0;
+                    stalls = if actual < STALL_FRACTION * cost { stalls + 1 } else { 0 };
+                    u = trial;
+                    tip = t_tip;
+                    jac = t_jac;
+                    e = t_e;
+                    cost = t_cost;
+                    last_step = step_norm;
+                    if options.record_trace {
+                        trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
+                    }
+                    if stalls >= STALL_STEPS {
+                        break;
+                    }
+                } else {
+                    lambda *= nu;
+                    nu *= 2.0;
+                    if lambda > LAMBDA_OVERFLOW * scale {
+                        break;
+                    }
+                }
+            }
+            if best.is_none_or(|b| cost < b.cost) {
+                best = Some(Best { u, tip, cost, last_step });
+            }
+            if budget_spent {
+                break 'starts;
+            }
+        }
+        let best = best.unwrap_or(Best { u: start, tip: self.tip(&self.joint_angles(&start)), cost: f64::INFINITY, last_step: 0.0 });
+        let status = if budget_spent { Status::IterationLimit } else { Status::OutOfReach };
+        let diagnosis = self.diagnose_nearest(&best.u, target, status, best.last_step);
+        Ok(Solution {
+            status,
+            iterations: total,
+            variables: best.u,
+            q: self.joint_angles(&best.u),
+            tip: best.tip,
+            residual: best.cost.sqrt(),
+            trace,
+            repeats_from: None,
+            diagnosis: Some(diagnosis),
+        })
+    }
+
+    /// Why the robust solver's best pose `u` is not on `target`: outside r_max, inside r_min,
+    /// held at limits beside the limit boundary, on a fold, or (budget spent) not settled.
+    fn diagnose_nearest(&self, u: &Variables, target: Point2<f64>, status: Status, last_step: f64) -> Diagnosis {
+        let reach = self.radial_reach();
+        let distance = target.coords.norm();
+        if distance > reach.r_max {
+            return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
+        }
+        if distance < reach.r_min {
+            return Diagnosis::InsideInnerLimit { distance, r_min: reach.r_min };
+        }
+        if status == Status::IterationLimit {
+            return Diagnosis::NotSettled { last_step };
+        }
+        let held = self.held_joints(u, 1e-12);
+        if !held.is_empty() {
+            return Diagnosis::HeldAtLimit { joints: held };
+        }
+        if singular_ratio(&self.jacobian(u)) < SINGULAR_RATIO.sqrt() {
+            return Diagnosis::SingularFold;
+        }
+        Diagnosis::NotSettled { last_step }
+    }
+}

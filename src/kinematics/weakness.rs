@@ -1,0 +1,87 @@
+//! The report's weakness, measured: how often its solver, from its own start (−π/6, 0),
+//! fails on targets that are perfectly reachable.
+//!
+//! The start has θP = 0: the finger is straight, a singular pose, and θP = 0 is also the
+//! upper PIP limit. Whenever the first Newton step asks θP to extend, the clamp puts it back
+//! to 0, the Jacobian there only lets θM swing the straight finger, and the run is stuck on
+//! the circle of radius 78 mm: "stuck: singular pose held at a joint limit".
+
+use std::f64::consts::PI;
+
+use nalgebra::Point2;
+
+use super::chain::{Chain, Variables};
+use super::diagnosis::Diagnosis;
+use super::error::InputError;
+use super::rng::SplitMix64;
+use super::solver::{ReportOptions, Status};
+
+/// A reachable target: the tip of uniformly random variables inside the limits.
+/// Returns the variables drawn and the tip they give.
+pub fn random_reachable_target(chain: &Chain, rng: &mut SplitMix64) -> (Variables, Point2<f64>) {
+    let mut u = Variables::zeros();
+    for (i, l) in chain.variable_limits().iter().enumerate() {
+        u[i] = rng.uniform(l.min, l.max);
+    }
+    (u, chain.tip(&chain.joint_angles(&u)))
+}
+
+/// How the report's solver fared on a batch of reachable targets, counted by outcome.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct WeaknessTally {
+    /// Targets tried.
+    pub targets: usize,
+    /// Runs that converged within the report's tolerance.
+    pub converged: usize,
+    /// Failures stuck at a singular pose held by a joint limit (θP = 0, the straight finger).
+    pub stuck_singular: usize,
+    /// Failures with joints held at limits, not singular.
+    pub held_at_limit: usize,
+    /// Failures still moving at the iteration cap.
+    pub not_settled: usize,
+    /// Any other diagnosis (none is expected: the targets are reachable).
+    pub other: usize,
+}
+
+impl WeaknessTally {
+    /// Runs that did not converge.
+    pub fn failed(&self) -> usize {
+        self.targets - self.converged
+    }
+
+    /// The share of failed runs, 0…1.
+    pub fn failed_share(&self) -> f64 {
+        if self.targets == 0 { 0.0 } else { self.failed() as f64 / self.targets as f64 }
+    }
+
+    /// The share of runs stuck at the singular pose, 0…1.
+    pub fn stuck_share(&self) -> f64 {
+        if self.targets == 0 { 0.0 } else { self.stuck_singular as f64 / self.targets as f64 }
+    }
+}
+
+/// The report's start pose: θM = −π/6, θP = 0 (θD = 0), the straight finger.
+pub const REPORT_START: Variables = Variables::new(-PI / 6.0, 0.0, 0.0);
+
+/// Draws `n` reachable targets (the tips of uniformly random variables inside the limits,
+/// seeded [`SplitMix64`]), runs the report's solver on each from the report's start
+/// (−π/6, 0) with its default options, and counts the outcomes by diagnosis.
+///
+/// Not converging is counted, never an error; `Err` only for invalid input.
+pub fn report_weakness(chain: &Chain, n: usize, seed: u64) -> Result<WeaknessTally, InputError> {
+    let mut rng = SplitMix64::new(seed);
+    let mut tally = WeaknessTally { targets: n, ..WeaknessTally::default() };
+    let options = ReportOptions::default();
+    for _ in 0..n {
+        let (_, target) = random_reachable_target(chain, &mut rng);
+        let run = chain.solve_report(&REPORT_START, target, &options)?;
+        match (run.status, &run.diagnosis) {
+            (Status::Converged, _) => tally.converged += 1,
+            (_, Some(Diagnosis::StuckSingular { .. })) => tally.stuck_singular += 1,
+            (_, Some(Diagnosis::HeldAtLimit { .. })) => tally.held_at_limit += 1,
+            (_, Some(Diagnosis::NotSettled { .. })) => tally.not_settled += 1,
+            _ => tally.other += 1,
+        }
+    }
+    Ok(tally)
+}
