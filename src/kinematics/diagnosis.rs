@@ -151,6 +151,9 @@ impl fmt::Display for Diagnosis {
     }
 }
 
+/// A variable this close to a limit (rad) counts as held there.
+pub(crate) const HELD_SLACK: f64 = 1e-9;
+
 /// Below this ratio σ_min/σ_max of the Jacobian a pose counts as singular.
 pub(crate) const SINGULAR_RATIO: f64 = 1e-7;
 
@@ -206,7 +209,9 @@ impl Chain {
         if distance > reach.r_max {
             return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
         }
-        let held = self.held_joints(u, 0.0);
+        // Rounding can leave a held joint a few ulps inside its limit, where the next
+        // Newton step pushes it out again: count it as held.
+        let held = self.held_joints(u, HELD_SLACK);
         if self.is_singular(u)
             && let Some(joint) = held.iter().rev().find(|h| h.joint != "MCP").or(held.first())
         {

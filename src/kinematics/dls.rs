@@ -2,7 +2,7 @@
 //! joint limits inside the step, adaptive damping and deterministic restarts.
 //!
 //! Each step minimises |target − tip(u + δ)|² to first order plus a damping term λ|δ|²:
-//! (JᵀJ + λI)·δ = Jᵀe. The damping keeps the step short where the Jacobian loses rank (the
+//! (JᵀJ + λI)·δ = Jᵀe, solved as δ = Jᵀ(JJᵀ + λI)⁻¹e (a 2×2 system). The damping keeps the step short where the Jacobian loses rank (the
 //! straight finger), which is exactly where the report's plain Newton step fails.
 //!
 //! Joint limits: a variable that sits on a limit while the step would push it further out is
@@ -23,7 +23,7 @@
 //! The inner loop works on fixed-size nalgebra types and allocates nothing (the trace is
 //! recorded only when asked).
 
-use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix2x3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
 use super::diagnosis::{Diagnosis, singular_ratio, SINGULAR_RATIO};
@@ -249,9 +249,9 @@ impl Chain {
                 }
                 total += 1;
                 steps += 1;
-                let jtj: Matrix3<f64> = jac.transpose() * jac;
                 let jte: Vector3<f64> = jac.transpose() * e;
-                let scale = jtj.diagonal().max().max(f64::MIN_POSITIVE);
+                // The scale of JᵀJ: its largest diagonal entry, the longest column squared.
+                let scale = (0..n).map(|i| jac.column(i).norm_squared()).fold(f64::MIN_POSITIVE, f64::max);
                 if lambda < 0.0 {
                     lambda = options.initial_damping * scale;
                 }
@@ -263,19 +263,19 @@ impl Chain {
                 let mut delta = Vector3::zeros();
                 let mut solved = false;
                 for _ in 0..3 {
-                    let mut m = jtj;
-                    let mut rhs = jte;
-                    for i in 0..3 {
-                        m[(i, i)] += lambda;
-                        if fixed[i] {
-                            m.fill_row(i, 0.0);
-                            m.fill_column(i, 0.0);
-                            m[(i, i)] = 1.0;
-                            rhs[i] = 0.0;
+                    // The free variables' Jacobian J_f (fixed columns zeroed). The damped step
+                    // (J_fᵀJ_f + λI)⁻¹J_fᵀe equals J_fᵀ(J_fJ_fᵀ + λI)⁻¹e, a 2×2 solve however
+                    // many joints move, and leaves the fixed variables exactly where they are.
+                    let mut jf = jac;
+                    for (i, &f) in fixed.iter().enumerate() {
+                        if f {
+                            jf.fill_column(i, 0.0);
                         }
                     }
-                    let Some(chol) = Cholesky::new(m) else { break };
-                    delta = chol.solve(&rhs);
+                    let Some(inverse) = (jf * jf.transpose() + Matrix2::identity() * lambda).try_inverse() else {
+                        break;
+                    };
+                    delta = jf.transpose() * (inverse * e);
                     solved = true;
                     // A free variable on a limit whose step leaves the box joins the active set.
                     let mut grew = false;
