@@ -1,0 +1,329 @@
+//! The robust solver against independent computations: reachable targets drawn from random
+//! in-limit poses must all be solved within 0.01 mm inside the limits; unreachable targets
+//! must end at the nearest reachable point, checked by a brute-force search in this file
+//! (a dense grid over the joint box, polished by golden-section coordinate descent).
+
+use std::f64::consts::PI;
+
+use finger_ik::kinematics::{
+    Chain, Diagnosis, DlsOptions, Finger, InputError, Model, SplitMix64, Status, Variables,
+};
+use nalgebra::Point2;
+
+/// Every finger with every model tested: free, the report's k = 2/3, and a k that narrows θP.
+fn chains() -> Vec<(String, Chain)> {
+    let mut out = Vec::new();
+    for finger in Finger::ALL {
+        let models: &[Model] =
+            if finger == Finger::Thumb { &[Model::Free] } else { &[Model::Free, Model::REPORT_COUPLED, Model::Coupled { ratio: 1.2 }] };
+        for &model in models {
+            let chain = Chain::finger(finger, model).expect("catalogue fingers are valid");
+            out.push((format!("{} {model:?}", finger.name()), chain));
+        }
+    }
+    out
+}
+
+/// The variables' limit box, written out from the chain's joint limits (coupled: θP also
+/// keeps θD = k·θP inside the DIP limit).
+fn limit_box(chain: &Chain) -> Vec<(f64, f64)> {
+    let l = chain.limits();
+    match chain.model() {
+        Model::Free => l.iter().map(|j| (j.min, j.max)).collect(),
+        Model::Coupled { ratio } => {
+            let (a, b) = (l[2].min / ratio, l[2].max / ratio);
+            let (a, b) = if ratio > 0.0 { (a, b) } else { (b, a) };
+            vec![(l[0].min, l[0].max), (l[1].min.max(a), l[1].max.min(b))]
+        }
+    }
+}
+
+/// The fingertip by eq. (1), written out here rather than taken from the library.
+fn tip_of(chain: &Chain, u: &[f64]) -> Point2<f64> {
+    let lengths = chain.lengths();
+    let q: Vec<f64> = match chain.model() {
+        Model::Free => u.to_vec(),
+        Model::Coupled { ratio } => vec![u[0], u[1], ratio * u[1]],
+    };
+    let (mut phi, mut x, mut y) = (0.0, 0.0, 0.0);
+    for (l, a) in lengths.iter().zip(&q) {
+        phi += a;
+        x += l * phi.cos();
+        y += l * phi.sin();
+    }
+    Point2::new(x, y)
+}
+
+fn random_in_box(b: &[(f64, f64)], rng: &mut SplitMix64) -> Vec<f64> {
+    b.iter().map(|&(lo, hi)| rng.uniform(lo, hi)).collect()
+}
+
+fn vars(u: &[f64]) -> Variables {
+    let mut v = Variables::zeros();
+    for (i, &a) in u.iter().enumerate() {
+        v[i] = a;
+    }
+    v
+}
+
+/// Brute force nearest reachable point: a dense grid over the joint box, then the best few
+/// grid points polished by cyclic golden-section searches along each variable.
+fn brute_nearest(chain: &Chain, target: Point2<f64>) -> (f64, Point2<f64>) {
+    let b = limit_box(chain);
+    let per = if b.len() == 3 { 30 } else { 200 };
+    let dist = |u: &[f64]| (tip_of(chain, u) - target).norm();
+    let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
+    let mut idx = vec![0usize; b.len()];
+    loop {
+        let u: Vec<f64> =
+            idx.iter().zip(&b).map(|(&i, &(lo, hi))| lo + (hi - lo) * i as f64 / (per - 1) as f64).collect();
+        samples.push((dist(&u), u));
+        let mut k = 0;
+        while k < idx.len() {
+            idx[k] += 1;
+            if idx[k] < per {
+                break;
+            }
+            idx[k] = 0;
+            k += 1;
+        }
+        if k == idx.len() {
+            break;
+        }
+    }
+    samples.sort_by(|a, c| a.0.total_cmp(&c.0));
+    let mut best = (f64::INFINITY, Point2::origin());
+    for (_, start) in samples.iter().take(5) {
+        let mut u = [0.0; 3];
+        u[..start.len()].copy_from_slice(start);
+        let m = b.len();
+        let d_at = |u: &[f64; 3]| dist(&u[..m]);
+        let mut h: Vec<f64> = b.iter().map(|&(lo, hi)| 2.0 * (hi - lo) / (per - 1) as f64).collect();
+        for _ in 0..50 {
+            for k in 0..m {
+                let (lo, hi) = ((u[k] - h[k]).max(b[k].0), (u[k] + h[k]).min(b[k].1));
+                let along = |t: f64| {
+                    let mut w = u;
+                    w[k] = t;
+                    d_at(&w)
+                };
+                let (mut a, mut c) = (lo, hi);
+                let g = (5f64.sqrt() - 1.0) / 2.0;
+                for _ in 0..40 {
+                    let (x1, x2) = (c - g * (c - a), a + g * (c - a));
+                    if along(x1) < along(x2) { c = x2 } else { a = x1 }
+                }
+                let t = 0.5 * (a + c);
+                if along(t) < d_at(&u) {
+                    u[k] = t;
+                }
+                h[k] = (h[k] * 0.75).max(1e-9);
+            }
+        }
+        let d = d_at(&u);
+        if d < best.0 {
+            best = (d, tip_of(chain, &u[..m]));
+        }
+    }
+    best
+}
+
+/// Reachable targets (tips of uniform random in-limit poses), 2000 per finger and model, from
+/// a random start and from the report's straight start: all converge within 0.01 mm, with
+/// every joint inside its limits, checked by FK and limits written out in this file.
+#[test]
+fn every_reachable_target_is_solved_within_tolerance_inside_the_limits() {
+    let options = DlsOptions::default();
+    for (name, chain) in chains() {
+        let b = limit_box(&chain);
+        let mut rng = SplitMix64::new(0xD15);
+        let mut solved = 0;
+        let n = 2000;
+        for i in 0..n {
+            let u_true = random_in_box(&b, &mut rng);
+            let target = tip_of(&chain, &u_true);
+            let start = if i % 2 == 0 { vars(&random_in_box(&b, &mut rng)) } else { Variables::new(-PI / 6.0, 0.0, 0.0) };
+            let run = chain.solve_dls(&start, target, &options).expect("valid input");
+            let u = &run.variables.as_slice()[..b.len()];
+            let inside = u.iter().zip(&b).all(|(&a, &(lo, hi))| a >= lo && a <= hi);
+            let reached = (tip_of(&chain, u) - target).norm() < 0.01;
+            assert!(inside, "{name}: target {target} solved outside the limits at {u:?}");
+            assert!(chain.within_limits(&run.q, 0.0), "{name}: joint angles {:?} outside the limits", run.q);
+            if run.status == Status::Converged && reached && run.diagnosis.is_none() {
+                solved += 1;
+            } else {
+                panic!("{name}: target {target} (from {u_true:?}) not solved: {:?} {:?}", run.status, run.diagnosis);
+            }
+        }
+        assert_eq!(solved, n, "{name}");
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    BeyondReach,
+    InnerHole,
+    BesideLimits,
+}
+
+/// Seeded unreachable targets of the three kinds for a chain, classified by brute force.
+fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<(Kind, Point2<f64>, (f64, Point2<f64>))> {
+    let reach = chain.radial_reach();
+    let mut rng = SplitMix64::new(seed);
+    let mut out = Vec::new();
+    for kind in [Kind::BeyondReach, Kind::InnerHole, Kind::BesideLimits] {
+        let mut found = 0;
+        let mut tries = 0;
+        while found < per_kind && tries < 200 {
+            tries += 1;
+            let angle = rng.uniform(-PI, PI);
+            let r = match kind {
+                Kind::BeyondReach => reach.r_max + rng.uniform(0.5, 30.0),
+                Kind::InnerHole => rng.uniform(0.0, reach.r_min - 0.5),
+                Kind::BesideLimits => rng.uniform(reach.r_min + 0.5, reach.r_max - 0.5),
+            };
+            let target = Point2::new(r * angle.cos(), r * angle.sin());
+            let brute = brute_nearest(chain, target);
+            if kind == Kind::BesideLimits && brute.0 < 0.5 {
+                continue; // reachable (or nearly): not a test of the nearest point
+            }
+            out.push((kind, target, brute));
+            found += 1;
+        }
+        assert_eq!(found, per_kind, "could not find {kind:?} targets");
+    }
+    out
+}
+
+/// For unreachable targets the tip ends within 0.01 mm of the brute-force nearest point, no
+/// farther from the target than it, the status says out of reach and the diagnosis matches
+/// the kind of target.
+#[test]
+fn unreachable_targets_end_at_the_nearest_reachable_point() {
+    let options = DlsOptions::default();
+    for (name, chain) in chains() {
+        let reach = chain.radial_reach();
+        for (kind, target, (brute_distance, brute_tip)) in unreachable_targets(&chain, 77, 3) {
+            let run = chain.solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options).expect("valid input");
+            assert_eq!(run.status, Status::OutOfReach, "{name} {kind:?} {target}");
+            assert!(chain.within_limits(&run.q, 0.0), "{name} {kind:?}: nearest pose outside the limits");
+            assert!((tip_of(&chain, &run.variables.as_slice()[..chain.dof()]) - run.tip).norm() < 1e-9);
+            assert!(
+                run.residual <= brute_distance + 1e-6,
+                "{name} {kind:?} {target}: solver {} mm, brute force {brute_distance} mm",
+                run.residual
+            );
+            assert!(
+                (run.tip - brute_tip).norm() <= 0.01,
+                "{name} {kind:?} {target}: nearest {} vs brute force {brute_tip}",
+                run.tip
+            );
+            let d = target.coords.norm();
+            match (kind, &run.diagnosis) {
+                (Kind::BeyondReach, Some(Diagnosis::OutsideReach { distance, r_max })) => {
+                    assert!((distance - d).abs() < 1e-12 && (r_max - reach.r_max).abs() < 1e-12);
+                }
+                (Kind::InnerHole, Some(Diagnosis::InsideInnerLimit { distance, r_min })) => {
+                    assert!((distance - d).abs() < 1e-12 && (r_min - reach.r_min).abs() < 1e-12);
+                }
+                (Kind::BesideLimits, Some(Diagnosis::HeldAtLimit { joints })) => assert!(!joints.is_empty()),
+                (Kind::BesideLimits, Some(Diagnosis::SingularFold)) => {}
+                (k, other) => panic!("{name} {k:?} {target}: diagnosis {other:?}"),
+            }
+        }
+    }
+}
+
+/// r_min and r_max against dense sampling of the joint box: no sample beats them, the
+/// closest sample comes within the grid's resolution, and the returned poses attain them.
+#[test]
+fn radial_reach_bounds_every_sample_and_is_attained() {
+    for (name, chain) in chains() {
+        let reach = chain.radial_reach();
+        let b = limit_box(&chain);
+        let mut rng = SplitMix64::new(5);
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for _ in 0..40_000 {
+            let r = tip_of(&chain, &random_in_box(&b, &mut rng)).coords.norm();
+            lo = lo.min(r);
+            hi = hi.max(r);
+        }
+        assert!(lo >= reach.r_min - 1e-9 && hi <= reach.r_max + 1e-9, "{name}: samples [{lo}, {hi}] vs {reach:?}");
+        assert!(lo - reach.r_min < 0.2 && reach.r_max - hi < 0.2, "{name}: samples [{lo}, {hi}] vs {reach:?}");
+        for (q, r) in [(reach.q_min, reach.r_min), (reach.q_max, reach.r_max)] {
+            assert!(chain.within_limits(&q, 1e-12), "{name}: {q:?}");
+            assert!((chain.tip(&q).coords.norm() - r).abs() < 1e-9, "{name}");
+        }
+    }
+}
+
+/// The straight finger reaches 78 mm: a target at 95 mm ends at (78, 0) with the message.
+#[test]
+fn a_target_beyond_reach_ends_on_the_straight_finger_with_the_reason_in_words() {
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    let run = chain.solve_dls(&chain.limit_centre(), Point2::new(95.0, 0.0), &DlsOptions::default()).expect("valid");
+    assert_eq!(run.status, Status::OutOfReach);
+    assert!((run.tip - Point2::new(78.0, 0.0)).norm() < 1e-6);
+    let d = run.diagnosis.expect("a failure says why");
+    assert_eq!(d.name(), "outside_reach");
+    assert!(d.message().starts_with("target 95.0 mm from M, beyond the finger's reach r_max = 78.0 mm"), "{d}");
+}
+
+/// An iteration cap of 10⁹ does not hang on an unreachable target: stagnation ends every
+/// start, so the steps stay within (restarts + 1) × the per-start cap.
+#[test]
+fn a_huge_iteration_cap_never_hangs() {
+    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("valid");
+    let options = DlsOptions { max_iterations: 1_000_000_000, ..DlsOptions::default() };
+    let run = chain.solve_dls(&chain.limit_centre(), Point2::new(5.0, 5.0), &options).expect("valid");
+    assert_eq!(run.status, Status::OutOfReach);
+    assert!(run.iterations <= u64::from(options.restarts + 1) * options.max_iterations_per_start);
+    assert!(matches!(run.diagnosis, Some(Diagnosis::InsideInnerLimit { .. })));
+}
+
+/// A small budget runs out: the status is the iteration limit and the diagnosis says not settled.
+#[test]
+fn a_spent_budget_is_an_iteration_limit_not_out_of_reach() {
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    let options = DlsOptions { max_iterations: 1, ..DlsOptions::default() };
+    let run = chain.solve_dls(&Variables::new(1.0, -2.0, -2.0), Point2::new(60.0, -30.0), &options).expect("valid");
+    assert_eq!(run.status, Status::IterationLimit);
+    assert_eq!(run.iterations, 1);
+    assert!(matches!(run.diagnosis, Some(Diagnosis::NotSettled { .. })));
+}
+
+/// The trace is recorded only when asked; then it starts at the start pose and ends at the answer.
+#[test]
+fn the_trace_is_optional_and_ends_at_the_solution() {
+    let chain = Chain::finger(Finger::Middle, Model::REPORT_COUPLED).expect("valid");
+    let start = Variables::new(-PI / 6.0, 0.0, 0.0);
+    let target = Point2::new(30.0, -40.0);
+    let quiet = chain.solve_dls(&start, target, &DlsOptions::default()).expect("valid");
+    assert!(quiet.trace.is_empty());
+    let traced = chain.solve_dls(&start, target, &DlsOptions { record_trace: true, ..DlsOptions::default() }).expect("valid");
+    assert_eq!(traced.variables, quiet.variables);
+    assert_eq!(traced.trace.first().map(|it| it.variables), Some(start));
+    assert_eq!(traced.trace.last().map(|it| it.tip), Some(traced.tip));
+    for it in &traced.trace {
+        assert!((it.error - (target - it.tip)).norm() < 1e-12);
+        assert!(chain.within_limits(&it.q, 0.0));
+    }
+}
+
+/// Bad options are typed errors naming the option.
+#[test]
+fn bad_options_are_rejected_with_the_option_named() {
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    let start = chain.limit_centre();
+    let t = Point2::new(40.0, 0.0);
+    let bad = DlsOptions { initial_damping: 0.0, ..DlsOptions::default() };
+    let err = chain.solve_dls(&start, t, &bad).expect_err("zero damping");
+    assert!(matches!(err, InputError::SolverOption { option: "initial_damping", .. }));
+    assert!(err.to_string().contains("initial_damping"));
+    let bad = DlsOptions { tolerance: f64::NAN, ..DlsOptions::default() };
+    assert!(matches!(chain.solve_dls(&start, t, &bad), Err(InputError::Tolerance { .. })));
+    assert!(matches!(
+        chain.solve_dls(&start, Point2::new(f64::NAN, 0.0), &DlsOptions::default()),
+        Err(InputError::TargetNotFinite { .. })
+    ));
+}
