@@ -250,6 +250,9 @@ fn radial_reach_bounds_every_sample_and_is_attained() {
         }
         assert!(lo >= reach.r_min - 1e-9 && hi <= reach.r_max + 1e-9, "{name}: samples [{lo}, {hi}] vs {reach:?}");
         assert!(lo - reach.r_min < 0.2 && reach.r_max - hi < 0.2, "{name}: samples [{lo}, {hi}] vs {reach:?}");
+        // r_min is the distance from M to the nearest reachable point: brute force agrees.
+        let (brute_min, _) = brute_nearest(&chain, Point2::origin());
+        assert!((brute_min - reach.r_min).abs() < 1e-6, "{name}: brute force r_min {brute_min} vs {}", reach.r_min);
         for (q, r) in [(reach.q_min, reach.r_min), (reach.q_max, reach.r_max)] {
             assert!(chain.within_limits(&q, 1e-12), "{name}: {q:?}");
             assert!((chain.tip(&q).coords.norm() - r).abs() < 1e-9, "{name}");

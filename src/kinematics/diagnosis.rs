@@ -130,7 +130,8 @@ impl fmt::Display for Diagnosis {
                     }
                     write!(f, "{j}")?;
                 }
-                write!(f, "; the step pushes them further out, so the tip gets no closer")
+                let pronoun = if joints.len() == 1 { "it" } else { "them" };
+                write!(f, "; the step pushes {pronoun} further out, so the tip gets no closer")
             }
             Self::StuckSingular { joint } => write!(
                 f,

@@ -90,13 +90,15 @@ fn cos_max_on(a: f64, b: f64) -> (f64, f64) {
 impl Chain {
     /// r_min and r_max of the fingertip's distance from M, with poses that attain them.
     ///
-    /// For the index finger with the report's limits the tip stays in the annulus
-    /// 21.47 ≤ r ≤ 78 that the report states (free model):
+    /// For the index finger with the report's limits (free model) the straight finger reaches
+    /// 78 mm, and curling PIP fully with DIP at about −94° brings the tip to 18.76 mm from M:
+    /// closer than the report's annulus bound 21.47.
     /// ```
     /// use finger_ik::kinematics::{Chain, Finger, Model};
     /// let reach = Chain::finger(Finger::Index, Model::Free).unwrap().radial_reach();
     /// assert!((reach.r_max - 78.0).abs() < 1e-9);
-    /// assert!((reach.r_min - 21.47).abs() < 0.01);
+    /// assert!((reach.r_min - 18.758).abs() < 1e-3);
+    /// assert_eq!(reach.q_min.y, -2.0 * std::f64::consts::PI / 3.0);
     /// ```
     pub fn radial_reach(&self) -> RadialReach {
         let lengths = self.lengths();

@@ -1,20 +1,63 @@
 //! `finger ik`: inverse kinematics, joint angles that put the tip on a target.
+//!
+//! One target (`--target`), a batch from a JSON file (`--targets-file`), or the report's
+//! weakness measured over random reachable targets (`--random-targets N --seed S`).
 
-use clap::{Args, ValueEnum};
-use finger_ik::kinematics::{Chain, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, ReportOptions, Solution, Variables};
+use std::time::Instant;
+
+use clap::{ArgGroup, Args, ValueEnum};
+use finger_ik::kinematics::{
+    Chain, DlsOptions, InputError, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, ReportOptions, Solution,
+    SplitMix64, Status, Variables, random_reachable_target, report_weakness,
+};
 use nalgebra::Point2;
 use serde_json::{Value, json};
 
 use crate::common::{Angles, ChainArgs, Output, angles, joints, number, point, xy};
 
-#[derive(Clone, Copy, ValueEnum)]
+/// The solvers; each knows how to run itself, so adding one is one variant and one arm.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SolverArg {
     /// The report's Newton step with the pseudo-inverse and a clamp.
     Report,
+    /// Robust damped least squares: limits inside the step, adaptive damping, restarts;
+    /// returns the nearest reachable point when the target is out of reach.
+    Dls,
 }
 
-/// A comma-separated list of angles.
+impl SolverArg {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Report => "report",
+            Self::Dls => "dls",
+        }
+    }
+
+    fn solve(self, chain: &Chain, start: &Variables, target: Point2<f64>, args: &IkArgs) -> Result<Solution, InputError> {
+        match self {
+            Self::Report => {
+                chain.solve_report(start, target, &ReportOptions { tolerance: args.tol, max_iterations: args.max_iter })
+            }
+            Self::Dls => chain.solve_dls(
+                start,
+                target,
+                &DlsOptions { tolerance: args.tol, max_iterations: args.max_iter, record_trace: args.trace, ..DlsOptions::default() },
+            ),
+        }
+    }
+}
+
 #[derive(Args)]
+#[command(group(ArgGroup::new("targets").required(true).args(["target", "targets_file", "random_targets"])))]
+#[command(after_help = "\
+Examples:
+  finger ik --model coupled --target=12,-18                   the report's run (1)
+  finger ik --model coupled --solver dls --target=95,0 --json  out of reach: \"nearest\" and \"diagnosis\"
+  finger ik --model coupled --solver dls --targets-file t.json --json
+                                                               batch: t.json is [[x,y],...]; success count, median time
+  finger ik --solver report --model coupled --random-targets 1000 --seed 1
+                                                               the report's weakness: its solver from (-pi/6, 0) on 1000
+                                                               reachable targets, counted by diagnosis")]
 pub struct IkArgs {
     #[command(flatten)]
     pub chain: ChainArgs,
@@ -26,35 +69,52 @@ pub struct IkArgs {
     pub start: Option<Angles>,
     /// Target x,y in mm, e.g. 12,-18.
     #[arg(long, value_parser = point, allow_hyphen_values = true)]
-    pub target: [f64; 2],
+    pub target: Option<[f64; 2]>,
+    /// Batch mode: a JSON file holding an array of targets [[x,y],…] in mm.
+    #[arg(long = "targets-file", value_name = "F.json")]
+    pub targets_file: Option<std::path::PathBuf>,
+    /// Weakness mode: solve N reachable targets (tips of uniformly random in-limit poses) from
+    /// the start and count the outcomes by diagnosis.
+    #[arg(long = "random-targets", value_name = "N")]
+    pub random_targets: Option<usize>,
+    /// Seed of the random targets (SplitMix64).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
     /// Stop when the tip is closer than this to the target (mm).
     #[arg(long, value_parser = number, allow_hyphen_values = true, default_value_t = REPORT_TOLERANCE)]
     pub tol: f64,
-    /// Iteration cap.
+    /// Iteration cap (dls: the total over all restarts).
     #[arg(long = "max-iter", default_value_t = REPORT_MAX_ITERATIONS)]
     pub max_iter: u64,
+    /// dls: record the iterates for the trace (the report's solver always records them).
+    #[arg(long)]
+    pub trace: bool,
 }
 
 pub fn run(args: &IkArgs) -> Output {
     let chain = args.chain.build()?;
     let start = match &args.start {
         Some(Angles(values)) => chain.variables_from(values, "--start").map_err(|e| e.to_string())?,
-        None => Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0),
+        None => REPORT_START,
     };
-    let target = Point2::new(args.target[0], args.target[1]);
-    let options = ReportOptions { tolerance: args.tol, max_iterations: args.max_iter };
-    let solution = match args.solver {
-        SolverArg::Report => chain.solve_report(&start, target, &options).map_err(|e| e.to_string())?,
+    if let Some(path) = &args.targets_file {
+        let targets = read_targets(path)?;
+        return batch(args, &chain, &start, &targets);
+    }
+    if let Some(n) = args.random_targets {
+        return weakness(args, &chain, &start, n);
+    }
+    let Some(target) = args.target else {
+        return Err("give --target=x,y, --targets-file F.json or --random-targets N".into());
     };
+    let target = Point2::new(target[0], target[1]);
+    let solution = args.solver.solve(&chain, &start, target, args).map_err(|e| e.to_string())?;
     let mut out = args.chain.describe(&chain);
-    out.insert("solver".into(), json!("report"));
-    out.insert("target".into(), json!(args.target));
+    out.insert("solver".into(), json!(args.solver.name()));
     out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
-    out.insert("status".into(), json!(solution.status.name()));
-    out.insert("iterations".into(), json!(solution.iterations));
-    out.insert("q".into(), joints(&chain, &solution.q));
-    out.insert("tip".into(), xy(solution.tip));
-    out.insert("residual".into(), json!(solution.residual));
+    for (k, v) in outcome(&chain, target, &solution) {
+        out.insert(k, v);
+    }
     out.insert("repeats_from".into(), json!(solution.repeats_from));
     let trace = solution
         .trace
@@ -63,6 +123,182 @@ pub fn run(args: &IkArgs) -> Output {
         .collect();
     out.insert("trace".into(), Value::Array(trace));
     Ok((Value::Object(out), ik_table(&chain, &solution)))
+}
+
+/// The per-target fields: target, status, iterations, q, tip, residual, diagnosis, nearest.
+fn outcome(chain: &Chain, target: Point2<f64>, s: &Solution) -> serde_json::Map<String, Value> {
+    let mut m = serde_json::Map::new();
+    m.insert("target".into(), xy(target));
+    m.insert("status".into(), json!(s.status.name()));
+    m.insert("iterations".into(), json!(s.iterations));
+    m.insert("q".into(), joints(chain, &s.q));
+    m.insert("tip".into(), xy(s.tip));
+    m.insert("residual".into(), json!(s.residual));
+    let diagnosis = s.diagnosis.as_ref().map(|d| json!({"name": d.name(), "message": d.message()}));
+    m.insert("diagnosis".into(), diagnosis.unwrap_or(Value::Null));
+    if s.status == Status::OutOfReach {
+        m.insert("nearest".into(), xy(s.tip));
+    }
+    m
+}
+
+/// Reads `[[x,y],…]` from a JSON file, with readable errors for every way it can be wrong.
+pub fn read_targets(path: &std::path::Path) -> Result<Vec<Point2<f64>>, String> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("targets file {shown}: cannot read it ({e})"))?;
+    parse_targets(&text).map_err(|e| format!("targets file {shown}: {e}"))
+}
+
+/// Parses `[[x,y],…]` (mm), checking the shape and that every coordinate is finite.
+pub fn parse_targets(text: &str) -> Result<Vec<Point2<f64>>, InputError> {
+    let bad = |problem: String| InputError::TargetList { problem };
+    let value: Value = serde_json::from_str(text).map_err(|e| bad(format!("not valid JSON ({e})")))?;
+    let Value::Array(items) = value else {
+        return Err(bad("the top level is not an array".into()));
+    };
+    let mut out = Vec::with_capacity(items.len());
+    for (i, item) in items.iter().enumerate() {
+        let pair = match item {
+            Value::Array(p) if p.len() == 2 => p,
+            _ => return Err(bad(format!("entry {i} is {item}, not a pair [x, y]"))),
+        };
+        let mut xy = [0.0; 2];
+        for (k, c) in pair.iter().enumerate() {
+            match c.as_f64() {
+                Some(v) if v.is_finite() => xy[k] = v,
+                _ => return Err(bad(format!("entry {i} has {c}, not a finite number of mm"))),
+            }
+        }
+        out.push(Point2::new(xy[0], xy[1]));
+    }
+    Ok(out)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
+fn batch(args: &IkArgs, chain: &Chain, start: &Variables, targets: &[Point2<f64>]) -> Output {
+    let mut results = Vec::with_capacity(targets.len());
+    let mut times = Vec::with_capacity(targets.len());
+    let mut converged = 0;
+    let mut text = String::new();
+    for &t in targets {
+        let clock = Instant::now();
+        let s = args.solver.solve(chain, start, t, args).map_err(|e| e.to_string())?;
+        times.push(clock.elapsed().as_secs_f64() * 1e6);
+        if s.status == Status::Converged {
+            converged += 1;
+        }
+        text += &format!(
+            "({:8.3}, {:8.3}): {:<15} {:>6} it, tip ({:8.3}, {:8.3}), residual {:.4} mm",
+            t.x,
+            t.y,
+            s.status.name(),
+            s.iterations,
+            s.tip.x,
+            s.tip.y,
+            s.residual
+        );
+        if let Some(d) = &s.diagnosis {
+            text += &format!(" — {d}");
+        }
+        text += "\n";
+        let mut o = outcome(chain, t, &s);
+        o.insert("time_us".into(), json!(times.last()));
+        results.push(Value::Object(o));
+    }
+    let median_us = median(times);
+    text += &format!(
+        "{converged} of {} converged ({} solver); median time per solve {median_us:.2} µs",
+        targets.len(),
+        args.solver.name()
+    );
+    let mut out = args.chain.describe(chain);
+    out.insert("solver".into(), json!(args.solver.name()));
+    out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
+    out.insert("count".into(), json!(targets.len()));
+    out.insert("converged".into(), json!(converged));
+    out.insert("median_time_us".into(), json!(median_us));
+    out.insert("results".into(), Value::Array(results));
+    Ok((Value::Object(out), text))
+}
+
+fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output {
+    let mut out = args.chain.describe(chain);
+    out.insert("solver".into(), json!(args.solver.name()));
+    out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
+    out.insert("random_targets".into(), json!(n));
+    out.insert("seed".into(), json!(args.seed));
+    let share = |k: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
+    let text;
+    if args.solver == SolverArg::Report && *start == REPORT_START {
+        let t = report_weakness(chain, n, args.seed).map_err(|e| e.to_string())?;
+        out.insert("converged".into(), json!(t.converged));
+        out.insert("failed".into(), json!(t.failed()));
+        out.insert("failed_share".into(), json!(t.failed_share()));
+        out.insert(
+            "by_diagnosis".into(),
+            json!({"stuck_singular": t.stuck_singular, "held_at_limit": t.held_at_limit,
+                   "not_settled": t.not_settled, "other": t.other}),
+        );
+        text = format!(
+            "the report's solver from (−π/6, 0) on {n} reachable targets (seed {}):\n\
+             converged        {:5} ({:5.1} %)\n\
+             failed           {:5} ({:5.1} %), all on reachable targets:\n\
+               stuck_singular {:5} ({:5.1} %)  stuck: singular pose held at a joint limit (θP = 0, the straight finger)\n\
+               held_at_limit  {:5} ({:5.1} %)\n\
+               not_settled    {:5} ({:5.1} %)\n\
+               other          {:5} ({:5.1} %)",
+            args.seed,
+            t.converged,
+            100.0 * share(t.converged),
+            t.failed(),
+            100.0 * share(t.failed()),
+            t.stuck_singular,
+            100.0 * share(t.stuck_singular),
+            t.held_at_limit,
+            100.0 * share(t.held_at_limit),
+            t.not_settled,
+            100.0 * share(t.not_settled),
+            t.other,
+            100.0 * share(t.other)
+        );
+    } else {
+        // Any other solver or start: the same targets, counted by status and diagnosis.
+        let mut rng = SplitMix64::new(args.seed);
+        let mut counts: std::collections::BTreeMap<&'static str, usize> = Default::default();
+        let mut converged = 0;
+        for _ in 0..n {
+            let (_, target) = random_reachable_target(chain, &mut rng);
+            let s = args.solver.solve(chain, start, target, args).map_err(|e| e.to_string())?;
+            if s.status == Status::Converged {
+                converged += 1;
+            } else {
+                *counts.entry(s.diagnosis.as_ref().map_or("none", |d| d.name())).or_default() += 1;
+            }
+        }
+        out.insert("converged".into(), json!(converged));
+        out.insert("failed".into(), json!(n - converged));
+        out.insert("failed_share".into(), json!(share(n - converged)));
+        out.insert("by_diagnosis".into(), json!(counts));
+        let mut t = format!(
+            "the {} solver on {n} reachable targets (seed {}): converged {converged} ({:.1} %)",
+            args.solver.name(),
+            args.seed,
+            100.0 * share(converged)
+        );
+        for (name, k) in &counts {
+            t += &format!("\n  {name:<18} {k:5} ({:5.1} %)", 100.0 * share(*k));
+        }
+        text = t;
+    }
+    Ok((Value::Object(out), text))
 }
 
 fn ik_table(chain: &Chain, s: &Solution) -> String {
@@ -91,16 +327,20 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
         text += &format!("passes {}–{} repeat pass {r} exactly (every moving joint held at a limit)\n", n, s.iterations - 1);
     }
     let verdict = match s.status {
-        finger_ik::kinematics::Status::Converged => format!("converged after {} iterations", s.iterations),
-        finger_ik::kinematics::Status::IterationLimit => format!("not found after {} iterations", s.iterations),
-        finger_ik::kinematics::Status::OutOfReach => format!("out of reach (nearest point after {} iterations)", s.iterations),
+        Status::Converged => format!("converged after {} iterations", s.iterations),
+        Status::IterationLimit => format!("not found after {} iterations", s.iterations),
+        Status::OutOfReach => format!("out of reach, nearest reachable point found after {} iterations", s.iterations),
     };
-    text + &format!(
-        "{verdict}: q = {:?} rad, tip = ({:.8}, {:.8}) mm, residual {:.6} mm",
-        &s.q.as_slice()[..chain.joint_count()],
-        s.tip.x,
-        s.tip.y,
-        s.residual
-    )
+    let mut text = text
+        + &format!(
+            "{verdict}: q = {:?} rad, tip = ({:.8}, {:.8}) mm, residual {:.6} mm",
+            &s.q.as_slice()[..chain.joint_count()],
+            s.tip.x,
+            s.tip.y,
+            s.residual
+        );
+    if let Some(d) = &s.diagnosis {
+        text += &format!("\nwhy: {d}");
+    }
+    text
 }
-
