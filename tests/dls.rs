@@ -167,7 +167,10 @@ enum Kind {
 }
 
 /// Seeded unreachable targets of the three kinds for a chain, classified by brute force.
-fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<(Kind, Point2<f64>, (f64, Point2<f64>))> {
+/// An unreachable target of a kind, with the brute-force (distance, nearest tip).
+type Unreachable = (Kind, Point2<f64>, (f64, Point2<f64>));
+
+fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<Unreachable> {
     let reach = chain.radial_reach();
     let mut rng = SplitMix64::new(seed);
     let mut out = Vec::new();

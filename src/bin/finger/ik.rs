@@ -236,8 +236,7 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
     out.insert("random_targets".into(), json!(n));
     out.insert("seed".into(), json!(args.seed));
     let share = |k: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
-    let text;
-    if args.solver == SolverArg::Report && *start == REPORT_START {
+    let text = if args.solver == SolverArg::Report && *start == REPORT_START {
         let t = report_weakness(chain, n, args.seed).map_err(|e| e.to_string())?;
         out.insert("converged".into(), json!(t.converged));
         out.insert("failed".into(), json!(t.failed()));
@@ -247,7 +246,7 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
             json!({"stuck_singular": t.stuck_singular, "held_at_limit": t.held_at_limit,
                    "not_settled": t.not_settled, "other": t.other}),
         );
-        text = format!(
+        format!(
             "the report's solver from (−π/6, 0) on {n} reachable targets (seed {}):\n\
              converged        {:5} ({:5.1} %)\n\
              failed           {:5} ({:5.1} %), all on reachable targets:\n\
@@ -268,7 +267,7 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
             100.0 * share(t.not_settled),
             t.other,
             100.0 * share(t.other)
-        );
+        )
     } else {
         // Any other solver or start: the same targets, counted by status and diagnosis.
         let mut rng = SplitMix64::new(args.seed);
@@ -296,8 +295,8 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
         for (name, k) in &counts {
             t += &format!("\n  {name:<18} {k:5} ({:5.1} %)", 100.0 * share(*k));
         }
-        text = t;
-    }
+        t
+    };
     Ok((Value::Object(out), text))
 }
 
