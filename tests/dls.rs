@@ -203,10 +203,21 @@ fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<Unreach
 /// the kind of target.
 #[test]
 fn unreachable_targets_end_at_the_nearest_reachable_point() {
+    check_nearest_points(77, 3);
+}
+
+/// The same with many more targets (run with `cargo test --release -- --ignored`).
+#[test]
+#[ignore = "heavy sweep, run in release"]
+fn unreachable_targets_end_at_the_nearest_reachable_point_heavy_sweep() {
+    check_nearest_points(2026, 25);
+}
+
+fn check_nearest_points(seed: u64, per_kind: usize) {
     let options = DlsOptions::default();
     for (name, chain) in chains() {
         let reach = chain.radial_reach();
-        for (kind, target, (brute_distance, brute_tip)) in unreachable_targets(&chain, 77, 3) {
+        for (kind, target, (brute_distance, brute_tip)) in unreachable_targets(&chain, seed, per_kind) {
             let run = chain.solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options).expect("valid input");
             assert_eq!(run.status, Status::OutOfReach, "{name} {kind:?} {target}");
             assert!(chain.within_limits(&run.q, 0.0), "{name} {kind:?}: nearest pose outside the limits");
@@ -302,7 +313,7 @@ fn a_spent_budget_is_an_iteration_limit_not_out_of_reach() {
 #[test]
 fn the_trace_is_optional_and_ends_at_the_solution() {
     let chain = Chain::finger(Finger::Middle, Model::REPORT_COUPLED).expect("valid");
-    let start = Variables::new(-PI / 6.0, 0.0, 0.0);
+    let start = Variables::new(-PI / 6.0, -0.5, 0.0);
     let target = Point2::new(30.0, -40.0);
     let quiet = chain.solve_dls(&start, target, &DlsOptions::default()).expect("valid");
     assert!(quiet.trace.is_empty());
@@ -314,6 +325,11 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
         assert!((it.error - (target - it.tip)).norm() < 1e-12);
         assert!(chain.within_limits(&it.q, 0.0));
     }
+    // The report's straight start is singular: the solver first moves 5 % towards the centre.
+    let straight = Variables::new(-PI / 6.0, 0.0, 0.0);
+    let run = chain.solve_dls(&straight, target, &DlsOptions { record_trace: true, ..DlsOptions::default() }).expect("valid");
+    let first = run.trace.first().map(|it| it.variables).unwrap_or(straight);
+    assert!((first - (straight + 0.05 * (chain.limit_centre() - straight))).norm() < 1e-12, "{first}");
 }
 
 /// Bad options are typed errors naming the option.

@@ -14,9 +14,13 @@
 //! squared error decides; a good step (ρ > 0) is taken and λ shrinks by max(1/3, 1 − (2ρ − 1)³),
 //! a bad one is refused and λ grows by a factor that doubles each refusal.
 //!
+//! A start on a singular pose (the report's straight start) is first moved 5 % of the way
+//! towards the centre of the limit box: there the distance has a saddle, and the gradient can
+//! vanish although the target is far.
+//!
 //! A run that stops improving (tiny step, λ overflow, or its per-start cap) ends; the solver
-//! then restarts from the next pose of a fixed list (the centre of the limit box, then poses
-//! drawn by a seeded [`SplitMix64`]), so the same input always gives the same answer. If no
+//! then restarts from the next pose of a fixed list (the centre of the limit box, its corners
+//! pulled 10 % inside, then poses drawn by a seeded [`SplitMix64`]), so the same input always gives the same answer. If no
 //! start reaches the target within the tolerance, the best end pose is the nearest reachable
 //! point found, and a [`Diagnosis`] says why the target is out of reach.
 //!
@@ -44,9 +48,10 @@ pub struct DlsOptions {
     /// Steps one start may take before the solver restarts from the next. Default 100; fewer
     /// restarts sooner (faster on unreachable targets, less precise nearest points on folds).
     pub max_iterations_per_start: u64,
-    /// How many starts follow the given one when it stagnates. Default 16. More make the
-    /// nearest point of an unreachable target more surely the global one, and cost time only
-    /// on targets that the first starts cannot reach.
+    /// How many starts follow the given one when it stagnates, in this order: the centre of
+    /// the limit box, its 2ⁿ corners (n = dof, each 10 % of the way in), then seeded random
+    /// poses. Default 16. More make the nearest point of an unreachable target more surely
+    /// the global one, and cost time only on targets that the first starts cannot reach.
     pub restarts: u32,
     /// Seed of the restart poses after the first (the centre of the limit box). Default 1.
     pub seed: u64,
@@ -110,6 +115,14 @@ impl DlsOptions {
         Ok(())
     }
 }
+
+/// A start whose Jacobian has σ_min/σ_max below this counts as singular and is nudged.
+const SINGULAR_NUDGE_RATIO: f64 = 1e-3;
+/// The fraction of the way towards the centre of the limit box a singular start is moved.
+const SINGULAR_NUDGE: f64 = 0.05;
+
+/// How far in from a corner of the limit box the corner starts sit (fraction of the way to the centre).
+const CORNER_INSET: f64 = 0.1;
 
 /// λ beyond this (relative to the scale of JᵀJ) means no step helps any more: stagnation.
 const LAMBDA_OVERFLOW: f64 = 1e16;
@@ -203,10 +216,22 @@ impl Chain {
         let mut total: u64 = 0;
         let mut best: Option<Best> = None;
         let mut budget_spent = false;
+        let centre = self.limit_centre();
+        let corners = 1u32 << n;
         'starts: for attempt in 0..=options.restarts {
             let mut u = match attempt {
                 0 => self.clamp(&start),
-                1 => self.limit_centre(),
+                1 => centre,
+                // The corners of the limit box, 10 % of the way in: far points of an
+                // unreachable target's nearest-point search often lie on limits.
+                k if k < 2 + corners => {
+                    let mut u = Variables::zeros();
+                    for i in 0..n {
+                        let corner = if (k - 2) >> i & 1 == 0 { lo[i] } else { hi[i] };
+                        u[i] = corner + CORNER_INSET * (centre[i] - corner);
+                    }
+                    u
+                }
                 _ => {
                     let mut u = Variables::zeros();
                     for i in 0..n {
@@ -216,6 +241,12 @@ impl Chain {
                 }
             };
             let (mut tip, mut jac) = self.tip_and_jacobian(&u);
+            if singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
+                // A singular start (the straight finger) is a saddle of the distance where the
+                // gradient can vanish although the target is far: step a little way inside.
+                u += SINGULAR_NUDGE * (self.limit_centre() - u);
+                (tip, jac) = self.tip_and_jacobian(&u);
+            }
             let mut e = target - tip;
             let mut cost = e.norm_squared();
             if options.record_trace {
