@@ -206,7 +206,7 @@ impl Chain {
     /// run had not settled.
     pub(crate) fn diagnose_report(&self, u: &Variables, target: Point2<f64>, last_step: f64) -> Diagnosis {
         let reach = self.radial_reach();
-        let distance = target.coords.norm();
+        let distance = target.x.hypot(target.y);
         if distance > reach.r_max {
             return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
         }

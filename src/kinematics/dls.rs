@@ -24,10 +24,13 @@
 //! start reaches the target within the tolerance, the best end pose is the nearest reachable
 //! point found, and a [`Diagnosis`] says why the target is out of reach.
 //!
+//! The nearest pose of an unreachable target is finally polished by projected Newton steps
+//! on the full Hessian (the curvature term that Gauss–Newton drops).
+//!
 //! The inner loop works on fixed-size nalgebra types and allocates nothing (the trace is
 //! recorded only when asked).
 
-use nalgebra::{Matrix2, Matrix2x3, Point2, Vector2, Vector3};
+use nalgebra::{Cholesky, Matrix2, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
 use super::diagnosis::{Diagnosis, singular_ratio, SINGULAR_RATIO};
@@ -123,6 +126,13 @@ const SINGULAR_NUDGE: f64 = 0.05;
 
 /// How far in from a corner of the limit box the corner starts sit (fraction of the way to the centre).
 const CORNER_INSET: f64 = 0.1;
+
+/// Newton steps of the nearest-point polish.
+const POLISH_STEPS: usize = 30;
+/// Step of the gradient differences that give the polish's Hessian (rad).
+const POLISH_DIFFERENCE: f64 = 1e-6;
+/// Halvings of a polish step that does not lower the error before the polish ends.
+const POLISH_HALVINGS: usize = 20;
 
 /// λ beyond this (relative to the scale of JᵀJ) means no step helps any more: stagnation.
 const LAMBDA_OVERFLOW: f64 = 1e16;
@@ -371,7 +381,13 @@ impl Chain {
                 break 'starts;
             }
         }
-        let best = best.unwrap_or(Best { u: start, tip: self.tip(&self.joint_angles(&start)), cost: f64::INFINITY, last_step: 0.0 });
+        let mut best = best.unwrap_or(Best { u: start, tip: self.tip(&self.joint_angles(&start)), cost: f64::INFINITY, last_step: 0.0 });
+        if !budget_spent && best.cost.is_finite() {
+            let (u, tip, cost) = self.polish_nearest(best.u, target, &lo, &hi);
+            if cost <= best.cost {
+                best = Best { u, tip, cost, last_step: best.last_step };
+            }
+        }
         let status = if budget_spent { Status::IterationLimit } else { Status::OutOfReach };
         let diagnosis = self.diagnose_nearest(&best.u, target, status, best.last_step);
         Ok(Solution {
@@ -380,18 +396,97 @@ impl Chain {
             variables: best.u,
             q: self.joint_angles(&best.u),
             tip: best.tip,
-            residual: best.cost.sqrt(),
+            residual: (target - best.tip).x.hypot((target - best.tip).y),
             trace,
             repeats_from: None,
             diagnosis: Some(diagnosis),
         })
     }
 
+    /// Polishes the nearest pose of an unreachable target by projected Newton steps on the
+    /// full Hessian of ½|e|² (JᵀJ plus the residual's curvature term, from differences of
+    /// the exact gradient −Jᵀe). Gauss–Newton alone ignores that curvature term and crawls
+    /// where the boundary of the reachable set curves almost like a circle about the target,
+    /// leaving the nearest point hundredths of a millimetre off.
+    fn polish_nearest(
+        &self,
+        mut u: Variables,
+        target: Point2<f64>,
+        lo: &Vector3<f64>,
+        hi: &Vector3<f64>,
+    ) -> (Variables, Point2<f64>, f64) {
+        let n = self.dof();
+        let gradient = |u: &Variables| -> (Point2<f64>, Vector3<f64>, f64) {
+            let (tip, jac) = self.tip_and_jacobian(u);
+            let e = target - tip;
+            (tip, -(jac.transpose() * e), e.norm_squared())
+        };
+        let (mut tip, mut g, mut cost) = gradient(&u);
+        for _ in 0..POLISH_STEPS {
+            // Variables held at a limit by the descent direction −g stay fixed.
+            let mut fixed = [true; 3];
+            for i in 0..n {
+                fixed[i] = (u[i] <= lo[i] && g[i] > 0.0) || (u[i] >= hi[i] && g[i] < 0.0);
+            }
+            let mut hessian = Matrix3::identity();
+            for j in 0..n {
+                if fixed[j] {
+                    continue;
+                }
+                let h = POLISH_DIFFERENCE * if u[j] + POLISH_DIFFERENCE > hi[j] { -1.0 } else { 1.0 };
+                let mut w = u;
+                w[j] += h;
+                let column = (gradient(&w).1 - g) / h;
+                for i in 0..n {
+                    hessian[(i, j)] = if fixed[i] { 0.0 } else { column[i] };
+                }
+            }
+            let hessian = 0.5 * (hessian + hessian.transpose());
+            let mut rhs = -g;
+            for i in 0..3 {
+                if fixed[i] {
+                    rhs[i] = 0.0;
+                }
+            }
+            // Newton where the Hessian is positive definite, else a damped step.
+            let scale = hessian.diagonal().amax().max(f64::MIN_POSITIVE);
+            let mut damping = 0.0;
+            let delta = loop {
+                if let Some(chol) = Cholesky::new(hessian + Matrix3::identity() * damping) {
+                    break Some(chol.solve(&rhs));
+                }
+                damping = if damping == 0.0 { 1e-9 * scale } else { damping * 10.0 };
+                if damping > scale * 1e6 {
+                    break None;
+                }
+            };
+            let Some(mut delta) = delta else { break };
+            let mut improved = false;
+            for _ in 0..POLISH_HALVINGS {
+                let mut trial = u + delta;
+                for i in 0..n {
+                    trial[i] = trial[i].clamp(lo[i], hi[i]);
+                }
+                let (t_tip, t_g, t_cost) = gradient(&trial);
+                if t_cost < cost {
+                    improved = (trial - u).norm() > 1e-15;
+                    (u, tip, g, cost) = (trial, t_tip, t_g, t_cost);
+                    break;
+                }
+                delta *= 0.5;
+            }
+            if !improved {
+                break;
+            }
+        }
+        (u, tip, cost)
+    }
+
     /// Why the robust solver's best pose `u` is not on `target`: outside r_max, inside r_min,
     /// held at limits beside the limit boundary, on a fold, or (budget spent) not settled.
     fn diagnose_nearest(&self, u: &Variables, target: Point2<f64>, status: Status, last_step: f64) -> Diagnosis {
         let reach = self.radial_reach();
-        let distance = target.coords.norm();
+        let distance = target.x.hypot(target.y);
         if distance > reach.r_max {
             return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
         }
