@@ -40,7 +40,7 @@ pub struct HeldJoint {
     pub joint: &'static str,
     /// Which limit holds it.
     pub side: LimitSide,
-    /// The joint's angle there (rad), equal to that limit.
+    /// The limit's angle (rad); the joint sits on it (within rounding).
     pub angle: f64,
 }
 
@@ -185,9 +185,12 @@ impl Chain {
             };
             let bound = if side == LimitSide::Lower { limit.min } else { limit.max };
             let own = joint_limits.get(i).is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
-            let (joint, angle) = match (own, self.joint_angles(u).get(2)) {
+            // The angle reported is the limit itself (u may sit a few ulps inside it).
+            let mut on_limit = *u;
+            on_limit[i] = bound;
+            let (joint, angle) = match (own, self.joint_angles(&on_limit).get(2)) {
                 (false, Some(&dip)) => ("DIP", dip),
-                _ => (names.get(i).copied().unwrap_or("?"), u[i]),
+                _ => (names.get(i).copied().unwrap_or("?"), bound),
             };
             held.push(HeldJoint { joint, side, angle });
         }

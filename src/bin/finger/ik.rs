@@ -249,10 +249,10 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
         format!(
             "the report's solver from (−π/6, 0) on {n} reachable targets (seed {}):\n\
              converged        {:5} ({:5.1} %)\n\
-             failed           {:5} ({:5.1} %), all on reachable targets:\n\
-               stuck_singular {:5} ({:5.1} %)  stuck: singular pose held at a joint limit (θP = 0, the straight finger)\n\
-               held_at_limit  {:5} ({:5.1} %)\n\
-               not_settled    {:5} ({:5.1} %)\n\
+             failed           {:5} ({:5.1} %), all on reachable targets:\n  \
+               stuck_singular {:5} ({:5.1} %)  stuck: singular pose held at a joint limit (θP = 0, the straight finger)\n  \
+               held_at_limit  {:5} ({:5.1} %)\n  \
+               not_settled    {:5} ({:5.1} %)\n  \
                other          {:5} ({:5.1} %)",
             args.seed,
             t.converged,
