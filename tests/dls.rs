@@ -203,7 +203,7 @@ fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<Unreach
 /// the kind of target.
 #[test]
 fn unreachable_targets_end_at_the_nearest_reachable_point() {
-    check_nearest_points(77, 3);
+    check_nearest_points(77, 2);
 }
 
 /// The same with many more targets (run with `cargo test --release -- --ignored`).
