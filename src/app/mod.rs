@@ -39,6 +39,7 @@ fn report_run_1() -> Result<Demo, String> {
     let status = match solution.status {
         Status::Converged => format!("converged after {} iterations", solution.iterations),
         Status::IterationLimit => format!("not found after {} iterations", solution.iterations),
+        Status::OutOfReach => format!("out of reach; nearest point after {} iterations", solution.iterations),
     };
     let scene = Scene::new(&chain, &solution.q, REPORT_WALL_Y, Some([target.x, target.y]), Some(&solution));
     Ok(Demo { scene, status, tip: solution.tip })
