@@ -380,3 +380,33 @@ fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_targ
     assert!(run.residual <= brute_distance + 1e-9, "{} vs {brute_distance}", run.residual);
     assert!((run.tip - brute_tip).norm() <= 0.01, "{} vs {brute_tip}", run.tip);
 }
+
+/// Regression (found by tests/dls_properties.rs): with k = −1.088…, θP's limit derived from
+/// the DIP limit as bound/k gave θD = k·θP one ulp above the DIP limit, so a pose on that
+/// limit (here the target's own pose) was reported with a joint outside its limits.
+#[test]
+fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
+    use finger_ik::kinematics::{ChainSpec, JointLimit};
+    let ratio = -1.0882121325637992;
+    let limit = |low: f64, width: f64| JointLimit { min: low, max: low + width };
+    let spec = ChainSpec {
+        lengths: vec![39.8, 22.4, 15.8],
+        limits: vec![
+            limit(0.0, 0.05),
+            limit(-1.6656298813317938, 0.3548021188458245),
+            limit(-0.06840148543222, 1.4949486983381608),
+        ],
+        model: Model::Coupled { ratio },
+    };
+    let chain = spec.build().expect("feasible coupling");
+    let p = chain.variable_limits()[1];
+    for end in [p.min, p.max] {
+        let dip = ratio * end;
+        assert!(dip >= spec.limits[2].min && dip <= spec.limits[2].max, "θD = {dip} outside {:?}", spec.limits[2]);
+    }
+    let u = Variables::new(0.0, p.min, 0.0);
+    let target = tip_of(&chain, &[u.x, u.y]);
+    let run = chain.solve_dls(&Variables::new(0.02, p.max, 0.0), target, &DlsOptions::default()).expect("valid");
+    assert_eq!(run.status, Status::Converged);
+    assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
+}

@@ -246,8 +246,17 @@ impl ChainSpec {
             } else {
                 (f64::INFINITY, f64::NEG_INFINITY)
             };
-            let lo = pip.min.max(from_dip.0);
-            let hi = pip.max.min(from_dip.1);
+            let mut lo = pip.min.max(from_dip.0);
+            let mut hi = pip.max.min(from_dip.1);
+            // Rounding: k·(bound/k) can land an ulp outside the DIP limit; step inward until not.
+            for _ in 0..8 {
+                if lo < hi && !dip.contains(ratio * lo, 0.0) {
+                    lo = lo.next_up();
+                }
+                if hi > lo && !dip.contains(ratio * hi, 0.0) {
+                    hi = hi.next_down();
+                }
+            }
             if !(lo <= hi) {
                 return Err(InputError::CouplingInfeasible {
                     ratio,
