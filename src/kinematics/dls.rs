@@ -30,7 +30,7 @@
 //! The inner loop works on fixed-size nalgebra types and allocates nothing (the trace is
 //! recorded only when asked).
 
-use nalgebra::{Cholesky, Matrix2, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
+use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
 use super::diagnosis::{Diagnosis, singular_ratio, SINGULAR_RATIO};
@@ -150,32 +150,59 @@ struct Best {
     last_step: f64,
 }
 
+/// Jᵀ·v for a 2×3 Jacobian, written out (it is the hot loop's most frequent product).
+#[inline(always)]
+fn transpose_times(jac: &Matrix2x3<f64>, v: &Vector2<f64>) -> Vector3<f64> {
+    Vector3::new(
+        jac[(0, 0)] * v.x + jac[(1, 0)] * v.y,
+        jac[(0, 1)] * v.x + jac[(1, 1)] * v.y,
+        jac[(0, 2)] * v.x + jac[(1, 2)] * v.y,
+    )
+}
+
+/// Solves (J·Jᵀ + λI)·y = e for the 2×2 symmetric positive definite system, written out
+/// (Cramer's rule); `None` when it is numerically singular.
+#[inline(always)]
+fn solve_damped_2x2(jac: &Matrix2x3<f64>, lambda: f64, e: &Vector2<f64>) -> Option<Vector2<f64>> {
+    let (r0, r1) = (jac.row(0), jac.row(1));
+    let a = r0.dot(&r0) + lambda;
+    let b = r0.dot(&r1);
+    let c = r1.dot(&r1) + lambda;
+    let det = a * c - b * b;
+    if !(det > 0.0 && det.is_finite()) {
+        return None;
+    }
+    Some(Vector2::new(c * e.x - b * e.y, a * e.y - b * e.x) / det)
+}
+
 impl Chain {
     /// The tip and the Jacobian at `u` in one pass (they share the sines and cosines).
-    #[inline]
+    #[inline(always)]
     fn tip_and_jacobian(&self, u: &Variables) -> (Point2<f64>, Matrix2x3<f64>) {
         let q = self.joint_angles(u);
         let lengths = self.lengths();
         let mut phi = 0.0;
-        let mut tip = Vector2::zeros();
+        let (mut x, mut y) = (0.0, 0.0);
         // Each link's perpendicular, scaled by its length: how the tip moves as that link turns.
-        let mut perp = [Vector2::zeros(); 3];
+        let mut px = [0.0; 3];
+        let mut py = [0.0; 3];
         for (i, &l) in lengths.iter().enumerate() {
             phi += q[i];
             let (s, c) = phi.sin_cos();
-            tip.x += l * c;
-            tip.y += l * s;
-            perp[i] = Vector2::new(-l * s, l * c);
+            x += l * c;
+            y += l * s;
+            px[i] = -l * s;
+            py[i] = l * c;
         }
         // Turning joint j moves every link from j on: column j sums their perpendiculars.
-        let c2 = perp[2];
-        let c1 = perp[1] + c2;
-        let c0 = perp[0] + c1;
+        let (c2x, c2y) = (px[2], py[2]);
+        let (c1x, c1y) = (px[1] + c2x, py[1] + c2y);
+        let (c0x, c0y) = (px[0] + c1x, py[0] + c1y);
         let jac = match self.model() {
-            Model::Free => Matrix2x3::from_columns(&[c0, c1, c2]),
-            Model::Coupled { ratio } => Matrix2x3::from_columns(&[c0, c1 + ratio * c2, Vector2::zeros()]),
+            Model::Free => Matrix2x3::new(c0x, c1x, c2x, c0y, c1y, c2y),
+            Model::Coupled { ratio } => Matrix2x3::new(c0x, c1x + ratio * c2x, 0.0, c0y, c1y + ratio * c2y, 0.0),
         };
-        (Point2::from(tip), jac)
+        (Point2::new(x, y), jac)
     }
 
     /// The centre of the variables' limit box (a start pose away from every limit).
@@ -290,9 +317,12 @@ impl Chain {
                 }
                 total += 1;
                 steps += 1;
-                let jte: Vector3<f64> = jac.transpose() * e;
+                let jte = transpose_times(&jac, &e);
                 // The scale of JᵀJ: its largest diagonal entry, the longest column squared.
-                let scale = (0..n).map(|i| jac.column(i).norm_squared()).fold(f64::MIN_POSITIVE, f64::max);
+                let mut scale = f64::MIN_POSITIVE;
+                for i in 0..n {
+                    scale = scale.max(jac[(0, i)] * jac[(0, i)] + jac[(1, i)] * jac[(1, i)]);
+                }
                 if lambda < 0.0 {
                     lambda = options.initial_damping * scale;
                 }
@@ -313,10 +343,10 @@ impl Chain {
                             jf.fill_column(i, 0.0);
                         }
                     }
-                    let Some(inverse) = (jf * jf.transpose() + Matrix2::identity() * lambda).try_inverse() else {
+                    let Some(y) = solve_damped_2x2(&jf, lambda, &e) else {
                         break;
                     };
-                    delta = jf.transpose() * (inverse * e);
+                    delta = transpose_times(&jf, &y);
                     solved = true;
                     // A free variable on a limit whose step leaves the box joins the active set.
                     let mut grew = false;
@@ -346,7 +376,10 @@ impl Chain {
                 let (t_tip, t_jac) = self.tip_and_jacobian(&trial);
                 let t_e = target - t_tip;
                 let t_cost = t_e.norm_squared();
-                let jd = jac * step;
+                let jd = Vector2::new(
+                    jac[(0, 0)] * step.x + jac[(0, 1)] * step.y + jac[(0, 2)] * step.z,
+                    jac[(1, 0)] * step.x + jac[(1, 1)] * step.y + jac[(1, 2)] * step.z,
+                );
                 let predicted = 2.0 * e.dot(&jd) - jd.norm_squared();
                 let actual = cost - t_cost;
                 if predicted > 0.0 && actual > 0.0 {
