@@ -160,8 +160,13 @@ pub(crate) const SINGULAR_RATIO: f64 = 1e-7;
 
 /// σ_min/σ_max of a 2×n Jacobian, from the eigenvalues of J·Jᵀ (2×2, closed form).
 pub(crate) fn singular_ratio(jac: &Matrix2x3<f64>) -> f64 {
-    let jjt = jac * jac.transpose();
-    let (a, b, c) = (jjt[(0, 0)], jjt[(0, 1)], jjt[(1, 1)]);
+    let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+    for j in 0..3 {
+        let (x, y) = (jac[(0, j)], jac[(1, j)]);
+        a += x * x;
+        b += x * y;
+        c += y * y;
+    }
     let mean = 0.5 * (a + c);
     let spread = (0.25 * (a - c) * (a - c) + b * b).sqrt();
     let (large, small) = (mean + spread, (mean - spread).max(0.0));

@@ -360,27 +360,31 @@ impl Chain {
                         break;
                     }
                 }
-                if !solved || !delta.iter().all(|d| d.is_finite()) {
+                if !solved || !(delta.x.is_finite() && delta.y.is_finite() && delta.z.is_finite()) {
                     break;
                 }
                 // Project onto the limit box: an overshooting variable stops on its limit.
-                let mut trial = u + delta;
+                let mut trial = u;
+                let mut step = Vector3::zeros();
+                let (mut step2, mut u2) = (0.0, 0.0);
                 for i in 0..n {
-                    trial[i] = trial[i].clamp(lo[i], hi[i]);
+                    trial[i] = (u[i] + delta[i]).clamp(lo[i], hi[i]);
+                    step[i] = trial[i] - u[i];
+                    step2 += step[i] * step[i];
+                    u2 += u[i] * u[i];
                 }
-                let step = trial - u;
-                let step_norm = step.norm();
-                if step_norm <= options.min_step * (1.0 + u.norm()) {
+                let step_norm = step2.sqrt();
+                if step_norm <= options.min_step * (1.0 + u2.sqrt()) {
                     break;
                 }
                 let (t_tip, t_jac) = self.tip_and_jacobian(&trial);
-                let t_e = target - t_tip;
-                let t_cost = t_e.norm_squared();
+                let t_e = Vector2::new(target.x - t_tip.x, target.y - t_tip.y);
+                let t_cost = t_e.x * t_e.x + t_e.y * t_e.y;
                 let jd = Vector2::new(
                     jac[(0, 0)] * step.x + jac[(0, 1)] * step.y + jac[(0, 2)] * step.z,
                     jac[(1, 0)] * step.x + jac[(1, 1)] * step.y + jac[(1, 2)] * step.z,
                 );
-                let predicted = 2.0 * e.dot(&jd) - jd.norm_squared();
+                let predicted = 2.0 * (e.x * jd.x + e.y * jd.y) - (jd.x * jd.x + jd.y * jd.y);
                 let actual = cost - t_cost;
                 if predicted > 0.0 && actual > 0.0 {
                     let rho = actual / predicted;
