@@ -46,7 +46,13 @@ pub struct HeldJoint {
 
 impl fmt::Display for HeldJoint {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} at its {} limit {}", self.joint, self.side.name(), deg(self.angle))
+        write!(
+            f,
+            "{} at its {} limit {}",
+            self.joint,
+            self.side.name(),
+            deg(self.angle)
+        )
     }
 }
 
@@ -189,7 +195,9 @@ impl Chain {
                 continue;
             };
             let bound = if side == LimitSide::Lower { limit.min } else { limit.max };
-            let own = joint_limits.get(i).is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
+            let own = joint_limits
+                .get(i)
+                .is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
             // The angle reported is the limit itself (u may sit a few ulps inside it).
             let mut on_limit = *u;
             on_limit[i] = bound;
@@ -216,7 +224,10 @@ impl Chain {
         let reach = self.radial_reach();
         let distance = target.x.hypot(target.y);
         if distance > reach.r_max {
-            return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
+            return Diagnosis::OutsideReach {
+                distance,
+                r_max: reach.r_max,
+            };
         }
         // Rounding can leave a held joint a few ulps inside its limit, where the next
         // Newton step pushes it out again: count it as held.
@@ -230,7 +241,10 @@ impl Chain {
             return Diagnosis::HeldAtLimit { joints: held };
         }
         if distance < reach.r_min {
-            return Diagnosis::InsideInnerLimit { distance, r_min: reach.r_min };
+            return Diagnosis::InsideInnerLimit {
+                distance,
+                r_min: reach.r_min,
+            };
         }
         Diagnosis::NotSettled { last_step }
     }

@@ -2,8 +2,9 @@
 //! joint limits inside the step, adaptive damping and deterministic restarts.
 //!
 //! Each step minimises |target − tip(u + δ)|² to first order plus a damping term λ|δ|²:
-//! (JᵀJ + λI)·δ = Jᵀe, solved as δ = Jᵀ(JJᵀ + λI)⁻¹e (a 2×2 system). The damping keeps the step short where the Jacobian loses rank (the
-//! straight finger), which is exactly where the report's plain Newton step fails.
+//! (JᵀJ + λI)·δ = Jᵀe, solved as δ = Jᵀ(JJᵀ + λI)⁻¹e (a 2×2 system). The damping keeps the
+//! step short where the Jacobian loses rank (the straight finger), which is exactly where the
+//! report's plain Newton step fails.
 //!
 //! Joint limits: a variable that sits on a limit while the step would push it further out is
 //! fixed there (it joins the *active set*) and the step is solved again for the free ones; a
@@ -20,20 +21,21 @@
 //!
 //! A run that stops improving (tiny step, λ overflow, or its per-start cap) ends; the solver
 //! then restarts from the next pose of a fixed list (the centre of the limit box, its corners
-//! pulled 10 % inside, then poses drawn by a seeded [`SplitMix64`]), so the same input always gives the same answer. If no
-//! start reaches the target within the tolerance, the best end pose is the nearest reachable
-//! point found, and a [`Diagnosis`] says why the target is out of reach.
+//! pulled 10 % inside, then poses drawn by a seeded [`SplitMix64`]), so the same input always
+//! gives the same answer. If no start reaches the target within the tolerance, the best end
+//! pose is the nearest reachable point found, and a [`Diagnosis`] says why the target is out
+//! of reach.
 //!
 //! The nearest pose of an unreachable target is finally polished by projected Newton steps
 //! on the full Hessian (the curvature term that Gauss–Newton drops).
 //!
-//! The inner loop works on fixed-size nalgebra types and allocates nothing (the trace is
-//! recorded only when asked).
+//! The inner loop works on fixed-size nalgebra types, with its small products written out,
+//! and allocates nothing (the trace is recorded only when asked).
 
 use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
-use super::diagnosis::{Diagnosis, singular_ratio, SINGULAR_RATIO};
+use super::diagnosis::{Diagnosis, SINGULAR_RATIO, singular_ratio};
 use super::error::InputError;
 use super::rng::SplitMix64;
 use super::solver::{Iterate, Solution, Status, validate_target};
@@ -236,7 +238,12 @@ impl Chain {
     /// assert!((far.tip.x - 78.0).abs() < 1e-6 && far.tip.y.abs() < 1e-6);
     /// assert!(matches!(far.diagnosis, Some(Diagnosis::OutsideReach { .. })));
     /// ```
-    pub fn solve_dls(&self, start: &Variables, target: Point2<f64>, options: &DlsOptions) -> Result<Solution, InputError> {
+    pub fn solve_dls(
+        &self,
+        start: &Variables,
+        target: Point2<f64>,
+        options: &DlsOptions,
+    ) -> Result<Solution, InputError> {
         options.validate()?;
         validate_target(target)?;
         let n = self.dof();
@@ -287,7 +294,12 @@ impl Chain {
             let mut e = target - tip;
             let mut cost = e.norm_squared();
             if options.record_trace {
-                trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
+                trace.push(Iterate {
+                    variables: u,
+                    q: self.joint_angles(&u),
+                    tip,
+                    error: e,
+                });
             }
             let mut lambda = -1.0;
             let mut nu = 2.0;
@@ -398,7 +410,12 @@ impl Chain {
                     cost = t_cost;
                     last_step = step_norm;
                     if options.record_trace {
-                        trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
+                        trace.push(Iterate {
+                            variables: u,
+                            q: self.joint_angles(&u),
+                            tip,
+                            error: e,
+                        });
                     }
                     if stalls >= STALL_STEPS {
                         break;
@@ -412,20 +429,39 @@ impl Chain {
                 }
             }
             if best.is_none_or(|b| cost < b.cost) {
-                best = Some(Best { u, tip, cost, last_step });
+                best = Some(Best {
+                    u,
+                    tip,
+                    cost,
+                    last_step,
+                });
             }
             if budget_spent {
                 break 'starts;
             }
         }
-        let mut best = best.unwrap_or(Best { u: start, tip: self.tip(&self.joint_angles(&start)), cost: f64::INFINITY, last_step: 0.0 });
+        let mut best = best.unwrap_or(Best {
+            u: start,
+            tip: self.tip(&self.joint_angles(&start)),
+            cost: f64::INFINITY,
+            last_step: 0.0,
+        });
         if !budget_spent && best.cost.is_finite() {
             let (u, tip, cost) = self.polish_nearest(best.u, target, &lo, &hi);
             if cost <= best.cost {
-                best = Best { u, tip, cost, last_step: best.last_step };
+                best = Best {
+                    u,
+                    tip,
+                    cost,
+                    last_step: best.last_step,
+                };
             }
         }
-        let status = if budget_spent { Status::IterationLimit } else { Status::OutOfReach };
+        let status = if budget_spent {
+            Status::IterationLimit
+        } else {
+            Status::OutOfReach
+        };
         let diagnosis = self.diagnose_nearest(&best.u, target, status, best.last_step);
         Ok(Solution {
             status,
@@ -525,10 +561,16 @@ impl Chain {
         let reach = self.radial_reach();
         let distance = target.x.hypot(target.y);
         if distance > reach.r_max {
-            return Diagnosis::OutsideReach { distance, r_max: reach.r_max };
+            return Diagnosis::OutsideReach {
+                distance,
+                r_max: reach.r_max,
+            };
         }
         if distance < reach.r_min {
-            return Diagnosis::InsideInnerLimit { distance, r_min: reach.r_min };
+            return Diagnosis::InsideInnerLimit {
+                distance,
+                r_min: reach.r_min,
+            };
         }
         if status == Status::IterationLimit {
             return Diagnosis::NotSettled { last_step };

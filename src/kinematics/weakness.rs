@@ -51,12 +51,20 @@ impl WeaknessTally {
 
     /// The share of failed runs, 0…1.
     pub fn failed_share(&self) -> f64 {
-        if self.targets == 0 { 0.0 } else { self.failed() as f64 / self.targets as f64 }
+        if self.targets == 0 {
+            0.0
+        } else {
+            self.failed() as f64 / self.targets as f64
+        }
     }
 
     /// The share of runs stuck at the singular pose, 0…1.
     pub fn stuck_share(&self) -> f64 {
-        if self.targets == 0 { 0.0 } else { self.stuck_singular as f64 / self.targets as f64 }
+        if self.targets == 0 {
+            0.0
+        } else {
+            self.stuck_singular as f64 / self.targets as f64
+        }
     }
 }
 
@@ -70,7 +78,10 @@ pub const REPORT_START: Variables = Variables::new(-PI / 6.0, 0.0, 0.0);
 /// Not converging is counted, never an error; `Err` only for invalid input.
 pub fn report_weakness(chain: &Chain, n: usize, seed: u64) -> Result<WeaknessTally, InputError> {
     let mut rng = SplitMix64::new(seed);
-    let mut tally = WeaknessTally { targets: n, ..WeaknessTally::default() };
+    let mut tally = WeaknessTally {
+        targets: n,
+        ..WeaknessTally::default()
+    };
     let options = ReportOptions::default();
     for _ in 0..n {
         let (_, target) = random_reachable_target(chain, &mut rng);
