@@ -372,7 +372,8 @@ impl Chain {
                         break;
                     }
                 }
-                if !solved || !(delta.x.is_finite() && delta.y.is_finite() && delta.z.is_finite()) {
+                let finite = delta.x.is_finite() && delta.y.is_finite() && delta.z.is_finite();
+                if !solved || !finite {
                     break;
                 }
                 // Project onto the limit box: an overshooting variable stops on its limit.
