@@ -131,7 +131,7 @@ impl Default for AppState {
             coupling: REPORT_COUPLING,
             limits: chain.limits().to_vec(),
             chain,
-            pose: Variables::from(REPORT_START),
+            pose: REPORT_START,
             wall_y: REPORT_WALL_Y,
             target: [12.0, REPORT_WALL_Y],
             options: ReportOptions { tolerance: REPORT_TOLERANCE, max_iterations: REPORT_MAX_ITERATIONS },
@@ -274,7 +274,7 @@ impl AppState {
     fn solve(&mut self) {
         let start = match self.start {
             StartPose::Current => self.pose,
-            StartPose::ReportGuess => Variables::from(REPORT_START),
+            StartPose::ReportGuess => REPORT_START,
         };
         let target = Point2::new(self.target[0], self.target[1]);
         match self.chain.solve_report(&self.chain.clamp(&start), target, &self.options) {

@@ -82,6 +82,7 @@ fn ik_report_solver_output_is_unchanged() {
     keys.sort_unstable();
     let expected = [
         "coupling",
+        "diagnosis",
         "finger",
         "iterations",
         "lengths",

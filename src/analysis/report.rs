@@ -29,7 +29,7 @@ fn pair(p: Point2<f64>, decimals: usize) -> String {
 /// run (1), and its expanded transform product T₀³.
 pub fn fk_claims() -> Vec<Claim> {
     let index = Chain::report_index();
-    let start = index.joint_angles(&Variables::from(REPORT_START));
+    let start = index.joint_angles(&REPORT_START);
     let tip = index.tip(&start);
     let error = Point2::new(12.0, REPORT_WALL_Y) - tip;
     let mut claims = vec![

@@ -157,6 +157,20 @@ pub enum InputError {
         /// The rejected count.
         value: usize,
     },
+    /// A solver option is outside its allowed range.
+    SolverOption {
+        /// The option's name, e.g. "initial_damping".
+        option: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The rule it broke, with the default as a hint.
+        rule: &'static str,
+    },
+    /// A batch of targets could not be read.
+    TargetList {
+        /// What is wrong, e.g. "entry 3 is not a pair [x, y]".
+        problem: String,
+    },
 }
 
 impl fmt::Display for InputError {
@@ -264,6 +278,11 @@ impl fmt::Display for InputError {
                 f,
                 "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
                  curves at fixed θD, so at least 1 is needed (e.g. 9)"
+            ),
+            Self::SolverOption { option, value, rule } => write!(f, "solver option {option} = {value}: {rule}"),
+            Self::TargetList { problem } => write!(
+                f,
+                "target list: {problem} (give a JSON array of [x, y] pairs in mm, e.g. [[12,-18],[30,-20]])"
             ),
         }
     }

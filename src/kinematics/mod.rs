@@ -17,27 +17,37 @@
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
 //! | (exact reference, not in the report) | [`Chain::solve_closed`] |
 //! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
+//! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
+//! | "why not found" | [`Diagnosis`] |
 
 mod chain;
 mod closed_form;
+mod diagnosis;
+mod dls;
 mod error;
 mod fk;
 mod jacobian;
+mod reach;
 mod rng;
 mod slide;
 mod solver;
+mod weakness;
 
 pub use chain::{
     Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols,
     joint_names, link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
+pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
+pub use dls::DlsOptions;
 pub use error::InputError;
+pub use reach::RadialReach;
 pub use rng::SplitMix64;
 pub use slide::{
     CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
     WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
 };
+pub use weakness::{WeaknessTally, random_reachable_target, report_weakness};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Status, pseudo_inverse,
