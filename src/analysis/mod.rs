@@ -2,3 +2,6 @@
 //! workspace, fingertip on the wall) for every finger and both models.
 //!
 //! Pure, like the kinematics core: no DOM, no clock, no IO, no randomness from the OS.
+
+pub mod orientation;
+pub mod workspace;

@@ -91,6 +91,21 @@ pub enum InputError {
         /// y in mm.
         y: f64,
     },
+    /// A point to analyse (e.g. where to look up reachable orientations) has a NaN or
+    /// infinite coordinate.
+    PointNotFinite {
+        /// What the point is, e.g. "workspace point".
+        what: &'static str,
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+    },
+    /// A tip angle φ = θM + θP + θD to analyse is NaN or infinite.
+    TipAngleNotFinite {
+        /// The rejected value (rad).
+        value: f64,
+    },
     /// The convergence tolerance is not a finite positive distance.
     Tolerance {
         /// The rejected value in mm.
@@ -158,6 +173,16 @@ impl fmt::Display for InputError {
                 f,
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
                  (e.g. 12,-18 on the report's wall)"
+            ),
+            Self::PointNotFinite { what, x, y } => write!(
+                f,
+                "{what} ({x}, {y}): both coordinates must be finite numbers of millimetres \
+                 (e.g. 40,-30 inside the index finger's workspace)"
+            ),
+            Self::TipAngleNotFinite { value } => write!(
+                f,
+                "tip angle φ = {value}: the distal phalanx direction must be a finite angle \
+                 (give radians, e.g. -1.5708 for the distal phalanx pointing straight down)"
             ),
             Self::Tolerance { value } => write!(
                 f,

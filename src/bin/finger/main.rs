@@ -10,6 +10,10 @@ mod common;
 mod fk;
 #[cfg(not(target_arch = "wasm32"))]
 mod ik;
+#[cfg(not(target_arch = "wasm32"))]
+mod orient;
+#[cfg(not(target_arch = "wasm32"))]
+mod workspace;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
@@ -32,12 +36,18 @@ fn main() -> std::process::ExitCode {
         Fk(fk::FkArgs),
         /// Inverse kinematics: joint angles that put the tip on a target.
         Ik(ik::IkArgs),
+        /// The exact reachable workspace: extremes with their poses, area and boundary.
+        Workspace(workspace::WorkspaceArgs),
+        /// The distal-phalanx angles with which the tip reaches a point.
+        Orient(orient::OrientArgs),
     }
 
     let cli = Cli::parse();
     let (json_wanted, result) = match &cli.command {
         Command::Fk(a) => (a.chain.json, fk::run(a)),
         Command::Ik(a) => (a.chain.json, ik::run(a)),
+        Command::Workspace(a) => (a.chain.json, workspace::run(a)),
+        Command::Orient(a) => (a.chain.json, orient::run(a)),
     };
     match result {
         Ok((value, text)) => {

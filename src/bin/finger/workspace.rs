@@ -1,0 +1,95 @@
+//! `finger workspace`: the exact reachable workspace of the fingertip, its extremes and boundary.
+
+use std::time::Instant;
+
+use clap::Args;
+use finger_ik::analysis::workspace::{Extreme, Workspace, describe_roles};
+use finger_ik::kinematics::{Chain, angle_symbols};
+use serde_json::{Value, json};
+
+use crate::common::{ChainArgs, Output, joints, xy};
+
+#[derive(Args)]
+pub struct WorkspaceArgs {
+    #[command(flatten)]
+    pub chain: ChainArgs,
+}
+
+fn extreme_json(chain: &Chain, e: &Extreme) -> Value {
+    json!({"value": e.value, "q": joints(chain, &e.q), "tip": xy(e.tip)})
+}
+
+fn pose_text(chain: &Chain, e: &Extreme) -> String {
+    let names = angle_symbols(chain.joint_count());
+    let angles: Vec<String> = names
+        .iter()
+        .zip(e.q.iter())
+        .map(|(n, a)| format!("{n} = {a:+.6} rad ({:+.2}°)", a.to_degrees()))
+        .collect();
+    format!("{} at tip ({:.4}, {:.4}) mm", angles.join(", "), e.tip.x, e.tip.y)
+}
+
+pub fn run(args: &WorkspaceArgs) -> Output {
+    let chain = args.chain.build()?;
+    let started = Instant::now();
+    let ws = Workspace::of(&chain);
+    let elapsed = started.elapsed().as_secs_f64() * 1e3;
+    let mut out = args.chain.describe(&chain);
+    let mut extremes = serde_json::Map::new();
+    for (name, e) in ws.extremes() {
+        out.insert(name.into(), json!(e.value));
+        extremes.insert(name.into(), extreme_json(&chain, e));
+    }
+    out.insert("area".into(), json!(ws.area()));
+    out.insert("extremes".into(), Value::Object(extremes));
+    let outer: Vec<Value> = ws.boundary_points().map(|p| xy(*p)).collect();
+    let loops: Vec<Value> = ws
+        .region
+        .loops
+        .iter()
+        .map(|l| {
+            json!({
+                "hole": l.hole,
+                "points": l.points.iter().map(|p| xy(*p)).collect::<Vec<_>>(),
+                "arcs": l.arcs.iter().map(|a| json!({
+                    "label": describe_roles(&a.roles, chain.joint_count()),
+                    "first": a.first,
+                    "last": a.last,
+                    "q_start": joints(&chain, &a.q_start),
+                    "q_end": joints(&chain, &a.q_end),
+                })).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    out.insert("boundary".into(), Value::Array(outer));
+    out.insert("loops".into(), Value::Array(loops));
+    out.insert("closure_gap".into(), json!(ws.region.closure_gap));
+    out.insert("elapsed_ms".into(), json!(elapsed));
+    let mut text = format!(
+        "reachable workspace of the {} finger, {} model: area {:.3} mm², {} boundary loop(s), {} vertices\n",
+        args.chain.finger().name(),
+        chain.model().name(),
+        ws.area(),
+        ws.region.loops.len(),
+        ws.boundary_points().count()
+    );
+    for (name, e) in ws.extremes() {
+        text += &format!("{name:>5} = {:>10.6} mm   {}\n", e.value, pose_text(&chain, e));
+    }
+    for (i, l) in ws.region.loops.iter().enumerate() {
+        text += &format!("loop {i} ({}):\n", if l.hole { "hole" } else { "outer boundary" });
+        for a in &l.arcs {
+            let (p, q) = (l.points[a.first], l.points[a.last]);
+            text += &format!(
+                "  ({:8.3}, {:8.3}) → ({:8.3}, {:8.3}) mm: {}\n",
+                p.x,
+                p.y,
+                q.x,
+                q.y,
+                describe_roles(&a.roles, chain.joint_count())
+            );
+        }
+    }
+    text += &format!("traced in {elapsed:.2} ms (closure gap {:.1e} mm)", ws.region.closure_gap);
+    Ok((Value::Object(out), text))
+}
