@@ -32,6 +32,8 @@ use crate::kinematics::{Chain, InputError, JointAngles, Model, joint_names};
 
 /// Offset (mm) to either side of a candidate curve at which membership is tested.
 const SIDE_STEP: f64 = 1e-7;
+/// Loops enclosing less than this (mm²) are slivers too (a thin piece along a near-tangency).
+const SLIVER_AREA: f64 = 1e-3;
 /// Piece ends closer than this (mm) to the end of a candidate segment snap to it.
 const SNAP: f64 = 0.01;
 /// Loops shorter than this (mm) are slivers along tangential contacts of candidate curves.
@@ -262,6 +264,7 @@ pub(crate) struct Oracle {
     pub(crate) l: [f64; 3],
     pub(crate) joints: usize,
     pub(crate) mcp: (f64, f64),
+    joint_limits: [(f64, f64); 3],
     reach: Reach,
     origin: Option<JointAngles>,
 }
@@ -291,7 +294,11 @@ impl Oracle {
                 Reach::Curve { k, lo, hi, pieces: monotone_pieces(&l, k, lo, hi) }
             }
         };
-        let mut oracle = Oracle { l, joints: chain.joint_count(), mcp, reach, origin: None };
+        let mut joint_limits = [(0.0, 0.0); 3];
+        for (j, limit) in chain.limits().iter().enumerate() {
+            joint_limits[j] = (limit.min, limit.max);
+        }
+        let mut oracle = Oracle { l, joints: chain.joint_count(), mcp, joint_limits, reach, origin: None };
         oracle.origin = oracle.sub_pose_at_origin().map(|(p, d)| JointAngles::new(mcp.0, p, d));
         oracle
     }
@@ -426,12 +433,34 @@ impl Oracle {
         self.sub_pose(r * e(theta - mid)).map(|(tp, td)| JointAngles::new(mid, tp, td))
     }
 
+    /// Roles of PIP and DIP at θP = t on the 1-D sub-chain: each at a limit, or held/coupled.
+    fn curve_roles(&self, t: f64, k: f64) -> (JointRole, JointRole) {
+        let at = |v: f64, lim: (f64, f64)| {
+            if (v - lim.0).abs() < 1e-12 {
+                Some(JointRole::AtMin)
+            } else if (v - lim.1).abs() < 1e-12 {
+                Some(JointRole::AtMax)
+            } else {
+                None
+            }
+        };
+        let pip = at(t, self.joint_limits[1]).unwrap_or(JointRole::Held(t));
+        let dip = if self.joints == 3 {
+            at(k * t, self.joint_limits[2]).unwrap_or(JointRole::Coupled)
+        } else {
+            JointRole::Absent
+        };
+        (pip, dip)
+    }
+
     /// Sub-chain poses (θP, θD) where |w| may be extremal: corners of the box and critical
     /// points of |w| along the candidate curves.
     fn critical_sub_poses(&self) -> Vec<(f64, f64, JointRole, JointRole)> {
         let mut out: Vec<(f64, f64, JointRole, JointRole)> = Vec::new();
+        // Two sub-chain poses with the same w give the same arc about M: keep one.
         let mut push = |p: f64, d: f64, rp: JointRole, rd: JointRole| {
-            if !out.iter().any(|o| (o.0 - p).abs() < 1e-12 && (o.1 - d).abs() < 1e-12) {
+            let w = self.w(p, d);
+            if !out.iter().any(|o| (self.w(o.0, o.1) - w).norm() < 1e-9) {
                 out.push((p, d, rp, rd));
             }
         };
@@ -459,20 +488,12 @@ impl Oracle {
                     }
                 }
             }
-            Reach::Curve { k, pieces, lo, hi } => {
-                let role = |t: f64| {
-                    if t == *lo {
-                        JointRole::AtMin
-                    } else if t == *hi {
-                        JointRole::AtMax
-                    } else {
-                        JointRole::Held(t)
-                    }
-                };
-                let dip = if self.joints == 3 { JointRole::Coupled } else { JointRole::Absent };
+            Reach::Curve { k, pieces, .. } => {
                 for piece in pieces {
-                    push(piece.t0, k * piece.t0, role(piece.t0), dip);
-                    push(piece.t1, k * piece.t1, role(piece.t1), dip);
+                    for t in [piece.t0, piece.t1] {
+                        let (rp, rd) = self.curve_roles(t, *k);
+                        push(t, k * t, rp, rd);
+                    }
                 }
             }
         }
@@ -753,13 +774,18 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
         let dq2 = dq.norm_squared();
         for t in [&mut piece.t0, &mut piece.t1] {
             let tip = tip_and_velocity(l, &seg.at(*t), &dq).0;
+            let mut best: Option<f64> = None;
             for (q, p) in &ends {
                 if (p - tip).norm() < SNAP {
                     let te = (q - seg.start).dot(&dq) / dq2;
-                    if (-1e-9..=1.0 + 1e-9).contains(&te) && (seg.at(te) - q).norm() < 1e-9 {
-                        *t = te.clamp(0.0, 1.0);
+                    let closer = best.is_none_or(|b| (te - *t).abs() < (b - *t).abs());
+                    if (-1e-9..=1.0 + 1e-9).contains(&te) && (seg.at(te) - q).norm() < 1e-9 && closer {
+                        best = Some(te.clamp(0.0, 1.0));
                     }
                 }
+            }
+            if let Some(b) = best {
+                *t = b;
             }
         }
     }
@@ -838,7 +864,7 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
         }
         // A sliver where two candidate curves touch tangentially (they are closer than the side
         // step over a short stretch) is not part of the boundary.
-        if perimeter < SLIVER {
+        if perimeter < SLIVER || shoelace(&points).abs() < SLIVER_AREA {
             continue;
         }
         closure_gap = closure_gap.max(gap);
