@@ -728,15 +728,33 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
             continue;
         }
         let n = sample_count(l, seg, CLASSIFY_SPACING, 8);
+        // Uniform samples, plus samples just inside the segment's ends and on both sides of
+        // every point where another candidate segment ends on it (an arc about M touching its
+        // edge): short boundary stretches start and end at such points.
+        let dq = seg.end - seg.start;
+        let dq2 = dq.norm_squared();
+        let delta = (1e-5 / length_bound(l, seg)).min(1e-3 / n as f64);
+        let mut ts: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
+        ts.extend([delta, 1.0 - delta]);
+        for other in segments {
+            for q in [other.start, other.end] {
+                let te = (q - seg.start).dot(&dq) / dq2;
+                if te > 0.0 && te < 1.0 && (seg.at(te) - q).norm() < 1e-9 {
+                    ts.extend([te - delta, te + delta]);
+                }
+            }
+        }
+        ts.retain(|t| (0.0..=1.0).contains(t));
+        ts.sort_by(f64::total_cmp);
         let mut run_start: Option<f64> = None;
         let mut prev_status = 0i8;
-        for i in 0..=n {
-            let t = i as f64 / n as f64;
+        let mut prev_t = 0.0;
+        for (i, &t) in ts.iter().enumerate() {
             let status = classify(seg, t);
             let mut at = 0.0;
             if i > 0 && status != prev_status {
                 // Locate the junction between the two classifications by bisection.
-                let (mut lo, mut hi) = ((i - 1) as f64 / n as f64, t);
+                let (mut lo, mut hi) = (prev_t, t);
                 for _ in 0..JUNCTION_STEPS {
                     let mid = 0.5 * (lo + hi);
                     if classify(seg, mid) == prev_status { lo = mid } else { hi = mid }
@@ -753,6 +771,7 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
                 }
             }
             prev_status = status;
+            prev_t = t;
         }
         if let Some(t0) = run_start {
             let (t0, t1) = if prev_status > 0 { (t0, 1.0) } else { (1.0, t0) };
