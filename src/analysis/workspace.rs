@@ -231,6 +231,11 @@ struct SubCircle {
     held: f64,
     /// Role of the held joint.
     held_role: JointRole,
+    /// Precomputed: |C|, arg C, |C|² + ρ² and 2ρ|C| (for |w|² = |C|² + ρ² + 2ρ|C|cos(φ − arg C)).
+    cn: f64,
+    base: f64,
+    sum2: f64,
+    prod2: f64,
 }
 
 impl SubCircle {
@@ -265,6 +270,8 @@ pub(crate) struct Oracle {
     pub(crate) joints: usize,
     pub(crate) mcp: (f64, f64),
     joint_limits: [(f64, f64); 3],
+    /// No sub-chain point is farther from M than this (the total length, plus rounding).
+    reach_bound: f64,
     reach: Reach,
     origin: Option<JointAngles>,
 }
@@ -298,7 +305,8 @@ impl Oracle {
         for (j, limit) in chain.limits().iter().enumerate() {
             joint_limits[j] = (limit.min, limit.max);
         }
-        let mut oracle = Oracle { l, joints: chain.joint_count(), mcp, joint_limits, reach, origin: None };
+        let reach_bound = (l[0] + l[1] + l[2]) * (1.0 + 1e-12);
+        let mut oracle = Oracle { l, joints: chain.joint_count(), mcp, joint_limits, reach_bound, reach, origin: None };
         oracle.origin = oracle.sub_pose_at_origin().map(|(p, d)| JointAngles::new(mcp.0, p, d));
         oracle
     }
@@ -362,15 +370,14 @@ impl Oracle {
         match &self.reach {
             Reach::Region { circles, .. } => {
                 for c in circles {
-                    let cn = c.center.norm();
-                    if cn < 1e-12 || c.radius < 1e-12 {
+                    if c.prod2 < 1e-12 {
                         continue;
                     }
-                    let cosine = (r * r - cn * cn - c.radius * c.radius) / (2.0 * c.radius * cn);
+                    let cosine = (r * r - c.sum2) / c.prod2;
                     if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&cosine) {
                         continue;
                     }
-                    let base = c.center.y.atan2(c.center.x);
+                    let base = c.base;
                     let delta = cosine.clamp(-1.0, 1.0).acos();
                     for phi in [base + delta, base - delta] {
                         if let Some(t) = angle_into(phi - c.phase, c.lo, c.hi, 0.0) {
@@ -412,6 +419,9 @@ impl Oracle {
         let r = p.coords.norm();
         if r < 1e-12 {
             return self.origin;
+        }
+        if r > self.reach_bound {
+            return None;
         }
         let theta = p.y.atan2(p.x);
         let (a, b) = self.mcp;
@@ -520,6 +530,10 @@ fn sub_circles(l: &[f64; 3], pip: (f64, f64), dip: (f64, f64)) -> Vec<SubCircle>
             moving: 2,
             held: p,
             held_role: role,
+            cn: 0.0,
+            base: 0.0,
+            sum2: 0.0,
+            prod2: 0.0,
         });
     }
     // DIP held, PIP moving: w = (L1,0) + e(θP)·(L2 + L3 e(θD)), a circle about the PIP joint.
@@ -545,7 +559,17 @@ fn sub_circles(l: &[f64; 3], pip: (f64, f64), dip: (f64, f64)) -> Vec<SubCircle>
             moving: 1,
             held: d,
             held_role: role,
+            cn: 0.0,
+            base: 0.0,
+            sum2: 0.0,
+            prod2: 0.0,
         });
+    }
+    for c in &mut out {
+        c.cn = c.center.norm();
+        c.base = c.center.y.atan2(c.center.x);
+        c.sum2 = c.cn * c.cn + c.radius * c.radius;
+        c.prod2 = 2.0 * c.radius * c.cn;
     }
     out
 }
@@ -682,20 +706,22 @@ pub(crate) fn candidate_segments(oracle: &Oracle) -> Vec<JointSegment> {
     out
 }
 
-/// Upper bound of the planar length of a segment's image.
+/// The planar length of a segment's image, estimated from above: exact for an arc about M
+/// (only θM moves), otherwise the largest tip speed of nine samples, with a margin.
 fn length_bound(l: &[f64; 3], seg: &JointSegment) -> f64 {
     let dq = seg.end - seg.start;
-    let mut cum = 0.0;
-    let mut total = 0.0;
-    for i in 0..3 {
-        cum += dq[i];
-        total += l[i] * cum.abs();
+    if dq.y == 0.0 && dq.z == 0.0 {
+        let (p, _) = tip_and_velocity(l, &seg.start, &dq);
+        return p.coords.norm() * dq.x.abs();
     }
-    total
+    let fastest = (0..=8)
+        .map(|i| tip_and_velocity(l, &seg.at(i as f64 / 8.0), &dq).1.norm())
+        .fold(0.0, f64::max);
+    1.25 * fastest
 }
 
-fn sample_count(l: &[f64; 3], seg: &JointSegment, spacing: f64, min: usize) -> usize {
-    let n = (length_bound(l, seg) / spacing).ceil();
+fn sample_count(length: f64, spacing: f64, min: usize) -> usize {
+    let n = (length / spacing).ceil();
     if n.is_finite() { (n as usize).clamp(min, MAX_SAMPLES) } else { min }
 }
 
@@ -724,16 +750,17 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     };
     let mut pieces: Vec<Piece> = Vec::new();
     for (si, seg) in segments.iter().enumerate() {
-        if length_bound(l, seg) < 1e-9 {
+        let length = length_bound(l, seg);
+        if length < 1e-9 {
             continue;
         }
-        let n = sample_count(l, seg, CLASSIFY_SPACING, 8);
+        let n = sample_count(length, CLASSIFY_SPACING, 8);
         // Uniform samples, plus samples just inside the segment's ends and on both sides of
         // every point where another candidate segment ends on it (an arc about M touching its
         // edge): short boundary stretches start and end at such points.
         let dq = seg.end - seg.start;
         let dq2 = dq.norm_squared();
-        let delta = (1e-5 / length_bound(l, seg)).min(1e-3 / n as f64);
+        let delta = (1e-5 / length).min(1e-3 / n as f64);
         let mut ts: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
         ts.extend([delta, 1.0 - delta]);
         for other in segments {
@@ -811,13 +838,14 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     // Each piece as vertices (set on the left) and its share of Green's theorem, ½∫(x dy − y dx),
     // by 3-point Gauss–Legendre on each step between vertices.
     let nodes = [(-(0.6f64).sqrt(), 5.0 / 9.0), (0.0, 8.0 / 9.0), ((0.6f64).sqrt(), 5.0 / 9.0)];
+    let lengths: Vec<f64> = segments.iter().map(|seg| length_bound(l, seg)).collect();
     let oriented: Vec<(Vec<Point2<f64>>, f64)> = pieces
         .iter()
         .map(|piece| {
             let seg = &segments[piece.seg];
             let dq = seg.end - seg.start;
             let span = piece.t1 - piece.t0;
-            let n = ((length_bound(l, seg) * span.abs() / VERTEX_SPACING).ceil() as usize).clamp(1, MAX_SAMPLES);
+            let n = ((lengths[piece.seg] * span.abs() / VERTEX_SPACING).ceil() as usize).clamp(1, MAX_SAMPLES);
             let mut points = Vec::with_capacity(n + 1);
             let mut green = 0.0;
             for i in 0..=n {
@@ -894,16 +922,28 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     Region { loops, area, closure_gap }
 }
 
-/// The best value of `value(tip, velocity) -> (f, df/dt)` over all segments, maximised.
-fn maximise(
-    l: &[f64; 3],
-    segments: &[JointSegment],
-    value: impl Fn(Point2<f64>, Vector2<f64>) -> (f64, f64),
-) -> Option<(f64, JointAngles, Point2<f64>)> {
-    let mut best: Option<(f64, JointAngles, Point2<f64>)> = None;
-    let mut offer = |f: f64, q: JointAngles, p: Point2<f64>| {
-        if f.is_finite() && best.as_ref().is_none_or(|b| f > b.0) {
-            best = Some((f, q, p));
+/// The six objectives whose maxima give the extremes: r, −r, x, −x, y, −y, each with its
+/// derivative along a curve of velocity `v`.
+fn objective(k: usize, p: Point2<f64>, v: Vector2<f64>) -> (f64, f64) {
+    let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+    let (f, df) = match k / 2 {
+        0 => {
+            let r = p.coords.norm();
+            (r, if r > 0.0 { p.coords.dot(&v) / r } else { 0.0 })
+        }
+        1 => (p.x, v.x),
+        _ => (p.y, v.y),
+    };
+    (sign * f, sign * df)
+}
+
+/// The maxima of the six [`objective`]s over all segments, in one pass: samples bracket every
+/// local maximum, whose derivative root is then refined by bisection.
+fn maximise_all(l: &[f64; 3], segments: &[JointSegment]) -> [Option<(f64, JointAngles, Point2<f64>)>; 6] {
+    let mut best: [Option<(f64, JointAngles, Point2<f64>)>; 6] = Default::default();
+    let offer = |best: &mut [Option<(f64, JointAngles, Point2<f64>)>; 6], k: usize, f: f64, q: JointAngles, p| {
+        if f.is_finite() && best[k].as_ref().is_none_or(|b| f > b.0) {
+            best[k] = Some((f, q, p));
         }
     };
     for seg in segments {
@@ -911,31 +951,33 @@ fn maximise(
         let eval = |t: f64| {
             let q = seg.at(t);
             let (p, v) = tip_and_velocity(l, &q, &dq);
-            let (f, df) = value(p, v);
-            (f, df, q, p)
+            (q, p, v)
         };
-        let n = sample_count(l, seg, EXTREME_SPACING, 8);
-        let (f, mut prev_df, q, p) = eval(0.0);
-        offer(f, q, p);
+        let n = sample_count(length_bound(l, seg), EXTREME_SPACING, 8);
+        let mut prev_df = [0.0; 6];
         let mut prev_t = 0.0;
-        for i in 1..=n {
+        for i in 0..=n {
             let t = i as f64 / n as f64;
-            let (f, df, q, p) = eval(t);
-            offer(f, q, p);
-            if prev_df > 0.0 && df <= 0.0 {
-                // A local maximum between the samples: bisect the derivative's sign change.
-                let (mut a, mut b) = (prev_t, t);
-                for _ in 0..60 {
-                    let mid = 0.5 * (a + b);
-                    if eval(mid).1 > 0.0 { a = mid } else { b = mid }
-                    if b - a < 1e-15 {
-                        break;
+            let (q, p, v) = eval(t);
+            for k in 0..6 {
+                let (f, df) = objective(k, p, v);
+                offer(&mut best, k, f, q, p);
+                if i > 0 && prev_df[k] > 0.0 && df <= 0.0 {
+                    // A local maximum between the samples: bisect the derivative's sign change.
+                    let (mut a, mut b) = (prev_t, t);
+                    for _ in 0..60 {
+                        let mid = 0.5 * (a + b);
+                        let (_, pm, vm) = eval(mid);
+                        if objective(k, pm, vm).1 > 0.0 { a = mid } else { b = mid }
+                        if b - a < 1e-15 {
+                            break;
+                        }
                     }
+                    let (qm, pm, vm) = eval(0.5 * (a + b));
+                    offer(&mut best, k, objective(k, pm, vm).0, qm, pm);
                 }
-                let (f, _, q, p) = eval(0.5 * (a + b));
-                offer(f, q, p);
+                prev_df[k] = df;
             }
-            prev_df = df;
             prev_t = t;
         }
     }
@@ -982,29 +1024,22 @@ impl Workspace {
             let q = JointAngles::new(oracle.mcp.0, 0.0, 0.0);
             (0.0, q, tip_and_velocity(&l, &q, &JointAngles::zeros()).0)
         };
-        let extreme = |sign: f64, value: &dyn Fn(Point2<f64>, Vector2<f64>) -> (f64, f64)| {
-            let (f, q, tip) = maximise(&l, &candidates, |p, v| {
-                let (f, df) = value(p, v);
-                (sign * f, sign * df)
-            })
-            .unwrap_or_else(fallback);
-            Extreme { value: sign * f, q, tip }
-        };
-        let radius = |p: Point2<f64>, v: Vector2<f64>| {
-            let r = p.coords.norm();
-            (r, if r > 0.0 { p.coords.dot(&v) / r } else { 0.0 })
-        };
-        let mut r_min = extreme(-1.0, &radius);
+        let [r_max, r_min, x_max, x_min, y_max, y_min] = maximise_all(&l, &candidates).map(|best| {
+            let (f, q, tip) = best.unwrap_or_else(fallback);
+            (f, q, tip)
+        });
+        let extreme = |(f, q, tip): (f64, JointAngles, Point2<f64>), sign: f64| Extreme { value: sign * f, q, tip };
+        let mut r_min = extreme(r_min, -1.0);
         if let Some(q) = oracle.origin {
             r_min = Extreme { value: 0.0, q, tip: tip_and_velocity(&l, &q, &JointAngles::zeros()).0 };
         }
         Workspace {
-            r_max: extreme(1.0, &radius),
+            r_max: extreme(r_max, 1.0),
             r_min,
-            x_min: extreme(-1.0, &|p, v| (p.x, v.x)),
-            x_max: extreme(1.0, &|p, v| (p.x, v.x)),
-            y_min: extreme(-1.0, &|p, v| (p.y, v.y)),
-            y_max: extreme(1.0, &|p, v| (p.y, v.y)),
+            x_min: extreme(x_min, -1.0),
+            x_max: extreme(x_max, 1.0),
+            y_min: extreme(y_min, -1.0),
+            y_max: extreme(y_max, 1.0),
             region,
             candidates,
             oracle,
