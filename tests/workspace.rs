@@ -2,6 +2,8 @@
 //! dense seeded sampling of joint space, a brute-force optimiser, a grid area estimate with a
 //! membership test written here from scratch, and closed-form areas of special chains.
 #![cfg(not(target_arch = "wasm32"))]
+// A test that unwraps fails loudly, which is what a test should do.
+#![allow(clippy::unwrap_used)]
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -139,12 +141,15 @@ fn brute_force_max(chain: &Chain, f: &dyn Fn(Point2<f64>) -> f64, rng: &mut Spli
     best
 }
 
+/// An extreme's name, our value (as a maximum) and the function maximised.
+type Check<'a> = (&'a str, f64, &'a dyn Fn(Point2<f64>) -> f64);
+
 #[test]
 fn extremes_are_attained_and_never_beaten_by_brute_force() {
     let mut rng = SplitMix64::new(5);
     for (name, chain) in chains() {
         let ws = Workspace::of(&chain);
-        let checks: [(&str, f64, &dyn Fn(Point2<f64>) -> f64); 6] = [
+        let checks: [Check; 6] = [
             ("r_max", ws.r_max.value, &|p: Point2<f64>| p.coords.norm()),
             ("r_min", -ws.r_min.value, &|p: Point2<f64>| -p.coords.norm()),
             ("x_max", ws.x_max.value, &|p: Point2<f64>| p.x),

@@ -925,7 +925,7 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
 /// The six objectives whose maxima give the extremes: r, −r, x, −x, y, −y, each with its
 /// derivative along a curve of velocity `v`.
 fn objective(k: usize, p: Point2<f64>, v: Vector2<f64>) -> (f64, f64) {
-    let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
     let (f, df) = match k / 2 {
         0 => {
             let r = p.coords.norm();
@@ -959,10 +959,10 @@ fn maximise_all(l: &[f64; 3], segments: &[JointSegment]) -> [Option<(f64, JointA
         for i in 0..=n {
             let t = i as f64 / n as f64;
             let (q, p, v) = eval(t);
-            for k in 0..6 {
+            for (k, prev) in prev_df.iter_mut().enumerate() {
                 let (f, df) = objective(k, p, v);
                 offer(&mut best, k, f, q, p);
-                if i > 0 && prev_df[k] > 0.0 && df <= 0.0 {
+                if i > 0 && *prev > 0.0 && df <= 0.0 {
                     // A local maximum between the samples: bisect the derivative's sign change.
                     let (mut a, mut b) = (prev_t, t);
                     for _ in 0..60 {
@@ -976,7 +976,7 @@ fn maximise_all(l: &[f64; 3], segments: &[JointSegment]) -> [Option<(f64, JointA
                     let (qm, pm, vm) = eval(0.5 * (a + b));
                     offer(&mut best, k, objective(k, pm, vm).0, qm, pm);
                 }
-                prev_df[k] = df;
+                *prev = df;
             }
             prev_t = t;
         }
