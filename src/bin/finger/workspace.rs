@@ -3,6 +3,7 @@
 use std::time::Instant;
 
 use clap::Args;
+use finger_ik::analysis::orientation::region_with_tip_angle;
 use finger_ik::analysis::workspace::{Extreme, Workspace, describe_roles};
 use finger_ik::kinematics::{Chain, angle_symbols};
 use serde_json::{Value, json};
@@ -13,6 +14,14 @@ use crate::common::{ChainArgs, Output, joints, xy};
 pub struct WorkspaceArgs {
     #[command(flatten)]
     pub chain: ChainArgs,
+    /// Also the sub-region reachable with this distal-phalanx angle φ = θM+θP+θD
+    /// (radians or with a deg suffix, e.g. -90deg: the distal phalanx pointing straight down).
+    #[arg(long = "tip-angle", value_parser = angle, allow_hyphen_values = true)]
+    pub tip_angle: Option<f64>,
+}
+
+fn angle(text: &str) -> Result<f64, String> {
+    finger_ik::syntax::parse_angle(text, "--tip-angle").map_err(|e| e.to_string())
 }
 
 fn extreme_json(chain: &Chain, e: &Extreme) -> Value {
@@ -87,6 +96,35 @@ pub fn run(args: &WorkspaceArgs) -> Output {
                 q.x,
                 q.y,
                 describe_roles(&a.roles, chain.joint_count())
+            );
+        }
+    }
+    if let Some(phi) = args.tip_angle {
+        let sub = region_with_tip_angle(&chain, phi).map_err(|e| e.to_string())?;
+        let loops: Vec<Value> = sub
+            .region
+            .loops
+            .iter()
+            .map(|l| json!({"hole": l.hole, "points": l.points.iter().map(|p| xy(*p)).collect::<Vec<_>>()}))
+            .collect();
+        let curves: Vec<Value> =
+            sub.curves.iter().map(|c| Value::Array(c.iter().map(|p| xy(*p)).collect())).collect();
+        out.insert(
+            "tip_angle_region".into(),
+            json!({"tip_angle": phi, "area": sub.region.area, "loops": loops, "curves": curves}),
+        );
+        if sub.curves.is_empty() {
+            text += &format!(
+                "with the distal phalanx at φ = {:+.2}°: area {:.3} mm² in {} loop(s)\n",
+                phi.to_degrees(),
+                sub.region.area,
+                sub.region.loops.len()
+            );
+        } else {
+            text += &format!(
+                "with the distal phalanx at φ = {:+.2}°: {} curve(s) (this model has one degree of freedom left)\n",
+                phi.to_degrees(),
+                sub.curves.len()
             );
         }
     }
