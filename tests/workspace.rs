@@ -537,3 +537,33 @@ proptest! {
         prop_assert!(brute <= -ws.y_min.value + 1e-9 && -ws.y_min.value - brute < 1e-5);
     }
 }
+
+#[test]
+fn degenerate_limits_give_zero_area_and_exact_extremes() {
+    let mut rng = SplitMix64::new(8);
+    // MCP held: the coupled finger's tip runs along one curve.
+    let mut held_mcp = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
+    held_mcp.limits[0] = lim(0.3, 0.3);
+    // Every joint held: a single point.
+    let mut all_held = ChainSpec::finger(Finger::Middle, Model::Free);
+    all_held.limits = vec![lim(0.2, 0.2), lim(-1.0, -1.0), lim(-0.5, -0.5)];
+    // PIP held, MCP moving: a region swept by one circle arc.
+    let mut held_pip = ChainSpec::finger(Finger::Ring, Model::Free);
+    held_pip.limits[1] = lim(-0.8, -0.8);
+    for spec in [held_mcp, all_held, held_pip] {
+        let chain = spec.build().unwrap();
+        let ws = Workspace::of(&chain);
+        assert!(ws.area().is_finite() && ws.area() >= 0.0);
+        let brute = brute_force_max(&chain, &|p| p.x, &mut rng);
+        assert!(brute <= ws.x_max.value + 1e-9 && ws.x_max.value - brute < 1e-6, "x_max {} vs {brute}", ws.x_max.value);
+        let brute = brute_force_max(&chain, &|p| -p.coords.norm(), &mut rng);
+        assert!(-brute <= ws.r_min.value + 1e-6 && ws.r_min.value + brute < 1e-9, "r_min {} vs {}", ws.r_min.value, -brute);
+        for _ in 0..200 {
+            let tip = chain.tip(&random_q(&chain, &mut rng));
+            assert!(ws.contains(tip).unwrap(), "{tip} rejected");
+        }
+    }
+    let mut held_mcp = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
+    held_mcp.limits[0] = lim(0.3, 0.3);
+    assert!(Workspace::of(&held_mcp.build().unwrap()).area().abs() < 1e-6, "a curve has no area");
+}

@@ -30,6 +30,9 @@ use nalgebra::{Point2, Vector2};
 
 use crate::kinematics::{Chain, InputError, JointAngles, Model, joint_names};
 
+/// Slack (rad) of the membership test's limit checks, so that a joint held exactly at a
+/// limit (min = max) survives rounding.
+const ROUNDING: f64 = 1e-12;
 /// Offset (mm) to either side of a candidate curve at which membership is tested.
 const SIDE_STEP: f64 = 1e-7;
 /// Loops enclosing less than this (mm²) are slivers too (a thin piece along a near-tangency).
@@ -356,7 +359,7 @@ impl Oracle {
         for theta_d in [bend, -bend] {
             let theta_p = d.y.atan2(d.x) - (l3 * theta_d.sin()).atan2(l2 + l3 * theta_d.cos());
             if let (Some(tp), Some(td)) =
-                (angle_into(theta_p, pip.0, pip.1, 0.0), angle_into(theta_d, dip.0, dip.1, 0.0))
+                (angle_into(theta_p, pip.0, pip.1, ROUNDING), angle_into(theta_d, dip.0, dip.1, ROUNDING))
             {
                 return Some((tp, td));
             }
@@ -380,7 +383,7 @@ impl Oracle {
                     let base = c.base;
                     let delta = cosine.clamp(-1.0, 1.0).acos();
                     for phi in [base + delta, base - delta] {
-                        if let Some(t) = angle_into(phi - c.phase, c.lo, c.hi, 0.0) {
+                        if let Some(t) = angle_into(phi - c.phase, c.lo, c.hi, ROUNDING) {
                             let w = c.center + c.radius * e(phi);
                             let (p, d) = c.joints(t);
                             if visit(w.y.atan2(w.x), p, d) {
@@ -427,7 +430,7 @@ impl Oracle {
         let (a, b) = self.mcp;
         let mut found = None;
         self.points_at_radius(r, |psi, tp, td| {
-            if let Some(m) = angle_into(theta - psi, a, b, 0.0) {
+            if let Some(m) = angle_into(theta - psi, a, b, ROUNDING) {
                 found = Some(JointAngles::new(m, tp, td));
                 true
             } else {
