@@ -567,3 +567,42 @@ fn degenerate_limits_give_zero_area_and_exact_extremes() {
     held_mcp.limits[0] = lim(0.3, 0.3);
     assert!(Workspace::of(&held_mcp.build().unwrap()).area().abs() < 1e-6, "a curve has no area");
 }
+
+/// Runs the `finger` binary and parses its JSON answer.
+fn cli_json(args: &[&str]) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_finger")).args(args).output().unwrap();
+    assert!(out.status.success(), "finger {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_cli_prints_the_workspace_and_orientations_as_json() {
+    let index = Chain::finger(Finger::Index, Model::Free).unwrap();
+    let v = cli_json(&["workspace", "--finger", "index", "--model", "free", "--json"]);
+    // The CLI's numbers are those of an FK of its own poses, checked here.
+    for key in ["r_min", "r_max", "x_min", "x_max", "y_min", "y_max"] {
+        let value = v[key].as_f64().unwrap();
+        let q: Vec<f64> = v["extremes"][key]["q"].as_array().unwrap().iter().map(|a| a.as_f64().unwrap()).collect();
+        let tip = index.tip(&JointAngles::new(q[0], q[1], q[2]));
+        let fk = match key {
+            "r_min" | "r_max" => tip.coords.norm(),
+            "x_min" | "x_max" => tip.x,
+            _ => tip.y,
+        };
+        assert!((fk - value).abs() < 1e-9, "{key}: FK of its q gives {fk}, CLI says {value}");
+    }
+    let boundary = v["boundary"].as_array().unwrap();
+    assert!(boundary.len() > 100);
+    let area = v["area"].as_f64().unwrap();
+    let mc = grid_area(&Workspace::of(&index), 1.0, &|p| reachable_by_scan(&index, p, 300));
+    assert!((area - mc).abs() / mc < 5e-3, "CLI area {area} vs grid {mc}");
+    let coupled = cli_json(&["workspace", "--finger", "ring", "--model", "coupled", "--coupling", "0.8", "--json"]);
+    assert_eq!(coupled["coupling"].as_f64(), Some(0.8));
+    let o = cli_json(&["orient", "--finger", "index", "--model", "free", "--at=40,-30", "--json"]);
+    let ranges = o["ranges"].as_array().unwrap();
+    assert_eq!(ranges.len(), 1);
+    let phi = 0.5 * (ranges[0][0].as_f64().unwrap() + ranges[0][1].as_f64().unwrap());
+    assert!(!poses_with_tip_angle(&index, Point2::new(40.0, -30.0), phi).is_empty());
+    let far = cli_json(&["orient", "--finger", "thumb", "--model", "free", "--at=0,90", "--json"]);
+    assert_eq!(far["ranges"].as_array().map(Vec::len), Some(0));
+}
