@@ -7,7 +7,7 @@
 //! MCP limit. That gives an exact membership test ([`Workspace::contains`]).
 //!
 //! The boundary of the reachable set lies on finitely many curves, each the image of a straight
-//! segment in joint space (see [`candidate_segments`]):
+//! segment in joint space ([`JointSegment`]; listed in [`Workspace::candidates`]):
 //! - MCP at a limit while the sub-chain runs along an edge of its joint box (PIP or DIP at a
 //!   limit), or along a singular curve of the sub-chain (DIP straight, θD = 0, or folded, θD = π,
 //!   where its Jacobian loses rank);
@@ -15,7 +15,7 @@
 //!   those edges and curves, and through the corners of the box.
 //!
 //! Each candidate curve is sampled, and every sample is classified with the exact membership
-//! test a micrometre to either side: a boundary point has the reachable set on exactly one side.
+//! test 0.1 µm to either side: a boundary point has the reachable set on exactly one side.
 //! Where the classification changes, bisection finds the junction. The boundary pieces are
 //! oriented with the reachable set on their left and chained into closed loops (outer boundary
 //! counter-clockwise, holes clockwise). The area is Green's theorem on the exact curves.
@@ -763,14 +763,20 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
         // edge): short boundary stretches start and end at such points.
         let dq = seg.end - seg.start;
         let dq2 = dq.norm_squared();
-        let delta = (1e-5 / length).min(1e-3 / n as f64);
+        // Several offsets (mm along the curve): near a tangential touch the side test is fuzzy
+        // within about √(2 × side step × radius) ≈ 2 µm, so the larger offsets land outside it.
+        let deltas = [1e-5, 1e-3, 1e-2, 5e-2].map(|d| (d / length).min(0.5 / n as f64));
         let mut ts: Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
-        ts.extend([delta, 1.0 - delta]);
+        for delta in deltas {
+            ts.extend([delta, 1.0 - delta]);
+        }
         for other in segments {
             for q in [other.start, other.end] {
                 let te = (q - seg.start).dot(&dq) / dq2;
                 if te > 0.0 && te < 1.0 && (seg.at(te) - q).norm() < 1e-9 {
-                    ts.extend([te - delta, te + delta]);
+                    for delta in deltas {
+                        ts.extend([te - delta, te + delta]);
+                    }
                 }
             }
         }
