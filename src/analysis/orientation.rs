@@ -9,6 +9,9 @@
 //! smooth function of φ whose roots are bracketed on a fine grid and refined by bisection; the
 //! pieces between roots are then tested exactly.
 //!
+//! A condition with two roots closer than one grid step (0.18°) — a point within a few µm of
+//! the workspace boundary, where the range itself is that narrow — can be missed.
+//!
 //! Coupled model (θD = k·θP) and the thumb: a point is reached by finitely many poses (|w(θP)|
 //! must equal |p|), so φ takes finitely many values, returned as degenerate intervals [φ, φ].
 //!

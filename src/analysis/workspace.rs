@@ -20,6 +20,11 @@
 //! oriented with the reachable set on their left and chained into closed loops (outer boundary
 //! counter-clockwise, holes clockwise). The area is Green's theorem on the exact curves.
 //!
+//! Accuracy: vertices lie on the exact curves; junctions where two curves cross are placed by
+//! bisection to about 1e-6 mm (up to 1e-4 mm where they cross at a grazing angle), and junctions
+//! at tangential touches snap to the exact touching pose. Loops shorter than 0.05 mm or
+//! enclosing less than 0.001 mm² are slivers of near-tangent candidate curves and are dropped.
+//!
 //! The extremes (r, x, y) are attained on the boundary, and every candidate curve lies inside
 //! the reachable set (all its poses are inside the limits), so they are found by 1-D
 //! optimisation along the candidate curves with the derivative's root refined by bisection.
@@ -37,6 +42,10 @@ const ROUNDING: f64 = 1e-12;
 const SIDE_STEP: f64 = 1e-7;
 /// Loops enclosing less than this (mm²) are slivers too (a thin piece along a near-tangency).
 const SLIVER_AREA: f64 = 1e-3;
+/// Gaps (mm) between consecutive pieces above which a bridging candidate curve is sought.
+const GAP: f64 = 1e-4;
+/// How close (mm) a bridging curve must pass to both ends of a gap.
+const BRIDGE: f64 = 1e-4;
 /// Piece ends closer than this (mm) to the end of a candidate segment snap to it.
 const SNAP: f64 = 0.01;
 /// Loops shorter than this (mm) are slivers along tangential contacts of candidate curves.
@@ -848,30 +857,56 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     // by 3-point Gauss–Legendre on each step between vertices.
     let nodes = [(-(0.6f64).sqrt(), 5.0 / 9.0), (0.0, 8.0 / 9.0), ((0.6f64).sqrt(), 5.0 / 9.0)];
     let lengths: Vec<f64> = segments.iter().map(|seg| length_bound(l, seg)).collect();
-    let oriented: Vec<(Vec<Point2<f64>>, f64)> = pieces
-        .iter()
-        .map(|piece| {
-            let seg = &segments[piece.seg];
-            let dq = seg.end - seg.start;
-            let span = piece.t1 - piece.t0;
-            let n = ((lengths[piece.seg] * span.abs() / VERTEX_SPACING).ceil() as usize).clamp(1, MAX_SAMPLES);
-            let mut points = Vec::with_capacity(n + 1);
-            let mut green = 0.0;
-            for i in 0..=n {
-                let t = piece.t0 + span * i as f64 / n as f64;
-                points.push(tip_and_velocity(l, &seg.at(t), &dq).0);
-                if i < n {
-                    let half = 0.5 * span / n as f64;
-                    let mid = t + half;
-                    for (x, weight) in nodes {
-                        let (p, v) = tip_and_velocity(l, &seg.at(mid + half * x), &dq);
-                        green += 0.5 * weight * half * (p.x * v.y - p.y * v.x);
-                    }
+    let render = |si: usize, t0: f64, t1: f64| -> (Vec<Point2<f64>>, f64) {
+        let seg = &segments[si];
+        let dq = seg.end - seg.start;
+        let span = t1 - t0;
+        let n = ((lengths[si] * span.abs() / VERTEX_SPACING).ceil() as usize).clamp(1, MAX_SAMPLES);
+        let mut points = Vec::with_capacity(n + 1);
+        let mut green = 0.0;
+        for i in 0..=n {
+            let t = t0 + span * i as f64 / n as f64;
+            points.push(tip_and_velocity(l, &seg.at(t), &dq).0);
+            if i < n {
+                let half = 0.5 * span / n as f64;
+                let mid = t + half;
+                for (x, weight) in nodes {
+                    let (p, v) = tip_and_velocity(l, &seg.at(mid + half * x), &dq);
+                    green += 0.5 * weight * half * (p.x * v.y - p.y * v.x);
                 }
             }
-            (points, green)
+        }
+        (points, green)
+    };
+    let oriented: Vec<(Vec<Point2<f64>>, f64)> = pieces.iter().map(|p| render(p.seg, p.t0, p.t1)).collect();
+    // A boundary stretch shorter than the classification spacing between two crossings can be
+    // missed; it then shows as a gap between two pieces. Bridge it with the candidate curve
+    // that passes through both ends of the gap.
+    let nearest_t = |si: usize, target: Point2<f64>| -> (f64, f64) {
+        let seg = &segments[si];
+        let n = ((lengths[si] / 0.02).ceil() as usize).clamp(50, MAX_SAMPLES);
+        let dist = |t: f64| (tip_and_velocity(l, &seg.at(t), &JointAngles::zeros()).0 - target).norm();
+        let best = (0..=n).map(|i| i as f64 / n as f64).min_by(|a, b| dist(*a).total_cmp(&dist(*b))).unwrap_or(0.0);
+        let (mut a, mut b) = ((best - 1.0 / n as f64).max(0.0), (best + 1.0 / n as f64).min(1.0));
+        for _ in 0..80 {
+            let (m1, m2) = (a + (b - a) / 3.0, b - (b - a) / 3.0);
+            if dist(m1) < dist(m2) { b = m2 } else { a = m1 }
+        }
+        let t = 0.5 * (a + b);
+        (t, dist(t))
+    };
+    let bridge = |from: Point2<f64>, to: Point2<f64>| -> Option<(usize, f64, f64)> {
+        (0..segments.len()).filter(|&si| lengths[si] > 1e-9).find_map(|si| {
+            let (t0, d0) = nearest_t(si, from);
+            if d0 > BRIDGE {
+                return None;
+            }
+            let (t1, d1) = nearest_t(si, to);
+            // The bridge must be about as long as the gap, not a detour along the curve.
+            let detour = lengths[si] * (t1 - t0).abs() > 3.0 * (to - from).norm() + 1e-3;
+            (d1 <= BRIDGE && !detour).then_some((si, t0, t1))
         })
-        .collect();
+    };
     // Chain the pieces end to start into loops.
     let mut used = vec![false; oriented.len()];
     let mut loops = Vec::new();
@@ -907,6 +942,44 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
                 .filter(|&j| !used[j])
                 .map(|j| (j, (oriented[j].0.first().copied().unwrap_or(end) - end).norm()))
                 .min_by(|x, y| x.1.total_cmp(&y.1));
+            let (target, distance) = match next {
+                Some((j, d)) if d < close => (oriented[j].0.first().copied().unwrap_or(end), d),
+                _ => (start, close),
+            };
+            if distance > GAP {
+                if let Some((si, t0, t1)) = bridge(end, target) {
+                    let (pts, g) = render(si, t0, t1);
+                    let s = &segments[si];
+                    green += g;
+                    perimeter += pts.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>();
+                    let first_index = points.len();
+                    points.extend_from_slice(&pts);
+                    arcs.push(BoundaryArc {
+                        roles: s.roles,
+                        q_start: s.at(t0),
+                        q_end: s.at(t1),
+                        first: first_index,
+                        last: points.len().saturating_sub(1),
+                    });
+                    let end = points.last().copied().unwrap_or(start);
+                    let close = (start - end).norm();
+                    let next = (0..oriented.len())
+                        .filter(|&j| !used[j])
+                        .map(|j| (j, (oriented[j].0.first().copied().unwrap_or(end) - end).norm()))
+                        .min_by(|x, y| x.1.total_cmp(&y.1));
+                    match next {
+                        Some((j, d)) if d < close => {
+                            gap = gap.max(d);
+                            current = j;
+                            continue;
+                        }
+                        _ => {
+                            gap = gap.max(close);
+                            break;
+                        }
+                    }
+                }
+            }
             match next {
                 Some((j, d)) if d < close => {
                     gap = gap.max(d);
