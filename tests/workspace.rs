@@ -526,6 +526,10 @@ proptest! {
         let ws = Workspace::of(&chain);
         prop_assert!(ws.region.closure_gap < 1e-3, "closure gap {}", ws.region.closure_gap);
         prop_assert!(ws.area() > 0.0 && ws.area().is_finite());
+        // Green's theorem on the curves and the shoelace area of the polygon agree only if the
+        // loops are really closed (a missing piece shows up as a wedge to the origin).
+        let poly = ws.region.polygon_area();
+        prop_assert!((poly - ws.area()).abs() <= 1e-3 * ws.area() + 1e-3, "polygon {poly} vs {}", ws.area());
         let mut rng = SplitMix64::new(seed);
         for _ in 0..300 {
             let q = random_q(&chain, &mut rng);

@@ -946,37 +946,37 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
                 Some((j, d)) if d < close => (oriented[j].0.first().copied().unwrap_or(end), d),
                 _ => (start, close),
             };
-            if distance > GAP {
-                if let Some((si, t0, t1)) = bridge(end, target) {
-                    let (pts, g) = render(si, t0, t1);
-                    let s = &segments[si];
-                    green += g;
-                    perimeter += pts.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>();
-                    let first_index = points.len();
-                    points.extend_from_slice(&pts);
-                    arcs.push(BoundaryArc {
-                        roles: s.roles,
-                        q_start: s.at(t0),
-                        q_end: s.at(t1),
-                        first: first_index,
-                        last: points.len().saturating_sub(1),
-                    });
-                    let end = points.last().copied().unwrap_or(start);
-                    let close = (start - end).norm();
-                    let next = (0..oriented.len())
-                        .filter(|&j| !used[j])
-                        .map(|j| (j, (oriented[j].0.first().copied().unwrap_or(end) - end).norm()))
-                        .min_by(|x, y| x.1.total_cmp(&y.1));
-                    match next {
-                        Some((j, d)) if d < close => {
-                            gap = gap.max(d);
-                            current = j;
-                            continue;
-                        }
-                        _ => {
-                            gap = gap.max(close);
-                            break;
-                        }
+            if distance > GAP
+                && let Some((si, t0, t1)) = bridge(end, target)
+            {
+                let (pts, g) = render(si, t0, t1);
+                let s = &segments[si];
+                green += g;
+                perimeter += pts.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>();
+                let first_index = points.len();
+                points.extend_from_slice(&pts);
+                arcs.push(BoundaryArc {
+                    roles: s.roles,
+                    q_start: s.at(t0),
+                    q_end: s.at(t1),
+                    first: first_index,
+                    last: points.len().saturating_sub(1),
+                });
+                let end = points.last().copied().unwrap_or(start);
+                let close = (start - end).norm();
+                let next = (0..oriented.len())
+                    .filter(|&j| !used[j])
+                    .map(|j| (j, (oriented[j].0.first().copied().unwrap_or(end) - end).norm()))
+                    .min_by(|x, y| x.1.total_cmp(&y.1));
+                match next {
+                    Some((j, d)) if d < close => {
+                        gap = gap.max(d);
+                        current = j;
+                        continue;
+                    }
+                    _ => {
+                        gap = gap.max(close);
+                        break;
                     }
                 }
             }
