@@ -4,5 +4,7 @@
 //! Pure, like the kinematics core: no DOM, no clock, no IO, no randomness from the OS.
 
 pub mod claims;
+pub mod orientation;
 pub mod report;
 pub mod wall;
+pub mod workspace;

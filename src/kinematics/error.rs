@@ -91,6 +91,21 @@ pub enum InputError {
         /// y in mm.
         y: f64,
     },
+    /// A point to analyse (e.g. where to look up reachable orientations) has a NaN or
+    /// infinite coordinate.
+    PointNotFinite {
+        /// What the point is, e.g. "workspace point".
+        what: &'static str,
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+    },
+    /// A tip angle φ = θM + θP + θD to analyse is NaN or infinite.
+    TipAngleNotFinite {
+        /// The rejected value (rad).
+        value: f64,
+    },
     /// The convergence tolerance is not a finite positive distance.
     Tolerance {
         /// The rejected value in mm.
@@ -109,11 +124,6 @@ pub enum InputError {
         model: &'static str,
         /// How many joints the chain has.
         joints: usize,
-    },
-    /// The tip angle φ is NaN or infinite.
-    TipAngleNotFinite {
-        /// The rejected value.
-        value: f64,
     },
     /// A path step length is not a finite positive distance.
     StepSize {
@@ -229,6 +239,16 @@ impl fmt::Display for InputError {
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
                  (e.g. 12,-18 on the report's wall)"
             ),
+            Self::PointNotFinite { what, x, y } => write!(
+                f,
+                "{what} ({x}, {y}): both coordinates must be finite numbers of millimetres \
+                 (e.g. 40,-30 inside the index finger's workspace)"
+            ),
+            Self::TipAngleNotFinite { value } => write!(
+                f,
+                "tip angle φ = {value}: the distal phalanx direction must be a finite angle \
+                 (give radians, e.g. -1.5708 for the distal phalanx pointing straight down)"
+            ),
             Self::Tolerance { value } => write!(
                 f,
                 "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)"
@@ -246,10 +266,6 @@ impl fmt::Display for InputError {
                 f,
                 "tip angle: the {model} {joints}-joint chain has only two degrees of freedom, so its tip angle \
                  follows from the target (leave the tip angle out)"
-            ),
-            Self::TipAngleNotFinite { value } => write!(
-                f,
-                "tip angle {value}: φ must be a finite angle (give radians, or degrees with a deg suffix)"
             ),
             Self::StepSize { value } => write!(
                 f,

@@ -16,6 +16,10 @@ mod report;
 mod slide;
 #[cfg(not(target_arch = "wasm32"))]
 mod wall;
+#[cfg(not(target_arch = "wasm32"))]
+mod orient;
+#[cfg(not(target_arch = "wasm32"))]
+mod workspace;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
@@ -46,6 +50,10 @@ fn main() -> std::process::ExitCode {
         Slide(slide::SlideArgs),
         /// Fingertip on the wall y = h: touch intervals, the report's cases and claims.
         Wall(wall::WallArgs),
+        /// The exact reachable workspace: extremes with their poses, area and boundary.
+        Workspace(workspace::WorkspaceArgs),
+        /// The distal-phalanx angles with which the tip reaches a point.
+        Orient(orient::OrientArgs),
     }
 
     let cli = Cli::parse();
@@ -55,6 +63,8 @@ fn main() -> std::process::ExitCode {
         Command::Report(a) => (a.json, report::run(a)),
         Command::Slide(a) => (a.chain.json, slide::run(a)),
         Command::Wall(a) => (a.chain.json, wall::run(a)),
+        Command::Workspace(a) => (a.chain.json, workspace::run(a)),
+        Command::Orient(a) => (a.chain.json, orient::run(a)),
     };
     match result {
         Ok((value, text)) => {
