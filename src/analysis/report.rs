@@ -98,22 +98,45 @@ pub fn fk_claims() -> Vec<Claim> {
     claims
 }
 
+/// One IK run as the report prints it.
+struct PrintedRun {
+    id: &'static str,
+    start: [f64; 2],
+    target: [f64; 2],
+    status: Status,
+    iterations: u64,
+    q: [f64; 2],
+    tip: [f64; 2],
+}
+
 /// The report's IK runs (1), (2) and the waypoint sequence (3) with its "illusion" of sliding.
 pub fn ik_claims() -> Result<Vec<Claim>, InputError> {
     let index = Chain::report_index();
     let options = ReportOptions::default();
     let mut claims = Vec::new();
-    let runs: [(&'static str, [f64; 2], [f64; 2], Status, u64, [f64; 2], [f64; 2]); 2] = [
-        ("ik.run_1", [-PI / 6.0, 0.0], [12.0, -18.0], Status::Converged, 5, [-0.1439013, -2.03578803], [
-            11.9951411,
-            -17.99765616,
-        ]),
-        ("ik.run_2", [-PI / 6.0, -PI / 4.0], [7.0, -6.0], Status::IterationLimit, 10_000, [-1.04719755, -2.0943951], [
-            -5.24364121,
-            -18.90784857,
-        ]),
+    let runs = [
+        PrintedRun {
+            id: "ik.run_1",
+            start: [-PI / 6.0, 0.0],
+            target: [12.0, -18.0],
+            status: Status::Converged,
+            iterations: 5,
+            q: [-0.1439013, -2.03578803],
+            tip: [11.9951411, -17.99765616],
+        },
+        PrintedRun {
+            id: "ik.run_2",
+            start: [-PI / 6.0, -PI / 4.0],
+            target: [7.0, -6.0],
+            status: Status::IterationLimit,
+            iterations: 10_000,
+            // The report prints −π/3 as −1.04719755: its number, not an approximation of ours.
+            #[allow(clippy::approx_constant)]
+            q: [-1.04719755, -2.0943951],
+            tip: [-5.24364121, -18.90784857],
+        },
     ];
-    for (id, start, target, status, iterations, q, tip) in runs {
+    for PrintedRun { id, start, target, status, iterations, q, tip } in runs {
         let run = index.solve_report(&Variables::new(start[0], start[1], 0.0), Point2::new(target[0], target[1]), &options)?;
         let digits = |v: f64| {
             let text = format!("{v}");

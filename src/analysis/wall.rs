@@ -1030,7 +1030,7 @@ mod tests {
 
     #[test]
     fn assemble_joins_only_reachable_gaps() {
-        let out = assemble(vec![3.0, 1.0, 2.0, 5.0], &|x| x < 2.5 || x > 3.5);
+        let out = assemble(vec![3.0, 1.0, 2.0, 5.0], &|x| !(2.5..=3.5).contains(&x));
         assert_eq!(out, vec![[1.0, 2.0], [3.0, 5.0]]);
     }
 }
