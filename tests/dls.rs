@@ -3,6 +3,7 @@
 //! must end at the nearest reachable point, checked by a brute-force search in this file
 //! (a dense grid over the joint box, polished by golden-section coordinate descent).
 
+use wasm_bindgen_test::wasm_bindgen_test;
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{Chain, Diagnosis, DlsOptions, Finger, InputError, Model, SplitMix64, Status, Variables};
@@ -135,7 +136,7 @@ fn brute_nearest(chain: &Chain, target: Point2<f64>) -> (f64, Point2<f64>) {
 /// Reachable targets (tips of uniform random in-limit poses), 2000 per finger and model, from
 /// a random start and from the report's straight start: all converge within 0.01 mm, with
 /// every joint inside its limits, checked by FK and limits written out in this file.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn every_reachable_target_is_solved_within_tolerance_inside_the_limits() {
     let options = DlsOptions::default();
     for (name, chain) in chains() {
@@ -216,13 +217,13 @@ fn unreachable_targets(chain: &Chain, seed: u64, per_kind: usize) -> Vec<Unreach
 /// For unreachable targets the tip ends within 0.01 mm of the brute-force nearest point, no
 /// farther from the target than it, the status says out of reach and the diagnosis matches
 /// the kind of target.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn unreachable_targets_end_at_the_nearest_reachable_point() {
     check_nearest_points(77, 2);
 }
 
 /// The same with many more targets (run with `cargo test --release -- --ignored`).
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 #[ignore = "heavy sweep, run in release"]
 fn unreachable_targets_end_at_the_nearest_reachable_point_heavy_sweep() {
     check_nearest_points(2026, 25);
@@ -270,7 +271,7 @@ fn check_nearest_points(seed: u64, per_kind: usize) {
 
 /// r_min and r_max against dense sampling of the joint box: no sample beats them, the
 /// closest sample comes within the grid's resolution, and the returned poses attain them.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn radial_reach_bounds_every_sample_and_is_attained() {
     for (name, chain) in chains() {
         let reach = chain.radial_reach();
@@ -305,7 +306,7 @@ fn radial_reach_bounds_every_sample_and_is_attained() {
 }
 
 /// The straight finger reaches 78 mm: a target at 95 mm ends at (78, 0) with the message.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_target_beyond_reach_ends_on_the_straight_finger_with_the_reason_in_words() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let run = chain
@@ -324,7 +325,7 @@ fn a_target_beyond_reach_ends_on_the_straight_finger_with_the_reason_in_words() 
 
 /// An iteration cap of 10⁹ does not hang on an unreachable target: stagnation ends every
 /// start, so the steps stay within (restarts + 1) × the per-start cap.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_huge_iteration_cap_never_hangs() {
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("valid");
     let options = DlsOptions {
@@ -340,7 +341,7 @@ fn a_huge_iteration_cap_never_hangs() {
 }
 
 /// A small budget runs out: the status is the iteration limit and the diagnosis says not settled.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_spent_budget_is_an_iteration_limit_not_out_of_reach() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let options = DlsOptions {
@@ -356,7 +357,7 @@ fn a_spent_budget_is_an_iteration_limit_not_out_of_reach() {
 }
 
 /// The trace is recorded only when asked; then it starts at the start pose and ends at the answer.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_trace_is_optional_and_ends_at_the_solution() {
     let chain = Chain::finger(Finger::Middle, Model::REPORT_COUPLED).expect("valid");
     let start = Variables::new(-PI / 6.0, -0.5, 0.0);
@@ -400,7 +401,7 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
 }
 
 /// Bad options are typed errors naming the option.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn bad_options_are_rejected_with_the_option_named() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let start = chain.limit_centre();
@@ -434,7 +435,7 @@ fn bad_options_are_rejected_with_the_option_named() {
 
 /// A target 1e200 mm away: the squared error overflows to infinity, yet the
 /// outcome stays finite: pose, tip, residual and distance.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_very_far_target_gives_a_finite_outcome() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let target = Point2::new(0.0, 1e200);
@@ -454,7 +455,7 @@ fn a_very_far_target_gives_a_finite_outcome() {
 /// radius 15.8 mm) curves almost like a circle about the target, Gauss–Newton crawled and
 /// stopped 0.037 mm along the arc from the nearest point, with a distance only 6e-6 mm too
 /// long. The Newton polish on the full Hessian puts it within 0.01 mm (brute force here).
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_target() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let target = Point2::new(32.32644600812142, 55.46143900846912);
@@ -474,7 +475,7 @@ fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_targ
 /// Regression (found by tests/dls_properties.rs): with k = −1.088…, θP's limit derived from
 /// the DIP limit as bound/k gave θD = k·θP one ulp above the DIP limit, so a pose on that
 /// limit (here the target's own pose) was reported with a joint outside its limits.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
     use finger_ik::kinematics::{ChainSpec, JointLimit};
     let ratio = -1.0882121325637992;

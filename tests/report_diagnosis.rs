@@ -6,6 +6,7 @@
 //! pose itself (θP on its limit 0, tip on the straight finger's circle of 78 mm), independently
 //! of the library's classifier, and the robust solver shows each such target is reachable.
 
+use wasm_bindgen_test::wasm_bindgen_test;
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{
@@ -19,7 +20,7 @@ fn index_coupled() -> Chain {
 }
 
 /// Run (2), from (−π/6, −π/4) to (7, −6): held with MCP and PIP at their lower limits.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn run_2_is_held_at_the_mcp_and_pip_lower_limits() {
     let chain = index_coupled();
     let run = chain
@@ -54,7 +55,7 @@ fn run_2_is_held_at_the_mcp_and_pip_lower_limits() {
 }
 
 /// Run (1) converges: no diagnosis.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn run_1_converged_has_no_diagnosis() {
     let chain = index_coupled();
     let run = chain
@@ -65,7 +66,7 @@ fn run_1_converged_has_no_diagnosis() {
 }
 
 /// A target beyond the straight finger: the report's solver says outside reach, not "stuck".
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn report_solver_beyond_reach_says_outside_reach() {
     let chain = index_coupled();
     let run = chain
@@ -82,7 +83,7 @@ fn report_solver_beyond_reach_says_outside_reach() {
 /// Regression: rounding left θP a few ulps below its limit 0 (−6e-17), the next step pushed
 /// it out again, so the run never repeated exactly and was diagnosed "not settled". It is
 /// stuck at the singular straight finger held by the PIP limit, and must say so.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn report_diagnosis_counts_a_joint_a_few_ulps_inside_its_limit_as_held() {
     let chain = index_coupled();
     let target = Point2::new(53.155179942558426, 16.36619526871982);
@@ -102,7 +103,7 @@ fn report_diagnosis_counts_a_joint_a_few_ulps_inside_its_limit_as_held() {
 /// The weakness over seeded reachable targets: every failure whose final θP sits on the PIP
 /// limit 0 with the tip on the 78 mm circle is diagnosed "stuck: singular pose held at a joint
 /// limit", the robust solver reaches every one of those targets, and the tally adds up.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_report_solver_fails_on_reachable_targets_stuck_at_the_straight_finger() {
     let chain = index_coupled();
     let n = 60;

@@ -6,6 +6,9 @@
 //! computed interval end must be approached by a sample within `END_APPROACH` mm and no stretch
 //! of an interval may lack samples for more than `APPROACH` mm.
 
+// Native only: it samples densely and runs the CLI binary.
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::f64::consts::{PI, TAU};
 
 use finger_ik::analysis::wall::{
