@@ -47,3 +47,33 @@ fn every_claim_is_complete_and_named_once() {
         assert!(claims.iter().any(|c| c.verdict == v), "no claim judged {}", v.name());
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_reports_inner_radius_and_downward_reach_are_wrong() {
+    use finger_ik::analysis::report::workspace_claims;
+    use finger_ik::kinematics::SplitMix64;
+    let free = Chain::finger(Finger::Index, Model::Free).expect("catalogue");
+    // Independently: seeded sampling of the limit box finds tips closer to M than 21.47 mm.
+    let mut rng = SplitMix64::new(3);
+    let limits = free.limits().to_vec();
+    let closest = (0..20_000)
+        .map(|_| {
+            let q = JointAngles::new(
+                rng.uniform(limits[0].min, limits[0].max),
+                rng.uniform(limits[1].min, limits[1].max),
+                rng.uniform(limits[2].min, limits[2].max),
+            );
+            free.tip(&q).coords.norm()
+        })
+        .fold(f64::INFINITY, f64::min);
+    assert!(closest < 21.0, "closest sampled tip {closest}");
+    // The report's own pose for the lowest tip, by FK: far below −50.33.
+    let y = free.tip(&JointAngles::new(-std::f64::consts::PI / 3.0, -std::f64::consts::PI / 6.0, 0.0)).y;
+    assert!((y - (-34.4678 - 38.2)).abs() < 1e-3, "{y}");
+    let claims = workspace_claims().expect("valid");
+    let verdict = |id: &str| claims.iter().find(|c| c.id == id).map(|c| c.verdict);
+    assert_eq!(verdict("workspace.r_min"), Some(Verdict::Wrong));
+    assert_eq!(verdict("workspace.y_min"), Some(Verdict::Wrong));
+    assert_eq!(verdict("workspace.r_max"), Some(Verdict::Right));
+    assert_eq!(verdict("workspace.x_max"), Some(Verdict::Right));
+}

@@ -1,5 +1,6 @@
-//! Every numeric claim of the report, checked: forward kinematics, the IK runs, the sliding
-//! illusion, the wall cases (from [`super::wall`]) — each computed here at run time.
+//! Every numeric claim of the report, checked: forward kinematics, the wall cases (from
+//! [`super::wall`]), the reachable set (from [`super::workspace`]), the IK runs and the sliding
+//! illusion — each computed here at run time.
 //!
 //! [`all_claims`] is what `finger report` prints and what the lessons panel shows.
 
@@ -8,10 +9,12 @@ use std::f64::consts::PI;
 use nalgebra::Point2;
 
 use crate::kinematics::{
-    Chain, InputError, JointAngles, REPORT_START, REPORT_WALL_Y, ReportOptions, Status, Variables, slide_waypoints,
+    Chain, Finger, InputError, JointAngles, Model, REPORT_START, REPORT_WALL_Y, ReportOptions, Status, Variables,
+    slide_waypoints,
 };
 
 use super::claims::{Claim, Printed, Verdict, wall_claims};
+use super::workspace::Workspace;
 
 /// How far a printed joint angle may be from the exact one and still be right up to rounding
 /// (rad): the report prints 7–8 decimals of its runs.
@@ -52,7 +55,7 @@ pub fn fk_claims() -> Vec<Claim> {
     ];
     // The report's expanded a₁₁ = cos θM cos θP cos θD − sin θM sin θP cos θD, at a generic pose.
     let q = JointAngles::new(0.3, -0.8, -0.6);
-    let free = Chain::finger(crate::kinematics::Finger::Index, crate::kinematics::Model::Free);
+    let free = Chain::finger(Finger::Index, Model::Free);
     if let Ok(free) = free {
         let t = free.chain_transform(&q);
         let (cm, sm, cp, sp, cd) = (q.x.cos(), q.x.sin(), q.y.cos(), q.y.sin(), q.z.cos());
@@ -207,6 +210,57 @@ pub fn ik_claims() -> Result<Vec<Claim>, InputError> {
 pub fn all_claims() -> Result<Vec<Claim>, InputError> {
     let mut claims = fk_claims();
     claims.extend(wall_claims(REPORT_WALL_Y)?);
+    claims.extend(workspace_claims()?);
     claims.extend(ik_claims()?);
+    Ok(claims)
+}
+
+/// The report's claims about the reachable set of the free index finger ("Reachability Space").
+pub fn workspace_claims() -> Result<Vec<Claim>, InputError> {
+    let free = Chain::finger(Finger::Index, Model::Free)?;
+    let ws = Workspace::of(&free);
+    let deg = |q: &JointAngles| format!("({:.2}°, {:.2}°, {:.2}°)", q.x.to_degrees(), q.y.to_degrees(), q.z.to_degrees());
+    // The report's inner radius: |E| at its corner θP = θD = −2π/3.
+    let corner = JointAngles::new(0.0, -2.0 * PI / 3.0, -2.0 * PI / 3.0);
+    let corner_r = free.tip(&corner).coords.norm();
+    let report_pose = JointAngles::new(-PI / 3.0, -PI / 6.0, 0.0);
+    let report_pose_y = free.tip(&report_pose).y;
+    let mut claims = vec![Claim {
+        id: "workspace.r_min",
+        statement: "the tip stays outside the circle r = √461.16 about M (the annulus' inner radius)".into(),
+        report: "r ≥ 21.47, at θP = θD = −2π/3".into(),
+        exact: format!("r_min = {:.4} at {}; |E| at the report's corner is {corner_r:.4}", ws.r_min.value, deg(&ws.r_min.q)),
+        verdict: Verdict::judge(Printed::new(21.47, 2).matches(ws.r_min.value), None),
+        reason: "The corner θP = θD = −2π/3 is not the minimum of |E|: there ∂|E|/∂θD ≠ 0, and opening the DIP \
+                 until the distal phalanx points back at M shortens the reach to |MD| − DE."
+            .into(),
+    }];
+    for (id, statement, printed, extreme) in [
+        ("workspace.r_max", "the tip stays inside the circle r = 78 about M", 78.0, &ws.r_max),
+        ("workspace.x_max", "the largest x of the tip, all joints at 0", 78.0, &ws.x_max),
+    ] {
+        claims.push(Claim {
+            id,
+            statement: statement.into(),
+            report: format!("{printed}"),
+            exact: format!("{:.4} at {}", extreme.value, deg(&extreme.q)),
+            verdict: Verdict::judge(Printed::new(printed, 0).matches(extreme.value), None),
+            reason: "The straight finger reaches the sum of the phalanges, 39.8 + 22.4 + 15.8.".into(),
+        });
+    }
+    claims.push(Claim {
+        id: "workspace.y_min",
+        statement: "the largest downward reach, at θM = −π/3, θP = −π/6, θD = 0".into(),
+        report: "−50.33".into(),
+        exact: format!(
+            "y_min = {:.4} at {}; the report's own pose gives {report_pose_y:.4}",
+            ws.y_min.value,
+            deg(&ws.y_min.q)
+        ),
+        verdict: Verdict::judge(Printed::new(-50.33, 2).matches(ws.y_min.value), None),
+        reason: "The pose is right (the intermediate and distal phalanges point straight down) but the arithmetic \
+                 is not: sin(−π/3)·39.8 = −34.47, not −12.13."
+            .into(),
+    });
     Ok(claims)
 }

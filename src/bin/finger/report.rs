@@ -4,6 +4,7 @@
 use clap::Args;
 use finger_ik::analysis::report::all_claims;
 use finger_ik::analysis::wall::{Interval, REPORT_WALL_Y, analyse_wall};
+use finger_ik::analysis::workspace::Workspace;
 use finger_ik::kinematics::{Chain, Finger, Model};
 use serde_json::{Value, json};
 
@@ -23,15 +24,22 @@ fn show(intervals: &[Interval]) -> String {
     intervals.iter().map(|i| format!("[{:.4}, {:.4}]", i[0], i[1])).collect::<Vec<_>>().join(" ∪ ")
 }
 
-/// The wall quantities of one finger and model at the report's wall.
+/// The workspace and wall quantities of one finger and model (the wall at the report's height).
 fn finger_row(finger: Finger, model: Model) -> Result<(Value, String), String> {
     let chain = Chain::finger(finger, model).map_err(|e| e.to_string())?;
     let wall = analyse_wall(&chain, REPORT_WALL_Y).map_err(|e| e.to_string())?;
     let touch: Vec<Interval> = wall.touch.iter().map(|t| t.interval()).collect();
     let clean: Vec<Interval> = wall.touch_without_penetration.iter().map(|t| t.interval()).collect();
+    let ws = Workspace::of(&chain);
     let value = json!({
         "finger": finger.name(),
         "model": model.name(),
+        "workspace": {
+            "r_min": ws.r_min.value, "r_max": ws.r_max.value,
+            "x_min": ws.x_min.value, "x_max": ws.x_max.value,
+            "y_min": ws.y_min.value, "y_max": ws.y_max.value,
+            "area": ws.area(),
+        },
         "touch": touch,
         "touch_without_penetration": clean,
         "cases": {
@@ -42,9 +50,17 @@ fn finger_row(finger: Finger, model: Model) -> Result<(Value, String), String> {
     });
     let a = wall.cases.proximal_horizontal_distal_vertical.first().map_or("none".into(), |x| format!("{x:.4}"));
     let text = format!(
-        "{:<7} {:<8} touch {}; without penetration {}; (a) {a}; (b) {}; (c) {}",
+        "{:<7} {:<8} r {:.4}…{:.4}, x {:.4}…{:.4}, y {:.4}…{:.4}, area {:.1} mm²\n                 \
+         touch {}; without penetration {}; (a) {a}; (b) {}; (c) {}",
         finger.name(),
         model.name(),
+        ws.r_min.value,
+        ws.r_max.value,
+        ws.x_min.value,
+        ws.x_max.value,
+        ws.y_min.value,
+        ws.y_max.value,
+        ws.area(),
         show(&touch),
         show(&clean),
         show(&wall.cases.distal_vertical),
@@ -67,7 +83,7 @@ pub fn run(_args: &ReportArgs) -> Output {
             c.reason
         );
     }
-    text += "\nEvery finger on the wall y = -18 mm (x in mm):\n";
+    text += "\nEvery finger: workspace (mm, mm²) and the wall y = -18 mm (x in mm):\n";
     let mut fingers = Vec::new();
     for finger in Finger::ALL {
         let models: &[Model] = if finger == Finger::Thumb { &[Model::Free] } else { &[Model::Free, Model::REPORT_COUPLED] };
