@@ -1,75 +1,95 @@
 //! The only module that knows plotters-canvas: turns a [`Scene`] into drawing calls.
+//!
+//! It returns the [`Viewport`] it drew with, so that pointer events map back to millimetres.
 
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-use crate::scene::Scene;
+use crate::scene::{Layout, Scene, Viewport};
 
-/// CSS size of the canvas, in CSS pixels.
-const CSS_WIDTH: f64 = 880.0;
-const CSS_HEIGHT: f64 = 600.0;
-
+/// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
 const WALL: RGBColor = RGBColor(120, 120, 120);
+const TOUCH: RGBColor = RGBColor(0, 158, 115);
 const TARGET: RGBColor = RGBColor(204, 121, 167);
 const PATH: RGBColor = RGBColor(230, 159, 0);
+const REACH: RGBColor = RGBColor(86, 180, 233);
 
-/// Draws the scene, sized for the screen's device pixel ratio so it stays sharp.
-pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
+/// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
+/// high-DPI screens) and returns the layout to draw with.
+pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
-    canvas.set_width((CSS_WIDTH * dpr).round() as u32);
-    canvas.set_height((CSS_HEIGHT * dpr).round() as u32);
-    let style = canvas.style();
-    style.set_property("width", &format!("{CSS_WIDTH}px")).map_err(|_| "canvas style")?;
-    style.set_property("height", &format!("{CSS_HEIGHT}px")).map_err(|_| "canvas style")?;
+    let css_w = f64::from(canvas.client_width().max(320));
+    let css_h = f64::from(canvas.client_height().max(240));
+    let (w, h) = ((css_w * dpr).round(), (css_h * dpr).round());
+    if f64::from(canvas.width()) != w || f64::from(canvas.height()) != h {
+        canvas.set_width(w as u32);
+        canvas.set_height(h as u32);
+    }
+    Layout { width: w, height: h, dpr }
+}
+
+/// Draws the scene and returns the world ↔ pixel mapping used.
+pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, String> {
+    let layout = fit_canvas(canvas);
+    let viewport = layout.viewport(&scene.view);
+    let view = viewport.view;
+    let dpr = layout.dpr;
+    let px = |v: f64| (v * dpr).round() as u32;
+    let err = |e: DrawingAreaErrorKind<_>| e.to_string();
 
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-
-    let px = |v: f64| (v * dpr).round() as u32;
-    let (margin, x_label, y_label) = (px(14.0), px(48.0), px(72.0));
-    let plot_w = f64::from(root.dim_in_pixel().0.saturating_sub(margin + px(28.0) + y_label));
-    let plot_h = f64::from(root.dim_in_pixel().1.saturating_sub(2 * margin + x_label));
-    let view = scene.view.fit_aspect(plot_w, plot_h);
-
+    root.fill(&WHITE).map_err(err)?;
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
     let mut chart = ChartBuilder::on(&root)
-        .margin(margin)
-        .margin_right(px(28.0))
-        .x_label_area_size(x_label)
-        .y_label_area_size(y_label)
+        .margin(layout.margin() as u32)
+        .margin_right(layout.margin_right() as u32)
+        .x_label_area_size(layout.x_label_area() as u32)
+        .y_label_area_size(layout.y_label_area() as u32)
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
-        .map_err(|e| e.to_string())?;
+        .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("x (mm)")
+        .y_desc("y (mm)")
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0}"))
-        .y_desc("y (mm)")
         .label_style(label_font.clone())
-        .axis_desc_style(label_font.clone())
+        .axis_desc_style(label_font)
         .max_light_lines(1)
         .light_line_style(RGBColor(238, 238, 238))
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()
-        .map_err(|e| e.to_string())?;
+        .map_err(err)?;
 
-    // The wall O = {y ≤ h}: shaded below its edge line.
+    // The reachable workspace of the tip (overlay).
+    for boundary in &scene.workspace {
+        let pts: Vec<(f64, f64)> = boundary.iter().map(|p| (p[0], p[1])).collect();
+        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), REACH.mix(0.12).filled()))).map_err(err)?;
+        let mut closed = pts;
+        if let Some(&first) = closed.first() {
+            closed.push(first);
+        }
+        chart.draw_series(LineSeries::new(closed, REACH.stroke_width(px(1.5)))).map_err(err)?;
+    }
+
+    // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
     chart
         .draw_series(std::iter::once(Rectangle::new(
             [(view.x_min, view.y_min), (view.x_max, scene.wall_y)],
             WALL.mix(0.25).filled(),
         )))
-        .map_err(|e| e.to_string())?;
+        .map_err(err)?;
     chart
-        .draw_series(LineSeries::new(
-            [(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)],
-            WALL.stroke_width(px(2.0)),
-        ))
-        .map_err(|e| e.to_string())?;
-
+        .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
+        .map_err(err)?;
+    for t in &scene.touch {
+        chart
+            .draw_series(LineSeries::new([(t[0], scene.wall_y), (t[1], scene.wall_y)], TOUCH.stroke_width(px(5.0))))
+            .map_err(err)?;
+    }
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
     chart
         .draw_series(std::iter::once(Text::new(
@@ -77,29 +97,36 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
             (view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)),
             wall_font,
         )))
-        .map_err(|e| e.to_string())?;
+        .map_err(err)?;
+
+    // Ghost poses of earlier iterations, as in the report's figures 9–14.
+    for ghost in &scene.ghosts {
+        let pts: Vec<(f64, f64)> = ghost.iter().map(|p| (p[0], p[1])).collect();
+        chart.draw_series(LineSeries::new(pts, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+    }
 
     // The tip path of the iterations, numbered as in the report's figure 15.
     let path: Vec<(f64, f64)> = scene.tip_path.iter().map(|p| (p[0], p[1])).collect();
-    chart
-        .draw_series(LineSeries::new(path.iter().copied(), PATH.stroke_width(px(2.0))))
-        .map_err(|e| e.to_string())?;
-    chart
-        .draw_series(path.iter().map(|&p| Circle::new(p, px(3.5), PATH.filled())))
-        .map_err(|e| e.to_string())?;
+    chart.draw_series(LineSeries::new(path.iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
+    chart.draw_series(path.iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
-    chart
-        .draw_series(
-            path.iter()
-                .enumerate()
-                .map(|(i, &p)| Text::new(i.to_string(), (p.0 + 1.2, p.1 + 1.2), number_font.clone())),
-        )
-        .map_err(|e| e.to_string())?;
+    let offset = 0.012 * (view.x_max - view.x_min);
+    let mut last_labelled: Option<(f64, f64)> = None;
+    for (i, &p) in path.iter().enumerate() {
+        // Like the report's figure 15, skip labels that would overprint the previous one.
+        let far = last_labelled.is_none_or(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
+        if far {
+            chart
+                .draw_series(std::iter::once(Text::new(i.to_string(), (p.0 + offset, p.1 + offset), number_font.clone())))
+                .map_err(err)?;
+            last_labelled = Some(p);
+        }
+    }
 
     if let Some(t) = scene.target {
         chart
-            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(7.0), TARGET.stroke_width(px(3.0)))))
-            .map_err(|e| e.to_string())?;
+            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
+            .map_err(err)?;
     }
 
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
@@ -110,17 +137,15 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<(), String> {
                 [(pair[0].at[0], pair[0].at[1]), (pair[1].at[0], pair[1].at[1])],
                 colour.stroke_width(px(7.0)),
             ))
-            .map_err(|e| e.to_string())?;
+            .map_err(err)?;
     }
-    chart
-        .draw_series(scene.joints.iter().map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled())))
-        .map_err(|e| e.to_string())?;
+    chart.draw_series(scene.joints.iter().map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled()))).map_err(err)?;
     let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK);
     chart
-        .draw_series(
-            scene.joints.iter().map(|j| Text::new(j.label.to_string(), (j.at[0] + 2.0, j.at[1] + 2.5), joint_font.clone())),
-        )
-        .map_err(|e| e.to_string())?;
-    root.present().map_err(|e| e.to_string())?;
-    Ok(())
+        .draw_series(scene.joints.iter().map(|j| {
+            Text::new(j.label.to_string(), (j.at[0] + offset, j.at[1] + 1.5 * offset), joint_font.clone())
+        }))
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(viewport)
 }

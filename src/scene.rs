@@ -4,6 +4,7 @@
 //! is drawn is tested natively; only `render` knows plotters.
 
 use crate::kinematics::{Chain, JointAngles, Solution, joint_names};
+use crate::state::AppState;
 
 /// A rectangle of the plane in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,34 +45,128 @@ pub struct Joint {
 pub struct Scene {
     /// The finger, palm (M) first, tip (E) last.
     pub joints: Vec<Joint>,
+    /// Earlier iterations' poses (joint positions, palm first), drawn faded.
+    pub ghosts: Vec<Vec<[f64; 2]>>,
     /// The wall edge y = h; the object is y ≤ h (mm).
     pub wall_y: f64,
     /// The IK target, if any (mm).
     pub target: Option<[f64; 2]>,
-    /// The fingertip at each iteration of the current solve (mm).
+    /// The fingertip at each iteration up to the one shown, numbered from 0 (mm).
     pub tip_path: Vec<[f64; 2]>,
+    /// The reachable workspace's boundary loops, when the overlay is on (mm).
+    pub workspace: Vec<Vec<[f64; 2]>>,
+    /// The x-intervals of the wall line the tip can touch (mm).
+    pub touch: Vec<[f64; 2]>,
     /// The region of the plane shown.
     pub view: ViewBox,
+}
+
+/// How many earlier poses are drawn as ghosts at most (the report's figures 9–14 show six).
+pub const MAX_GHOSTS: usize = 8;
+
+fn labelled(chain: &Chain, q: &JointAngles) -> Vec<Joint> {
+    let labels: &[&str] = if chain.joint_count() == 2 { &["M", "I", "E"] } else { &["M", "P", "D", "E"] };
+    debug_assert_eq!(joint_names(chain.joint_count()).len() + 1, labels.len());
+    chain.pose(q).points.iter().zip(labels).map(|(p, &label)| Joint { label, at: [p.x, p.y] }).collect()
 }
 
 impl Scene {
     /// The finger at `q`, with the wall, the target and the tip path of `solution`.
     pub fn new(chain: &Chain, q: &JointAngles, wall_y: f64, target: Option<[f64; 2]>, solution: Option<&Solution>) -> Scene {
-        let pose = chain.pose(q);
-        let n = chain.joint_count();
-        let labels: &[&str] = if n == 2 { &["M", "I", "E"] } else { &["M", "P", "D", "E"] };
-        debug_assert_eq!(joint_names(n).len() + 1, labels.len());
-        let joints = pose
-            .points
+        let shown = solution.map_or(0, |s| s.trace.len().saturating_sub(1));
+        Scene::at_iteration(chain, q, wall_y, target, solution, shown)
+    }
+
+    /// Like [`new`](Self::new), showing the solve up to iteration `shown`: the tip path so far
+    /// and the poses of the iterations before it as ghosts.
+    pub fn at_iteration(
+        chain: &Chain,
+        q: &JointAngles,
+        wall_y: f64,
+        target: Option<[f64; 2]>,
+        solution: Option<&Solution>,
+        shown: usize,
+    ) -> Scene {
+        let trace = solution.map_or(&[][..], |s| &s.trace[..(shown + 1).min(s.trace.len())]);
+        let tip_path = trace.iter().map(|it| [it.tip.x, it.tip.y]).collect();
+        let earlier = &trace[..trace.len().saturating_sub(1)];
+        let ghosts = earlier[earlier.len().saturating_sub(MAX_GHOSTS)..]
             .iter()
-            .zip(labels)
-            .map(|(p, &label)| Joint { label, at: [p.x, p.y] })
+            .map(|it| labelled(chain, &it.q).into_iter().map(|j| j.at).collect())
             .collect();
-        let tip_path = solution.map(|s| s.trace.iter().map(|it| [it.tip.x, it.tip.y]).collect()).unwrap_or_default();
         // Show the whole reach of the finger around M, and the wall below it.
         let reach = chain.total_length() * 1.08;
-        let view = ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.6 };
-        Scene { joints, wall_y, target, tip_path, view }
+        let view = ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.95 };
+        Scene {
+            joints: labelled(chain, q),
+            ghosts,
+            wall_y,
+            target,
+            tip_path,
+            workspace: Vec::new(),
+            touch: Vec::new(),
+            view,
+        }
+    }
+
+    /// The scene of an application state (the workspace overlay when `overlay` is set).
+    pub fn of_state(state: &AppState, overlay: bool) -> Scene {
+        let q = state.chain.joint_angles(&state.pose);
+        let mut scene = Scene::at_iteration(
+            &state.chain,
+            &q,
+            state.wall_y,
+            Some(state.target),
+            state.solution.as_ref(),
+            state.shown,
+        );
+        if overlay {
+            scene.workspace.clone_from(&state.workspace);
+        }
+        scene.touch.clone_from(&state.touch);
+        scene
+    }
+}
+
+/// Where the plot sits on a canvas of a given size: margins for the axis labels, in pixels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Layout {
+    /// Canvas width (device px).
+    pub width: f64,
+    /// Canvas height (device px).
+    pub height: f64,
+    /// Device pixels per CSS pixel.
+    pub dpr: f64,
+}
+
+impl Layout {
+    /// Margin around the chart (device px).
+    pub fn margin(&self) -> f64 {
+        (14.0 * self.dpr).round()
+    }
+
+    /// Extra right margin so the last x label fits (device px).
+    pub fn margin_right(&self) -> f64 {
+        (28.0 * self.dpr).round()
+    }
+
+    /// Height of the x-axis label area (device px).
+    pub fn x_label_area(&self) -> f64 {
+        (48.0 * self.dpr).round()
+    }
+
+    /// Width of the y-axis label area (device px).
+    pub fn y_label_area(&self) -> f64 {
+        (72.0 * self.dpr).round()
+    }
+
+    /// The viewport of `view` on this canvas, its box grown to keep millimetres square.
+    pub fn viewport(&self, view: &ViewBox) -> Viewport {
+        let left = self.margin() + self.y_label_area();
+        let top = self.margin();
+        let width = (self.width - left - self.margin_right()).max(1.0);
+        let height = (self.height - top - self.margin() - self.x_label_area()).max(1.0);
+        Viewport { view: view.fit_aspect(width, height), left, top, width, height }
     }
 }
 
@@ -130,6 +225,32 @@ mod tests {
         }
         // y grows downwards on screen: the top edge of the view is the top pixel row.
         assert_eq!(vp.to_pixel([-80.0, 40.0]), [72.0, 14.0]);
+    }
+
+    #[test]
+    fn the_layout_keeps_millimetres_square() {
+        let layout = Layout { width: 1760.0, height: 1200.0, dpr: 2.0 };
+        let vp = layout.viewport(&ViewBox { x_min: -80.0, x_max: 80.0, y_min: -80.0, y_max: 60.0 });
+        let mm_x = vp.width / (vp.view.x_max - vp.view.x_min);
+        let mm_y = vp.height / (vp.view.y_max - vp.view.y_min);
+        assert!((mm_x - mm_y).abs() < 1e-9, "{mm_x} px/mm vs {mm_y} px/mm");
+        assert!(vp.left + vp.width <= layout.width && vp.top + vp.height <= layout.height);
+    }
+
+    #[test]
+    fn ghosts_and_the_tip_path_follow_the_iteration_shown() {
+        let state = AppState::default();
+        let solution = state.solution.as_ref().expect("solved");
+        let q = state.chain.joint_angles(&solution.trace[3].variables);
+        let scene = Scene::at_iteration(&state.chain, &q, -18.0, None, Some(solution), 3);
+        assert_eq!(scene.tip_path.len(), 4, "iterations 0..=3");
+        assert_eq!(scene.ghosts.len(), 3, "the poses before the one shown");
+        assert_eq!(scene.ghosts[0].len(), 4, "M, P, D, E");
+        let tip0 = solution.trace[0].tip;
+        assert_eq!(scene.ghosts[0][3], [tip0.x, tip0.y]);
+        let overlay = Scene::of_state(&state, true);
+        assert!(!overlay.workspace.is_empty() && !overlay.touch.is_empty());
+        assert!(Scene::of_state(&state, false).workspace.is_empty());
     }
 
     #[test]

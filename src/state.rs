@@ -7,8 +7,10 @@
 
 use nalgebra::Point2;
 
+use crate::analysis::wall::touch_intervals;
+use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
-    Chain, ChainSpec, Finger, InputError, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
+    Chain, ChainSpec, DlsOptions, Finger, InputError, JointLimit, Model, Status, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
     REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Variables, joint_names,
 };
 
@@ -29,6 +31,28 @@ pub enum StartPose {
     /// From the report's initial guess (−π/6, 0, 0).
     ReportGuess,
 }
+
+/// Which solver runs when the target moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolverChoice {
+    /// The report's Newton step with the pseudo-inverse and a clamp.
+    Report,
+    /// Damped least squares with the limits inside the step and restarts.
+    Robust,
+}
+
+impl SolverChoice {
+    /// The name shown in the solver menu.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Report => "report (Newton + pinv)",
+            Self::Robust => "robust (damped LSQ)",
+        }
+    }
+}
+
+/// The slowest and fastest animation speeds, in iterations per second.
+pub const SPEED_RANGE: (f64, f64) = (0.5, 60.0);
 
 /// Which end of a joint limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -83,6 +107,24 @@ pub enum Action {
     SetMaxIterations(u64),
     /// Choose where solves start.
     SelectStart(StartPose),
+    /// Choose the solver.
+    SelectSolver(SolverChoice),
+    /// Move the target while dragging: solve at once and show the converged pose.
+    DragTarget([f64; 2]),
+    /// The drag ended: replay the iterations of the last solve from the start.
+    ReleaseTarget,
+    /// Start playing the iterations (from the start if the last one is shown).
+    Play,
+    /// Stop playing.
+    Pause,
+    /// Show the next iteration.
+    StepForward,
+    /// Show the previous iteration.
+    StepBack,
+    /// One animation tick while playing: the next iteration, stopping at the last.
+    Tick,
+    /// Set the animation speed (iterations per second).
+    SetSpeed(f64),
     /// Show iteration `n` of the current trace (clamped to the trace).
     ShowIteration(usize),
     /// Back to the report's defaults.
@@ -116,8 +158,18 @@ pub struct AppState {
     pub solution: Option<Solution>,
     /// The iteration of `solution` shown.
     pub shown: usize,
+    /// The solver used.
+    pub solver: SolverChoice,
+    /// Whether the iterations are being played.
+    pub playing: bool,
+    /// Animation speed (iterations per second).
+    pub speed: f64,
     /// The last refused input, if any.
     pub notice: Option<Notice>,
+    /// The reachable workspace of the tip for the current chain: boundary loops (mm).
+    pub workspace: Vec<Vec<[f64; 2]>>,
+    /// Where the tip can touch the wall line: x-intervals (mm).
+    pub touch: Vec<[f64; 2]>,
 }
 
 impl Default for AppState {
@@ -138,8 +190,14 @@ impl Default for AppState {
             start: StartPose::ReportGuess,
             solution: None,
             shown: 0,
+            solver: SolverChoice::Report,
+            playing: false,
+            speed: 2.0,
             notice: None,
+            workspace: Vec::new(),
+            touch: Vec::new(),
         };
+        state.analyse();
         state.solve();
         state
     }
@@ -210,15 +268,97 @@ impl AppState {
                 self.start = start;
                 self.solve();
             }
-            Action::ShowIteration(n) => {
-                if let Some(s) = &self.solution {
-                    self.shown = n.min(s.trace.len().saturating_sub(1));
-                    if let Some(it) = s.trace.get(self.shown) {
-                        self.pose = it.variables;
+            Action::ShowIteration(n) => self.show(n),
+            Action::SelectSolver(solver) => {
+                self.solver = solver;
+                self.solve();
+            }
+            Action::DragTarget(target) => {
+                self.playing = false;
+                self.apply(Action::SetTarget(target));
+            }
+            Action::ReleaseTarget => {
+                if self.trace_len() > 1 {
+                    self.show(0);
+                    self.playing = true;
+                }
+            }
+            Action::Play => {
+                if self.shown + 1 >= self.trace_len() {
+                    self.show(0);
+                }
+                self.playing = self.trace_len() > 1;
+            }
+            Action::Pause => self.playing = false,
+            Action::StepForward => {
+                self.playing = false;
+                self.show(self.shown + 1);
+            }
+            Action::StepBack => {
+                self.playing = false;
+                self.show(self.shown.saturating_sub(1));
+            }
+            Action::Tick => {
+                if self.playing {
+                    self.show(self.shown + 1);
+                    if self.shown + 1 >= self.trace_len() {
+                        self.playing = false;
                     }
                 }
             }
+            Action::SetSpeed(speed) => {
+                if speed.is_finite() && (SPEED_RANGE.0..=SPEED_RANGE.1).contains(&speed) {
+                    self.speed = speed;
+                } else {
+                    self.refuse(
+                        "speed",
+                        format!(
+                            "{speed} iterations per second: the speed must lie in [{}, {}] (e.g. 2)",
+                            SPEED_RANGE.0, SPEED_RANGE.1
+                        ),
+                    );
+                }
+            }
             Action::Reset => *self = AppState::default(),
+        }
+    }
+
+    /// Recomputes what depends only on the chain and the wall: the workspace and the touch set.
+    fn analyse(&mut self) {
+        let ws = Workspace::of(&self.chain);
+        self.workspace =
+            ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
+        self.touch = touch_intervals(&self.chain, self.wall_y).unwrap_or_default();
+    }
+
+    /// Number of iterations in the current trace (0 without a solve).
+    pub fn trace_len(&self) -> usize {
+        self.solution.as_ref().map_or(0, |s| s.trace.len())
+    }
+
+    /// Shows iteration `n` of the trace (clamped to it) and poses the finger there.
+    fn show(&mut self, n: usize) {
+        if let Some(s) = &self.solution {
+            self.shown = n.min(s.trace.len().saturating_sub(1));
+            if let Some(it) = s.trace.get(self.shown) {
+                self.pose = it.variables;
+            }
+        }
+    }
+
+    /// What happened, in words: the status line under the canvas.
+    pub fn status_line(&self) -> String {
+        let Some(s) = &self.solution else {
+            return "forward kinematics: move the joint sliders, or drag the target to solve".into();
+        };
+        let why = s.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
+        match s.status {
+            Status::Converged => format!(
+                "converged after {} iterations (tip {:.4} mm from the target)",
+                s.iterations, s.residual
+            ),
+            Status::IterationLimit => format!("not found after {} iterations{why}", s.iterations),
+            Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
         }
     }
 
@@ -264,6 +404,7 @@ impl AppState {
                 self.coupling = coupling;
                 self.limits = spec.limits;
                 self.chain = chain;
+                self.analyse();
                 self.solve();
             }
             Err(e) => self.refuse(input, e.to_string()),
@@ -277,7 +418,22 @@ impl AppState {
             StartPose::ReportGuess => REPORT_START,
         };
         let target = Point2::new(self.target[0], self.target[1]);
-        match self.chain.solve_report(&self.chain.clamp(&start), target, &self.options) {
+        let start = self.chain.clamp(&start);
+        let result = match self.solver {
+            SolverChoice::Report => self.chain.solve_report(&start, target, &self.options),
+            SolverChoice::Robust => self.chain.solve_dls(
+                &start,
+                target,
+                &DlsOptions {
+                    tolerance: self.options.tolerance,
+                    max_iterations: self.options.max_iterations,
+                    record_trace: true,
+                    ..DlsOptions::default()
+                },
+            ),
+        };
+        self.playing = false;
+        match result {
             Ok(solution) => {
                 self.shown = solution.trace.len().saturating_sub(1);
                 self.pose = solution.variables;
@@ -339,6 +495,58 @@ mod tests {
         s.apply(Action::SetMaxIterations(3));
         assert_eq!((s.notice.is_none(), s.options.max_iterations), (true, 3));
         assert!(s.solution.as_ref().is_some_and(|x| x.status == crate::kinematics::Status::IterationLimit));
+    }
+
+    #[test]
+    fn playing_steps_through_the_trace_and_stops_at_the_end() {
+        let mut s = AppState::default();
+        let n = s.trace_len();
+        assert_eq!(n, 6);
+        s.apply(Action::Play);
+        assert!(s.playing);
+        assert_eq!(s.shown, 0, "play from the last iteration restarts");
+        for k in 1..n {
+            s.apply(Action::Tick);
+            assert_eq!(s.shown, k);
+        }
+        assert!(!s.playing, "stops on the last iteration");
+        s.apply(Action::Tick);
+        assert_eq!(s.shown, n - 1);
+        s.apply(Action::StepBack);
+        assert_eq!(s.shown, n - 2);
+        s.apply(Action::StepForward);
+        s.apply(Action::StepForward);
+        assert_eq!(s.shown, n - 1);
+    }
+
+    #[test]
+    fn dragging_shows_the_converged_pose_and_release_replays() {
+        let mut s = AppState::default();
+        s.apply(Action::DragTarget([20.0, -30.0]));
+        let last = s.trace_len() - 1;
+        assert_eq!(s.shown, last);
+        assert!(!s.playing);
+        s.apply(Action::ReleaseTarget);
+        assert_eq!((s.shown, s.playing), (0, true));
+    }
+
+    #[test]
+    fn the_robust_solver_reaches_what_the_report_cannot() {
+        let mut s = AppState::default();
+        // From the straight finger the report's solver is stuck at θP = 0 for this target.
+        s.apply(Action::SetTarget([50.0, -10.0]));
+        assert!(s.status_line().contains("stuck: singular pose held at a joint limit"), "{}", s.status_line());
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        assert!(s.status_line().starts_with("converged"), "{}", s.status_line());
+        s.apply(Action::SetTarget([95.0, 0.0]));
+        assert!(s.status_line().starts_with("unreachable — nearest reachable point shown"), "{}", s.status_line());
+    }
+
+    #[test]
+    fn a_speed_outside_its_range_is_refused() {
+        let mut s = AppState::default();
+        s.apply(Action::SetSpeed(f64::NAN));
+        assert_eq!((s.speed, s.notice.map(|n| n.input)), (2.0, Some("speed".to_string())));
     }
 
     #[test]

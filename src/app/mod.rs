@@ -1,15 +1,17 @@
-//! The Leptos page (wasm32 only): mounts the app and wires state to the canvas.
-//!
-//! For now the page shows the report's run (1): the coupled index finger solved from its
-//! initial guess to (12, −18), with the tip path of the iterations.
+//! The Leptos page (wasm32 only): one [`AppState`] in a signal, small components that read it
+//! and dispatch [`Action`]s, and the animation clock.
 
-use leptos::html::Canvas;
+mod canvas;
+mod controls;
+mod playback;
+mod readouts;
+
+use std::time::Duration;
+
 use leptos::prelude::*;
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::kinematics::Status;
-use crate::scene::Scene;
-use crate::state::AppState;
+use crate::state::{Action, AppState};
 
 /// Entry point called by the wasm-bindgen glue when the module loads.
 #[wasm_bindgen(start)]
@@ -18,55 +20,44 @@ pub fn start() {
     leptos::mount::mount_to_body(App);
 }
 
-/// What the page shows of the state: the scene and two readouts.
-struct View {
-    scene: Scene,
-    status: String,
-    tip: String,
-}
-
-fn view_of(state: &AppState) -> View {
-    let q = state.chain.joint_angles(&state.pose);
-    let scene = Scene::new(&state.chain, &q, state.wall_y, Some(state.target), state.solution.as_ref());
-    let status = match &state.solution {
-        Some(s) if s.status == Status::Converged => format!("converged after {} iterations", s.iterations),
-        Some(s) => format!("not found after {} iterations", s.iterations),
-        None => "no solve yet".to_string(),
-    };
-    let tip = state.chain.tip(&q);
-    View { scene, status, tip: format!("x = {:.3} mm, y = {:.3} mm", tip.x, tip.y) }
+/// Applies an action to the state (the only way components change it).
+pub(crate) fn dispatch(state: RwSignal<AppState>, action: Action) {
+    state.update(|s| s.apply(action));
 }
 
 #[component]
 fn App() -> impl IntoView {
-    let canvas = NodeRef::<Canvas>::new();
-    let View { scene, status, tip } = view_of(&AppState::default());
+    let state = RwSignal::new(AppState::default());
     let (ready, set_ready) = signal(false);
-    let (draw_error, set_draw_error) = signal(None::<String>);
+
+    // The animation clock: while playing, one iteration every 1/speed seconds.
+    let clock = Memo::new(move |_| state.with(|s| (s.playing, s.speed, s.shown)));
     Effect::new(move |_| {
-        if let Some(element) = canvas.get() {
-            match crate::render::draw(&element, &scene) {
-                Ok(()) => set_ready.set(true),
-                Err(e) => set_draw_error.set(Some(e)),
+        let (playing, speed, _) = clock.get();
+        if playing {
+            let delay = Duration::from_secs_f64(1.0 / speed);
+            if let Ok(handle) = set_timeout_with_handle(move || dispatch(state, Action::Tick), delay) {
+                on_cleanup(move || handle.clear());
             }
         }
     });
+
     view! {
         <main data-testid="app" data-ready=move || ready.get().to_string()>
             <header>
                 <h1>"Finger IK"</h1>
                 <p class="subtitle">
-                    "Index finger, coupled model θD = 2/3·θP — the report's run (1) to the wall point (12, −18) mm"
+                    "Drag the target (or click the wall to put it on the wall line) and watch the solver move the finger, iteration by iteration."
                 </p>
             </header>
-            <canvas node_ref=canvas data-testid="chain-canvas" aria-label="The index finger touching the wall"></canvas>
-            <dl class="readouts">
-                <dt>"Status"</dt>
-                <dd data-testid="status">{status}</dd>
-                <dt>"Tip"</dt>
-                <dd data-testid="tip">{tip}</dd>
-            </dl>
-            <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
+            <div class="lab">
+                <section class="stage">
+                    <canvas::FingerCanvas state on_drawn=move || set_ready.set(true)/>
+                    <playback::Playback state/>
+                    <readouts::Readouts state/>
+                </section>
+                <controls::Controls state/>
+            </div>
         </main>
     }
 }

@@ -68,3 +68,23 @@ export async function screenshot(page, name) {
   await mkdir(screenshotDir, { recursive: true });
   await page.screenshot({ path: join(screenshotDir, `${name}.png`), fullPage: true });
 }
+
+/** The page coordinates (CSS px) of a point in mm on the chain canvas, from its data-viewport. */
+export async function pagePoint(page, [x, y]) {
+  return page.$eval('[data-testid="chain-canvas"]', (canvas, [x, y]) => {
+    const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
+    const dpr = canvas.width / canvas.clientWidth;
+    // Pointer offsets are measured from the padding edge: inside the border.
+    const r = canvas.getBoundingClientRect();
+    return {
+      x: r.left + canvas.clientLeft + (left + ((x - x0) / (x1 - x0)) * width) / dpr,
+      y: r.top + canvas.clientTop + (top + ((y1 - y) / (y1 - y0)) * height) / dpr,
+    };
+  }, [x, y]);
+}
+
+/** The numbers in a readout's text, e.g. "x = 12.000 mm, y = -18.000 mm" → [12, -18]. */
+export async function numbersIn(page, testid) {
+  const text = await page.textContent(`[data-testid="${testid}"]`);
+  return (text.match(/-?\d+(\.\d+)?/g) ?? []).map(Number);
+}

@@ -22,7 +22,7 @@ async function countColour(page, [r, g, b]) {
 
 test('the page shows run (1): converged after 5 iterations at the report\'s tip', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations');
+  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
   await screenshot(page, 'page-1280x800');
   assert.deepEqual(problems, []);

@@ -1,0 +1,204 @@
+//! The control panel: finger, model, joint limits, joint angles, solver and its options.
+
+use leptos::prelude::*;
+
+use super::dispatch;
+use crate::kinematics::{Finger, joint_names};
+use crate::state::{Action, AppState, Bound, ModelKind, SolverChoice, StartPose};
+
+/// Slider range of a joint limit, in degrees.
+const LIMIT_RANGE_DEG: (f64, f64) = (-180.0, 180.0);
+
+/// Reads a number typed into a field; `None` when it is not one.
+fn number(text: &str) -> Option<f64> {
+    text.trim().parse::<f64>().ok()
+}
+
+#[component]
+pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
+    let joint_count = Memo::new(move |_| state.with(|s| s.chain.joint_count()));
+    let dof = Memo::new(move |_| state.with(|s| s.chain.dof()));
+    view! {
+        <aside class="controls" aria-label="Controls">
+            <fieldset>
+                <legend>"Finger"</legend>
+                <label>
+                    "finger "
+                    <select
+                        data-testid="finger"
+                        prop:value=move || state.with(|s| s.finger.name())
+                        on:change=move |ev| {
+                            if let Some(f) = Finger::from_name(&event_target_value(&ev)) {
+                                dispatch(state, Action::SelectFinger(f));
+                            }
+                        }
+                    >
+                        {Finger::ALL
+                            .into_iter()
+                            .map(|f| view! { <option value=f.name()>{f.name()}</option> })
+                            .collect_view()}
+                    </select>
+                </label>
+                <label>
+                    "model "
+                    <select
+                        data-testid="model"
+                        prop:value=move || state.with(|s| if s.model == ModelKind::Free { "free" } else { "coupled" })
+                        on:change=move |ev| {
+                            let kind = if event_target_value(&ev) == "free" { ModelKind::Free } else { ModelKind::Coupled };
+                            dispatch(state, Action::SelectModel(kind));
+                        }
+                    >
+                        <option value="free">"free (3 DOF)"</option>
+                        <option value="coupled" disabled=move || joint_count.get() == 2>
+                            "coupled θD = k·θP"
+                        </option>
+                    </select>
+                </label>
+                <label>
+                    "k "
+                    <input
+                        type="number"
+                        step="0.01"
+                        data-testid="coupling"
+                        disabled=move || state.with(|s| s.model == ModelKind::Free)
+                        prop:value=move || state.with(|s| format!("{:.4}", s.coupling))
+                        on:change=move |ev| match number(&event_target_value(&ev)) {
+                            Some(k) => dispatch(state, Action::SetCoupling(k)),
+                            None => dispatch(state, Action::SetCoupling(f64::NAN)),
+                        }
+                    />
+                </label>
+            </fieldset>
+            <fieldset>
+                <legend>"Joint limits (°)"</legend>
+                {move || {
+                    (0..joint_count.get())
+                        .map(|j| {
+                            let name = joint_names(joint_count.get_untracked())[j];
+                            let slider = move |bound: Bound| {
+                                let label = format!("{name} {}", if bound == Bound::Min { "min" } else { "max" });
+                                let value = move || {
+                                    state.with(|s| {
+                                        s.limits.get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max }).to_degrees()
+                                    })
+                                };
+                                view! {
+                                    <label class="slider">
+                                        <span>{label.clone()}</span>
+                                        <input
+                                            type="range"
+                                            min=LIMIT_RANGE_DEG.0
+                                            max=LIMIT_RANGE_DEG.1
+                                            step="1"
+                                            aria-label=label.clone()
+                                            data-testid=format!("limit-{}-{}", name.to_lowercase(), if bound == Bound::Min { "min" } else { "max" })
+                                            prop:value=move || value().round().to_string()
+                                            on:input=move |ev| {
+                                                if let Some(d) = number(&event_target_value(&ev)) {
+                                                    dispatch(state, Action::SetLimit { joint: j, bound, value: d.to_radians() });
+                                                }
+                                            }
+                                        />
+                                        <output>{move || format!("{:.0}°", value())}</output>
+                                    </label>
+                                }
+                            };
+                            view! { <div class="limit">{slider(Bound::Min)}{slider(Bound::Max)}</div> }
+                        })
+                        .collect_view()
+                }}
+            </fieldset>
+            <fieldset>
+                <legend>"Joint angles (°) — forward kinematics"</legend>
+                {move || {
+                    (0..dof.get())
+                        .map(|j| {
+                            let symbol = state.with_untracked(|s| s.chain.variable_symbols()[j]);
+                            let limit = move || state.with(|s| s.chain.variable_limits()[j.min(s.chain.dof() - 1)]);
+                            let value = move || state.with(|s| s.pose[j].to_degrees());
+                            view! {
+                                <label class="slider">
+                                    <span>{symbol}</span>
+                                    <input
+                                        type="range"
+                                        step="0.1"
+                                        aria-label=format!("joint angle {symbol}")
+                                        data-testid=format!("angle-{j}")
+                                        min=move || limit().min.to_degrees()
+                                        max=move || limit().max.to_degrees()
+                                        prop:value=move || format!("{:.1}", value())
+                                        on:input=move |ev| {
+                                            if let Some(d) = number(&event_target_value(&ev)) {
+                                                dispatch(state, Action::SetJointAngle { joint: j, value: d.to_radians() });
+                                            }
+                                        }
+                                    />
+                                    <output>{move || format!("{:.1}°", value())}</output>
+                                </label>
+                            }
+                        })
+                        .collect_view()
+                }}
+            </fieldset>
+            <fieldset>
+                <legend>"Solver"</legend>
+                <label>
+                    "solver "
+                    <select
+                        data-testid="solver"
+                        prop:value=move || state.with(|s| if s.solver == SolverChoice::Report { "report" } else { "robust" })
+                        on:change=move |ev| {
+                            let choice = if event_target_value(&ev) == "report" { SolverChoice::Report } else { SolverChoice::Robust };
+                            dispatch(state, Action::SelectSolver(choice));
+                        }
+                    >
+                        <option value="report">{SolverChoice::Report.label()}</option>
+                        <option value="robust">{SolverChoice::Robust.label()}</option>
+                    </select>
+                </label>
+                <label>
+                    "start "
+                    <select
+                        data-testid="start"
+                        prop:value=move || state.with(|s| if s.start == StartPose::ReportGuess { "report" } else { "current" })
+                        on:change=move |ev| {
+                            let start = if event_target_value(&ev) == "report" { StartPose::ReportGuess } else { StartPose::Current };
+                            dispatch(state, Action::SelectStart(start));
+                        }
+                    >
+                        <option value="report">"report's (−30°, 0°)"</option>
+                        <option value="current">"current pose"</option>
+                    </select>
+                </label>
+                <label>
+                    "tolerance (mm) "
+                    <input
+                        type="number"
+                        step="0.001"
+                        min="0"
+                        data-testid="tolerance"
+                        prop:value=move || state.with(|s| s.options.tolerance.to_string())
+                        on:change=move |ev| {
+                            dispatch(state, Action::SetTolerance(number(&event_target_value(&ev)).unwrap_or(f64::NAN)));
+                        }
+                    />
+                </label>
+                <label>
+                    "max iterations "
+                    <input
+                        type="number"
+                        step="1"
+                        min="1"
+                        data-testid="max-iterations"
+                        prop:value=move || state.with(|s| s.options.max_iterations.to_string())
+                        on:change=move |ev| {
+                            let n = event_target_value(&ev).trim().parse::<u64>().unwrap_or(0);
+                            dispatch(state, Action::SetMaxIterations(n));
+                        }
+                    />
+                </label>
+            </fieldset>
+        </aside>
+    }
+}

@@ -1,0 +1,56 @@
+//! What the solver did, in words and numbers: status line, tip, joint angles, residual.
+
+use leptos::prelude::*;
+
+use crate::kinematics::angle_symbols;
+use crate::state::AppState;
+
+#[component]
+pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
+    view! {
+        <p class="status" data-testid="status" role="status" aria-live="polite">
+            {move || state.with(|s| s.status_line())}
+        </p>
+        <p class="notice" data-testid="notice" role="alert">
+            {move || state.with(|s| s.notice.as_ref().map(|n| format!("{}: {}", n.input, n.message)))}
+        </p>
+        <dl class="readouts">
+            <dt>"target"</dt>
+            <dd data-testid="target">
+                {move || state.with(|s| format!("x = {:.3} mm, y = {:.3} mm", s.target[0], s.target[1]))}
+            </dd>
+            <dt>"tip"</dt>
+            <dd data-testid="tip">
+                {move || {
+                    state.with(|s| {
+                        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
+                        format!("x = {:.3} mm, y = {:.3} mm", tip.x, tip.y)
+                    })
+                }}
+            </dd>
+            <dt>"joint angles"</dt>
+            <dd data-testid="angles">
+                {move || {
+                    state.with(|s| {
+                        let q = s.chain.joint_angles(&s.pose);
+                        angle_symbols(s.chain.joint_count())
+                            .iter()
+                            .zip(q.iter())
+                            .map(|(n, a)| format!("{n} = {:.2}°", a.to_degrees()))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                }}
+            </dd>
+            <dt>"distance to target"</dt>
+            <dd data-testid="residual">
+                {move || {
+                    state.with(|s| {
+                        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
+                        format!("{:.4} mm", ((tip.x - s.target[0]).powi(2) + (tip.y - s.target[1]).powi(2)).sqrt())
+                    })
+                }}
+            </dd>
+        </dl>
+    }
+}
