@@ -93,7 +93,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         <div class="canvas-box">
             <canvas
                 node_ref=canvas
-                data-testid="chain-canvas"
+                data-testid="canvas"
                 tabindex="0"
                 aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm)."
                 on:pointerdown=on_down

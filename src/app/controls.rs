@@ -25,7 +25,7 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                 <label>
                     "finger "
                     <select
-                        data-testid="finger"
+                        data-testid="finger-select"
                         prop:value=move || state.with(|s| s.finger.name())
                         on:change=move |ev| {
                             if let Some(f) = Finger::from_name(&event_target_value(&ev)) {
@@ -42,7 +42,7 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                 <label>
                     "model "
                     <select
-                        data-testid="model"
+                        data-testid="model-select"
                         prop:value=move || state.with(|s| if s.model == ModelKind::Free { "free" } else { "coupled" })
                         on:change=move |ev| {
                             let kind = if event_target_value(&ev) == "free" { ModelKind::Free } else { ModelKind::Coupled };
@@ -146,7 +146,7 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                 <label>
                     "solver "
                     <select
-                        data-testid="solver"
+                        data-testid="solver-select"
                         prop:value=move || state.with(|s| if s.solver == SolverChoice::Report { "report" } else { "robust" })
                         on:change=move |ev| {
                             let choice = if event_target_value(&ev) == "report" { SolverChoice::Report } else { SolverChoice::Robust };

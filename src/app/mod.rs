@@ -28,7 +28,7 @@ pub(crate) fn dispatch(state: RwSignal<AppState>, action: Action) {
 #[component]
 fn App() -> impl IntoView {
     let state = RwSignal::new(AppState::default());
-    let (ready, set_ready) = signal(false);
+    let drawn_once = StoredValue::new(false);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.
     let clock = Memo::new(move |_| state.with(|s| (s.playing, s.speed, s.shown)));
@@ -43,7 +43,7 @@ fn App() -> impl IntoView {
     });
 
     view! {
-        <main data-testid="app" data-ready=move || ready.get().to_string()>
+        <main data-testid="app">
             <header>
                 <h1>"Finger IK"</h1>
                 <p class="subtitle">
@@ -52,7 +52,15 @@ fn App() -> impl IntoView {
             </header>
             <div class="lab">
                 <section class="stage">
-                    <canvas::FingerCanvas state on_drawn=move || set_ready.set(true)/>
+                    <canvas::FingerCanvas state on_drawn=move || {
+                        if !drawn_once.get_value() {
+                            drawn_once.set_value(true);
+                            // The e2e hook: the page is mounted and has drawn once.
+                            if let Some(body) = document().body() {
+                                let _ = body.set_attribute("data-ready", "true");
+                            }
+                        }
+                    }/>
                     <playback::Playback state/>
                     <readouts::Readouts state/>
                 </section>

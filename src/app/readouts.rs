@@ -7,6 +7,7 @@ use crate::state::AppState;
 
 #[component]
 pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
+    let tip = move || state.with(|s| s.chain.tip(&s.chain.joint_angles(&s.pose)));
     view! {
         <p class="status" data-testid="status" role="status" aria-live="polite">
             {move || state.with(|s| s.status_line())}
@@ -21,12 +22,11 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
             </dd>
             <dt>"tip"</dt>
             <dd data-testid="tip">
-                {move || {
-                    state.with(|s| {
-                        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
-                        format!("x = {:.3} mm, y = {:.3} mm", tip.x, tip.y)
-                    })
-                }}
+                "x = "
+                <span data-testid="tip-x">{move || format!("{:.3}", tip().x)}</span>
+                " mm, y = "
+                <span data-testid="tip-y">{move || format!("{:.3}", tip().y)}</span>
+                " mm"
             </dd>
             <dt>"joint angles"</dt>
             <dd data-testid="angles">

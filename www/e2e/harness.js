@@ -59,7 +59,7 @@ export async function openPage(browser, url, { width = 1280, height = 800, devic
     if (!['127.0.0.1', ''].includes(u.hostname) && u.protocol !== 'data:') problems.push(`foreign request: ${req.url()}`);
   });
   await page.goto(url);
-  await page.waitForSelector('[data-testid="app"][data-ready="true"]', { timeout: 20000 });
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   return { page, problems, context };
 }
 
@@ -71,7 +71,7 @@ export async function screenshot(page, name) {
 
 /** The page coordinates (CSS px) of a point in mm on the chain canvas, from its data-viewport. */
 export async function pagePoint(page, [x, y]) {
-  return page.$eval('[data-testid="chain-canvas"]', (canvas, [x, y]) => {
+  return page.$eval('[data-testid="canvas"]', (canvas, [x, y]) => {
     const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
     const dpr = canvas.width / canvas.clientWidth;
     // Pointer offsets are measured from the padding edge: inside the border.

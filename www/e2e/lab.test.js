@@ -51,7 +51,7 @@ test('a click on the wall line puts the target exactly on it; a drag from there 
 
 test('arrow keys nudge the focused target, Shift by ten times as much', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  await page.focus('[data-testid="chain-canvas"]');
+  await page.focus('[data-testid="canvas"]');
   await page.keyboard.press('ArrowRight');
   assert.deepEqual(await numbersIn(page, 'target'), [12.5, -18]);
   await page.keyboard.press('Shift+ArrowDown');
@@ -96,11 +96,11 @@ test('a limit slider changes the limit; a reversed limit is refused with a messa
 
 test('the robust solver reaches what the report cannot, and says why the report failed', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  await page.focus('[data-testid="chain-canvas"]');
+  await page.focus('[data-testid="canvas"]');
   const p = await pagePoint(page, [50, -10]);
   await page.mouse.click(p.x, p.y);
   assert.match(await page.textContent('[data-testid="status"]'), /stuck: singular pose held at a joint limit/);
-  await page.selectOption('[data-testid="solver"]', 'robust');
+  await page.selectOption('[data-testid="solver-select"]', 'robust');
   assert.match(await page.textContent('[data-testid="status"]'), /^converged/);
   const far = await pagePoint(page, [95, 0]);
   await page.mouse.click(far.x, far.y);
@@ -111,9 +111,9 @@ test('the robust solver reaches what the report cannot, and says why the report 
 
 test('choosing the thumb gives two joints and disables the coupled model', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  await page.selectOption('[data-testid="finger"]', 'thumb');
-  assert.equal(await page.$eval('[data-testid="model"]', (el) => el.value), 'free');
-  assert.equal(await page.$eval('[data-testid="model"] option[value="coupled"]', (el) => el.disabled), true);
+  await page.selectOption('[data-testid="finger-select"]', 'thumb');
+  assert.equal(await page.$eval('[data-testid="model-select"]', (el) => el.value), 'free');
+  assert.equal(await page.$eval('[data-testid="model-select"] option[value="coupled"]', (el) => el.disabled), true);
   const angles = await page.textContent('[data-testid="angles"]');
   assert.match(angles, /^θM = -?\d+\.\d+°, θI = -?\d+\.\d+°$/);
   assert.equal(await page.$$eval('[data-testid^="limit-"]', (els) => els.length), 4);

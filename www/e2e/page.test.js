@@ -10,7 +10,7 @@ after(async () => { await browser?.close(); await server?.close(); });
 
 /** Counts canvas pixels of an exact RGB colour (within ±8 per channel). */
 async function countColour(page, [r, g, b]) {
-  return page.$eval('[data-testid="chain-canvas"]', (canvas, [r, g, b]) => {
+  return page.$eval('[data-testid="canvas"]', (canvas, [r, g, b]) => {
     const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
     let n = 0;
     for (let i = 0; i < data.length; i += 4) {
@@ -31,7 +31,7 @@ test('the page shows run (1): converged after 5 iterations at the report\'s tip'
 
 test('plotters drew the three phalanges in their colours, sharp at devicePixelRatio 2', async () => {
   const { page, problems, context } = await openPage(browser, server.url, { deviceScaleFactor: 2 });
-  const size = await page.$eval('[data-testid="chain-canvas"]', (c) => [c.width, c.height, c.clientWidth]);
+  const size = await page.$eval('[data-testid="canvas"]', (c) => [c.width, c.height, c.clientWidth]);
   assert.equal(size[0], 2 * size[2], 'canvas backing store is twice its CSS width');
   // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke.
   for (const colour of [[0, 114, 178], [213, 94, 0], [0, 158, 115]]) {
