@@ -94,9 +94,10 @@ impl Scene {
             .iter()
             .map(|it| labelled(chain, &it.q).into_iter().map(|j| j.at).collect())
             .collect();
-        // Show the whole reach of the finger around M, and the wall below it.
+        // Show the whole reach of the finger, which bends towards +x (flexion is negative),
+        // and the wall below it.
         let reach = chain.total_length() * 1.08;
-        let view = ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.95 };
+        let view = ViewBox { x_min: -0.55 * reach, x_max: 1.1 * reach, y_min: -reach, y_max: 0.95 * reach };
         Scene {
             joints: labelled(chain, q),
             ghosts,

@@ -23,6 +23,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let (draw_error, set_draw_error) = signal(None::<String>);
     // Whether the current drag started on the wall line (then it slides along it).
     let dragging = StoredValue::new(None::<bool>);
+    // How many frames were drawn: `data-frame` on the canvas, for the frame-time benchmark.
+    let frames = StoredValue::new(0u64);
 
     Effect::new(move |_| {
         let scene = state.with(|s| Scene::of_state(s, overlay.get()));
@@ -36,6 +38,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                         &format!("{},{},{},{},{},{},{},{}", v.x_min, v.x_max, v.y_min, v.y_max, vp.left, vp.top, vp.width, vp.height),
                     );
                     viewport.set_value(Some(vp));
+                    frames.update_value(|n| *n += 1);
+                    let _ = element.set_attribute("data-frame", &frames.get_value().to_string());
                     set_draw_error.set(None);
                     on_drawn();
                 }
