@@ -88,3 +88,43 @@ export async function numbersIn(page, testid) {
   const text = await page.textContent(`[data-testid="${testid}"]`);
   return (text.match(/-?\d+(\.\d+)?/g) ?? []).map(Number);
 }
+
+/** A page object for the lab: the actions a student takes and the readouts they see. */
+export class Lab {
+  constructor(page) { this.page = page; }
+  text(testid) { return this.page.textContent(`[data-testid="${testid}"]`); }
+  status() { return this.text('status'); }
+  iteration() { return this.text('iteration'); }
+  /** The tip readout, [x, y] in mm. */
+  async tip() { return [Number(await this.text('tip-x')), Number(await this.text('tip-y'))]; }
+  /** The target readout, [x, y] in mm. */
+  target() { return numbersIn(this.page, 'target'); }
+  /** Presses at `from` (mm), drags through `steps` moves to `to` (mm) and releases unless `hold`. */
+  async drag(from, to, { steps = 8, hold = false } = {}) {
+    const a = await pagePoint(this.page, from);
+    const b = await pagePoint(this.page, to);
+    await this.page.mouse.move(a.x, a.y);
+    await this.page.mouse.down();
+    await this.page.mouse.move(b.x, b.y, { steps });
+    if (!hold) await this.page.mouse.up();
+  }
+  /** Clicks the canvas at a point in mm. */
+  async clickAt(point) {
+    const p = await pagePoint(this.page, point);
+    await this.page.mouse.click(p.x, p.y);
+  }
+  select(testid, value) { return this.page.selectOption(`[data-testid="${testid}"]`, value); }
+  /** Sets a range or number input and fires the event the app listens to. */
+  setInput(testid, value, event = 'input') {
+    return this.page.$eval(`[data-testid="${testid}"]`, (el, [v, e]) => {
+      el.value = String(v);
+      el.dispatchEvent(new Event(e, { bubbles: true }));
+    }, [value, event]);
+  }
+  click(testid) { return this.page.click(`[data-testid="${testid}"]`); }
+  /** Stops the replay and shows the last iteration (the scrubber clamps to the trace). */
+  async showLast() {
+    if ((await this.text('play')).includes('pause')) await this.click('play');
+    await this.setInput('scrubber', 1e9);
+  }
+}

@@ -1,7 +1,7 @@
 // The interactive lab: drag, wall snap, keyboard nudge, playback, limits, solver, finger.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn } from './harness.js';
+import { serveDist, launch, openPage, screenshot, Lab } from './harness.js';
 
 let server;
 let browser;
@@ -10,23 +10,32 @@ after(async () => { await browser?.close(); await server?.close(); });
 
 const close = (a, b, tol) => Math.abs(a - b) <= tol;
 
+/** Canvas pixels of the workspace overlay's translucent sky-blue fill. */
+function workspacePixels(page) {
+  return page.$eval('[data-testid="canvas"]', (canvas) => {
+    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+    let n = 0;
+    // 12 % of (86, 180, 233) over white: about (234, 245, 252).
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - 234) <= 4 && Math.abs(data[i + 1] - 245) <= 4 && Math.abs(data[i + 2] - 252) <= 4) n++;
+    }
+    return n;
+  });
+}
+
 test('dragging the target solves as it moves and the tip follows', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  const from = await pagePoint(page, [20, 0]);
-  const to = await pagePoint(page, [40, -30]);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  await page.mouse.move((from.x + to.x) / 2, (from.y + to.y) / 2, { steps: 4 });
-  await page.mouse.move(to.x, to.y, { steps: 4 });
+  const lab = new Lab(page);
+  await lab.drag([20, 0], [40, -30], { hold: true });
   // While dragging, the converged pose is shown at once.
-  const [tx, ty] = await numbersIn(page, 'target');
+  const [tx, ty] = await lab.target();
   assert.ok(close(tx, 40, 0.5) && close(ty, -30, 0.5), `target ${tx}, ${ty}`);
-  const [ex, ey] = await numbersIn(page, 'tip');
+  const [ex, ey] = await lab.tip();
   assert.ok(close(ex, tx, 0.01) && close(ey, ty, 0.01), `tip ${ex}, ${ey} vs target ${tx}, ${ty}`);
-  assert.match(await page.textContent('[data-testid="status"]'), /^converged after \d+ iterations/);
+  assert.match(await lab.status(), /^converged after \d+ iterations/);
   await page.mouse.up();
   // On release the iterations replay from the start.
-  assert.match(await page.textContent('[data-testid="iteration"]'), /^iteration \d+ of \d+$/);
+  assert.match(await lab.iteration(), /^iteration 0 of \d+$/);
   await screenshot(page, 'lab-dragged');
   assert.deepEqual(problems, []);
   await context.close();
@@ -34,16 +43,15 @@ test('dragging the target solves as it moves and the tip follows', async () => {
 
 test('a click on the wall line puts the target exactly on it; a drag from there slides along it', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  const p = await pagePoint(page, [30, -18.3]);
-  await page.mouse.click(p.x, p.y);
-  const [tx, ty] = await numbersIn(page, 'target');
+  const lab = new Lab(page);
+  await lab.clickAt([30, -18.3]);
+  const [tx, ty] = await lab.target();
   assert.ok(close(tx, 30, 0.5), `x ${tx}`);
   assert.equal(ty, -18, 'snapped to y = −18 exactly');
-  const q = await pagePoint(page, [45, -30]);
-  await page.mouse.down();
-  await page.mouse.move(q.x, q.y, { steps: 5 });
-  await page.mouse.up();
-  const [sx, sy] = await numbersIn(page, 'target');
+  await lab.showLast();
+  assert.equal((await lab.tip())[1], -18, 'the tip follows onto the wall');
+  await lab.drag([30, -18.2], [45, -30]);
+  const [sx, sy] = await lab.target();
   assert.ok(close(sx, 45, 0.5) && sy === -18, `slid to ${sx}, ${sy}`);
   assert.deepEqual(problems, []);
   await context.close();
@@ -51,28 +59,32 @@ test('a click on the wall line puts the target exactly on it; a drag from there 
 
 test('arrow keys nudge the focused target, Shift by ten times as much', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
+  const lab = new Lab(page);
   await page.focus('[data-testid="canvas"]');
   await page.keyboard.press('ArrowRight');
-  assert.deepEqual(await numbersIn(page, 'target'), [12.5, -18]);
+  assert.deepEqual(await lab.target(), [12.5, -18]);
   await page.keyboard.press('Shift+ArrowDown');
-  assert.deepEqual(await numbersIn(page, 'target'), [12.5, -23]);
+  assert.deepEqual(await lab.target(), [12.5, -23]);
   assert.deepEqual(problems, []);
   await context.close();
 });
 
 test('play animates the iterations and the step buttons move one at a time', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  assert.equal(await page.textContent('[data-testid="iteration"]'), 'iteration 5 of 5');
-  await page.click('[data-testid="step-back"]');
-  await page.click('[data-testid="step-back"]');
-  assert.equal(await page.textContent('[data-testid="iteration"]'), 'iteration 3 of 5');
-  await page.click('[data-testid="step-forward"]');
-  assert.equal(await page.textContent('[data-testid="iteration"]'), 'iteration 4 of 5');
+  const lab = new Lab(page);
+  assert.equal(await lab.iteration(), 'iteration 5 of 5');
+  await lab.click('step-back');
+  await lab.click('step-back');
+  assert.equal(await lab.iteration(), 'iteration 3 of 5');
+  await lab.click('step-forward');
+  assert.equal(await lab.iteration(), 'iteration 4 of 5');
   // Full speed, then play from the start: the counter runs up to the last iteration by itself.
-  await page.$eval('[data-testid="speed"]', (el) => { el.value = '60'; el.dispatchEvent(new Event('input', { bubbles: true })); });
-  await page.$eval('[data-testid="scrubber"]', (el) => { el.value = '0'; el.dispatchEvent(new Event('input', { bubbles: true })); });
-  assert.equal(await page.textContent('[data-testid="iteration"]'), 'iteration 0 of 5');
-  await page.click('[data-testid="play"]');
+  await lab.setInput('speed', 60);
+  await lab.setInput('scrubber', 0);
+  assert.equal(await lab.iteration(), 'iteration 0 of 5');
+  // Iteration 0 is the report's start: the straight finger at −30°, tip (67.55, −39.00).
+  assert.deepEqual(await lab.tip(), [67.55, -39]);
+  await lab.click('play');
   await page.waitForFunction(() => document.querySelector('[data-testid="iteration"]').textContent === 'iteration 5 of 5', null, { timeout: 5000 });
   assert.equal(await page.textContent('[data-testid="play"]'), '▶ play', 'stops at the last iteration');
   await screenshot(page, 'lab-played');
@@ -82,8 +94,12 @@ test('play animates the iterations and the step buttons move one at a time', asy
 
 test('a limit slider changes the limit; a reversed limit is refused with a message', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  const set = (id, v) => page.$eval(`[data-testid="${id}"]`, (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, v);
+  const lab = new Lab(page);
+  const set = (id, v) => lab.setInput(id, v);
+  const before = await workspacePixels(page);
   await set('limit-mcp-max', 30);
+  const after = await workspacePixels(page);
+  assert.ok(after < before * 0.9, `the workspace overlay shrank: ${before} → ${after} pixels`);
   assert.equal(await page.$eval('[data-testid="limit-mcp-max"]', (el) => el.value), '30');
   await set('limit-pip-min', 20);
   const notice = await page.textContent('[data-testid="notice"]');
@@ -96,22 +112,31 @@ test('a limit slider changes the limit; a reversed limit is refused with a messa
 
 test('the robust solver reaches what the report cannot, and says why the report failed', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  await page.focus('[data-testid="canvas"]');
-  const p = await pagePoint(page, [50, -10]);
-  await page.mouse.click(p.x, p.y);
-  assert.match(await page.textContent('[data-testid="status"]'), /stuck: singular pose held at a joint limit/);
-  await page.selectOption('[data-testid="solver-select"]', 'robust');
-  assert.match(await page.textContent('[data-testid="status"]'), /^converged/);
-  const far = await pagePoint(page, [95, 0]);
-  await page.mouse.click(far.x, far.y);
-  assert.match(await page.textContent('[data-testid="status"]'), /^unreachable — nearest reachable point shown/);
+  const lab = new Lab(page);
+  await lab.clickAt([50, -10]);
+  assert.match(await lab.status(), /stuck: singular pose held at a joint limit/);
+  await lab.select('solver-select', 'robust');
+  assert.match(await lab.status(), /^converged/);
+  await lab.showLast();
+  const [x, y] = await lab.tip();
+  const [tx, ty] = await lab.target();
+  assert.ok(Math.hypot(x - tx, y - ty) < 0.01 + 0.0015, `tip (${x}, ${y}) within 0.01 mm of (${tx}, ${ty})`);
+  await lab.clickAt([90, 0]);
+  assert.match(await lab.status(), /^unreachable — nearest reachable point shown/);
+  await lab.showLast();
+  // The nearest reachable point of a target beyond the reach (inside the MCP range) is the
+  // straight finger's tip, 78 mm from M in the target's direction.
+  const [fx, fy] = await lab.tip();
+  const [gx, gy] = await lab.target();
+  assert.ok(close(Math.hypot(fx, fy), 78, 0.002), `|tip| = ${Math.hypot(fx, fy)}`);
+  assert.ok(close(Math.atan2(fy, fx), Math.atan2(gy, gx), 1e-4), `tip (${fx}, ${fy}) towards target (${gx}, ${gy})`);
   assert.deepEqual(problems, []);
   await context.close();
 });
 
 test('choosing the thumb gives two joints and disables the coupled model', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  await page.selectOption('[data-testid="finger-select"]', 'thumb');
+  await new Lab(page).select('finger-select', 'thumb');
   assert.equal(await page.$eval('[data-testid="model-select"]', (el) => el.value), 'free');
   assert.equal(await page.$eval('[data-testid="model-select"] option[value="coupled"]', (el) => el.disabled), true);
   const angles = await page.textContent('[data-testid="angles"]');
