@@ -129,6 +129,21 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
             .map_err(err)?;
     }
 
+    // The palm behind the MCP joint: the metacarpal the proximal phalanx hinges on (a hint, not
+    // part of the model: M is fixed).
+    // Sized by the proximal phalanx (M to the next joint), so it does not change with the pose.
+    let palm = 0.6 * scene.joints.get(1).map_or(40.0, |p| p.at[0].hypot(p.at[1]));
+    chart
+        .draw_series(std::iter::once(Rectangle::new(
+            [(-palm, 0.18 * palm), (0.0, -0.18 * palm)],
+            RGBColor(222, 205, 190).filled(),
+        )))
+        .map_err(err)?;
+    let palm_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(120, 95, 75));
+    chart
+        .draw_series(std::iter::once(Text::new("palm", (-0.95 * palm, 0.14 * palm), palm_font)))
+        .map_err(err)?;
+
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
     for (i, pair) in scene.joints.windows(2).enumerate() {
         let colour = LINK_COLOURS[i % LINK_COLOURS.len()];
