@@ -29,7 +29,20 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
                 " mm"
             </dd>
             <dt>"joint angles"</dt>
-            <dd data-testid="angles">
+            <dd
+                data-testid="angles"
+                title=move || {
+                    state.with(|s| {
+                        let q = s.chain.joint_angles(&s.pose);
+                        angle_symbols(s.chain.joint_count())
+                            .iter()
+                            .zip(q.iter())
+                            .map(|(n, a)| format!("{n} = {a:.6} rad"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    })
+                }
+            >
                 {move || {
                     state.with(|s| {
                         let q = s.chain.joint_angles(&s.pose);

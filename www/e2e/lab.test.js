@@ -141,6 +141,12 @@ test('choosing the thumb gives two joints and disables the coupled model', async
   assert.equal(await page.$eval('[data-testid="model-select"] option[value="coupled"]', (el) => el.disabled), true);
   const angles = await page.textContent('[data-testid="angles"]');
   assert.match(angles, /^θM = -?\d+\.\d+°, θI = -?\d+\.\d+°$/);
+  // Radians on hover: the same angles, converted.
+  const title = await page.$eval('[data-testid="angles"]', (el) => el.title);
+  const deg = angles.match(/-?\d+\.\d+/g).map(Number);
+  const rad = title.match(/-?\d+\.\d+/g).map(Number);
+  assert.equal(rad.length, 2);
+  rad.forEach((r, i) => assert.ok(Math.abs((r * 180) / Math.PI - deg[i]) < 0.006, `${r} rad vs ${deg[i]}°`));
   assert.equal(await page.$$eval('[data-testid^="limit-"]', (els) => els.length), 4);
   await screenshot(page, 'lab-thumb');
   assert.deepEqual(problems, []);
