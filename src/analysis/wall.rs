@@ -43,6 +43,7 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix2, Point2, Vector2, Vector3};
 
+use crate::kinematics::search::golden_section_min;
 use crate::kinematics::{Chain, InputError, JointAngles, Model, Variables};
 
 /// A closed interval [a, b] of the wall line, in mm (a = b for a single touching point).
@@ -924,7 +925,7 @@ fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: f64) -> Vec
                     continue;
                 }
                 let sign = vs[other].signum();
-                let (tm, vm) = golden_min(&|t| sign * f(t), ts[a], ts[b]);
+                let (tm, vm) = golden_section_min(&|t| sign * f(t), ts[a], ts[b], PARAM_TOL);
                 if vm < 0.0 {
                     out.push(if other > i { bisect(f, tm, ts[b]) } else { bisect(f, ts[a], tm) });
                 }
@@ -946,7 +947,7 @@ fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: f64) -> Vec
         if here.abs() > 2.0 * slope * (b - a) {
             continue;
         }
-        let (tm, vm) = golden_min(&|t| sign * f(t), a, b);
+        let (tm, vm) = golden_section_min(&|t| sign * f(t), a, b, PARAM_TOL);
         if vm < 0.0 {
             out.push(bisect(f, a, tm));
             out.push(bisect(f, tm, b));
@@ -982,33 +983,6 @@ fn bisect(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     0.5 * (a + b)
 }
 
-/// The minimum of `f` on [a, b] by golden-section search: (argmin, min).
-fn golden_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let mut c = b - r * (b - a);
-    let mut d = a + r * (b - a);
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..120 {
-        if b - a < PARAM_TOL {
-            break;
-        }
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - r * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + r * (b - a);
-            fd = f(d);
-        }
-    }
-    let t = 0.5 * (a + b);
-    (t, f(t))
-}
 
 #[cfg(test)]
 mod tests {

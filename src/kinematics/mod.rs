@@ -29,6 +29,7 @@ mod fk;
 mod jacobian;
 mod reach;
 mod rng;
+pub(crate) mod search;
 mod slide;
 mod solver;
 mod weakness;

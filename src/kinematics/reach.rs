@@ -13,6 +13,7 @@ use nalgebra::Vector2;
 
 use std::f64::consts::PI;
 
+use super::search::golden_section_min;
 use super::chain::{Chain, JointAngles, Model, Variables};
 
 /// The radial extremes of the reachable set: the annulus r_min ≤ |tip| ≤ r_max around M
@@ -31,8 +32,6 @@ pub struct RadialReach {
 
 /// Samples of a one-angle search before the golden-section refinement.
 const SAMPLES: usize = 512;
-/// Golden-section steps: each shrinks the bracket by 0.618, so 120 reach rounding.
-const GOLDEN_STEPS: usize = 120;
 
 /// The angle in `[lo, hi]` where `f` is largest, by dense sampling then golden-section search
 /// on the bracket around the best sample. Returns (angle, value).
@@ -49,30 +48,10 @@ fn argmax_1d(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
             best = (x, v);
         }
     }
-    let (mut a, mut b) = ((best.0 - step).max(lo), (best.0 + step).min(hi));
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let mut c = b - ratio * (b - a);
-    let mut d = a + ratio * (b - a);
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..GOLDEN_STEPS {
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - ratio * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + ratio * (b - a);
-            fd = f(d);
-        }
-    }
-    for (x, v) in [(c, fc), (d, fd)] {
-        if v > best.1 {
-            best = (x, v);
-        }
+    let (a, b) = ((best.0 - step).max(lo), (best.0 + step).min(hi));
+    let (x, neg) = golden_section_min(&|t| -f(t), a, b, 0.0);
+    if -neg > best.1 {
+        best = (x, -neg);
     }
     best
 }
