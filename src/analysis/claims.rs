@@ -143,7 +143,8 @@ fn best_match(range: [Printed; 2], exact: &[Interval]) -> Option<Verdict> {
     exact.iter().filter_map(|&i| Printed::matches_interval(range, i)).reduce(|a, b| if a.worse(b) == a { b } else { a })
 }
 
-fn show_intervals(intervals: &[Interval]) -> String {
+/// Intervals as people read them: "[34.4883, 62.1611] ∪ [70.0000, 71.0000]", or "none".
+pub fn show_intervals(intervals: &[Interval]) -> String {
     if intervals.is_empty() {
         return "none".into();
     }

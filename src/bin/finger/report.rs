@@ -2,6 +2,7 @@
 //! and the same quantities for every finger and both models.
 
 use clap::Args;
+use finger_ik::analysis::claims::show_intervals;
 use finger_ik::analysis::report::all_claims;
 use finger_ik::analysis::wall::{Interval, REPORT_WALL_Y, analyse_wall};
 use finger_ik::analysis::workspace::Workspace;
@@ -15,13 +16,6 @@ pub struct ReportArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
-}
-
-fn show(intervals: &[Interval]) -> String {
-    if intervals.is_empty() {
-        return "none".into();
-    }
-    intervals.iter().map(|i| format!("[{:.4}, {:.4}]", i[0], i[1])).collect::<Vec<_>>().join(" ∪ ")
 }
 
 /// The workspace and wall quantities of one finger and model (the wall at the report's height).
@@ -61,10 +55,10 @@ fn finger_row(finger: Finger, model: Model) -> Result<(Value, String), String> {
         ws.y_min.value,
         ws.y_max.value,
         ws.area(),
-        show(&touch),
-        show(&clean),
-        show(&wall.cases.distal_vertical),
-        show(&wall.cases.proximal_horizontal)
+        show_intervals(&touch),
+        show_intervals(&clean),
+        show_intervals(&wall.cases.distal_vertical),
+        show_intervals(&wall.cases.proximal_horizontal)
     );
     Ok((value, text))
 }
