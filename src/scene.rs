@@ -3,7 +3,9 @@
 //! Pure: the page builds a [`Scene`] from the kinematics and hands it to the renderer, so what
 //! is drawn is tested natively; only `render` knows plotters.
 
-use crate::kinematics::{Chain, JointAngles, Solution, joint_names};
+use nalgebra::Vector2;
+
+use crate::kinematics::{Chain, JointAngles, Solution, Variables, joint_names};
 use crate::state::AppState;
 
 /// A rectangle of the plane in mm.
@@ -59,6 +61,8 @@ pub struct Scene {
     pub touch: Vec<[f64; 2]>,
     /// The region of the plane shown.
     pub view: ViewBox,
+    /// The manipulability ellipse at the tip, when the state asks for it.
+    pub ellipse: Option<Ellipse>,
 }
 
 /// How many earlier poses are drawn as ghosts at most (the report's figures 9–14 show six).
@@ -106,6 +110,7 @@ impl Scene {
             workspace: Vec::new(),
             touch: Vec::new(),
             view,
+            ellipse: None,
         }
     }
 
@@ -124,6 +129,7 @@ impl Scene {
             scene.workspace.clone_from(&state.workspace);
         }
         scene.touch.clone_from(&state.touch);
+        scene.ellipse = Some(Ellipse::at(&state.chain, &state.pose, ELLIPSE_SCALE_RAD));
         scene
     }
 }
@@ -205,6 +211,193 @@ impl Viewport {
     }
 }
 
+/// One row of the iteration table: the pass, the joint angles, the tip and its distance to the target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IterationRow {
+    /// The pass number, 0 for the start pose.
+    pub pass: usize,
+    /// The joint angles q = (θM, θP, θD) at this pass (rad; θD derived in the coupled model).
+    pub q: JointAngles,
+    /// The fingertip (mm).
+    pub tip: [f64; 2],
+    /// |target − tip| (mm).
+    pub error: f64,
+}
+
+/// The rows of the iteration table that are rendered: a window around the iteration shown,
+/// so that a trace of 10 000 iterations does not put 10 000 rows in the page.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableWindow {
+    /// The rows `first..=last` of the trace (empty without a solve).
+    pub rows: Vec<IterationRow>,
+    /// The first pass in `rows`.
+    pub first: usize,
+    /// The last pass in `rows`.
+    pub last: usize,
+    /// The number of passes in the whole trace.
+    pub total: usize,
+    /// The pass shown on the canvas (its row is highlighted).
+    pub shown: usize,
+}
+
+/// How many rows the table renders on each side of the iteration shown.
+pub const TABLE_HALF_WINDOW: usize = 30;
+
+impl TableWindow {
+    /// The rows within `half` passes of the iteration shown (the window is shifted, not cut,
+    /// near either end of the trace so that it keeps `2·half + 1` rows when the trace has them).
+    pub fn of_state(state: &AppState, half: usize) -> TableWindow {
+        let Some(solution) = state.solution.as_ref().filter(|s| !s.trace.is_empty()) else {
+            return TableWindow { rows: Vec::new(), first: 0, last: 0, total: 0, shown: 0 };
+        };
+        let total = solution.trace.len();
+        let shown = state.shown.min(total - 1);
+        let width = (2 * half + 1).min(total);
+        let first = shown.saturating_sub(half).min(total - width);
+        let last = first + width - 1;
+        let rows = solution.trace[first..=last]
+            .iter()
+            .enumerate()
+            .map(|(i, it)| IterationRow { pass: first + i, q: it.q, tip: [it.tip.x, it.tip.y], error: it.error.norm() })
+            .collect();
+        TableWindow { rows, first, last, total, shown }
+    }
+}
+
+/// The smallest error drawn on the log axis (mm): an exact hit (error 0) is drawn at this floor,
+/// since log 0 does not exist.
+pub const ERROR_FLOOR_MM: f64 = 1e-12;
+
+/// The data of the error-vs-iteration plot (log y axis).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ErrorPlot {
+    /// (pass, |error| in mm), the error clamped below at [`ERROR_FLOOR_MM`].
+    pub points: Vec<[f64; 2]>,
+    /// How many errors were below the floor and drawn at it.
+    pub clamped: usize,
+    /// The pass shown (the marker), if there is a trace.
+    pub shown: Option<usize>,
+    /// The solver's tolerance (mm), drawn as a horizontal line.
+    pub tolerance: f64,
+    /// The y range of the axis (mm): both positive, decades around the data and the tolerance.
+    pub y_range: [f64; 2],
+    /// The x range of the axis (passes).
+    pub x_range: [f64; 2],
+}
+
+impl ErrorPlot {
+    /// The plot of the current trace's errors.
+    pub fn of_state(state: &AppState) -> ErrorPlot {
+        let tolerance = state.options.tolerance;
+        let errors: Vec<f64> =
+            state.solution.as_ref().map(|s| s.trace.iter().map(|it| it.error.norm()).collect()).unwrap_or_default();
+        let clamped = errors.iter().filter(|e| !(**e >= ERROR_FLOOR_MM)).count();
+        let points: Vec<[f64; 2]> =
+            errors.iter().enumerate().map(|(i, e)| [i as f64, if *e >= ERROR_FLOOR_MM { *e } else { ERROR_FLOOR_MM }]).collect();
+        let (lo, hi) = points
+            .iter()
+            .map(|p| p[1])
+            .chain([tolerance.max(ERROR_FLOOR_MM)])
+            .fold((f64::INFINITY, 0.0_f64), |(lo, hi), e| (lo.min(e), hi.max(e)));
+        // Whole decades, with at least one decade of room.
+        let y_min = 10f64.powf(lo.log10().floor());
+        let y_max = 10f64.powf(hi.log10().ceil()).max(y_min * 10.0);
+        let last = points.len().saturating_sub(1) as f64;
+        ErrorPlot {
+            shown: (!points.is_empty()).then(|| state.shown.min(points.len() - 1)),
+            points,
+            clamped,
+            tolerance,
+            y_range: [y_min, y_max],
+            x_range: [0.0, last.max(1.0)],
+        }
+    }
+}
+
+/// The Jacobian at a pose and what it says about how the tip can move.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JacobianPanel {
+    /// J = ∂tip/∂u, 2 rows × `dof` columns (mm per rad, shown as mm).
+    pub rows: [Vec<f64>; 2],
+    /// det J (mm²) for the models with two variables (coupled fingers, the thumb).
+    pub det: Option<f64>,
+    /// Yoshikawa's manipulability w = √det(J Jᵀ) = σ₁σ₂ (mm²).
+    pub manipulability: f64,
+    /// The singular values σ₁ ≥ σ₂ ≥ 0 (mm).
+    pub singular_values: [f64; 2],
+    /// The left singular vectors (unit, in the plane), matching `singular_values`.
+    pub directions: [[f64; 2]; 2],
+    /// Whether σ₂/σ₁ is below [`NEAR_SINGULAR_RATIO`] (or J vanishes).
+    pub near_singular: bool,
+}
+
+/// Below this ratio σ_min/σ_max the pose counts as near a singular pose.
+pub const NEAR_SINGULAR_RATIO: f64 = 0.05;
+
+impl JacobianPanel {
+    /// The panel of the model's variables `u` on `chain`.
+    pub fn at(chain: &Chain, u: &Variables) -> JacobianPanel {
+        let dof = chain.dof();
+        let j = chain.jacobian(u);
+        let rows = [(0..dof).map(|c| j[(0, c)]).collect(), (0..dof).map(|c| j[(1, c)]).collect()];
+        let det = (dof == 2).then(|| j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)]);
+        // The unused third column is zero, so the singular values are those of the 2×dof part.
+        let svd = j.svd(true, false);
+        let (mut s, mut dirs) = ([svd.singular_values[0], svd.singular_values[1]], [[1.0, 0.0], [0.0, 1.0]]);
+        if let Some(uu) = svd.u {
+            dirs = [[uu[(0, 0)], uu[(1, 0)]], [uu[(0, 1)], uu[(1, 1)]]];
+        }
+        if s[0] < s[1] {
+            s.swap(0, 1);
+            dirs.swap(0, 1);
+        }
+        let near_singular = !(s[1] >= NEAR_SINGULAR_RATIO * s[0]) || s[0] == 0.0;
+        JacobianPanel { rows, det, manipulability: s[0] * s[1], singular_values: s, directions: dirs, near_singular }
+    }
+}
+
+/// The joint-space radius of the manipulability ellipse drawn (rad): the ellipse is the set of
+/// tip displacements J·Δu for ‖Δu‖ ≤ this.
+pub const ELLIPSE_SCALE_RAD: f64 = 0.2;
+
+/// The manipulability ellipse at the tip: where the tip goes for joint changes ‖Δu‖ ≤ `scale`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ellipse {
+    /// The centre: the fingertip (mm).
+    pub centre: [f64; 2],
+    /// The two semi-axes as vectors σᵢ·scale·uᵢ (mm), the longer first.
+    pub semi_axes: [[f64; 2]; 2],
+    /// The joint-space radius (rad).
+    pub scale: f64,
+}
+
+impl Ellipse {
+    /// The ellipse at the pose `u` of `chain`, for joint changes up to `scale` rad.
+    pub fn at(chain: &Chain, u: &Variables, scale: f64) -> Ellipse {
+        let panel = JacobianPanel::at(chain, u);
+        let tip = chain.tip(&chain.joint_angles(u));
+        let axis = |i: usize| {
+            let [dx, dy] = panel.directions[i];
+            let r = panel.singular_values[i] * scale;
+            [dx * r, dy * r]
+        };
+        Ellipse { centre: [tip.x, tip.y], semi_axes: [axis(0), axis(1)], scale }
+    }
+
+    /// `n` points around the ellipse (mm), closed (the first repeated at the end).
+    pub fn outline(&self, n: usize) -> Vec<[f64; 2]> {
+        let n = n.max(3);
+        let (a, b) = (Vector2::from(self.semi_axes[0]), Vector2::from(self.semi_axes[1]));
+        (0..=n)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / n as f64;
+                let p = a * t.cos() + b * t.sin();
+                [self.centre[0] + p.x, self.centre[1] + p.y]
+            })
+            .collect()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -276,5 +469,194 @@ mod tests {
             let tip = chain.tip(&chain.joint_angles(&q));
             assert_eq!(scene.joints.last().map(|j| j.at), Some([tip.x, tip.y]));
         }
+    }
+    /// The tip by forward kinematics, written out independently of the crate: the sum of the
+    /// links along their absolute angles.
+    fn fk(lengths: &[f64], q: &[f64]) -> [f64; 2] {
+        let (mut phi, mut p) = (0.0, [0.0, 0.0]);
+        for (l, a) in lengths.iter().zip(q) {
+            phi += a;
+            p = [p[0] + l * phi.cos(), p[1] + l * phi.sin()];
+        }
+        p
+    }
+
+    /// J by central differences of [`fk`] in the model's variables (coupled: θD = k·θP).
+    fn jacobian_by_differences(lengths: &[f64], k: Option<f64>, u: &[f64]) -> Vec<[f64; 2]> {
+        let q_of = |u: &[f64]| -> Vec<f64> {
+            match k {
+                Some(k) => vec![u[0], u[1], k * u[1]],
+                None => u.to_vec(),
+            }
+        };
+        let h = 1e-6;
+        (0..u.len())
+            .map(|c| {
+                let (mut up, mut dn) = (u.to_vec(), u.to_vec());
+                up[c] += h;
+                dn[c] -= h;
+                let (a, b) = (fk(lengths, &q_of(&up)), fk(lengths, &q_of(&dn)));
+                [(a[0] - b[0]) / (2.0 * h), (a[1] - b[1]) / (2.0 * h)]
+            })
+            .collect()
+    }
+
+    fn long_trace_state(n: usize) -> AppState {
+        let mut state = AppState::default();
+        if let Some(s) = state.solution.as_mut() {
+            let first = s.trace[0].clone();
+            s.trace = (0..n)
+                .map(|i| {
+                    let mut it = first.clone();
+                    it.q[0] = i as f64 * 1e-4;
+                    it
+                })
+                .collect();
+        }
+        state
+    }
+
+    #[test]
+    fn the_table_shows_the_report_run_and_its_error_is_the_distance_to_the_target() {
+        let state = AppState::default();
+        let table = TableWindow::of_state(&state, TABLE_HALF_WINDOW);
+        // The report's run (1): converged at pass 5 with the tip at (11.995, −17.998).
+        assert_eq!((table.first, table.last, table.total, table.shown), (0, 5, 6, 5));
+        let row = &table.rows[5];
+        assert_eq!(row.pass, 5);
+        assert!((row.tip[0] - 11.995).abs() < 5e-4 && (row.tip[1] + 17.998).abs() < 5e-4, "{:?}", row.tip);
+        for row in &table.rows {
+            let tip = fk(state.chain.lengths(), row.q.as_slice());
+            assert!((tip[0] - row.tip[0]).abs() < 1e-9 && (tip[1] - row.tip[1]).abs() < 1e-9);
+            let d = ((state.target[0] - tip[0]).powi(2) + (state.target[1] - tip[1]).powi(2)).sqrt();
+            assert!((row.error - d).abs() < 1e-9, "pass {}: {} vs {d}", row.pass, row.error);
+        }
+        // The start pose of run (1) is the straight finger at θM = −30°.
+        assert!((table.rows[0].q[0] + 30f64.to_radians()).abs() < 1e-12 && table.rows[0].q[1] == 0.0);
+    }
+
+    #[test]
+    fn a_long_trace_renders_a_window_around_the_shown_iteration() {
+        let mut state = long_trace_state(10_000);
+        for (shown, first, last) in [(5000, 4970, 5030), (0, 0, 60), (9999, 9939, 9999), (12, 0, 60)] {
+            state.shown = shown;
+            let t = TableWindow::of_state(&state, TABLE_HALF_WINDOW);
+            assert_eq!((t.first, t.last, t.total, t.rows.len()), (first, last, 10_000, 61), "shown {shown}");
+            let row = &t.rows[shown - first];
+            assert_eq!(row.pass, shown);
+            assert!((row.q[0] - shown as f64 * 1e-4).abs() < 1e-12, "the row of the shown pass is that pass");
+        }
+        state.solution = None;
+        assert!(TableWindow::of_state(&state, TABLE_HALF_WINDOW).rows.is_empty());
+    }
+
+    #[test]
+    fn the_error_plot_is_the_trace_on_whole_decades_and_exact_hits_sit_on_the_floor() {
+        let mut state = AppState::default();
+        state.shown = 2;
+        let plot = ErrorPlot::of_state(&state);
+        let trace = &state.solution.as_ref().expect("solved").trace;
+        assert_eq!(plot.points.len(), trace.len());
+        assert_eq!(plot.shown, Some(2));
+        assert_eq!(plot.clamped, 0);
+        assert_eq!(plot.tolerance, 0.01);
+        for (p, it) in plot.points.iter().zip(trace) {
+            assert_eq!(p[1], it.error.norm());
+            assert!(plot.y_range[0] <= p[1] && p[1] <= plot.y_range[1]);
+        }
+        assert!(plot.y_range[0] <= 0.01 && 0.01 <= plot.y_range[1]);
+        for bound in plot.y_range {
+            let decade = bound.log10();
+            assert!((decade - decade.round()).abs() < 1e-9, "{bound} is a power of ten");
+        }
+        // An exact hit: error 0 is drawn at the floor and counted, the axis stays finite.
+        if let Some(s) = state.solution.as_mut() {
+            s.trace[3].error = Vector2::zeros();
+        }
+        let plot = ErrorPlot::of_state(&state);
+        assert_eq!(plot.clamped, 1);
+        assert_eq!(plot.points[3][1], ERROR_FLOOR_MM);
+        assert!(plot.y_range[0] > 0.0 && plot.y_range[0] <= ERROR_FLOOR_MM && plot.y_range[1].is_finite());
+        state.solution = None;
+        let empty = ErrorPlot::of_state(&state);
+        assert!(empty.points.is_empty() && empty.shown.is_none() && empty.y_range[0] > 0.0);
+    }
+
+    #[test]
+    fn det_j_of_the_coupled_finger_equals_the_finite_difference_of_fk() {
+        let state = AppState::default();
+        let k = 2.0 / 3.0;
+        for u in [[-0.3, -0.5], [0.4, -1.2], [-0.9, -0.05], [0.1, -2.0]] {
+            let v = Variables::new(u[0], u[1], 0.0);
+            let panel = JacobianPanel::at(&state.chain, &v);
+            let j = jacobian_by_differences(state.chain.lengths(), Some(k), &u);
+            let det = j[0][0] * j[1][1] - j[1][0] * j[0][1];
+            let got = panel.det.expect("two variables");
+            assert!((got - det).abs() < 1e-5 * det.abs().max(1.0), "{got} vs {det}");
+            assert!((panel.manipulability - det.abs()).abs() < 1e-5 * det.abs().max(1.0));
+            for c in 0..2 {
+                assert!((panel.rows[0][c] - j[c][0]).abs() < 1e-5 && (panel.rows[1][c] - j[c][1]).abs() < 1e-5);
+            }
+        }
+    }
+
+    #[test]
+    fn the_singular_values_are_those_of_j_jt_and_the_ellipse_has_them_as_axes() {
+        let chain = Chain::finger(Finger::Middle, Model::Free).expect("catalogue");
+        for u in [Variables::new(-0.3, -0.5, -0.7), Variables::new(0.5, -1.5, -0.2), Variables::new(0.0, -0.1, -0.1)] {
+            let panel = JacobianPanel::at(&chain, &u);
+            assert_eq!(panel.det, None, "three variables: no determinant");
+            let j = jacobian_by_differences(chain.lengths(), None, u.as_slice());
+            // A = J Jᵀ (2×2), its eigenvalues in closed form.
+            let a = j.iter().fold([0.0; 3], |m, c| [m[0] + c[0] * c[0], m[1] + c[0] * c[1], m[2] + c[1] * c[1]]);
+            let (tr, det) = (a[0] + a[2], a[0] * a[2] - a[1] * a[1]);
+            let disc = (tr * tr / 4.0 - det).max(0.0).sqrt();
+            let (l1, l2) = (tr / 2.0 + disc, tr / 2.0 - disc);
+            let [s1, s2] = panel.singular_values;
+            assert!((s1 * s1 - l1).abs() < 1e-4 * l1 && (s2 * s2 - l2).abs() < 1e-4 * l1, "{s1} {s2} vs {l1} {l2}");
+            assert!((panel.manipulability - det.max(0.0).sqrt()).abs() < 1e-4 * l1);
+            for (i, d) in panel.directions.iter().enumerate() {
+                // A·uᵢ = σᵢ²·uᵢ.
+                let au = [a[0] * d[0] + a[1] * d[1], a[1] * d[0] + a[2] * d[1]];
+                let s2 = panel.singular_values[i].powi(2);
+                assert!((au[0] - s2 * d[0]).abs() < 1e-4 * l1 && (au[1] - s2 * d[1]).abs() < 1e-4 * l1);
+            }
+            let e = Ellipse::at(&chain, &u, ELLIPSE_SCALE_RAD);
+            let len = |v: [f64; 2]| v[0].hypot(v[1]);
+            assert!((len(e.semi_axes[0]) - s1 * ELLIPSE_SCALE_RAD).abs() < 1e-9);
+            assert!((len(e.semi_axes[1]) - s2 * ELLIPSE_SCALE_RAD).abs() < 1e-9);
+            let dot = e.semi_axes[0][0] * e.semi_axes[1][0] + e.semi_axes[0][1] * e.semi_axes[1][1];
+            assert!(dot.abs() < 1e-9 * s1 * s1, "perpendicular axes");
+            let tip = fk(chain.lengths(), u.as_slice());
+            assert!((e.centre[0] - tip[0]).abs() < 1e-9 && (e.centre[1] - tip[1]).abs() < 1e-9);
+            // Every outline point is the tip plus J·Δu for a Δu of norm `scale`: inside the bound.
+            for p in e.outline(48) {
+                assert!(((p[0] - tip[0]).hypot(p[1] - tip[1])) <= s1 * ELLIPSE_SCALE_RAD * (1.0 + 1e-9));
+            }
+        }
+    }
+
+    #[test]
+    fn the_straight_finger_is_singular_and_its_ellipse_is_a_segment() {
+        let state = AppState::default();
+        let trace = &state.solution.as_ref().expect("solved").trace;
+        let start = JacobianPanel::at(&state.chain, &trace[0].variables);
+        assert!(start.near_singular, "{:?}", start.singular_values);
+        assert!(start.det.expect("coupled").abs() < 1e-9);
+        let end = JacobianPanel::at(&state.chain, &trace[trace.len() - 1].variables);
+        assert!(!end.near_singular, "{:?}", end.singular_values);
+        let e = Ellipse::at(&state.chain, &trace[0].variables, ELLIPSE_SCALE_RAD);
+        let outline = e.outline(40);
+        assert_eq!(outline.first(), outline.last(), "closed");
+        // All points on the line through the tip along the first axis: a segment.
+        let a = e.semi_axes[0];
+        for p in &outline {
+            let (dx, dy) = (p[0] - e.centre[0], p[1] - e.centre[1]);
+            assert!((dx * a[1] - dy * a[0]).abs() < 1e-9 * a[0].hypot(a[1]).max(1.0));
+        }
+        // The tip moves perpendicular to the straight finger: the segment is perpendicular to M→E.
+        let tip = state.chain.tip(&trace[0].q);
+        assert!((a[0] * tip.x + a[1] * tip.y).abs() < 1e-9 * a[0].hypot(a[1]) * tip.coords.norm());
+        assert!(Scene::of_state(&state, false).ellipse.is_some());
     }
 }
