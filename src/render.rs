@@ -6,7 +6,7 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-use crate::scene::{Layout, Scene, Viewport};
+use crate::scene::{ERROR_FLOOR_MM, ErrorPlot, Layout, Scene, Viewport};
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
@@ -15,6 +15,12 @@ const TOUCH: RGBColor = RGBColor(0, 158, 115);
 const TARGET: RGBColor = RGBColor(204, 121, 167);
 const PATH: RGBColor = RGBColor(230, 159, 0);
 const REACH: RGBColor = RGBColor(86, 180, 233);
+/// The manipulability ellipse at the tip.
+pub const ELLIPSE: RGBColor = RGBColor(128, 60, 160);
+/// The error-vs-iteration line (e2e tests look for this colour).
+pub const ERROR_LINE: RGBColor = RGBColor(0, 114, 178);
+/// The marker of the iteration shown on the error plot (e2e tests look for this colour).
+pub const ERROR_MARKER: RGBColor = RGBColor(213, 94, 0);
 
 /// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
 /// high-DPI screens) and returns the layout to draw with.
@@ -123,6 +129,22 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         }
     }
 
+    // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
+    if let Some(e) = &scene.ellipse {
+        let outline: Vec<(f64, f64)> = e.outline(72).iter().map(|p| (p[0], p[1])).collect();
+        chart.draw_series(std::iter::once(Polygon::new(outline.clone(), ELLIPSE.mix(0.10).filled()))).map_err(err)?;
+        chart.draw_series(LineSeries::new(outline, ELLIPSE.stroke_width(px(2.0)))).map_err(err)?;
+        let [a, _] = e.semi_axes;
+        let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("manipulability ellipse (‖Δu‖ ≤ {} rad)", e.scale),
+                (e.centre[0] + a[0].abs() + offset, e.centre[1] - a[1].abs() - 2.5 * offset),
+                tip_font,
+            )))
+            .map_err(err)?;
+    }
+
     if let Some(t) = scene.target {
         chart
             .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
@@ -148,4 +170,75 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         .map_err(err)?;
     root.present().map_err(err)?;
     Ok(viewport)
+}
+
+/// Draws the error-vs-iteration plot (log y axis) with the tolerance line and the marker of the
+/// iteration shown; returns the plot rectangle in device px (left, top, width, height).
+pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[f64; 4], String> {
+    let layout = fit_canvas(canvas);
+    let dpr = layout.dpr;
+    let px = |v: f64| (v * dpr).round() as u32;
+    let err = |e: DrawingAreaErrorKind<_>| e.to_string();
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let font = ("sans-serif", 13.0 * dpr).into_font();
+    let [x0, x1] = plot.x_range;
+    let [y0, y1] = plot.y_range;
+    let mut chart = ChartBuilder::on(&root)
+        .margin(px(10.0))
+        .margin_right(px(18.0))
+        .x_label_area_size(px(40.0))
+        .y_label_area_size(px(64.0))
+        .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("iteration")
+        .y_desc("|error| (mm), log scale")
+        .x_labels(8)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .label_style(font.clone())
+        .axis_desc_style(font.clone())
+        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .draw()
+        .map_err(err)?;
+    let tol_colour = RGBColor(90, 90, 90);
+    chart
+        .draw_series(DashedLineSeries::new(
+            [(x0, plot.tolerance), (x1, plot.tolerance)],
+            px(6.0),
+            px(4.0),
+            tol_colour.stroke_width(px(1.0)),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(Text::new(
+            format!("tolerance {} mm", plot.tolerance),
+            (x0 + 0.55 * (x1 - x0), plot.tolerance * 1.6),
+            font.clone().color(&tol_colour),
+        )))
+        .map_err(err)?;
+    let pts: Vec<(f64, f64)> = plot.points.iter().map(|p| (p[0], p[1])).collect();
+    chart.draw_series(LineSeries::new(pts.iter().copied(), ERROR_LINE.stroke_width(px(2.0)))).map_err(err)?;
+    if pts.len() <= 200 {
+        chart.draw_series(pts.iter().map(|&p| Circle::new(p, px(3.0), ERROR_LINE.filled()))).map_err(err)?;
+    }
+    if let Some(&p) = plot.shown.and_then(|i| pts.get(i)) {
+        chart.draw_series(std::iter::once(Circle::new(p, px(7.0), ERROR_MARKER.filled()))).map_err(err)?;
+    }
+    if plot.clamped > 0 {
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("{} exact hit(s) drawn at {ERROR_FLOOR_MM:.0e} mm", plot.clamped),
+                (x0 + 0.02 * (x1 - x0), y0 * 3.0),
+                font.color(&tol_colour),
+            )))
+            .map_err(err)?;
+    }
+    let area = chart.plotting_area().get_pixel_range();
+    root.present().map_err(err)?;
+    Ok([f64::from(area.0.start), f64::from(area.1.start), f64::from(area.0.end - area.0.start), f64::from(area.1.end - area.1.start)])
 }

@@ -291,7 +291,7 @@ impl ErrorPlot {
         let tolerance = state.options.tolerance;
         let errors: Vec<f64> =
             state.solution.as_ref().map(|s| s.trace.iter().map(|it| it.error.norm()).collect()).unwrap_or_default();
-        let clamped = errors.iter().filter(|e| !(**e >= ERROR_FLOOR_MM)).count();
+        let clamped = errors.iter().filter(|e| e.is_nan() || **e < ERROR_FLOOR_MM).count();
         let points: Vec<[f64; 2]> =
             errors.iter().enumerate().map(|(i, e)| [i as f64, if *e >= ERROR_FLOOR_MM { *e } else { ERROR_FLOOR_MM }]).collect();
         let (lo, hi) = points
@@ -351,7 +351,7 @@ impl JacobianPanel {
             s.swap(0, 1);
             dirs.swap(0, 1);
         }
-        let near_singular = !(s[1] >= NEAR_SINGULAR_RATIO * s[0]) || s[0] == 0.0;
+        let near_singular = s[1] < NEAR_SINGULAR_RATIO * s[0] || s[0] == 0.0 || s[1].is_nan();
         JacobianPanel { rows, det, manipulability: s[0] * s[1], singular_values: s, directions: dirs, near_singular }
     }
 }

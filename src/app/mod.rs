@@ -3,6 +3,9 @@
 
 mod canvas;
 mod controls;
+mod error_plot;
+mod iteration_table;
+mod jacobian;
 mod playback;
 mod readouts;
 
@@ -63,6 +66,11 @@ fn App() -> impl IntoView {
                     }/>
                     <playback::Playback state/>
                     <readouts::Readouts state/>
+                    <div class="panels">
+                        <iteration_table::IterationTable state/>
+                        <error_plot::ErrorPlotCanvas state/>
+                        <jacobian::Jacobian state/>
+                    </div>
                 </section>
                 <controls::Controls state/>
             </div>
