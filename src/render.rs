@@ -138,8 +138,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
             .draw_series(std::iter::once(Text::new(
-                format!("manipulability ellipse (‖Δu‖ ≤ {} rad)", e.scale),
-                (e.centre[0] + a[0].abs() + offset, e.centre[1] - a[1].abs() - 2.5 * offset),
+                "manipulability ellipse".to_string(),
+                (e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset),
                 tip_font,
             )))
             .map_err(err)?;
@@ -199,6 +199,7 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
         .x_labels(8)
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
+        .max_light_lines(2)
         .label_style(font.clone())
         .axis_desc_style(font.clone())
         .light_line_style(RGBColor(238, 238, 238))
@@ -217,7 +218,7 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     chart
         .draw_series(std::iter::once(Text::new(
             format!("tolerance {} mm", plot.tolerance),
-            (x0 + 0.55 * (x1 - x0), plot.tolerance * 1.6),
+            (x0 + 0.45 * (x1 - x0), plot.tolerance * 2.8),
             font.clone().color(&tol_colour),
         )))
         .map_err(err)?;

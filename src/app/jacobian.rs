@@ -55,7 +55,7 @@ pub fn Jacobian(state: RwSignal<AppState>) -> impl IntoView {
             </dl>
             <p class="warning" data-testid="singular-warning" role="alert">
                 {move || panel.with(|p| p.near_singular.then(|| format!(
-                    "⚠ near a singular pose (σ₂/σ₁ < {NEAR_SINGULAR_RATIO}): the phalanges are almost in line — the Newton step is unreliable"
+                    "⚠ near a singular pose: the phalanges are almost in line — the Newton step is unreliable (σ₂/σ₁ < {NEAR_SINGULAR_RATIO})"
                 )))}
             </p>
             <p class="note">

@@ -1,0 +1,159 @@
+// The panels: the iteration table, the error plot (log scale) and the Jacobian with its
+// singular-pose warning and the manipulability ellipse. Expected values come from the report's
+// run (1) and from an independent finite-difference Jacobian of the forward kinematics below.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, openPage, screenshot, numbersIn } from './harness.js';
+
+let server;
+let browser;
+before(async () => { server = await serveDist(); browser = await launch(); });
+after(async () => { await browser?.close(); await server?.close(); });
+
+const INDEX = [39.8, 22.4, 15.8];
+const K = 2 / 3;
+
+/** The tip of a planar chain: the links summed along their absolute angles. */
+function fk(lengths, q) {
+  let phi = 0; let x = 0; let y = 0;
+  lengths.forEach((l, i) => { phi += q[i]; x += l * Math.cos(phi); y += l * Math.sin(phi); });
+  return [x, y];
+}
+
+/** J (columns) by central differences of fk in the model's variables u. */
+function jacobian(lengths, qOf, u) {
+  const h = 1e-6;
+  return u.map((_, c) => {
+    const up = [...u]; const dn = [...u];
+    up[c] += h; dn[c] -= h;
+    const a = fk(lengths, qOf(up)); const b = fk(lengths, qOf(dn));
+    return [(a[0] - b[0]) / (2 * h), (a[1] - b[1]) / (2 * h)];
+  });
+}
+
+const scrubTo = (page, n) => page.$eval('[data-testid="scrubber"]', (el, n) => {
+  el.value = String(n); el.dispatchEvent(new Event('input', { bubbles: true }));
+}, n);
+
+/** The cells of a table row: [pass, angles (deg)…, tip x, tip y, |error|] and the angles' radians. */
+async function row(page, n) {
+  return page.$eval(`[data-testid="iteration-row-${n}"]`, (tr) => ({
+    cells: [...tr.children].map((c) => c.textContent),
+    radians: [...tr.querySelectorAll('td[title]')].map((c) => parseFloat(c.title)),
+    shown: tr.classList.contains('shown'),
+  }));
+}
+
+/** The pixels of a canvas near an RGB colour: count and centroid (device px). */
+function pixelsOf(page, testid, rgb, tol = 12) {
+  return page.$eval(`[data-testid="${testid}"]`, (canvas, [rgb, tol]) => {
+    const { data, width, height } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+    let n = 0; let sx = 0; let sy = 0;
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = 4 * (y * width + x);
+        if (Math.abs(data[i] - rgb[0]) <= tol && Math.abs(data[i + 1] - rgb[1]) <= tol && Math.abs(data[i + 2] - rgb[2]) <= tol) {
+          n++; sx += x; sy += y;
+        }
+      }
+    }
+    return { n, x: sx / n, y: sy / n };
+  }, [rgb, tol]);
+}
+
+test('the table row of the shown iteration is run (1) of the report and follows the step buttons', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 720 });
+  assert.match(await page.textContent('[data-testid="iteration-window"]'), /^rows 0–5 of 6/);
+  const last = await row(page, 5);
+  assert.ok(last.shown, 'the converged pass is highlighted');
+  // The report's run (1): pass 5, tip (11.995, −17.998) mm.
+  assert.equal(last.cells[0], '5');
+  const [tx, ty] = [Number(last.cells[4]), Number(last.cells[5])];
+  assert.ok(Math.abs(tx - 11.995) <= 5e-4 && Math.abs(ty + 17.998) <= 5e-4, `tip ${tx}, ${ty}`);
+  assert.equal(last.cells[4], await page.textContent('[data-testid="tip-x"]'));
+  assert.equal(last.cells[5], await page.textContent('[data-testid="tip-y"]'));
+  // The degrees shown are the radians of the tooltip, and the tip is their forward kinematics.
+  last.radians.forEach((r, i) => assert.ok(Math.abs(Number(last.cells[1 + i]) - (r * 180) / Math.PI) <= 0.006));
+  const [fx, fy] = fk(INDEX, last.radians);
+  assert.ok(Math.abs(fx - tx) <= 2e-3 && Math.abs(fy - ty) <= 2e-3, `fk ${fx}, ${fy}`);
+  assert.ok(Math.abs(Number(last.cells[6]) - Math.hypot(12 - fx, -18 - fy)) <= 2e-3, `|error| ${last.cells[6]}`);
+  assert.ok(Math.abs(last.radians[2] - K * last.radians[1]) <= 2e-6, 'coupled: θD = 2/3 θP');
+
+  await page.click('[data-testid="step-back"]');
+  const four = await row(page, 4);
+  assert.ok(four.shown && !(await row(page, 5)).shown, 'the highlight moved to pass 4');
+  assert.equal(four.cells[4], await page.textContent('[data-testid="tip-x"]'));
+  assert.equal(four.cells[5], await page.textContent('[data-testid="tip-y"]'));
+  assert.equal(await page.$$eval('[data-testid^="iteration-row-"].shown', (r) => r.length), 1);
+  await screenshot(page, 'panels-1280x720');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the error plot draws its line and its marker moves with the scrubber', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 900, deviceScaleFactor: 2 });
+  const canvas = await page.$('[data-testid="error-plot"]');
+  const size = await canvas.evaluate((c) => [c.width, c.clientWidth]);
+  assert.equal(size[0], 2 * size[1], 'backing store at devicePixelRatio 2');
+  const line = await pixelsOf(page, 'error-plot', [0, 114, 178]);
+  assert.ok(line.n > 200, `line pixels ${line.n}`);
+  const area = (await canvas.getAttribute('data-plot-area')).split(',').map(Number);
+  const at5 = await pixelsOf(page, 'error-plot', [213, 94, 0], 8);
+  assert.ok(at5.n > 50, `marker pixels ${at5.n}`);
+  // Pass 5 of 0..5: the right edge of the plot area.
+  assert.ok(Math.abs(at5.x - (area[0] + area[2])) <= 4, `marker x ${at5.x} vs ${area[0] + area[2]}`);
+  await scrubTo(page, 0);
+  const at0 = await pixelsOf(page, 'error-plot', [213, 94, 0], 8);
+  assert.ok(Math.abs(at0.x - area[0]) <= 4, `marker x ${at0.x} vs left ${area[0]}`);
+  // Pass 0 has the largest error: higher on the log axis than the converged pass.
+  assert.ok(at0.y < at5.y - 20, `marker y ${at0.y} vs ${at5.y}`);
+  await screenshot(page, 'panels-error-plot-dpr2');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the singular warning shows at the straight start pose and not at the converged pose; det J is the FK derivative', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 900 });
+  const warning = '[data-testid="singular-warning"]';
+  assert.equal(await page.textContent(warning), '');
+  assert.equal(await page.isVisible(warning), false);
+  // det J at the converged pose, against the finite difference of the FK (coupled: u = (θM, θP)).
+  const r5 = await row(page, 5);
+  const u = r5.radians.slice(0, 2);
+  const j = jacobian(INDEX, ([m, p]) => [m, p, K * p], u);
+  const det = j[0][0] * j[1][1] - j[1][0] * j[0][1];
+  const [shownDet] = await numbersIn(page, 'jacobian-det');
+  assert.ok(Math.abs(shownDet - det) <= 0.01 + 1e-4 * Math.abs(det), `det J ${shownDet} vs ${det}`);
+  assert.match(await page.textContent('[data-testid="jacobian-det"]'), /mm²$/);
+
+  await scrubTo(page, 0);
+  assert.ok(await page.isVisible(warning));
+  assert.match(await page.textContent(warning), /near a singular pose: the phalanges are almost in line — the Newton step is unreliable/);
+  const [d0] = await numbersIn(page, 'jacobian-det');
+  assert.ok(Math.abs(d0) <= 0.0005, `the straight finger: det J = ${d0}`);
+  await screenshot(page, 'panels-singular-start');
+
+  // The free model: the manipulability √det(J Jᵀ) against the same independent derivative.
+  await page.selectOption('[data-testid="model-select"]', 'free');
+  const last = await page.$$eval('[data-testid^="iteration-row-"]', (rows) => rows.length - 1);
+  await scrubTo(page, last);
+  const rf = await row(page, last);
+  const jf = jacobian(INDEX, (q) => q, rf.radians);
+  const a = jf.reduce((m, c) => [m[0] + c[0] * c[0], m[1] + c[0] * c[1], m[2] + c[1] * c[1]], [0, 0, 0]);
+  const w = Math.sqrt(a[0] * a[2] - a[1] * a[1]);
+  const [shownW] = await numbersIn(page, 'jacobian-manipulability');
+  assert.ok(Math.abs(shownW - w) <= 0.01 + 1e-4 * w, `w ${shownW} vs ${w}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the manipulability ellipse is drawn at the tip; the panels fit a phone', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
+  const ellipse = await pixelsOf(page, 'canvas', [128, 60, 160], 10);
+  assert.ok(ellipse.n > 100, `ellipse pixels ${ellipse.n}`);
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+  assert.ok(overflow <= 0, `page wider than the phone by ${overflow} px`);
+  await screenshot(page, 'panels-phone-390x844');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
