@@ -504,10 +504,10 @@ mod tests {
     fn long_trace_state(n: usize) -> AppState {
         let mut state = AppState::default();
         if let Some(s) = state.solution.as_mut() {
-            let first = s.trace[0].clone();
+            let first = s.trace[0];
             s.trace = (0..n)
                 .map(|i| {
-                    let mut it = first.clone();
+                    let mut it = first;
                     it.q[0] = i as f64 * 1e-4;
                     it
                 })
@@ -552,8 +552,7 @@ mod tests {
 
     #[test]
     fn the_error_plot_is_the_trace_on_whole_decades_and_exact_hits_sit_on_the_floor() {
-        let mut state = AppState::default();
-        state.shown = 2;
+        let mut state = AppState { shown: 2, ..AppState::default() };
         let plot = ErrorPlot::of_state(&state);
         let trace = &state.solution.as_ref().expect("solved").trace;
         assert_eq!(plot.points.len(), trace.len());
@@ -594,8 +593,8 @@ mod tests {
             let got = panel.det.expect("two variables");
             assert!((got - det).abs() < 1e-5 * det.abs().max(1.0), "{got} vs {det}");
             assert!((panel.manipulability - det.abs()).abs() < 1e-5 * det.abs().max(1.0));
-            for c in 0..2 {
-                assert!((panel.rows[0][c] - j[c][0]).abs() < 1e-5 && (panel.rows[1][c] - j[c][1]).abs() < 1e-5);
+            for (c, column) in j.iter().enumerate() {
+                assert!((panel.rows[0][c] - column[0]).abs() < 1e-5 && (panel.rows[1][c] - column[1]).abs() < 1e-5);
             }
         }
     }
