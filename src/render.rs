@@ -6,7 +6,7 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-use crate::scene::{ERROR_FLOOR_MM, ErrorPlot, Layout, Scene, Viewport};
+use crate::scene::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport};
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
@@ -15,6 +15,8 @@ const TOUCH: RGBColor = RGBColor(0, 158, 115);
 const TARGET: RGBColor = RGBColor(204, 121, 167);
 const PATH: RGBColor = RGBColor(230, 159, 0);
 const REACH: RGBColor = RGBColor(86, 180, 233);
+/// How many of the latest iterates get a dot and a number on the canvas.
+const MARKED_ITERATES: usize = 200;
 /// The manipulability ellipse at the tip.
 pub const ELLIPSE: RGBColor = RGBColor(128, 60, 160);
 /// The error-vs-iteration line (e2e tests look for this colour).
@@ -114,11 +116,13 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     // The tip path of the iterations, numbered as in the report's figure 15.
     let path: Vec<(f64, f64)> = scene.tip_path.iter().map(|p| (p[0], p[1])).collect();
     chart.draw_series(LineSeries::new(path.iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
-    chart.draw_series(path.iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
+    // Long runs (10 000 passes) would cost a dot and a label each: mark only the latest ones.
+    let marked = path.len().saturating_sub(MARKED_ITERATES);
+    chart.draw_series(path[marked..].iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
     let offset = 0.012 * (view.x_max - view.x_min);
     let mut last_labelled: Option<(f64, f64)> = None;
-    for (i, &p) in path.iter().enumerate() {
+    for (i, &p) in path.iter().enumerate().skip(marked) {
         // Like the report's figure 15, skip labels that would overprint the previous one.
         let far = last_labelled.is_none_or(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
         if far {
@@ -223,7 +227,8 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
         )))
         .map_err(err)?;
     let pts: Vec<(f64, f64)> = plot.points.iter().map(|p| (p[0], p[1])).collect();
-    chart.draw_series(LineSeries::new(pts.iter().copied(), ERROR_LINE.stroke_width(px(2.0)))).map_err(err)?;
+    let line: Vec<(f64, f64)> = plot.decimated(ERROR_PLOT_BUCKETS).iter().map(|p| (p[0], p[1])).collect();
+    chart.draw_series(LineSeries::new(line, ERROR_LINE.stroke_width(px(2.0)))).map_err(err)?;
     if pts.len() <= 200 {
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, px(3.0), ERROR_LINE.filled()))).map_err(err)?;
     }

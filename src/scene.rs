@@ -314,6 +314,41 @@ impl ErrorPlot {
     }
 }
 
+/// How many x-buckets a long error trace is reduced to for drawing (about one per pixel column).
+pub const ERROR_PLOT_BUCKETS: usize = 1000;
+
+impl ErrorPlot {
+    /// The points to draw as a line: all of them when there are at most `2·buckets`, otherwise
+    /// the smallest and largest error of each of `buckets` runs of passes (in pass order), so the
+    /// drawn envelope is the same as the full line's at screen resolution.
+    pub fn decimated(&self, buckets: usize) -> Vec<[f64; 2]> {
+        let buckets = buckets.max(1);
+        if self.points.len() <= 2 * buckets {
+            return self.points.clone();
+        }
+        let run = self.points.len().div_ceil(buckets);
+        let mut out = Vec::with_capacity(2 * buckets + 2);
+        out.extend(self.points.first().copied());
+        for chunk in self.points.chunks(run) {
+            let by_error = |a: &&[f64; 2], b: &&[f64; 2]| a[1].total_cmp(&b[1]);
+            if let (Some(lo), Some(hi)) = (chunk.iter().min_by(by_error), chunk.iter().max_by(by_error)) {
+                let (a, b) = if lo[0] <= hi[0] { (lo, hi) } else { (hi, lo) };
+                for p in [a, b] {
+                    if out.last().is_none_or(|end| end[0] < p[0]) {
+                        out.push(*p);
+                    }
+                }
+            }
+        }
+        if let Some(&last) = self.points.last()
+            && out.last() != Some(&last)
+        {
+            out.push(last);
+        }
+        out
+    }
+}
+
 /// The Jacobian at a pose and what it says about how the tip can move.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JacobianPanel {
@@ -579,6 +614,30 @@ mod tests {
         state.solution = None;
         let empty = ErrorPlot::of_state(&state);
         assert!(empty.points.is_empty() && empty.shown.is_none() && empty.y_range[0] > 0.0);
+    }
+
+    #[test]
+    fn a_long_error_trace_is_drawn_from_each_buckets_extremes() {
+        let mut state = long_trace_state(10_000);
+        if let Some(s) = state.solution.as_mut() {
+            for (i, it) in s.trace.iter_mut().enumerate() {
+                // A back-and-forth: 1 mm on even passes, 0.01 mm on odd ones, one spike of 50 mm.
+                let e = if i == 7777 { 50.0 } else if i % 2 == 0 { 1.0 } else { 0.01 };
+                it.error = Vector2::new(e, 0.0);
+            }
+        }
+        let plot = ErrorPlot::of_state(&state);
+        let line = plot.decimated(ERROR_PLOT_BUCKETS);
+        assert!(line.len() <= 2 * ERROR_PLOT_BUCKETS + 2, "{} points", line.len());
+        assert!(line.windows(2).all(|w| w[0][0] < w[1][0]), "in pass order");
+        assert!(line.contains(&[7777.0, 50.0]), "the spike survives");
+        assert_eq!(line.first(), plot.points.first());
+        assert_eq!(line.last(), plot.points.last());
+        let (lo, hi) = line.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), p| (l.min(p[1]), h.max(p[1])));
+        assert_eq!((lo, hi), (0.01, 50.0));
+        // Short traces are drawn as they are.
+        let short = ErrorPlot::of_state(&AppState::default());
+        assert_eq!(short.decimated(ERROR_PLOT_BUCKETS), short.points);
     }
 
     #[test]

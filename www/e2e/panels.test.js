@@ -3,7 +3,7 @@
 // run (1) and from an independent finite-difference Jacobian of the forward kinematics below.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, numbersIn } from './harness.js';
+import { serveDist, launch, openPage, screenshot, numbersIn, pagePoint } from './harness.js';
 
 let server;
 let browser;
@@ -154,6 +154,37 @@ test('the manipulability ellipse is drawn at the tip; the panels fit a phone', a
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 0, `page wider than the phone by ${overflow} px`);
   await screenshot(page, 'panels-phone-390x844');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a 10 000-iteration trace renders only a window of rows and scrubbing stays fast', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 720 });
+  // Far outside the workspace: the report's solver runs to its cap of 10 000 passes.
+  const p = await pagePoint(page, [-80, -80]);
+  await page.mouse.click(p.x, p.y);
+  if ((await page.textContent('[data-testid="play"]')).includes('pause')) await page.click('[data-testid="play"]');
+  await page.waitForFunction(() => /of 9999$/.test(document.querySelector('[data-testid="iteration"]').textContent));
+  const times = [];
+  for (const n of [5000, 9999, 0, 7321]) {
+    const ms = await page.$eval('[data-testid="scrubber"]', (el, n) => new Promise((done) => {
+      const t0 = performance.now();
+      el.value = String(n); el.dispatchEvent(new Event('input', { bubbles: true }));
+      requestAnimationFrame(() => done(performance.now() - t0));
+    }), n);
+    times.push(ms);
+    const rows = await page.$$eval('[data-testid^="iteration-row-"]', (r) => r.map((tr) => Number(tr.dataset.testid.split('-').pop())));
+    assert.ok(rows.length === 61, `${rows.length} rows rendered`);
+    assert.ok(rows.includes(n) && rows[0] === Math.max(0, Math.min(n - 30, 10000 - 61)), `window ${rows[0]}–${rows.at(-1)} around ${n}`);
+    assert.ok((await row(page, n)).shown);
+    assert.equal(await page.textContent('[data-testid="iteration-window"]'),
+      `rows ${rows[0]}–${rows.at(-1)} of 10000 (angles in degrees; hover for radians)`);
+    const r = await row(page, n);
+    assert.equal(r.cells[4], await page.textContent('[data-testid="tip-x"]'));
+  }
+  console.log(`scrub to render on a 10 000-pass trace: ${times.map((t) => t.toFixed(1)).join(', ')} ms`);
+  assert.ok(Math.max(...times) < 500, `scrub times ${times}`);
+  await screenshot(page, 'panels-long-trace');
   assert.deepEqual(problems, []);
   await context.close();
 });
