@@ -115,9 +115,10 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
 
     // The tip path of the iterations, numbered as in the report's figure 15.
     let path: Vec<(f64, f64)> = scene.tip_path.iter().map(|p| (p[0], p[1])).collect();
-    chart.draw_series(LineSeries::new(path.iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
-    // Long runs (10 000 passes) would cost a dot and a label each: mark only the latest ones.
+    // Long runs (10 000 passes) would cost a segment, a dot and a label each (stroking thousands
+    // of overlapping segments takes Chromium ~0.2 s): draw and mark only the latest ones.
     let marked = path.len().saturating_sub(MARKED_ITERATES);
+    chart.draw_series(LineSeries::new(path[marked..].iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
     chart.draw_series(path[marked..].iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
     let offset = 0.012 * (view.x_max - view.x_min);

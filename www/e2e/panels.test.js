@@ -183,7 +183,7 @@ test('a 10 000-iteration trace renders only a window of rows and scrubbing stays
     assert.equal(r.cells[4], await page.textContent('[data-testid="tip-x"]'));
   }
   console.log(`scrub to render on a 10 000-pass trace: ${times.map((t) => t.toFixed(1)).join(', ')} ms`);
-  assert.ok(Math.max(...times) < 500, `scrub times ${times}`);
+  assert.ok(Math.max(...times) < 200, `scrub times ${times}`);
   await screenshot(page, 'panels-long-trace');
   assert.deepEqual(problems, []);
   await context.close();
