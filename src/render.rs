@@ -122,15 +122,16 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     chart.draw_series(path[marked..].iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
     let offset = 0.012 * (view.x_max - view.x_min);
-    let mut last_labelled: Option<(f64, f64)> = None;
+    let mut labelled: Vec<(f64, f64)> = Vec::new();
     for (i, &p) in path.iter().enumerate().skip(marked) {
-        // Like the report's figure 15, skip labels that would overprint the previous one.
-        let far = last_labelled.is_none_or(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
+        // Like the report's figure 15, skip labels that would overprint an earlier one (a run
+        // that cycles revisits the same points).
+        let far = labelled.iter().all(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
         if far {
             chart
                 .draw_series(std::iter::once(Text::new(i.to_string(), (p.0 + offset, p.1 + offset), number_font.clone())))
                 .map_err(err)?;
-            last_labelled = Some(p);
+            labelled.push(p);
         }
     }
 
