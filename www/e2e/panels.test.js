@@ -188,3 +188,33 @@ test('a 10 000-iteration trace renders only a window of rows and scrubbing stays
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the ellipse reaches as high above the tip as J says: s·‖row y of J‖', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 800, deviceScaleFactor: 2 });
+  // For {J·Δu : ‖Δu‖ ≤ s} the largest rise of the tip is s times the norm of J's y row.
+  const r5 = await row(page, 5);
+  const j = jacobian(INDEX, ([m, p]) => [m, p, K * p], r5.radians.slice(0, 2));
+  const s = 0.2;
+  const rise = s * Math.hypot(j[0][1], j[1][1]);
+  const [x0, x1, y0, y1, left, top, width, height] = (await page.getAttribute('[data-testid="canvas"]', 'data-viewport')).split(',').map(Number);
+  const tip = [Number(await page.textContent('[data-testid="tip-x"]')), Number(await page.textContent('[data-testid="tip-y"]'))];
+  const px = [left + ((tip[0] - x0) / (x1 - x0)) * width, top + ((y1 - tip[1]) / (y1 - y0)) * height];
+  const perMm = height / (y1 - y0);
+  const topmost = await page.$eval('[data-testid="canvas"]', (canvas, [cx, cy, r]) => {
+    const ctx = canvas.getContext('2d');
+    const box = [Math.round(cx - r), Math.round(cy - r)];
+    const { data, width: w, height: h } = ctx.getImageData(box[0], box[1], Math.round(2 * r), Math.round(r));
+    for (let y = 0; y < h; y++) {
+      for (let x = 0; x < w; x++) {
+        const i = 4 * (y * w + x);
+        if (Math.abs(data[i] - 128) <= 10 && Math.abs(data[i + 1] - 60) <= 10 && Math.abs(data[i + 2] - 160) <= 10) return box[1] + y;
+      }
+    }
+    return null;
+  }, [px[0], px[1], rise * perMm * 2 + 20]);
+  assert.ok(topmost !== null, 'ellipse pixels above the tip');
+  const expected = px[1] - rise * perMm;
+  assert.ok(Math.abs(topmost - expected) <= 4, `topmost ellipse pixel ${topmost} vs ${expected} (rise ${rise.toFixed(3)} mm)`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
