@@ -136,14 +136,16 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     }
 
     // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
+    // Its label only where there is room (the Jacobian panel explains it on small screens too).
     if let Some(e) = &scene.ellipse {
         let outline: Vec<(f64, f64)> = e.outline(72).iter().map(|p| (p[0], p[1])).collect();
         chart.draw_series(std::iter::once(Polygon::new(outline.clone(), ELLIPSE.mix(0.10).filled()))).map_err(err)?;
         chart.draw_series(LineSeries::new(outline, ELLIPSE.stroke_width(px(2.0)))).map_err(err)?;
         let [a, _] = e.semi_axes;
+        let roomy = viewport.width / dpr > 480.0;
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
-            .draw_series(std::iter::once(Text::new(
+            .draw_series(roomy.then(|| Text::new(
                 "manipulability ellipse".to_string(),
                 (e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset),
                 tip_font,

@@ -150,7 +150,7 @@ test('the singular warning shows at the straight start pose and not at the conve
 test('the manipulability ellipse is drawn at the tip; the panels fit a phone', async () => {
   const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
   const ellipse = await pixelsOf(page, 'canvas', [128, 60, 160], 10);
-  assert.ok(ellipse.n > 100, `ellipse pixels ${ellipse.n}`);
+  assert.ok(ellipse.n > 40, `ellipse pixels ${ellipse.n}`);
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 0, `page wider than the phone by ${overflow} px`);
   await screenshot(page, 'panels-phone-390x844');
