@@ -319,6 +319,7 @@ impl Chain {
                         trace,
                         repeats_from: None,
                         diagnosis: None,
+                        trace_gap: None,
                     });
                 }
                 if total >= options.max_iterations {
@@ -474,6 +475,7 @@ impl Chain {
             trace,
             repeats_from: None,
             diagnosis: Some(diagnosis),
+            trace_gap: None,
         })
     }
 

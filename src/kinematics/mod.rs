@@ -50,5 +50,6 @@ pub use slide::{
 pub use weakness::{WeaknessTally, random_reachable_target, report_weakness};
 pub use fk::Pose;
 pub use solver::{
-    Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Status, pseudo_inverse,
+    Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status,
+    TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
 };

@@ -3,6 +3,8 @@
 //! Not converging is an outcome ([`Status`]), never an error; `Err` only means the input
 //! could not be computed with (a NaN target, a zero tolerance, the wrong number of angles).
 
+use std::collections::VecDeque;
+
 use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
 
 use super::chain::{Chain, JointAngles, Variables};
@@ -108,6 +110,25 @@ pub struct Solution {
     pub repeats_from: Option<usize>,
     /// Why the tip did not reach the target; `None` when converged.
     pub diagnosis: Option<Diagnosis>,
+    /// Passes left out of the trace to bound its memory: a run longer than
+    /// [`TRACE_HEAD`] + [`TRACE_TAIL`] passes keeps its first [`TRACE_HEAD`] and its last
+    /// [`TRACE_TAIL`] iterates. `None` when every pass is in the trace.
+    pub trace_gap: Option<TraceGap>,
+}
+
+/// The first this many iterates of a run are always kept in its trace (the report's cap).
+pub const TRACE_HEAD: usize = 10_000;
+/// The last this many iterates of a run are kept in its trace after a gap.
+pub const TRACE_TAIL: usize = 1_000;
+
+/// Where a long run's trace leaves passes out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TraceGap {
+    /// The passes after trace entry `after` (= [`TRACE_HEAD`] − 1) and before the next entry
+    /// were computed but not recorded.
+    pub after: usize,
+    /// How many passes were left out.
+    pub passes: u64,
 }
 
 /// The Moore–Penrose pseudo-inverse J⁺ by nalgebra's SVD, with NumPy's default cut-off
@@ -156,32 +177,11 @@ impl Chain {
         target: Point2<f64>,
         options: &ReportOptions,
     ) -> Result<Solution, InputError> {
-        options.validate()?;
-        validate_target(target)?;
-        self.variables_from(&start.as_slice()[..self.dof()], "start pose")?;
-        let mut u = *start;
-        let mut trace: Vec<Iterate> = Vec::new();
-        let mut iteration: u64 = 0;
+        let mut run = ReportRun::new(self, start, target, options)?;
         loop {
-            u = self.clamp(&u);
-            if let Some(previous) = trace.last()
-                && previous.variables == u
-            {
-                // This pass is the previous one again, so every later pass is too:
-                // the loop can only end at the iteration cap, with this very pose.
-                let last = *previous;
-                return Ok(self.finish(Status::IterationLimit, options.max_iterations, last, trace, true, target));
+            if let Some(solution) = run.advance(u64::MAX) {
+                return Ok(solution);
             }
-            let now = self.iterate(u, target);
-            trace.push(now);
-            if iteration + 1 >= options.max_iterations {
-                return Ok(self.finish(Status::IterationLimit, options.max_iterations, now, trace, false, target));
-            }
-            if now.error.norm() < options.tolerance {
-                return Ok(self.finish(Status::Converged, iteration, now, trace, false, target));
-            }
-            u += pseudo_inverse(&self.jacobian(&u)) * now.error;
-            iteration += 1;
         }
     }
 
@@ -193,6 +193,7 @@ impl Chain {
         trace: Vec<Iterate>,
         repeats: bool,
         target: Point2<f64>,
+        trace_gap: Option<TraceGap>,
     ) -> Solution {
         let repeats_from = repeats.then(|| trace.len() - 1);
         let diagnosis = (status != Status::Converged).then(|| {
@@ -212,6 +213,139 @@ impl Chain {
             trace,
             repeats_from,
             diagnosis,
+            trace_gap,
         }
+    }
+}
+
+/// The report's solver as a resumable run: [`Chain::solve_report`] is
+/// `ReportRun::new` followed by [`advance`](Self::advance) until it returns the solution, so a
+/// page can spread a run of 10⁹ passes over many animation frames and stop it in between.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportRun {
+    chain: Chain,
+    target: Point2<f64>,
+    options: ReportOptions,
+    /// The variables of the next pass, before clamping.
+    u: Variables,
+    /// The index of the next pass (0 = the start pose).
+    iteration: u64,
+    head: Vec<Iterate>,
+    tail: VecDeque<Iterate>,
+    omitted: u64,
+}
+
+impl ReportRun {
+    /// Checks the input as [`Chain::solve_report`] does and prepares the run at pass 0.
+    pub fn new(
+        chain: &Chain,
+        start: &Variables,
+        target: Point2<f64>,
+        options: &ReportOptions,
+    ) -> Result<Self, InputError> {
+        options.validate()?;
+        validate_target(target)?;
+        chain.variables_from(&start.as_slice()[..chain.dof()], "start pose")?;
+        Ok(Self {
+            chain: chain.clone(),
+            target,
+            options: *options,
+            u: *start,
+            iteration: 0,
+            head: Vec::new(),
+            tail: VecDeque::new(),
+            omitted: 0,
+        })
+    }
+
+    /// How many passes have been computed so far.
+    pub fn passes(&self) -> u64 {
+        self.iteration
+    }
+
+    /// The options of this run (its iteration cap and tolerance).
+    pub fn options(&self) -> &ReportOptions {
+        &self.options
+    }
+
+    /// The target of this run (mm).
+    pub fn target(&self) -> Point2<f64> {
+        self.target
+    }
+
+    /// The most recent iterate, if a pass has been computed.
+    pub fn last(&self) -> Option<&Iterate> {
+        self.tail.back().or_else(|| self.head.last())
+    }
+
+    fn record(&mut self, now: Iterate) {
+        if self.head.len() < TRACE_HEAD {
+            self.head.push(now);
+        } else {
+            if self.tail.len() == TRACE_TAIL {
+                self.tail.pop_front();
+                self.omitted += 1;
+            }
+            self.tail.push_back(now);
+        }
+    }
+
+    fn take_trace(&mut self) -> (Vec<Iterate>, Option<TraceGap>) {
+        let gap = (self.omitted > 0).then(|| TraceGap { after: self.head.len().saturating_sub(1), passes: self.omitted });
+        let mut trace = std::mem::take(&mut self.head);
+        trace.extend(self.tail.drain(..));
+        (trace, gap)
+    }
+
+    fn end(&mut self, status: Status, iterations: u64, last: Iterate, repeats: bool) -> Solution {
+        let (trace, gap) = self.take_trace();
+        self.chain.finish(status, iterations, last, trace, repeats, self.target, gap)
+    }
+
+    /// Computes up to `passes` more passes; returns the solution when the run ends within
+    /// them, `None` when it needs more. Once it has returned a solution, the run is spent:
+    /// later calls return `None`.
+    pub fn advance(&mut self, passes: u64) -> Option<Solution> {
+        for _ in 0..passes {
+            if self.iteration >= self.options.max_iterations {
+                return None;
+            }
+            let u = self.chain.clamp(&self.u);
+            if let Some(previous) = self.last()
+                && previous.variables == u
+            {
+                // This pass is the previous one again, so every later pass is too:
+                // the loop can only end at the iteration cap, with this very pose.
+                let last = *previous;
+                let cap = self.options.max_iterations;
+                self.iteration = cap;
+                return Some(self.end(Status::IterationLimit, cap, last, true));
+            }
+            let now = self.chain.iterate(u, self.target);
+            self.record(now);
+            if self.iteration + 1 >= self.options.max_iterations {
+                let cap = self.options.max_iterations;
+                self.iteration = cap;
+                return Some(self.end(Status::IterationLimit, cap, now, false));
+            }
+            if now.error.norm() < self.options.tolerance {
+                let done = self.iteration;
+                self.iteration = self.options.max_iterations;
+                return Some(self.end(Status::Converged, done, now, false));
+            }
+            self.u = u + pseudo_inverse(&self.chain.jacobian(&u)) * now.error;
+            self.iteration += 1;
+        }
+        None
+    }
+
+    /// The run so far as a solution, for a run stopped before its end (e.g. cancelled):
+    /// status [`Status::IterationLimit`] with `iterations` = the passes computed, the last
+    /// iterate as the pose, and its diagnosis. `None` before the first pass.
+    pub fn snapshot(&self) -> Option<Solution> {
+        let last = *self.last()?;
+        let mut copy = self.clone();
+        let (trace, gap) = copy.take_trace();
+        Some(self.chain.finish(Status::IterationLimit, self.iteration, last, trace, false, self.target, gap))
     }
 }
