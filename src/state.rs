@@ -10,8 +10,9 @@ use nalgebra::Point2;
 use crate::analysis::wall::touch_intervals;
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
-    Chain, ChainSpec, DlsOptions, Finger, InputError, JointLimit, Model, Status, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
-    REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Variables, joint_names,
+    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, Model, Status,
+    REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
+    Solution, Variables, joint_names, slide_cartesian, slide_waypoints,
 };
 
 /// Which joint model the user chose (the ratio is kept separately so it survives a switch).
@@ -39,6 +40,9 @@ pub enum SolverChoice {
     Report,
     /// Damped least squares with the limits inside the step and restarts.
     Robust,
+    /// The closed form: every exact pose, the one nearest the current pose shown (coupled
+    /// model and thumb only; the free 3-joint finger has a whole curve of solutions).
+    Closed,
 }
 
 impl SolverChoice {
@@ -47,8 +51,79 @@ impl SolverChoice {
         match self {
             Self::Report => "report (Newton + pinv)",
             Self::Robust => "robust (damped LSQ)",
+            Self::Closed => "closed form (exact)",
         }
     }
+
+    /// The value used in the solver menu: "report", "robust", "closed".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Report => "report",
+            Self::Robust => "robust",
+            Self::Closed => "closed",
+        }
+    }
+
+    /// The choice named `name` (see [`name`](Self::name)).
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Self::Report, Self::Robust, Self::Closed].into_iter().find(|c| c.name() == name)
+    }
+}
+
+/// How the report's wall sequence (x = 12 → 18 mm on y = −18) is run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WallMode {
+    /// The report's way: one Newton solve per waypoint x = 13 … 18, warm-started. Every
+    /// waypoint lands on the wall, but the iterates between them leave it (the illusion).
+    Waypoints,
+    /// True sliding: the tip follows the wall in steps of 0.1 mm, each pose in closed form.
+    Cartesian,
+}
+
+impl WallMode {
+    /// The name shown in the mode menu.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Waypoints => "waypoints (the report's illusion)",
+            Self::Cartesian => "cartesian (true sliding)",
+        }
+    }
+
+    /// The value used in the mode menu: "waypoints" or "cartesian".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Waypoints => "waypoints",
+            Self::Cartesian => "cartesian",
+        }
+    }
+
+    /// The mode named `name`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Self::Waypoints, Self::Cartesian].into_iter().find(|m| m.name() == name)
+    }
+}
+
+/// Passes of a pending report solve computed per animation frame. It equals the report's
+/// iteration cap, so every solve with the report's options finishes at once, in one frame.
+pub const PASSES_PER_FRAME: u64 = REPORT_MAX_ITERATIONS;
+
+/// The report's pose for its target (12, −18), where its wall sequence starts.
+pub const WALL_SEQUENCE_START: Variables = Variables::new(-0.1439013, -2.03578803, 0.0);
+
+/// At most this many tips of the trace are written into [`AppState::trace_json`].
+pub const TRACE_JSON_MAX: usize = 2_000;
+
+/// A count with its digits grouped by threes with spaces, e.g. "1 000 000 000".
+pub fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
 }
 
 /// The slowest and fastest animation speeds, in iterations per second.
@@ -129,6 +204,15 @@ pub enum Action {
     ShowIteration(usize),
     /// Back to the report's defaults.
     Reset,
+    /// Compute up to this many more passes of the pending report solve (one animation frame).
+    Advance {
+        /// The pass budget.
+        passes: u64,
+    },
+    /// Stop the pending solve and show what it reached.
+    Cancel,
+    /// Run the report's wall sequence in this mode (switches to the report's scene).
+    RunWallSequence(WallMode),
 }
 
 /// The whole state of the page.
@@ -170,6 +254,11 @@ pub struct AppState {
     pub workspace: Vec<Vec<[f64; 2]>>,
     /// Where the tip can touch the wall line: x-intervals (mm).
     pub touch: Vec<[f64; 2]>,
+    /// A report solve too long for one frame, advanced by [`Action::Advance`].
+    pub pending: Option<ReportRun>,
+    /// What the last run was, in words, when the status line says more than a plain solve
+    /// (a cancelled run, the wall sequence, the closed form).
+    pub headline: Option<String>,
 }
 
 impl Default for AppState {
@@ -196,6 +285,8 @@ impl Default for AppState {
             notice: None,
             workspace: Vec::new(),
             touch: Vec::new(),
+            pending: None,
+            headline: None,
         };
         state.analyse();
         state.solve();
@@ -249,6 +340,8 @@ impl AppState {
                 self.pose = self.chain.clamp(&pose);
                 self.solution = None;
                 self.shown = 0;
+                self.pending = None;
+                self.headline = None;
             }
             Action::SetTarget(target) => {
                 if let Err(e) = self.check_target(target) {
@@ -270,6 +363,9 @@ impl AppState {
             }
             Action::ShowIteration(n) => self.show(n),
             Action::SelectSolver(solver) => {
+                if solver == SolverChoice::Closed && !self.closed_form_applies() {
+                    return self.refuse("solver", CLOSED_NEEDS_TIP_ANGLE.to_string());
+                }
                 self.solver = solver;
                 self.solve();
             }
@@ -320,6 +416,161 @@ impl AppState {
                 }
             }
             Action::Reset => *self = AppState::default(),
+            Action::Advance { passes } => {
+                if let Some(run) = &mut self.pending {
+                    match run.advance(passes) {
+                        Some(solution) => {
+                            self.pending = None;
+                            self.adopt(solution);
+                        }
+                        None => {
+                            if let Some(it) = run.last() {
+                                self.pose = it.variables;
+                            }
+                        }
+                    }
+                }
+            }
+            Action::Cancel => {
+                if let Some(run) = self.pending.take() {
+                    let (done, cap) = (run.passes(), run.options().max_iterations);
+                    let why = match run.snapshot() {
+                        Some(solution) => {
+                            let why = solution.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
+                            self.adopt(solution);
+                            why
+                        }
+                        None => String::new(),
+                    };
+                    self.headline = Some(format!("cancelled after {} of {} passes{why}", grouped(done), grouped(cap)));
+                }
+            }
+            Action::RunWallSequence(mode) => self.run_wall_sequence(mode),
+        }
+    }
+
+    /// Whether the closed form can solve this chain without a tip angle (coupled or thumb).
+    pub fn closed_form_applies(&self) -> bool {
+        self.model == ModelKind::Coupled || self.chain.joint_count() == 2
+    }
+
+    /// Shows a finished solution from its last iterate.
+    fn adopt(&mut self, solution: Solution) {
+        self.shown = solution.trace.len().saturating_sub(1);
+        self.pose = solution.variables;
+        self.solution = Some(solution);
+    }
+
+    /// The tips of the current trace as JSON, for tests and for reading:
+    /// `{"length": n, "tips": [[x, y], …]}` with n the trace length and at most
+    /// [`TRACE_JSON_MAX`] tips (mm), the first ones.
+    pub fn trace_json(&self) -> String {
+        let trace = self.solution.as_ref().map_or(&[][..], |s| &s.trace[..]);
+        let tips: Vec<String> =
+            trace.iter().take(TRACE_JSON_MAX).map(|it| format!("[{},{}]", it.tip.x, it.tip.y)).collect();
+        format!("{{\"length\":{},\"tips\":[{}]}}", trace.len(), tips.join(","))
+    }
+
+    /// The report's wall sequence from its pose for (12, −18) over x = 13 … 18 on y = −18,
+    /// on the report's coupled index finger; the whole run becomes the trace.
+    fn run_wall_sequence(&mut self, mode: WallMode) {
+        let chain = Chain::report_index();
+        self.finger = Finger::Index;
+        self.model = ModelKind::Coupled;
+        self.coupling = REPORT_COUPLING;
+        self.limits = chain.limits().to_vec();
+        self.chain = chain;
+        self.wall_y = REPORT_WALL_Y;
+        self.analyse();
+        self.pending = None;
+        self.playing = false;
+        self.headline = None;
+        self.target = [18.0, REPORT_WALL_Y];
+        let targets: Vec<Point2<f64>> = (13..=18).map(|x| Point2::new(f64::from(x), REPORT_WALL_Y)).collect();
+        let (trace, status, headline) = match mode {
+            WallMode::Waypoints => {
+                match slide_waypoints(&self.chain, &WALL_SEQUENCE_START, &targets, self.wall_y, &ReportOptions::default()) {
+                    Ok(run) => {
+                        let trace: Vec<Iterate> = run.steps.iter().flat_map(|s| s.solution.trace.iter().copied()).collect();
+                        let all = run.steps.iter().all(|s| s.solution.status == Status::Converged);
+                        let d = run.departure;
+                        let headline = format!(
+                            "wall sequence, {}: {} solves, {} iterates in all; largest departure from the wall {:.6} mm at waypoint {}, iterate {}",
+                            mode.label(),
+                            run.steps.len(),
+                            trace.len(),
+                            d.distance,
+                            d.step,
+                            d.iterate
+                        );
+                        (trace, if all { Status::Converged } else { Status::IterationLimit }, headline)
+                    }
+                    Err(e) => return self.refuse("wall sequence", e.to_string()),
+                }
+            }
+            WallMode::Cartesian => {
+                match slide_cartesian(&self.chain, &WALL_SEQUENCE_START, &targets, &CartesianOptions::default()) {
+                    Ok(run) => {
+                        let trace: Vec<Iterate> = run
+                            .steps
+                            .iter()
+                            .map(|s| Iterate { variables: s.variables, q: s.q, tip: s.tip, error: s.point - s.tip })
+                            .collect();
+                        let stopped = run.failure.as_ref().map(|f| format!("; stopped: {f}")).unwrap_or_default();
+                        let headline = format!(
+                            "wall sequence, {}: {} steps of at most {} mm; stays within {:.1e} mm of the wall{stopped}",
+                            mode.label(),
+                            trace.len(),
+                            CartesianOptions::default().step,
+                            run.max_wall_error
+                        );
+                        (trace, if run.failure.is_none() { Status::Converged } else { Status::IterationLimit }, headline)
+                    }
+                    Err(e) => return self.refuse("wall sequence", e.to_string()),
+                }
+            }
+        };
+        match solution_of_trace(trace, status) {
+            Some(solution) => {
+                self.adopt(solution);
+                self.headline = Some(headline);
+            }
+            None => self.refuse("wall sequence", "the run produced no pose".into()),
+        }
+    }
+
+    /// The closed form for `target`: the exact pose nearest the current one, or why none.
+    fn solve_closed_form(&mut self, target: Point2<f64>) {
+        match self.chain.solve_closed(target, None) {
+            Ok(closed) => {
+                let here = self.chain.joint_angles(&self.pose);
+                match closed.nearest(&here).copied() {
+                    Some(exact) => {
+                        let count = closed.solutions.len();
+                        let it = Iterate { variables: exact.variables, q: exact.q, tip: exact.tip, error: target - exact.tip };
+                        if let Some(solution) = solution_of_trace(vec![it], Status::Converged) {
+                            self.adopt(solution);
+                        }
+                        self.headline = Some(format!(
+                            "closed form: the exact pose nearest the current one ({count} {} inside the limits), tip {:.1e} mm from the target",
+                            if count == 1 { "solution" } else { "solutions" },
+                            exact.residual
+                        ));
+                    }
+                    None => {
+                        self.solution = None;
+                        self.shown = 0;
+                        let reason = closed.reason.map_or_else(|| "no pose found".to_string(), |r| r.to_string());
+                        self.headline = Some(format!("closed form: no pose reaches the target — {reason}"));
+                    }
+                }
+            }
+            Err(InputError::TipAngleRequired) => {
+                self.solution = None;
+                self.shown = 0;
+                self.headline = Some(format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}"));
+            }
+            Err(e) => self.refuse("solve", e.to_string()),
         }
     }
 
@@ -348,6 +599,12 @@ impl AppState {
 
     /// What happened, in words: the status line under the canvas.
     pub fn status_line(&self) -> String {
+        if let Some(run) = &self.pending {
+            return format!("solving… {} of {} passes", grouped(run.passes()), grouped(run.options().max_iterations));
+        }
+        if let Some(headline) = &self.headline {
+            return headline.clone();
+        }
         let Some(s) = &self.solution else {
             return "forward kinematics: move the joint sliders, or drag the target to solve".into();
         };
@@ -357,7 +614,12 @@ impl AppState {
                 "converged after {} iterations (tip {:.4} mm from the target)",
                 s.iterations, s.residual
             ),
-            Status::IterationLimit => format!("not found after {} iterations{why}", s.iterations),
+            Status::IterationLimit => {
+                let kept = s.trace_gap.map_or_else(String::new, |g| {
+                    format!(" (trace: the first {} and last {} passes)", g.after + 1, s.trace.len() - g.after - 1)
+                });
+                format!("not found after {} iterations{why}{kept}", grouped(s.iterations))
+            }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
         }
     }
@@ -419,8 +681,30 @@ impl AppState {
         };
         let target = Point2::new(self.target[0], self.target[1]);
         let start = self.chain.clamp(&start);
+        self.pending = None;
+        self.headline = None;
         let result = match self.solver {
-            SolverChoice::Report => self.chain.solve_report(&start, target, &self.options),
+            SolverChoice::Report => match ReportRun::new(&self.chain, &start, target, &self.options) {
+                Ok(mut run) => match run.advance(PASSES_PER_FRAME) {
+                    Some(solution) => Ok(solution),
+                    None => {
+                        // Too long for one frame: the page advances it frame by frame.
+                        self.playing = false;
+                        self.solution = None;
+                        self.shown = 0;
+                        if let Some(it) = run.last() {
+                            self.pose = it.variables;
+                        }
+                        self.pending = Some(run);
+                        return;
+                    }
+                },
+                Err(e) => Err(e),
+            },
+            SolverChoice::Closed => {
+                self.playing = false;
+                return self.solve_closed_form(target);
+            }
             SolverChoice::Robust => self.chain.solve_dls(
                 &start,
                 target,
@@ -434,14 +718,31 @@ impl AppState {
         };
         self.playing = false;
         match result {
-            Ok(solution) => {
-                self.shown = solution.trace.len().saturating_sub(1);
-                self.pose = solution.variables;
-                self.solution = Some(solution);
-            }
+            Ok(solution) => self.adopt(solution),
             Err(e) => self.refuse("solve", e.to_string()),
         }
     }
+}
+
+/// Why the closed form is not offered for the free 3-joint finger.
+pub const CLOSED_NEEDS_TIP_ANGLE: &str =
+    "the free finger needs a tip angle (its 3 joints reach a point along a whole curve of poses); choose the coupled model or the thumb";
+
+/// A solution whose trace is `trace` (a wall sequence, a closed-form pose), ending at its last entry.
+fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
+    let last = *trace.last()?;
+    Some(Solution {
+        status,
+        iterations: trace.len() as u64 - 1,
+        variables: last.variables,
+        q: last.q,
+        tip: last.tip,
+        residual: last.error.norm(),
+        trace,
+        repeats_from: None,
+        diagnosis: None,
+        trace_gap: None,
+    })
 }
 
 #[cfg(test)]
@@ -574,5 +875,156 @@ mod tests {
         assert_eq!(s.pose.y, 0.0, "PIP max is 0");
         s.apply(Action::SetJointAngle { joint: 7, value: 0.0 });
         assert!(s.notice.is_some());
+    }
+
+    /// The report's run far from its reach, (90, −30) from its start, never settles; with a
+    /// cap of 10⁹ it becomes a pending run that the frames advance and Cancel stops.
+    fn a_long_run() -> AppState {
+        let mut s = AppState::default();
+        s.apply(Action::SetMaxIterations(1_000_000_000));
+        s.apply(Action::SetTarget([90.0, -30.0]));
+        s
+    }
+
+    #[test]
+    fn a_long_solve_is_pending_and_advanced_frame_by_frame() {
+        let mut s = a_long_run();
+        let run = s.pending.clone().expect("too long for one frame");
+        assert_eq!(run.passes(), PASSES_PER_FRAME);
+        assert!(s.solution.is_none());
+        assert_eq!(s.status_line(), "solving… 10 000 of 1 000 000 000 passes");
+        s.apply(Action::Advance { passes: 2_500 });
+        assert_eq!(s.status_line(), "solving… 12 500 of 1 000 000 000 passes");
+        // The pose shown is the run's latest iterate, the same as a plain solve capped there.
+        let capped = s.chain.solve_report(&REPORT_START, Point2::new(90.0, -30.0), &ReportOptions { max_iterations: 12_500, ..s.options });
+        assert_eq!(Some(s.pose), capped.map(|c| c.variables).ok());
+        s.apply(Action::Cancel);
+        assert!(s.pending.is_none());
+        let line = s.status_line();
+        assert!(line.starts_with("cancelled after 12 500 of 1 000 000 000 passes — "), "{line}");
+        let solution = s.solution.clone().expect("the run so far is kept");
+        assert_eq!((solution.iterations, solution.trace.len()), (12_500, 11_000));
+        assert_eq!(s.pose, solution.variables);
+        assert_eq!(s.shown, solution.trace.len() - 1);
+        // A new solve replaces the headline.
+        s.apply(Action::SetTarget([12.0, -18.0]));
+        assert!(s.status_line().starts_with("converged after 5 iterations"), "{}", s.status_line());
+    }
+
+    #[test]
+    fn a_pending_run_ends_on_its_own_and_a_new_target_replaces_it() {
+        let mut s = AppState::default();
+        s.apply(Action::SetMaxIterations(25_000));
+        s.apply(Action::SetTarget([90.0, -30.0]));
+        assert!(s.pending.is_some());
+        s.apply(Action::Advance { passes: PASSES_PER_FRAME });
+        s.apply(Action::Advance { passes: PASSES_PER_FRAME });
+        assert!(s.pending.is_none());
+        let solution = s.solution.clone().expect("finished");
+        assert_eq!((solution.status, solution.iterations), (Status::IterationLimit, 25_000));
+        assert!(s.status_line().contains("(trace: the first 10000 and last 1000 passes)"), "{}", s.status_line());
+        s.apply(Action::SetTarget([90.0, -30.0]));
+        assert!(s.pending.is_some());
+        s.apply(Action::DragTarget([12.0, -18.0]));
+        assert!(s.pending.is_none(), "a short solve finishes in the same frame");
+        assert_eq!(s.solution.as_ref().map(|x| x.iterations), Some(5));
+        // Advance and Cancel without a pending run change nothing.
+        let before = s.clone();
+        s.apply(Action::Advance { passes: 10 });
+        s.apply(Action::Cancel);
+        assert_eq!(s, before);
+    }
+
+    #[test]
+    fn counts_are_grouped_by_threes() {
+        assert_eq!(grouped(0), "0");
+        assert_eq!(grouped(999), "999");
+        assert_eq!(grouped(1_000), "1 000");
+        assert_eq!(grouped(123_456), "123 456");
+        assert_eq!(grouped(1_000_000_000), "1 000 000 000");
+    }
+
+    /// The largest |y + 18| over the trace's tips, computed here from the trace itself.
+    fn wall_departure(s: &AppState) -> (f64, usize) {
+        let trace = &s.solution.as_ref().expect("a trace").trace;
+        trace.iter().enumerate().map(|(i, it)| ((it.tip.y - REPORT_WALL_Y).abs(), i)).fold((-1.0, 0), |a, b| if b.0 > a.0 { b } else { a })
+    }
+
+    #[test]
+    fn the_wall_sequence_by_waypoints_leaves_the_wall() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectFinger(Finger::Little));
+        s.apply(Action::RunWallSequence(WallMode::Waypoints));
+        assert_eq!((s.finger, s.model, s.chain.clone()), (Finger::Index, ModelKind::Coupled, Chain::report_index()));
+        let solution = s.solution.clone().expect("a trace");
+        // Six solves from the report's pose, each warm-started from the previous result: the
+        // trace starts at that pose and ends on the wall at x = 18 within the report's tolerance.
+        assert_eq!(solution.trace[0].variables, WALL_SEQUENCE_START);
+        let end = solution.trace.last().expect("entries").tip;
+        assert!((end - Point2::new(18.0, -18.0)).norm() < REPORT_TOLERANCE);
+        let (far, at) = wall_departure(&s);
+        assert!(far > 0.02 && far < 0.05, "the first Newton step lifts the tip ~0.03 mm: {far}");
+        assert_eq!(at, 1, "the first step of the first solve");
+        let line = s.status_line();
+        assert!(line.contains(&format!("largest departure from the wall {far:.6} mm at waypoint 0, iterate 1")), "{line}");
+        assert_eq!(s.shown, solution.trace.len() - 1);
+    }
+
+    #[test]
+    fn the_wall_sequence_by_sliding_stays_on_the_wall() {
+        let mut s = AppState::default();
+        s.apply(Action::RunWallSequence(WallMode::Cartesian));
+        let solution = s.solution.clone().expect("a trace");
+        // The start tip's foot on the wall (x ≈ 12), then 11 steps to x = 13 and 10 per mm to 18.
+        assert_eq!(solution.trace.len(), 62);
+        let (far, _) = wall_departure(&s);
+        assert!(far < 1e-9, "{far}");
+        for pair in solution.trace.windows(2) {
+            let dx = pair[1].tip.x - pair[0].tip.x;
+            assert!(dx > 0.09 && dx <= 0.1 + 1e-9, "steps of at most 0.1 mm along x: {dx}");
+        }
+        let line = s.status_line();
+        assert!(line.contains(&format!("stays within {far:.1e} mm of the wall")), "{line}");
+        assert!((solution.tip - Point2::new(18.0, -18.0)).norm() < 1e-9);
+    }
+
+    #[test]
+    fn the_closed_form_gives_an_exact_pose_or_the_reason() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        let solution = s.solution.clone().expect("exact");
+        assert_eq!(solution.trace.len(), 1);
+        // The tip of the pose, recomputed here by forward kinematics, is the target.
+        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
+        assert!((tip - Point2::new(12.0, -18.0)).norm() < 1e-9);
+        // Nearest the current pose, which was the report's solution for this target.
+        // (that one is within the report's 0.01 mm, so its angles agree to about 10⁻³ rad).
+        assert!((s.pose.x + 0.1439013).abs() < 1e-3 && (s.pose.y + 2.03578803).abs() < 1e-3, "{:?}", s.pose);
+        assert!(s.status_line().starts_with("closed form: the exact pose nearest"), "{}", s.status_line());
+        s.apply(Action::SetTarget([95.0, 0.0]));
+        assert!(s.solution.is_none());
+        assert!(s.status_line().starts_with("closed form: no pose reaches the target — beyond the reach"), "{}", s.status_line());
+        // The free finger: the option is refused, with the reason.
+        s.apply(Action::SelectSolver(SolverChoice::Report));
+        s.apply(Action::SelectModel(ModelKind::Free));
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        assert_eq!(s.solver, SolverChoice::Report);
+        assert!(s.notice.as_ref().is_some_and(|n| n.message.starts_with("the free finger needs a tip angle")));
+        // The thumb (free, two joints) has a closed form.
+        s.apply(Action::SelectFinger(Finger::Thumb));
+        s.apply(Action::SetTarget([40.0, -20.0]));
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
+        assert!((tip - Point2::new(40.0, -20.0)).norm() < 1e-9, "{tip}");
+    }
+
+    #[test]
+    fn the_trace_json_lists_the_tips() {
+        let s = AppState::default();
+        let json: serde_json::Value = serde_json::from_str(&s.trace_json()).expect("valid JSON");
+        let trace = &s.solution.as_ref().expect("solved").trace;
+        assert_eq!(json["length"], 6);
+        assert_eq!(json["tips"][5][0].as_f64(), Some(trace[5].tip.x));
+        assert_eq!(json["tips"][5][1].as_f64(), Some(trace[5].tip.y));
     }
 }
