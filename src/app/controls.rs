@@ -4,7 +4,7 @@ use leptos::prelude::*;
 
 use super::dispatch;
 use crate::kinematics::{Finger, joint_names};
-use crate::state::{Action, AppState, Bound, ModelKind, SolverChoice, StartPose};
+use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
 
 /// Slider range of a joint limit, in degrees.
 const LIMIT_RANGE_DEG: (f64, f64) = (-180.0, 180.0);
@@ -147,14 +147,28 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                     "solver "
                     <select
                         data-testid="solver-select"
-                        prop:value=move || state.with(|s| if s.solver == SolverChoice::Report { "report" } else { "robust" })
+                        prop:value=move || state.with(|s| s.solver.name())
                         on:change=move |ev| {
-                            let choice = if event_target_value(&ev) == "report" { SolverChoice::Report } else { SolverChoice::Robust };
-                            dispatch(state, Action::SelectSolver(choice));
+                            if let Some(choice) = SolverChoice::from_name(&event_target_value(&ev)) {
+                                dispatch(state, Action::SelectSolver(choice));
+                            }
                         }
                     >
                         <option value="report">{SolverChoice::Report.label()}</option>
                         <option value="robust">{SolverChoice::Robust.label()}</option>
+                        <option
+                            value="closed"
+                            disabled=move || !state.with(|s| s.closed_form_applies())
+                            title=move || {
+                                if state.with(|s| s.closed_form_applies()) {
+                                    "every exact pose by trigonometry; the one nearest the current pose is shown".to_string()
+                                } else {
+                                    CLOSED_NEEDS_TIP_ANGLE.to_string()
+                                }
+                            }
+                        >
+                            {SolverChoice::Closed.label()}
+                        </option>
                     </select>
                 </label>
                 <label>

@@ -5,13 +5,14 @@ mod canvas;
 mod controls;
 mod playback;
 mod readouts;
+mod runs;
 
 use std::time::Duration;
 
 use leptos::prelude::*;
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::state::{Action, AppState};
+use crate::state::{Action, AppState, PASSES_PER_FRAME};
 
 /// Entry point called by the wasm-bindgen glue when the module loads.
 #[wasm_bindgen(start)]
@@ -42,6 +43,18 @@ fn App() -> impl IntoView {
         }
     });
 
+    // Long solves: one budget of passes per animation frame until done or cancelled, so the
+    // page stays responsive between frames.
+    let progress = Memo::new(move |_| state.with(|s| s.pending.as_ref().map(|run| run.passes())));
+    Effect::new(move |_| {
+        if progress.get().is_some()
+            && let Ok(handle) =
+                request_animation_frame_with_handle(move || dispatch(state, Action::Advance { passes: PASSES_PER_FRAME }))
+        {
+            on_cleanup(move || handle.cancel());
+        }
+    });
+
     view! {
         <main data-testid="app">
             <header>
@@ -62,6 +75,7 @@ fn App() -> impl IntoView {
                         }
                     }/>
                     <playback::Playback state/>
+                    <runs::Runs state/>
                     <readouts::Readouts state/>
                 </section>
                 <controls::Controls state/>

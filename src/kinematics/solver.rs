@@ -190,10 +190,9 @@ impl Chain {
         status: Status,
         iterations: u64,
         last: Iterate,
-        trace: Vec<Iterate>,
+        (trace, trace_gap): (Vec<Iterate>, Option<TraceGap>),
         repeats: bool,
         target: Point2<f64>,
-        trace_gap: Option<TraceGap>,
     ) -> Solution {
         let repeats_from = repeats.then(|| trace.len() - 1);
         let diagnosis = (status != Status::Converged).then(|| {
@@ -298,8 +297,8 @@ impl ReportRun {
     }
 
     fn end(&mut self, status: Status, iterations: u64, last: Iterate, repeats: bool) -> Solution {
-        let (trace, gap) = self.take_trace();
-        self.chain.finish(status, iterations, last, trace, repeats, self.target, gap)
+        let trace = self.take_trace();
+        self.chain.finish(status, iterations, last, trace, repeats, self.target)
     }
 
     /// Computes up to `passes` more passes; returns the solution when the run ends within
@@ -345,7 +344,7 @@ impl ReportRun {
     pub fn snapshot(&self) -> Option<Solution> {
         let last = *self.last()?;
         let mut copy = self.clone();
-        let (trace, gap) = copy.take_trace();
-        Some(self.chain.finish(Status::IterationLimit, self.iteration, last, trace, false, self.target, gap))
+        let trace = copy.take_trace();
+        Some(self.chain.finish(Status::IterationLimit, self.iteration, last, trace, false, self.target))
     }
 }

@@ -1,0 +1,170 @@
+// Solving: long runs spread over animation frames and cancelled, the report's wall sequence in
+// both modes, and the closed-form solver. The trace's tips are read from
+// <script type="application/json" data-testid="trace-json">: {"length": n, "tips": [[x, y], …]}.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn } from './harness.js';
+
+let server;
+let browser;
+before(async () => { server = await serveDist(); browser = await launch(); });
+after(async () => { await browser?.close(); await server?.close(); });
+
+const status = (page) => page.textContent('[data-testid="status"]');
+const traceOf = async (page) => JSON.parse(await page.textContent('[data-testid="trace-json"]'));
+const passesIn = (text) => Number((text.match(/([\d ]+) of 1 000 000 000 passes/) ?? [, 'NaN'])[1].replace(/ /g, ''));
+
+async function setNumber(page, testid, value) {
+  await page.fill(`[data-testid="${testid}"]`, String(value));
+  await page.press(`[data-testid="${testid}"]`, 'Tab');
+}
+
+async function pressAt(page, mm) {
+  const p = await pagePoint(page, mm);
+  await page.mouse.click(p.x, p.y);
+}
+
+/** Plays the trace at the fastest speed until the last iteration is shown. */
+async function playToTheEnd(page) {
+  await page.$eval('[data-testid="speed"]', (el) => {
+    el.value = '60';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await page.click('[data-testid="play"]');
+  await page.waitForFunction(() => {
+    const m = document.querySelector('[data-testid="iteration"]').textContent.match(/iteration (\d+) of (\d+)/);
+    return m && m[1] === m[2] && document.querySelector('[data-testid="play"]').textContent.includes('play');
+  }, null, { timeout: 20000 });
+}
+
+test('a run of 10⁹ passes is spread over frames: the page answers clicks and Cancel stops it', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  await setNumber(page, 'max-iterations', 1000000000);
+  assert.match(await status(page), /^converged after 5 iterations/, 'a short solve still ends at once');
+  // (40, −70) from the report's start: 80.6 mm from M, beyond the reach (78 mm); the loop
+  // swings on without ever repeating a pose exactly (for every target within 0.5 mm of it),
+  // so only the cap would end it.
+  await pressAt(page, [40, -70]);
+  const [tx, ty] = await numbersIn(page, 'target');
+  assert.ok(Math.abs(tx - 40) < 0.5 && Math.abs(ty + 70) < 0.5, `target ${tx}, ${ty}`);
+  assert.match(await status(page), /^solving… [\d ]+ of 1 000 000 000 passes$/);
+  const first = passesIn(await status(page));
+  await page.waitForFunction((n) => {
+    const m = document.querySelector('[data-testid="status"]').textContent.match(/([\d ]+) of 1 000 000 000/);
+    return m && Number(m[1].replace(/ /g, '')) > n + 50000;
+  }, first, { timeout: 10000 });
+  // While it solves, a click waits less than 200 ms before its handler runs
+  // (the event's creation time to the handler's time, on the page's own clock).
+  await page.evaluate(() => {
+    window.clickDelays = [];
+    document.addEventListener('click', (e) => window.clickDelays.push(performance.now() - e.timeStamp), true);
+  });
+  for (let i = 0; i < 5; i++) {
+    await page.click('[data-testid="step-back"]');
+    await page.waitForTimeout(50);
+  }
+  const delays = await page.evaluate(() => window.clickDelays);
+  assert.equal(delays.length, 5);
+  assert.ok(Math.max(...delays) < 200, `click delays ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
+  // The page's own timers also keep running: a 0 ms timeout fires within 200 ms.
+  const lag = await page.evaluate(() => new Promise((r) => { const t = performance.now(); setTimeout(() => r(performance.now() - t), 0); }));
+  assert.ok(lag < 200, `timer lag ${lag} ms`);
+  const before = passesIn(await status(page));
+  assert.ok(before < 1e9, `${before}`);
+  await screenshot(page, 'solving-long-run');
+  await page.click('[data-testid="cancel"]');
+  const line = await status(page);
+  const m = line.match(/^cancelled after ([\d ]+) of 1 000 000 000 passes — /);
+  assert.ok(m, line);
+  const done = Number(m[1].replace(/ /g, ''));
+  assert.ok(done >= before && done < before + 2e6, `${done} after ${before}`);
+  assert.equal(await page.$('[data-testid="cancel"]'), null, 'no Cancel without a run');
+  // It stays cancelled: the count does not move any more.
+  await page.waitForTimeout(300);
+  assert.equal(await status(page), line);
+  // The pose kept is the run's last one, on its trace: the tip readout is that iterate's tip.
+  const trace = await traceOf(page);
+  assert.equal(trace.length, 11000, 'the first 10 000 and the last 1 000 passes');
+  assert.match(await page.textContent('[data-testid="iteration"]'), /^iteration 10999 of 10999$/);
+  const [ex, ey] = await numbersIn(page, 'tip');
+  assert.ok(Number.isFinite(ex) && Number.isFinite(ey) && Math.hypot(ex - tx, ey - ty) > 1, `tip ${ex}, ${ey}: far from the unreachable target`);
+  await screenshot(page, 'solving-cancelled');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the wall sequence by waypoints: the iterates leave the wall by the measured amount', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  await page.selectOption('[data-testid="finger-select"]', 'ring');
+  await page.selectOption('[data-testid="wall-sequence-mode"]', 'waypoints');
+  await page.click('[data-testid="wall-sequence"]');
+  assert.equal(await page.inputValue('[data-testid="finger-select"]'), 'index', 'switched to the report\'s scene');
+  assert.equal(await page.inputValue('[data-testid="model-select"]'), 'coupled');
+  const line = await status(page);
+  const trace = await traceOf(page);
+  assert.equal(trace.tips.length, trace.length);
+  // The largest |y + 18| over every iterate, computed here from the tips.
+  let worst = -1; let at = -1;
+  trace.tips.forEach(([, y], i) => { const d = Math.abs(y + 18); if (d > worst) { worst = d; at = i; } });
+  assert.ok(worst > 0.02, `departure ${worst}`);
+  assert.ok(line.includes(`largest departure from the wall ${worst.toFixed(6)} mm at waypoint 0, iterate ${at}`), `${line} vs ${worst} at ${at}`);
+  await playToTheEnd(page);
+  const [x, y] = await numbersIn(page, 'tip');
+  assert.equal(y, -18, `tip y ${y}`);
+  assert.ok(Math.abs(x - 18) < 0.01, `tip x ${x}`);
+  await screenshot(page, 'solving-wall-waypoints');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the wall sequence by Cartesian sliding stays on the wall', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  await page.selectOption('[data-testid="wall-sequence-mode"]', 'cartesian');
+  await page.click('[data-testid="wall-sequence"]');
+  const line = await status(page);
+  const trace = await traceOf(page);
+  const worst = Math.max(...trace.tips.map(([, y]) => Math.abs(y + 18)));
+  assert.ok(worst < 1e-9, `${worst}`);
+  const m = line.match(/stays within (\S+) mm of the wall/);
+  assert.ok(m, line);
+  assert.ok(Math.abs(Number(m[1]) - worst) <= 0.051 * worst + 1e-300, `${m[1]} vs ${worst}`);
+  // Steps of at most 0.1 mm along the wall, from x ≈ 12 to 18.
+  const xs = trace.tips.map(([x]) => x);
+  assert.ok(xs.slice(1).every((x, i) => x - xs[i] > 0 && x - xs[i] <= 0.1 + 1e-9));
+  assert.ok(Math.abs(xs[0] - 12) < 0.01 && Math.abs(xs[xs.length - 1] - 18) < 1e-9);
+  await playToTheEnd(page);
+  const [x, y] = await numbersIn(page, 'tip');
+  assert.deepEqual([x, y], [18, -18]);
+  await screenshot(page, 'solving-wall-cartesian');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the closed form: the exact tip, or the reason there is none; not offered for the free finger', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  await page.selectOption('[data-testid="solver-select"]', 'closed');
+  assert.match(await status(page), /^closed form: the exact pose nearest the current one/);
+  assert.equal((await traceOf(page)).length, 1);
+  assert.deepEqual(await numbersIn(page, 'tip'), [12, -18]);
+  // A press near the palm joint M: inside the inner radius, and the status says how far.
+  await pressAt(page, [4, -2]);
+  const [tx, ty] = await numbersIn(page, 'target');
+  const line = await status(page);
+  const m = line.match(/^closed form: no pose reaches the target — inside the inner radius: the target is ([\d.]+) mm from M/);
+  assert.ok(m, line);
+  assert.ok(Math.abs(Number(m[1]) - Math.hypot(tx, ty)) < 0.002, `${m[1]} vs |(${tx}, ${ty})|`);
+  await screenshot(page, 'solving-closed-none');
+  // Back to a reachable target: the exact tip again, to 0.001 mm in the readouts.
+  await pressAt(page, [30, -40]);
+  const [ux, uy] = await numbersIn(page, 'target');
+  assert.deepEqual(await numbersIn(page, 'tip'), [ux, uy]);
+  // The free model: the option is disabled, and says why.
+  await page.selectOption('[data-testid="solver-select"]', 'report');
+  await page.selectOption('[data-testid="model-select"]', 'free');
+  const option = await page.$eval('[data-testid="solver-select"] option[value="closed"]', (o) => [o.disabled, o.title]);
+  assert.equal(option[0], true);
+  assert.match(option[1], /^the free finger needs a tip angle/);
+  await screenshot(page, 'solving-closed-free');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
