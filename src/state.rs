@@ -436,7 +436,11 @@ impl AppState {
                     let (done, cap) = (run.passes(), run.options().max_iterations);
                     let why = match run.snapshot() {
                         Some(solution) => {
-                            let why = solution.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
+                            let mut why = solution.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
+                            if let Some(g) = solution.trace_gap {
+                                let tail = solution.trace.len() - g.after - 1;
+                                why.push_str(&format!(" (trace: the first {} and last {} passes)", grouped(g.after as u64 + 1), grouped(tail as u64)));
+                            }
                             self.adopt(solution);
                             why
                         }
@@ -904,6 +908,7 @@ mod tests {
         assert!(line.starts_with("cancelled after 12 500 of 1 000 000 000 passes — "), "{line}");
         let solution = s.solution.clone().expect("the run so far is kept");
         assert_eq!((solution.iterations, solution.trace.len()), (12_500, 11_000));
+        assert!(line.ends_with("(trace: the first 10 000 and last 1 000 passes)"), "{line}");
         assert_eq!(s.pose, solution.variables);
         assert_eq!(s.shown, solution.trace.len() - 1);
         // A new solve replaces the headline.

@@ -127,8 +127,9 @@ fn a_snapshot_is_the_run_so_far() {
 fn a_run_refuses_what_the_solver_refuses() {
     let chain = index_coupled();
     let bad = ReportOptions { tolerance: 0.0, max_iterations: 10 };
-    let a = ReportRun::new(&chain, &REPORT_START, Point2::new(1.0, 1.0), &bad).map(|_| ()).unwrap_err();
-    let b = chain.solve_report(&REPORT_START, Point2::new(1.0, 1.0), &bad).map(|_| ()).unwrap_err();
-    assert_eq!(a.to_string(), b.to_string());
+    let a = ReportRun::new(&chain, &REPORT_START, Point2::new(1.0, 1.0), &bad).map(|_| ()).map_err(|e| e.to_string());
+    let b = chain.solve_report(&REPORT_START, Point2::new(1.0, 1.0), &bad).map(|_| ()).map_err(|e| e.to_string());
+    assert!(a.is_err());
+    assert_eq!(a, b);
     assert!(ReportRun::new(&chain, &REPORT_START, Point2::new(f64::NAN, 1.0), &ReportOptions::default()).is_err());
 }
