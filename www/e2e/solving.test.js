@@ -66,6 +66,7 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   const delays = await page.evaluate(() => window.clickDelays);
   assert.equal(delays.length, 5);
   assert.ok(Math.max(...delays) < 200, `click delays ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
+  console.log(`click delays while solving: ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
   // The page's own timers also keep running: a 0 ms timeout fires within 200 ms.
   const lag = await page.evaluate(() => new Promise((r) => { const t = performance.now(); setTimeout(() => r(performance.now() - t), 0); }));
   assert.ok(lag < 200, `timer lag ${lag} ms`);
@@ -165,6 +166,20 @@ test('the closed form: the exact tip, or the reason there is none; not offered f
   assert.equal(option[0], true);
   assert.match(option[1], /^the free finger needs a tip angle/);
   await screenshot(page, 'solving-closed-free');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('at phone size the runs row fits and the status line reads the sliding run', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
+  await page.selectOption('[data-testid="wall-sequence-mode"]', 'cartesian');
+  await page.click('[data-testid="wall-sequence"]');
+  assert.match(await status(page), /^wall sequence, cartesian \(true sliding\): 62 steps of at most 0.1 mm; stays within \S+ mm of the wall$/);
+  for (const id of ['wall-sequence-mode', 'wall-sequence']) {
+    const box = await page.$eval(`[data-testid="${id}"]`, (el) => { const r = el.getBoundingClientRect(); return [r.left, r.right]; });
+    assert.ok(box[0] >= 0 && box[1] <= 390, `${id} at ${box}`);
+  }
+  await screenshot(page, 'solving-phone');
   assert.deepEqual(problems, []);
   await context.close();
 });
