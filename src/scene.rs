@@ -3,6 +3,9 @@
 //! Pure: the page builds a [`Scene`] from the kinematics and hands it to the renderer, so what
 //! is drawn is tested natively; only `render` knows plotters.
 
+use nalgebra::Point2;
+
+use crate::analysis::orientation::reachable_orientations;
 use crate::kinematics::{Chain, JointAngles, Solution, joint_names};
 use crate::state::AppState;
 
@@ -20,6 +23,33 @@ pub struct ViewBox {
 }
 
 impl ViewBox {
+    /// The finger's whole reach around M, and the wall below it (the default view).
+    pub fn fit_reach(chain: &Chain) -> ViewBox {
+        let reach = chain.total_length() * 1.08;
+        ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.95 }
+    }
+
+    /// The box scaled by 1/`factor` about `centre` (which therefore keeps its place on screen),
+    /// the factor first limited so that the shorter side stays ≥ `min_side` and the longer
+    /// side ≤ `max_side` (mm). A non-finite or non-positive factor leaves the box as it is.
+    pub fn zoomed(&self, centre: [f64; 2], factor: f64, min_side: f64, max_side: f64) -> ViewBox {
+        let (w, h) = (self.x_max - self.x_min, self.y_max - self.y_min);
+        if !(factor.is_finite() && factor > 0.0 && w > 0.0 && h > 0.0) {
+            return *self;
+        }
+        // The side lengths after zooming would be w/f, h/f: keep them in [min_side, max_side].
+        let f = factor.min(w.min(h) / min_side).max(w.max(h) / max_side);
+        // A box already outside the bounds may only move towards them.
+        let f = if f > 1.0 && factor < 1.0 || f < 1.0 && factor > 1.0 { 1.0 } else { f };
+        let scale = |v: f64, c: f64| c + (v - c) / f;
+        ViewBox {
+            x_min: scale(self.x_min, centre[0]),
+            x_max: scale(self.x_max, centre[0]),
+            y_min: scale(self.y_min, centre[1]),
+            y_max: scale(self.y_max, centre[1]),
+        }
+    }
+
     /// The box grown about its centre so that its aspect ratio equals `width_px / height_px`,
     /// keeping millimetres square on screen.
     pub fn fit_aspect(&self, width_px: f64, height_px: f64) -> ViewBox {
@@ -59,6 +89,70 @@ pub struct Scene {
     pub touch: Vec<[f64; 2]>,
     /// The region of the plane shown.
     pub view: ViewBox,
+    /// The orientations of the distal phalanx at a hovered point of the workspace, if any.
+    pub fan: Option<Fan>,
+}
+
+/// The directions of the distal phalanx with which the tip reaches one point, as a fan of
+/// segments ending at that point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fan {
+    /// The point (mm).
+    pub at: [f64; 2],
+    /// The reachable distal angles φ: intervals, degenerate [φ, φ] for isolated poses (rad).
+    pub ranges: Vec<[f64; 2]>,
+    /// Distal phalanges, DIP (or IP) joint first and the tip at `at` last (mm).
+    pub segments: Vec<[[f64; 2]; 2]>,
+    /// The text drawn beside the point, e.g. "φ ∈ [−80°, −20°]".
+    pub label: String,
+}
+
+/// The largest gap between two drawn directions of a fan (rad): 3°.
+const FAN_STEP: f64 = std::f64::consts::PI / 60.0;
+
+impl Fan {
+    /// The fan at `p` for `chain`, or `None` when the tip cannot reach `p` (or `p` is not finite).
+    pub fn at(chain: &Chain, p: [f64; 2]) -> Option<Fan> {
+        let o = reachable_orientations(chain, Point2::new(p[0], p[1])).ok()?;
+        if o.ranges.is_empty() {
+            return None;
+        }
+        let l3 = chain.lengths().last().copied()?;
+        let mut segments = Vec::new();
+        for &[a, b] in &o.ranges {
+            let n = ((b - a) / FAN_STEP).ceil().clamp(0.0, 120.0) as usize;
+            for i in 0..=n {
+                let phi = if n == 0 { a } else { a + (b - a) * i as f64 / n as f64 };
+                segments.push([[p[0] - l3 * phi.cos(), p[1] - l3 * phi.sin()], p]);
+            }
+        }
+        let deg = |v: f64| format!("{:.0}°", v.to_degrees()).replace('-', "−");
+        let label = if o.ranges.iter().all(|r| r[0] == r[1]) {
+            format!("φ = {}", o.ranges.iter().map(|r| deg(r[0])).collect::<Vec<_>>().join(", "))
+        } else {
+            let parts: Vec<String> =
+                o.ranges.iter().map(|r| if r[0] == r[1] { deg(r[0]) } else { format!("[{}, {}]", deg(r[0]), deg(r[1])) }).collect();
+            format!("φ ∈ {}", parts.join(" ∪ "))
+        };
+        Some(Fan { at: p, ranges: o.ranges, segments, label })
+    }
+}
+
+/// How many decimals the axis labels need for ticks `step` mm apart (steps are 1, 2 or 5 × 10ᵏ):
+/// none for steps of 1 mm or more, k for a step of 10⁻ᵏ … 9·10⁻ᵏ; at most 9.
+pub fn label_decimals(step: f64) -> usize {
+    if !(step.is_finite() && step > 0.0) {
+        return 0;
+    }
+    // A little slack so 0.001 (stored as 0.00099999…) still counts as 10⁻³.
+    (-(step.log10() + 1e-9)).ceil().clamp(0.0, 9.0) as usize
+}
+
+/// One axis label: `value` with `decimals` decimals, "0" rather than "-0", a true minus sign.
+pub fn tick_label(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    let zero = text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.');
+    if zero { text.trim_start_matches('-').to_string() } else { text.replace('-', "−") }
 }
 
 /// How many earlier poses are drawn as ghosts at most (the report's figures 9–14 show six).
@@ -95,8 +189,7 @@ impl Scene {
             .map(|it| labelled(chain, &it.q).into_iter().map(|j| j.at).collect())
             .collect();
         // Show the whole reach of the finger around M, and the wall below it.
-        let reach = chain.total_length() * 1.08;
-        let view = ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.95 };
+        let view = ViewBox::fit_reach(chain);
         Scene {
             joints: labelled(chain, q),
             ghosts,
@@ -106,6 +199,7 @@ impl Scene {
             workspace: Vec::new(),
             touch: Vec::new(),
             view,
+            fan: None,
         }
     }
 
@@ -124,6 +218,7 @@ impl Scene {
             scene.workspace.clone_from(&state.workspace);
         }
         scene.touch.clone_from(&state.touch);
+        scene.view = state.view;
         scene
     }
 }
@@ -275,6 +370,82 @@ mod tests {
             assert_eq!(scene.joints.last().map(|j| j.label), Some("E"));
             let tip = chain.tip(&chain.joint_angles(&q));
             assert_eq!(scene.joints.last().map(|j| j.at), Some([tip.x, tip.y]));
+        }
+    }
+
+    #[test]
+    fn label_decimals_follow_the_tick_spacing() {
+        for (step, decimals) in
+            [(20.0, 0), (10.0, 0), (5.0, 0), (1.0, 0), (0.5, 1), (0.2, 1), (0.1, 1), (0.05, 2), (0.01, 2), (0.005, 3), (0.002, 3), (0.001, 3), (1e-4, 4)]
+        {
+            assert_eq!(label_decimals(step), decimals, "step {step}");
+            // Neighbouring ticks at that spacing print differently (the labels stay distinct).
+            let a = tick_label(12.0, decimals);
+            let b = tick_label(12.0 + step, decimals);
+            assert_ne!(a, b, "step {step}");
+            // And the printed value is the tick to better than a tenth of the spacing.
+            let parsed: f64 = b.replace('−', "-").parse().expect("a number");
+            assert!((parsed - (12.0 + step)).abs() < 0.1 * step, "{b} for {}", 12.0 + step);
+        }
+        assert_eq!(label_decimals(f64::NAN), 0);
+        assert_eq!(label_decimals(0.0), 0);
+        assert_eq!(tick_label(12.005, 3), "12.005");
+        assert_eq!(tick_label(-18.0, 3), "−18.000");
+        assert_eq!(tick_label(-1e-17, 3), "0.000");
+        assert_eq!(tick_label(-0.2, 0), "0");
+    }
+
+    #[test]
+    fn the_view_is_the_states_and_zooming_keeps_picking_exact() {
+        let mut state = AppState::default();
+        state.apply(crate::state::Action::ZoomAt { centre: [15.0, -18.0], factor: 5000.0 });
+        let scene = Scene::of_state(&state, false);
+        assert_eq!(scene.view, state.view);
+        let vp = Layout { width: 1760.0, height: 1210.0, dpr: 2.0 }.viewport(&scene.view);
+        assert!(vp.view.x_max - vp.view.x_min < 0.1, "{:?}", vp.view);
+        // At this zoom one device pixel is well under a micron, and picking is still exact.
+        for p in [[15.0, -18.0], [15.004, -18.003], [14.999, -17.9995]] {
+            let back = vp.to_world(vp.to_pixel(p));
+            assert!((back[0] - p[0]).abs() < 1e-11 && (back[1] - p[1]).abs() < 1e-11, "{p:?} → {back:?}");
+        }
+        let px = vp.to_pixel([15.001, -18.0])[0] - vp.to_pixel([15.0, -18.0])[0];
+        assert!(px > 10.0, "0.001 mm is {px} px");
+    }
+
+    #[test]
+    fn a_fan_ends_at_its_point_with_the_distal_length_inside_the_ranges() {
+        for (finger, model) in
+            [(Finger::Index, Model::Free), (Finger::Index, Model::REPORT_COUPLED), (Finger::Thumb, Model::Free), (Finger::Little, Model::Free)]
+        {
+            let chain = crate::kinematics::Chain::finger(finger, model).expect("catalogue");
+            let l3 = chain.lengths().last().copied().expect("links");
+            // A point the finger reaches: the tip of one of its own poses, whose φ must be in the fan.
+            let q = chain.joint_angles(&chain.clamp(&crate::kinematics::Variables::new(-0.4, -0.7, -0.5)));
+            let pose = chain.pose(&q);
+            let tip = chain.tip(&q);
+            let p = [tip.x, tip.y];
+            let fan = Fan::at(&chain, p).expect("a reachable point has a fan");
+            assert!(!fan.segments.is_empty());
+            let inside = |phi: f64| {
+                fan.ranges.iter().any(|r| {
+                    (0..3).any(|k| {
+                        let f = phi + (k as f64 - 1.0) * std::f64::consts::TAU;
+                        f >= r[0] - 1e-7 && f <= r[1] + 1e-7
+                    })
+                })
+            };
+            assert!(inside(pose.tip_angle), "{finger:?} {model:?}: φ = {} not in {:?}", pose.tip_angle, fan.ranges);
+            for [d, e] in &fan.segments {
+                assert_eq!(*e, p);
+                let (dx, dy) = (e[0] - d[0], e[1] - d[1]);
+                assert!(((dx * dx + dy * dy).sqrt() - l3).abs() < 1e-9);
+                assert!(inside(dy.atan2(dx)), "{finger:?}: segment angle {} outside {:?}", dy.atan2(dx), fan.ranges);
+            }
+            let expect = if fan.ranges.iter().all(|r| r[0] == r[1]) { "φ = " } else { "φ ∈ [" };
+            assert!(fan.label.starts_with(expect) && fan.label.trim_end_matches(']').ends_with('°'), "{}", fan.label);
+            // Far outside the reach, and at a non-finite point, there is no fan.
+            assert_eq!(Fan::at(&chain, [2.0 * chain.total_length(), 0.0]), None);
+            assert_eq!(Fan::at(&chain, [f64::NAN, 0.0]), None);
         }
     }
 }

@@ -9,6 +9,7 @@ use nalgebra::Point2;
 
 use crate::analysis::wall::touch_intervals;
 use crate::analysis::workspace::Workspace;
+use crate::scene::ViewBox;
 use crate::kinematics::{
     Chain, ChainSpec, DlsOptions, Finger, InputError, JointLimit, Model, Status, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
     REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Solution, Variables, joint_names,
@@ -129,7 +130,27 @@ pub enum Action {
     ShowIteration(usize),
     /// Back to the report's defaults.
     Reset,
+    /// Zoom the canvas about a world point (mm) that stays where it is on screen; a factor
+    /// above 1 zooms in. Clamped between [`MIN_VIEW_MM`] and [`MAX_VIEW_REACHES`] reaches.
+    ZoomAt {
+        /// The point kept fixed (mm).
+        centre: [f64; 2],
+        /// How much larger things get (> 0).
+        factor: f64,
+    },
+    /// Move the view by this many millimetres (the picture moves the other way).
+    Pan {
+        /// The shift of the view box (mm).
+        by: [f64; 2],
+    },
+    /// Show the finger's whole reach again.
+    FitView,
 }
+
+/// The narrowest view (mm): deep enough to see the report's 0.01 mm back-and-forth on the wall.
+pub const MIN_VIEW_MM: f64 = 0.02;
+/// The widest view, in multiples of the finger's reach (its total length).
+pub const MAX_VIEW_REACHES: f64 = 4.0;
 
 /// The whole state of the page.
 #[derive(Debug, Clone, PartialEq)]
@@ -170,6 +191,8 @@ pub struct AppState {
     pub workspace: Vec<Vec<[f64; 2]>>,
     /// Where the tip can touch the wall line: x-intervals (mm).
     pub touch: Vec<[f64; 2]>,
+    /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
+    pub view: ViewBox,
 }
 
 impl Default for AppState {
@@ -177,6 +200,7 @@ impl Default for AppState {
     fn default() -> Self {
         let finger = Finger::Index;
         let chain = Chain::report_index();
+        let view = ViewBox::fit_reach(&chain);
         let mut state = AppState {
             finger,
             model: ModelKind::Coupled,
@@ -196,6 +220,7 @@ impl Default for AppState {
             notice: None,
             workspace: Vec::new(),
             touch: Vec::new(),
+            view,
         };
         state.analyse();
         state.solve();
@@ -320,6 +345,25 @@ impl AppState {
                 }
             }
             Action::Reset => *self = AppState::default(),
+            Action::ZoomAt { centre, factor } => {
+                if !(centre.iter().all(|v| v.is_finite()) && factor.is_finite() && factor > 0.0) {
+                    return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0"));
+                }
+                self.view = self.view.zoomed(centre, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+            }
+            Action::Pan { by } => {
+                if !by.iter().all(|v| v.is_finite()) {
+                    return self.refuse("pan", format!("pan by {by:?}: give finite millimetres"));
+                }
+                // Keep the centre of the view within the widest view of the finger, so it cannot get lost.
+                let bound = 0.5 * MAX_VIEW_REACHES * self.chain.total_length();
+                let v = self.view;
+                let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+                let dx = (c[0] + by[0]).clamp(-bound, bound) - c[0];
+                let dy = (c[1] + by[1]).clamp(-bound, bound) - c[1];
+                self.view = ViewBox { x_min: v.x_min + dx, x_max: v.x_max + dx, y_min: v.y_min + dy, y_max: v.y_max + dy };
+            }
+            Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
         }
     }
 
@@ -574,5 +618,91 @@ mod tests {
         assert_eq!(s.pose.y, 0.0, "PIP max is 0");
         s.apply(Action::SetJointAngle { joint: 7, value: 0.0 });
         assert!(s.notice.is_some());
+    }
+
+    /// The pixel of a world point on a typical canvas for a state's view.
+    fn pixel_of(s: &AppState, p: [f64; 2]) -> [f64; 2] {
+        crate::scene::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
+    }
+
+    #[test]
+    fn zooming_about_a_point_keeps_it_under_the_cursor() {
+        let mut s = AppState::default();
+        let centre = [15.0, -18.0];
+        let before = pixel_of(&s, centre);
+        let width = s.view.x_max - s.view.x_min;
+        for _ in 0..6 {
+            s.apply(Action::ZoomAt { centre, factor: 3.0 });
+            let after = pixel_of(&s, centre);
+            assert!((after[0] - before[0]).abs() < 1e-6 && (after[1] - before[1]).abs() < 1e-6, "{before:?} → {after:?}");
+        }
+        // Another point moves away from the centre by the total zoom (3⁶, or up to the clamp).
+        let w = s.view.x_max - s.view.x_min;
+        assert!((width / w - 729.0).abs() < 1e-6, "{}", width / w);
+        // Zooming out again by the same factors restores the view (up to rounding).
+        let first = AppState::default().view;
+        for _ in 0..6 {
+            s.apply(Action::ZoomAt { centre, factor: 1.0 / 3.0 });
+        }
+        assert!((s.view.x_min - first.x_min).abs() < 1e-9 && (s.view.y_max - first.y_max).abs() < 1e-9, "{:?}", s.view);
+    }
+
+    #[test]
+    fn zoom_is_clamped_between_twenty_microns_and_four_reaches() {
+        let mut s = AppState::default();
+        for _ in 0..40 {
+            s.apply(Action::ZoomAt { centre: [12.0, -18.0], factor: 2.0 });
+        }
+        let v = s.view;
+        let short = (v.x_max - v.x_min).min(v.y_max - v.y_min);
+        assert!((short - MIN_VIEW_MM).abs() < 1e-12, "{short}");
+        assert!(v.x_min < 12.0 && 12.0 < v.x_max && v.y_min < -18.0 && -18.0 < v.y_max);
+        for _ in 0..80 {
+            s.apply(Action::ZoomAt { centre: [12.0, -18.0], factor: 0.5 });
+        }
+        let v = s.view;
+        let long = (v.x_max - v.x_min).max(v.y_max - v.y_min);
+        assert!((long - 4.0 * s.chain.total_length()).abs() < 1e-9, "{long}");
+        assert!(s.notice.is_none());
+    }
+
+    #[test]
+    fn a_nan_zoom_or_pan_is_refused_and_the_view_kept() {
+        let mut s = AppState::default();
+        let view = s.view;
+        for action in [
+            Action::ZoomAt { centre: [f64::NAN, 0.0], factor: 2.0 },
+            Action::ZoomAt { centre: [0.0, 0.0], factor: f64::NAN },
+            Action::ZoomAt { centre: [0.0, 0.0], factor: 0.0 },
+            Action::ZoomAt { centre: [0.0, 0.0], factor: f64::INFINITY },
+            Action::Pan { by: [f64::NAN, 1.0] },
+        ] {
+            s.apply(action.clone());
+            assert_eq!(s.view, view, "{action:?}");
+            assert!(s.notice.is_some(), "{action:?}");
+        }
+    }
+
+    #[test]
+    fn panning_moves_the_view_by_the_given_millimetres_and_fit_restores_it() {
+        let mut s = AppState::default();
+        let v0 = s.view;
+        s.apply(Action::ZoomAt { centre: [0.0, 0.0], factor: 10.0 });
+        s.apply(Action::Pan { by: [2.5, -1.0] });
+        let v = s.view;
+        assert!((v.x_min - (v0.x_min / 10.0 + 2.5)).abs() < 1e-12 && (v.y_max - (v0.y_max / 10.0 - 1.0)).abs() < 1e-12);
+        // The picture moves the other way: a point 2.5 mm right of the old centre is now at the centre.
+        let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+        assert!((c[0] - 2.5).abs() < 1e-12);
+        // Panning far away stops with the centre within the widest view.
+        s.apply(Action::Pan { by: [1e6, 0.0] });
+        let c = (s.view.x_min + s.view.x_max) / 2.0;
+        assert!((c - 2.0 * s.chain.total_length()).abs() < 1e-9, "{c}");
+        s.apply(Action::FitView);
+        assert_eq!(s.view, v0);
+        s.apply(Action::SelectFinger(Finger::Little));
+        s.apply(Action::FitView);
+        assert_eq!(s.view, ViewBox::fit_reach(&s.chain));
+        assert!(s.view.x_max < v0.x_max, "the little finger is shorter");
     }
 }
