@@ -2,11 +2,13 @@
 //!
 //! It returns the [`Viewport`] it drew with, so that pointer events map back to millimetres.
 
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-use crate::scene::{Layout, Scene, Viewport};
+use crate::scene::{Layout, Scene, Viewport, label_decimals, tick_label};
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
@@ -15,6 +17,8 @@ const TOUCH: RGBColor = RGBColor(0, 158, 115);
 const TARGET: RGBColor = RGBColor(204, 121, 167);
 const PATH: RGBColor = RGBColor(230, 159, 0);
 const REACH: RGBColor = RGBColor(86, 180, 233);
+/// The orientation fan at a hovered point (a purple no other element uses).
+pub const FAN: RGBColor = RGBColor(117, 63, 176);
 
 /// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
 /// high-DPI screens) and returns the layout to draw with.
@@ -50,12 +54,24 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         .y_label_area_size(layout.y_label_area() as u32)
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
         .map_err(err)?;
+    // As many labels as fit (about one per 90 CSS px across, 45 px up), with as many decimals as
+    // the spacing plotters chooses for that many needs: 12.000, 12.005 … at a 0.05 mm wide view.
+    let x_labels = ((viewport.width / dpr / 90.0) as usize).clamp(3, 12);
+    let y_labels = ((viewport.height / dpr / 45.0) as usize).clamp(3, 12);
+    let step = |a: f64, b: f64, n: usize| {
+        let ticks = RangedCoordf64::from(a..b).key_points(n);
+        ticks.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min)
+    };
+    let x_decimals = label_decimals(step(view.x_min, view.x_max, x_labels));
+    let y_decimals = label_decimals(step(view.y_min, view.y_max, y_labels));
     chart
         .configure_mesh()
         .x_desc("x (mm)")
         .y_desc("y (mm)")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .x_labels(x_labels)
+        .y_labels(y_labels)
+        .x_label_formatter(&|v| tick_label(*v, x_decimals))
+        .y_label_formatter(&|v| tick_label(*v, y_decimals))
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .max_light_lines(1)
@@ -63,6 +79,18 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()
         .map_err(err)?;
+
+    // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
+    let context = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| wasm_bindgen::JsCast::dyn_into::<web_sys::CanvasRenderingContext2d>(c).ok())
+        .ok_or("no 2D canvas context")?;
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
 
     // The reachable workspace of the tip (overlay).
     for boundary in &scene.workspace {
@@ -146,6 +174,23 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
             Text::new(j.label.to_string(), (j.at[0] + offset, j.at[1] + 1.5 * offset), joint_font.clone())
         }))
         .map_err(err)?;
+
+    // The orientations of the distal phalanx with which the tip reaches the hovered point.
+    if let Some(fan) = &scene.fan {
+        chart
+            .draw_series(fan.segments.iter().map(|[d, e]| {
+                PathElement::new(vec![(d[0], d[1]), (e[0], e[1])], FAN.mix(0.45).stroke_width(px(3.0)))
+            }))
+            .map_err(err)?;
+        chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled()))).map_err(err)?;
+        let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
+        let right = viewport.to_pixel(fan.at)[0] < viewport.left + 0.7 * viewport.width;
+        let dx = if right { 2.0 * offset } else { -13.0 * offset };
+        chart
+            .draw_series(std::iter::once(Text::new(fan.label.clone(), (fan.at[0] + dx, fan.at[1] + 2.0 * offset), fan_font)))
+            .map_err(err)?;
+    }
     root.present().map_err(err)?;
+    context.restore();
     Ok(viewport)
 }

@@ -1,18 +1,46 @@
-//! The canvas: draws the scene of the state, and turns pointer and keyboard input into actions.
+//! The canvas: draws the scene of the state, and turns pointer, wheel and keyboard input into
+//! actions (drag the target, pan, zoom, pinch), and hovering into the orientation fan.
 
+use std::time::Duration;
+
+use leptos::ev;
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use web_sys::{KeyboardEvent, PointerEvent};
+use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
+use super::zoom::ZoomButtons;
 use crate::render;
-use crate::scene::{Scene, Viewport};
+use crate::scene::{Fan, Scene, Viewport};
 use crate::state::{Action, AppState};
 
 /// How close to the wall line (CSS px) a press snaps the target onto it.
 const WALL_SNAP_PX: f64 = 8.0;
 /// Arrow-key nudge of the target (mm); with Shift ten times as much.
 const NUDGE_MM: f64 = 0.5;
+/// A touch held this long without moving shows the orientation fan.
+const LONG_PRESS: Duration = Duration::from_millis(500);
+/// Moving a press further than this (CSS px) is a drag, not a long press.
+const LONG_PRESS_SLOP_PX: f64 = 6.0;
+/// The hovered point must move this far (CSS px) before the fan is computed again.
+const HOVER_STEP_PX: f64 = 1.0;
+
+/// What the pointers on the canvas are doing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Gesture {
+    /// Nothing pressed (the mouse may hover).
+    Idle,
+    /// Dragging the target; `on_wall` when it started on the wall line (then it slides along it).
+    Drag { on_wall: bool, from: [f64; 2] },
+    /// Shift+drag, the middle button or a lone finger left after a pinch: moving the view.
+    Pan { last: [f64; 2] },
+    /// Two fingers: zoom by the change of their distance, pan by the move of their midpoint.
+    Pinch { distance: f64, middle: [f64; 2] },
+}
+
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
 
 /// The finger on its canvas.
 #[component]
@@ -21,11 +49,26 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let viewport = StoredValue::new(None::<Viewport>);
     let (overlay, set_overlay) = signal(true);
     let (draw_error, set_draw_error) = signal(None::<String>);
-    // Whether the current drag started on the wall line (then it slides along it).
-    let dragging = StoredValue::new(None::<bool>);
+    let gesture = StoredValue::new(Gesture::Idle);
+    // The pointers pressed on the canvas: id and position (CSS px from the canvas's padding edge).
+    let pointers = StoredValue::new(Vec::<(i32, [f64; 2])>::new());
+    // The orientation fan at the hovered (or long-pressed) point.
+    let fan = RwSignal::new(None::<Fan>);
+    let long_press = StoredValue::new(None::<TimeoutHandle>);
+    // Hover: the last position the fan was computed for, the newest one, and whether a frame is booked.
+    let hover_done = StoredValue::new(None::<[f64; 2]>);
+    let hover_next = StoredValue::new(None::<[f64; 2]>);
+    let hover_booked = StoredValue::new(false);
+
+    // Redraw when the window resizes (the renderer sizes the backing store from the CSS box).
+    let (resized, set_resized) = signal(0_u32);
+    let resize = window_event_listener(ev::resize, move |_| set_resized.update(|n| *n = n.wrapping_add(1)));
+    on_cleanup(move || resize.remove());
 
     Effect::new(move |_| {
-        let scene = state.with(|s| Scene::of_state(s, overlay.get()));
+        resized.track();
+        let mut scene = state.with(|s| Scene::of_state(s, overlay.get()));
+        scene.fan = fan.get();
         if let Some(element) = canvas.get() {
             match render::draw(&element, &scene) {
                 Ok(vp) => {
@@ -44,35 +87,181 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         }
     });
 
-    // The point in mm under a pointer event, and whether it is on the wall line.
-    let world_at = move |ev: &PointerEvent| -> Option<([f64; 2], bool)> {
-        let vp = viewport.get_value()?;
+    // Device pixels per CSS pixel of the canvas.
+    let dpr = move || -> Option<f64> {
         let element = canvas.get_untracked()?;
-        let dpr = f64::from(element.width()) / f64::from(element.client_width().max(1));
-        let p = vp.to_world([f64::from(ev.offset_x()) * dpr, f64::from(ev.offset_y()) * dpr]);
-        let wall_y = state.with_untracked(|s| s.wall_y);
-        let wall_px = vp.to_pixel([p[0], wall_y])[1] / dpr;
-        Some((p, (wall_px - f64::from(ev.offset_y())).abs() <= WALL_SNAP_PX))
+        Some(f64::from(element.width()) / f64::from(element.client_width().max(1)))
     };
+    // The point in mm under a position in CSS px.
+    let world_of = move |css: [f64; 2]| -> Option<[f64; 2]> {
+        let (vp, dpr) = (viewport.get_value()?, dpr()?);
+        Some(vp.to_world([css[0] * dpr, css[1] * dpr]))
+    };
+    let css_of = |ev: &PointerEvent| [f64::from(ev.offset_x()), f64::from(ev.offset_y())];
+    // Whether a position in CSS px is on the wall line.
+    let on_wall_line = move |css: [f64; 2], p: [f64; 2]| -> bool {
+        let (Some(vp), Some(dpr)) = (viewport.get_value(), dpr()) else { return false };
+        let wall_y = state.with_untracked(|s| s.wall_y);
+        (vp.to_pixel([p[0], wall_y])[1] / dpr - css[1]).abs() <= WALL_SNAP_PX
+    };
+    let cancel_long_press = move || {
+        if let Some(handle) = long_press.get_value() {
+            handle.clear();
+            long_press.set_value(None);
+        }
+    };
+    let show_fan_at = move |css: [f64; 2]| {
+        let at = world_of(css);
+        let new = at.and_then(|p| state.with_untracked(|s| Fan::at(&s.chain, p)));
+        if fan.with_untracked(|f| *f != new) {
+            fan.set(new);
+        }
+    };
+    // Hover: compute the fan at most once per frame, and only when the pointer moved ≥ 1 px.
+    let hover = move |css: [f64; 2]| {
+        if hover_done.get_value().is_some_and(|done| distance(done, css) < HOVER_STEP_PX) {
+            return;
+        }
+        hover_next.set_value(Some(css));
+        if !hover_booked.get_value() {
+            hover_booked.set_value(true);
+            request_animation_frame(move || {
+                hover_booked.set_value(false);
+                if let Some(css) = hover_next.get_value() {
+                    hover_done.set_value(Some(css));
+                    show_fan_at(css);
+                }
+            });
+        }
+    };
+    let stop_hover = move || {
+        hover_next.set_value(None);
+        hover_done.set_value(None);
+        if fan.with_untracked(Option::is_some) {
+            fan.set(None);
+        }
+    };
+    let pinch_of = move || -> Option<Gesture> {
+        pointers.with_value(|ps| match ps.as_slice() {
+            [(_, a), (_, b), ..] => Some(Gesture::Pinch {
+                distance: distance(*a, *b).max(1.0),
+                middle: [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0],
+            }),
+            _ => None,
+        })
+    };
+
     let on_down = move |ev: PointerEvent| {
-        if let Some((p, on_wall)) = world_at(&ev) {
-            if let Some(element) = canvas.get_untracked() {
-                let _ = element.set_pointer_capture(ev.pointer_id());
-                let _ = element.focus();
-            }
-            dragging.set_value(Some(on_wall));
+        let css = css_of(&ev);
+        pointers.update_value(|ps| {
+            ps.retain(|(id, _)| *id != ev.pointer_id());
+            ps.push((ev.pointer_id(), css));
+        });
+        if let Some(element) = canvas.get_untracked() {
+            let _ = element.set_pointer_capture(ev.pointer_id());
+            let _ = element.focus();
+        }
+        cancel_long_press();
+        stop_hover();
+        if let Some(pinch) = pinch_of() {
+            gesture.set_value(pinch);
+            return;
+        }
+        if ev.button() == 1 || ev.shift_key() {
+            ev.prevent_default();
+            gesture.set_value(Gesture::Pan { last: css });
+            return;
+        }
+        if let Some(p) = world_of(css) {
+            let on_wall = on_wall_line(css, p);
+            gesture.set_value(Gesture::Drag { on_wall, from: css });
             dispatch(state, if on_wall { Action::SnapTargetToWall(p[0]) } else { Action::DragTarget(p) });
+            if ev.pointer_type() != "mouse"
+                && let Ok(handle) = set_timeout_with_handle(
+                    move || {
+                        long_press.set_value(None);
+                        show_fan_at(css);
+                    },
+                    LONG_PRESS,
+                )
+            {
+                long_press.set_value(Some(handle));
+            }
         }
     };
     let on_move = move |ev: PointerEvent| {
-        if let (Some(on_wall), Some((p, _))) = (dragging.get_value(), world_at(&ev)) {
-            dispatch(state, if on_wall { Action::SnapTargetToWall(p[0]) } else { Action::DragTarget(p) });
+        let css = css_of(&ev);
+        pointers.update_value(|ps| {
+            if let Some(entry) = ps.iter_mut().find(|(id, _)| *id == ev.pointer_id()) {
+                entry.1 = css;
+            }
+        });
+        match gesture.get_value() {
+            Gesture::Idle => {
+                if ev.buttons() == 0 && ev.pointer_type() == "mouse" {
+                    hover(css);
+                }
+            }
+            Gesture::Drag { on_wall, from } => {
+                if distance(from, css) > LONG_PRESS_SLOP_PX {
+                    cancel_long_press();
+                }
+                if let Some(p) = world_of(css) {
+                    dispatch(state, if on_wall { Action::SnapTargetToWall(p[0]) } else { Action::DragTarget(p) });
+                }
+            }
+            Gesture::Pan { last } => {
+                if let (Some(a), Some(b)) = (world_of(last), world_of(css)) {
+                    dispatch(state, Action::Pan { by: [a[0] - b[0], a[1] - b[1]] });
+                }
+                gesture.set_value(Gesture::Pan { last: css });
+            }
+            Gesture::Pinch { distance: d0, middle: m0 } => {
+                let Some(Gesture::Pinch { distance: d1, middle: m1 }) = pinch_of() else { return };
+                if let (Some(a), Some(b)) = (world_of(m0), world_of(m1)) {
+                    // First bring the point under the old midpoint under the new one, then zoom about it.
+                    dispatch(state, Action::Pan { by: [a[0] - b[0], a[1] - b[1]] });
+                    dispatch(state, Action::ZoomAt { centre: a, factor: d1 / d0 });
+                }
+                gesture.set_value(Gesture::Pinch { distance: d1, middle: m1 });
+            }
         }
     };
-    let on_up = move |_ev: PointerEvent| {
-        if dragging.get_value().is_some() {
-            dragging.set_value(None);
-            dispatch(state, Action::ReleaseTarget);
+    let on_up = move |ev: PointerEvent| {
+        pointers.update_value(|ps| ps.retain(|(id, _)| *id != ev.pointer_id()));
+        cancel_long_press();
+        let left = pointers.with_value(|ps| ps.first().map(|(_, at)| *at));
+        match gesture.get_value() {
+            Gesture::Drag { .. } => {
+                gesture.set_value(Gesture::Idle);
+                dispatch(state, Action::ReleaseTarget);
+            }
+            // One finger lifted from a pinch: the other pans the view.
+            Gesture::Pinch { .. } => gesture.set_value(left.map_or(Gesture::Idle, |last| Gesture::Pan { last })),
+            Gesture::Pan { .. } => {
+                if left.is_none() {
+                    gesture.set_value(Gesture::Idle);
+                }
+            }
+            Gesture::Idle => {}
+        }
+    };
+    let on_leave = move |ev: PointerEvent| {
+        if ev.pointer_type() == "mouse" && gesture.get_value() == Gesture::Idle {
+            stop_hover();
+        }
+    };
+    let on_wheel = move |ev: WheelEvent| {
+        ev.prevent_default();
+        // Lines and pages count as 16 and 400 px; 100 px of wheel zoom by about e^0.15 ≈ 1.16.
+        let unit = match ev.delta_mode() {
+            1 => 16.0,
+            2 => 400.0,
+            _ => 1.0,
+        };
+        let factor = (-ev.delta_y() * unit * 0.0015).clamp(-1.0, 1.0).exp();
+        if let Some(p) = world_of([f64::from(ev.offset_x()), f64::from(ev.offset_y())]) {
+            dispatch(state, Action::ZoomAt { centre: p, factor });
         }
     };
     let on_key = move |ev: KeyboardEvent| {
@@ -95,13 +284,16 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 node_ref=canvas
                 data-testid="canvas"
                 tabindex="0"
-                aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm)."
+                aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm). Wheel or pinch to zoom; Shift+drag, the middle button or two fingers to pan. Hover (or long-press) a point to see the directions of the distal phalanx that reach it."
                 on:pointerdown=on_down
                 on:pointermove=on_move
                 on:pointerup=on_up
                 on:pointercancel=on_up
+                on:pointerleave=on_leave
+                on:wheel=on_wheel
                 on:keydown=on_key
             ></canvas>
+            <ZoomButtons state/>
             <label class="toggle">
                 <input
                     type="checkbox"

@@ -5,6 +5,7 @@ mod canvas;
 mod controls;
 mod playback;
 mod readouts;
+mod zoom;
 
 use std::time::Duration;
 
