@@ -92,66 +92,96 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
     context.clip();
 
+    // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
+    // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
+    let runs = |pts: &[[f64; 2]]| -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        for w in pts.windows(2) {
+            if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
+                match out.last_mut() {
+                    Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
+                    _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
+                }
+            }
+        }
+        out
+    };
+    let inside = |p: [f64; 2]| view.contains(p);
+
     // The reachable workspace of the tip (overlay).
     for boundary in &scene.workspace {
-        let pts: Vec<(f64, f64)> = boundary.iter().map(|p| (p[0], p[1])).collect();
-        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), REACH.mix(0.12).filled()))).map_err(err)?;
-        let mut closed = pts;
+        let pts: Vec<(f64, f64)> = view.clip_polygon(boundary).iter().map(|p| (p[0], p[1])).collect();
+        if pts.len() >= 3 {
+            chart.draw_series(std::iter::once(Polygon::new(pts, REACH.mix(0.12).filled()))).map_err(err)?;
+        }
+        let mut closed = boundary.clone();
         if let Some(&first) = closed.first() {
             closed.push(first);
         }
-        chart.draw_series(LineSeries::new(closed, REACH.stroke_width(px(1.5)))).map_err(err)?;
+        for run in runs(&closed) {
+            chart.draw_series(LineSeries::new(run, REACH.stroke_width(px(1.5)))).map_err(err)?;
+        }
     }
 
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
-    chart
-        .draw_series(std::iter::once(Rectangle::new(
-            [(view.x_min, view.y_min), (view.x_max, scene.wall_y)],
-            WALL.mix(0.25).filled(),
-        )))
-        .map_err(err)?;
-    chart
-        .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
-        .map_err(err)?;
-    for t in &scene.touch {
+    if scene.wall_y >= view.y_min {
         chart
-            .draw_series(LineSeries::new([(t[0], scene.wall_y), (t[1], scene.wall_y)], TOUCH.stroke_width(px(5.0))))
+            .draw_series(std::iter::once(Rectangle::new(
+                [(view.x_min, view.y_min), (view.x_max, scene.wall_y.min(view.y_max))],
+                WALL.mix(0.25).filled(),
+            )))
             .map_err(err)?;
     }
+    if (view.y_min..=view.y_max).contains(&scene.wall_y) {
+        chart
+            .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
+            .map_err(err)?;
+    }
+    for t in &scene.touch {
+        for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
+            chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(5.0)))).map_err(err)?;
+        }
+    }
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
-    chart
-        .draw_series(std::iter::once(Text::new(
-            format!("wall O: y ≤ {} mm", scene.wall_y),
-            (view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)),
-            wall_font,
-        )))
-        .map_err(err)?;
+    let wall_label = [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)];
+    if inside(wall_label) {
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("wall O: y ≤ {} mm", scene.wall_y),
+                (wall_label[0], wall_label[1]),
+                wall_font,
+            )))
+            .map_err(err)?;
+    }
 
     // Ghost poses of earlier iterations, as in the report's figures 9–14.
     for ghost in &scene.ghosts {
-        let pts: Vec<(f64, f64)> = ghost.iter().map(|p| (p[0], p[1])).collect();
-        chart.draw_series(LineSeries::new(pts, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+        for run in runs(ghost) {
+            chart.draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+        }
     }
 
     // The tip path of the iterations, numbered as in the report's figure 15.
-    let path: Vec<(f64, f64)> = scene.tip_path.iter().map(|p| (p[0], p[1])).collect();
-    chart.draw_series(LineSeries::new(path.iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
-    chart.draw_series(path.iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
+    for run in runs(&scene.tip_path) {
+        chart.draw_series(LineSeries::new(run, PATH.stroke_width(px(2.0)))).map_err(err)?;
+    }
+    chart
+        .draw_series(scene.tip_path.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), PATH.filled())))
+        .map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
     let offset = 0.012 * (view.x_max - view.x_min);
-    let mut last_labelled: Option<(f64, f64)> = None;
-    for (i, &p) in path.iter().enumerate() {
+    let mut last_labelled: Option<[f64; 2]> = None;
+    for (i, &p) in scene.tip_path.iter().enumerate() {
         // Like the report's figure 15, skip labels that would overprint the previous one.
-        let far = last_labelled.is_none_or(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
-        if far {
-            chart
-                .draw_series(std::iter::once(Text::new(i.to_string(), (p.0 + offset, p.1 + offset), number_font.clone())))
-                .map_err(err)?;
+        let far = last_labelled.is_none_or(|q| (p[0] - q[0]).hypot(p[1] - q[1]) > 2.5 * offset);
+        let at = [p[0] + offset, p[1] + offset];
+        if far && inside(at) {
+            chart.draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone()))).map_err(err)?;
             last_labelled = Some(p);
         }
     }
 
-    if let Some(t) = scene.target {
+    if let Some(t) = scene.target.filter(|t| inside(*t)) {
         chart
             .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
             .map_err(err)?;
@@ -160,35 +190,39 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
     for (i, pair) in scene.joints.windows(2).enumerate() {
         let colour = LINK_COLOURS[i % LINK_COLOURS.len()];
-        chart
-            .draw_series(LineSeries::new(
-                [(pair[0].at[0], pair[0].at[1]), (pair[1].at[0], pair[1].at[1])],
-                colour.stroke_width(px(7.0)),
-            ))
-            .map_err(err)?;
+        for run in runs(&[pair[0].at, pair[1].at]) {
+            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(7.0)))).map_err(err)?;
+        }
     }
-    chart.draw_series(scene.joints.iter().map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled()))).map_err(err)?;
+    chart
+        .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled())))
+        .map_err(err)?;
     let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK);
     chart
-        .draw_series(scene.joints.iter().map(|j| {
-            Text::new(j.label.to_string(), (j.at[0] + offset, j.at[1] + 1.5 * offset), joint_font.clone())
-        }))
+        .draw_series(scene.joints.iter().map(|j| (j, [j.at[0] + offset, j.at[1] + 1.5 * offset])).filter(|(_, at)| inside(*at)).map(
+            |(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone()),
+        ))
         .map_err(err)?;
 
     // The orientations of the distal phalanx with which the tip reaches the hovered point.
     if let Some(fan) = &scene.fan {
-        chart
-            .draw_series(fan.segments.iter().map(|[d, e]| {
-                PathElement::new(vec![(d[0], d[1]), (e[0], e[1])], FAN.mix(0.45).stroke_width(px(3.0)))
-            }))
-            .map_err(err)?;
-        chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled()))).map_err(err)?;
-        let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
-        let right = viewport.to_pixel(fan.at)[0] < viewport.left + 0.7 * viewport.width;
-        let dx = if right { 2.0 * offset } else { -13.0 * offset };
-        chart
-            .draw_series(std::iter::once(Text::new(fan.label.clone(), (fan.at[0] + dx, fan.at[1] + 2.0 * offset), fan_font)))
-            .map_err(err)?;
+        for [d, e] in &fan.segments {
+            for run in runs(&[*d, *e]) {
+                chart.draw_series(LineSeries::new(run, FAN.mix(0.45).stroke_width(px(3.0)))).map_err(err)?;
+            }
+        }
+        if inside(fan.at) {
+            chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled()))).map_err(err)?;
+            let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
+            // The label goes on the tip's side of the point, away from the phalanges drawn.
+            let mid = fan.ranges.iter().map(|r| 0.5 * (r[0] + r[1])).sum::<f64>() / fan.ranges.len().max(1) as f64;
+            let (cx, cy) = (mid.cos(), mid.sin());
+            let text_width = 0.95 * offset * fan.label.chars().count() as f64;
+            let x = fan.at[0] + 2.5 * offset * cx - if cx < 0.0 { text_width } else { 0.0 };
+            let y = fan.at[1] + 2.5 * offset * cy + if cy > 0.0 { 2.0 * offset } else { 0.0 };
+            let at = [x.clamp(view.x_min, view.x_max), y.clamp(view.y_min, view.y_max)];
+            chart.draw_series(std::iter::once(Text::new(fan.label.clone(), (at[0], at[1]), fan_font))).map_err(err)?;
+        }
     }
     root.present().map_err(err)?;
     context.restore();

@@ -29,6 +29,72 @@ impl ViewBox {
         ViewBox { x_min: -reach, x_max: reach, y_min: -reach, y_max: reach * 0.95 }
     }
 
+    /// Whether `p` lies in the box (edges included).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        (self.x_min..=self.x_max).contains(&p[0]) && (self.y_min..=self.y_max).contains(&p[1])
+    }
+
+    /// The part of the segment a–b inside the box (Liang–Barsky), or `None` if it misses it.
+    /// The renderer needs this: plotters pins points outside the plot onto its edge, which
+    /// would bend every line that leaves a zoomed-in view.
+    pub fn clip_segment(&self, a: [f64; 2], b: [f64; 2]) -> Option<[[f64; 2]; 2]> {
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+        for (p, q) in [
+            (-d[0], a[0] - self.x_min),
+            (d[0], self.x_max - a[0]),
+            (-d[1], a[1] - self.y_min),
+            (d[1], self.y_max - a[1]),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else {
+                let t = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(t);
+                } else {
+                    t1 = t1.min(t);
+                }
+            }
+        }
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
+            return None;
+        }
+        let at = |t: f64| [(a[0] + t * d[0]).clamp(self.x_min, self.x_max), (a[1] + t * d[1]).clamp(self.y_min, self.y_max)];
+        Some([if t0 == 0.0 { a } else { at(t0) }, if t1 == 1.0 { b } else { at(t1) }])
+    }
+
+    /// The part of a polygon inside the box (Sutherland–Hodgman against its four edges).
+    pub fn clip_polygon(&self, polygon: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let mut out: Vec<[f64; 2]> = polygon.to_vec();
+        let edges: [(usize, f64, bool); 4] = [(0, self.x_min, true), (0, self.x_max, false), (1, self.y_min, true), (1, self.y_max, false)];
+        for (axis, limit, keep_above) in edges {
+            let inside = |p: &[f64; 2]| if keep_above { p[axis] >= limit } else { p[axis] <= limit };
+            let input = std::mem::take(&mut out);
+            for (i, cur) in input.iter().enumerate() {
+                let prev = input[(i + input.len() - 1) % input.len()];
+                let cross = |a: [f64; 2], b: [f64; 2]| {
+                    let t = (limit - a[axis]) / (b[axis] - a[axis]);
+                    let mut p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+                    p[axis] = limit;
+                    p
+                };
+                match (inside(&prev), inside(cur)) {
+                    (true, true) => out.push(*cur),
+                    (true, false) => out.push(cross(prev, *cur)),
+                    (false, true) => {
+                        out.push(cross(prev, *cur));
+                        out.push(*cur);
+                    }
+                    (false, false) => {}
+                }
+            }
+        }
+        out
+    }
+
     /// The box scaled by 1/`factor` about `centre` (which therefore keeps its place on screen),
     /// the factor first limited so that the shorter side stays ≥ `min_side` and the longer
     /// side ≤ `max_side` (mm). A non-finite or non-positive factor leaves the box as it is.
@@ -252,7 +318,8 @@ impl Layout {
 
     /// Width of the y-axis label area (device px).
     pub fn y_label_area(&self) -> f64 {
-        (72.0 * self.dpr).round()
+        // Room for labels like "−18.005" beside the axis title.
+        (84.0 * self.dpr).round()
     }
 
     /// The viewport of `view` on this canvas, its box grown to keep millimetres square.
@@ -447,5 +514,33 @@ mod tests {
             assert_eq!(Fan::at(&chain, [2.0 * chain.total_length(), 0.0]), None);
             assert_eq!(Fan::at(&chain, [f64::NAN, 0.0]), None);
         }
+    }
+
+    #[test]
+    fn clipping_keeps_the_part_inside_the_view_on_the_same_line() {
+        let b = ViewBox { x_min: 0.0, x_max: 10.0, y_min: 0.0, y_max: 5.0 };
+        assert_eq!(b.clip_segment([1.0, 1.0], [2.0, 3.0]), Some([[1.0, 1.0], [2.0, 3.0]]), "inside: untouched");
+        assert_eq!(b.clip_segment([-5.0, 1.0], [-1.0, 3.0]), None, "left of the box");
+        assert_eq!(b.clip_segment([-10.0, 2.5], [20.0, 2.5]), Some([[0.0, 2.5], [10.0, 2.5]]));
+        // A diagonal through the box: the clipped ends lie on the edges and on the original line.
+        let (a, c) = ([-4.0, -2.0], [16.0, 8.0]);
+        let [p, q] = b.clip_segment(a, c).expect("crosses");
+        for r in [p, q] {
+            let cross = (c[0] - a[0]) * (r[1] - a[1]) - (c[1] - a[1]) * (r[0] - a[0]);
+            assert!(cross.abs() < 1e-9 && b.contains(r), "{r:?}");
+        }
+        assert_eq!((p, q), ([0.0, 0.0], [10.0, 5.0]));
+        // A square around the box clips to the box; one inside is kept.
+        let around = b.clip_polygon(&[[-1.0, -1.0], [11.0, -1.0], [11.0, 6.0], [-1.0, 6.0]]);
+        let area = |pts: &[[f64; 2]]| {
+            0.5 * (0..pts.len()).map(|i| {
+                let (u, v) = (pts[i], pts[(i + 1) % pts.len()]);
+                u[0] * v[1] - v[0] * u[1]
+            }).sum::<f64>()
+        };
+        assert!((area(&around) - 50.0).abs() < 1e-9, "{around:?}");
+        let small = [[1.0, 1.0], [2.0, 1.0], [2.0, 2.0]];
+        assert_eq!(b.clip_polygon(&small), small.to_vec());
+        assert!(b.clip_polygon(&[[20.0, 20.0], [21.0, 20.0], [21.0, 21.0]]).is_empty());
     }
 }

@@ -1,0 +1,176 @@
+// The view of the canvas: wheel zoom about the cursor, zoom buttons down to the report's
+// 0.01 mm scale with readable labels, fit, pan, the orientation fan on hover, and resizing.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, openPage, screenshot, pagePoint } from './harness.js';
+
+let server;
+let browser;
+before(async () => { server = await serveDist(); browser = await launch(); });
+after(async () => { await browser?.close(); await server?.close(); });
+
+const viewportOf = async (page) => {
+  const [x0, x1, y0, y1, left, top, width, height] = (await page.getAttribute('[data-testid="canvas"]', 'data-viewport')).split(',').map(Number);
+  return { x0, x1, y0, y1, left, top, width, height };
+};
+const waitForViewportChange = (page, old) => page.waitForFunction(
+  (old) => document.querySelector('[data-testid="canvas"]').dataset.viewport !== old, old, { timeout: 5000 });
+
+// Pixels of the fan's colour (Okabe–Ito-free purple 117, 63, 176: the fan's point and label).
+const fanPixels = (page) => page.$eval('[data-testid="canvas"]', (canvas) => {
+  const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  let n = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (Math.abs(data[i] - 117) < 12 && Math.abs(data[i + 1] - 63) < 12 && Math.abs(data[i + 2] - 176) < 12) n += 1;
+  }
+  return n;
+});
+
+test('the wheel zooms about the cursor: the point under it stays within a pixel', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  const before = await viewportOf(page);
+  const at = await pagePoint(page, [15, -18]);
+  await page.mouse.move(at.x, at.y);
+  const old = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+  await page.mouse.wheel(0, -400);
+  await waitForViewportChange(page, old);
+  const after = await viewportOf(page);
+  assert.ok(after.x1 - after.x0 < (before.x1 - before.x0) / 1.5, `zoomed in: ${before.x1 - before.x0} → ${after.x1 - after.x0} mm`);
+  const still = await pagePoint(page, [15, -18]);
+  assert.ok(Math.hypot(still.x - at.x, still.y - at.y) < 1, `(15, −18) moved from ${JSON.stringify(at)} to ${JSON.stringify(still)}`);
+  // Wheel back out by the same amount: the view returns.
+  const zoomed = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+  await page.mouse.wheel(0, 400);
+  await waitForViewportChange(page, zoomed);
+  const back = await viewportOf(page);
+  assert.ok(Math.abs(back.x0 - before.x0) < 1e-6 && Math.abs(back.y1 - before.y1) < 1e-6, JSON.stringify(back));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('zoom in to under 0.1 mm on the wall sequence: the labels carry enough decimals; fit restores the view', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  const initial = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+  const vp0 = await viewportOf(page);
+  const box = await page.$eval('[data-testid="canvas"]', (c) => {
+    const r = c.getBoundingClientRect();
+    return { x: r.left + c.clientLeft, y: r.top + c.clientTop, dpr: c.width / c.clientWidth };
+  });
+  const middle = { x: box.x + (vp0.left + vp0.width / 2) / box.dpr, y: box.y + (vp0.top + vp0.height / 2) / box.dpr };
+  const target = await page.textContent('[data-testid="target"]');
+  // Shift+drag (pan) the wall sequence's area, around (15, −18), to the middle of the plot.
+  const panTo = async (p) => {
+    const from = await pagePoint(page, p);
+    await page.keyboard.down('Shift');
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(middle.x, middle.y, { steps: 5 });
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+  };
+  const zoomInUntil = async (mm) => {
+    let clicks = 0;
+    for (; clicks < 20; clicks += 1) {
+      const v = await viewportOf(page);
+      if (v.x1 - v.x0 < mm) break;
+      const old = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+      await page.click('[data-testid="zoom-in"]');
+      await waitForViewportChange(page, old);
+    }
+    return clicks;
+  };
+  await panTo([15, -18]);
+  assert.equal(await page.textContent('[data-testid="target"]'), target, 'panning does not move the target');
+  const panned = await viewportOf(page);
+  const cx = (panned.x0 + panned.x1) / 2;
+  const cy = (panned.y0 + panned.y1) / 2;
+  assert.ok(Math.abs(cx - 15) < 0.5 && Math.abs(cy + 18) < 0.5, `centre (${cx}, ${cy})`);
+  // Zoom with the "+" button to a 2 mm view, centre (15, −18) again to the pixel, then under 0.1 mm.
+  const clicks = (await zoomInUntil(2)) + (await panTo([15, -18]), await zoomInUntil(0.1));
+  const centred = await viewportOf(page);
+  assert.ok(Math.abs((centred.y0 + centred.y1) / 2 + 18) < 0.01, JSON.stringify(centred));
+  const deep = await viewportOf(page);
+  const width = deep.x1 - deep.x0;
+  assert.ok(width < 0.1 && width > 0.019, `view ${width} mm wide after ${clicks} clicks`);
+  // The wall line y = −18 crosses the middle of the plot, still drawn (grey or the touch green).
+  const mid = await pagePoint(page, [(deep.x0 + deep.x1) / 2, -18]);
+  const pixel = await page.$eval('[data-testid="canvas"]', (c, [x, y]) => Array.from(c.getContext('2d').getImageData(x, y, 1, 1).data), [
+    Math.round((mid.x - box.x) * box.dpr), Math.round((mid.y - box.y) * box.dpr)]);
+  assert.ok(pixel[0] < 200 && pixel[1] < 200, `wall line pixel ${pixel}`);
+  await screenshot(page, 'view-deep-zoom');
+  // The button refuses to zoom past 0.02 mm.
+  for (let i = 0; i < 6; i += 1) await page.click('[data-testid="zoom-in"]');
+  const floor = await viewportOf(page);
+  assert.ok(Math.min(floor.x1 - floor.x0, floor.y1 - floor.y0) >= 0.02 - 1e-9, JSON.stringify(floor));
+  await page.click('[data-testid="zoom-fit"]');
+  await page.waitForFunction((v) => document.querySelector('[data-testid="canvas"]').dataset.viewport === v, initial, { timeout: 5000 });
+  // "+" twice then "−" once: half the default width, about the same centre.
+  await page.click('[data-testid="zoom-in"]');
+  await page.click('[data-testid="zoom-in"]');
+  await page.click('[data-testid="zoom-out"]');
+  const out = await viewportOf(page);
+  assert.ok(Math.abs((vp0.x1 - vp0.x0) / (out.x1 - out.x0) - 2) < 1e-9, JSON.stringify(out));
+  assert.ok(Math.abs((out.x0 + out.x1) - (vp0.x0 + vp0.x1)) < 1e-9, JSON.stringify(out));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the zoom buttons are 44 px touch targets with accessible names', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 3 });
+  for (const [id, name] of [['zoom-in', 'zoom in'], ['zoom-out', 'zoom out'], ['zoom-fit', "fit the finger's reach"]]) {
+    const r = await page.$eval(`[data-testid="${id}"]`, (el) => { const b = el.getBoundingClientRect(); return [b.width, b.height, el.getAttribute('aria-label')]; });
+    assert.ok(r[0] >= 44 && r[1] >= 44, `${id}: ${r}`);
+    assert.equal(r[2], name);
+  }
+  await screenshot(page, 'view-phone');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('hovering a reachable point draws the orientation fan; outside the workspace nothing', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  // The free model: the fan is a range of directions.
+  await page.selectOption('[data-testid="model-select"]', 'free');
+  assert.equal(await fanPixels(page), 0, 'no fan before hovering');
+  const inside = await pagePoint(page, [40, -30]);
+  await page.mouse.move(inside.x, inside.y);
+  await page.waitForFunction(() => {
+    const c = document.querySelector('[data-testid="canvas"]');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) return true;
+    return false;
+  }, null, { timeout: 5000 });
+  assert.ok(await fanPixels(page) > 60, 'the fan point and its φ label');
+  await screenshot(page, 'view-fan');
+  // (−70, 70) is 99 mm from M, beyond the index finger's 86 mm reach.
+  const outside = await pagePoint(page, [-70, 70]);
+  await page.mouse.move(outside.x, outside.y, { steps: 3 });
+  await page.waitForFunction(() => {
+    const c = document.querySelector('[data-testid="canvas"]');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) return false;
+    return true;
+  }, null, { timeout: 5000 });
+  assert.equal(await fanPixels(page), 0);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('resizing the window redraws the canvas at CSS size × devicePixelRatio', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 800, deviceScaleFactor: 2 });
+  const size = () => page.$eval('[data-testid="canvas"]', (c) => [c.width, c.height, c.clientWidth, c.clientHeight, devicePixelRatio]);
+  const [w0, h0, cw0, ch0, dpr] = await size();
+  assert.equal(dpr, 2);
+  assert.deepEqual([w0, h0], [Math.round(cw0 * 2), Math.round(ch0 * 2)]);
+  const old = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+  await page.setViewportSize({ width: 800, height: 900 });
+  await waitForViewportChange(page, old);
+  const [w1, h1, cw1, ch1] = await size();
+  assert.ok(cw1 < cw0, `the canvas got narrower: ${cw0} → ${cw1}`);
+  assert.deepEqual([w1, h1], [Math.round(cw1 * 2), Math.round(ch1 * 2)]);
+  const vp = await viewportOf(page);
+  assert.ok(vp.left + vp.width <= w1 && vp.top + vp.height <= h1, JSON.stringify(vp));
+  await screenshot(page, 'view-resized');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
