@@ -174,3 +174,39 @@ test('resizing the window redraws the canvas at CSS size × devicePixelRatio', a
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('touch: a two-finger pinch zooms about its midpoint; a 500 ms press shows the fan', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', {
+    type, touchPoints: points.map((p, id) => ({ x: p.x, y: p.y, id })),
+  });
+  const before = await viewportOf(page);
+  const c = await pagePoint(page, [20, -10]);
+  // Spread two fingers from 40 px apart to 160 px apart about (20, −10) mm: zoom × 4 there.
+  const step = async (half) => touch('touchMove', [{ x: c.x - half, y: c.y }, { x: c.x + half, y: c.y }]);
+  await touch('touchStart', [{ x: c.x - 20, y: c.y }, { x: c.x + 20, y: c.y }]);
+  for (const half of [30, 45, 60, 80]) await step(half);
+  await touch('touchEnd', []);
+  await page.waitForFunction((w) => {
+    const [x0, x1] = document.querySelector('[data-testid="canvas"]').dataset.viewport.split(',').map(Number);
+    return x1 - x0 < w / 3;
+  }, before.x1 - before.x0, { timeout: 5000 });
+  const after = await viewportOf(page);
+  const ratio = (before.x1 - before.x0) / (after.x1 - after.x0);
+  assert.ok(Math.abs(ratio - 4) < 0.4, `pinch zoomed ×${ratio}`);
+  const still = await pagePoint(page, [20, -10]);
+  assert.ok(Math.hypot(still.x - c.x, still.y - c.y) < 3, `(20, −10) moved from ${JSON.stringify(c)} to ${JSON.stringify(still)}`);
+  // A long press on a reachable point (free model) shows the fan there.
+  await page.click('[data-testid="zoom-fit"]');
+  await page.selectOption('[data-testid="model-select"]', 'free');
+  const p = await pagePoint(page, [40, -30]);
+  await touch('touchStart', [p]);
+  await page.waitForTimeout(250);
+  assert.equal(await fanPixels(page), 0, 'not yet at 250 ms');
+  await page.waitForTimeout(500);
+  assert.ok(await fanPixels(page) > 60, 'the fan after 500 ms');
+  await touch('touchEnd', []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
