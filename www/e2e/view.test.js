@@ -210,3 +210,38 @@ test('touch: a two-finger pinch zooms about its midpoint; a 500 ms press shows t
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('deep zoom on the wall shows the solve\'s last micrometres: the target and the tip 5 µm apart', async () => {
+  const { page, problems, context } = await openPage(browser, server.url);
+  // Run (1) ends 0.0054 mm from the target (12, −18): wheel-zoom there until the view is ~0.03 mm wide.
+  for (let i = 0; i < 40; i += 1) {
+    const v = await viewportOf(page);
+    if (v.x1 - v.x0 < 0.035) break;
+    const at = await pagePoint(page, [12, -18]);
+    await page.mouse.move(at.x, at.y);
+    const old = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+    await page.mouse.wheel(0, -500);
+    await waitForViewportChange(page, old);
+  }
+  const v = await viewportOf(page);
+  assert.ok(v.x1 - v.x0 < 0.035 && v.x0 < 12 && 12 < v.x1 && v.y0 < -18 && -18 < v.y1, JSON.stringify(v));
+  // The target cross (204, 121, 167) and the tip's final dot (black joint E) are both drawn, apart.
+  const found = await page.$eval('[data-testid="canvas"]', (c, v) => {
+    // Inside the plot only (the axis labels outside it are black too).
+    const d = c.getContext('2d').getImageData(Math.ceil(v.left) + 2, Math.ceil(v.top) + 2, Math.floor(v.width) - 4, Math.floor(v.height) - 4).data;
+    let target = 0;
+    let black = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - 204) < 10 && Math.abs(d[i + 1] - 121) < 10 && Math.abs(d[i + 2] - 167) < 10) target += 1;
+      if (d[i] < 30 && d[i + 1] < 30 && d[i + 2] < 30) black += 1;
+    }
+    return { target, black };
+  }, v);
+  assert.ok(found.target > 20, `target cross pixels ${found.target}`);
+  assert.ok(found.black > 50, `joint E pixels ${found.black}`);
+  // 5 µm is about 80 px here: the tip and the target are drawn well apart.
+  assert.ok((v.width / (v.x1 - v.x0)) * 0.0054 > 40, `${(v.width / (v.x1 - v.x0)) * 0.0054} px`);
+  await screenshot(page, 'view-last-microns');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
