@@ -10,6 +10,7 @@ use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
 use super::zoom::ZoomButtons;
+use crate::kinematics::Chain;
 use crate::render;
 use crate::scene::{Fan, Scene, Viewport};
 use crate::state::{Action, AppState};
@@ -53,7 +54,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     // The pointers pressed on the canvas: id and position (CSS px from the canvas's padding edge).
     let pointers = StoredValue::new(Vec::<(i32, [f64; 2])>::new());
     // The orientation fan at the hovered (or long-pressed) point.
-    let fan = RwSignal::new(None::<Fan>);
+    let fan = RwSignal::new(None::<(Chain, Fan)>);
     let long_press = StoredValue::new(None::<TimeoutHandle>);
     // Hover: the last position the fan was computed for, the newest one, and whether a frame is booked.
     let hover_done = StoredValue::new(None::<[f64; 2]>);
@@ -68,7 +69,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     Effect::new(move |_| {
         resized.track();
         let mut scene = state.with(|s| Scene::of_state(s, overlay.get()));
-        scene.fan = fan.get();
+        // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
+        scene.fan = fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
             match render::draw(&element, &scene) {
                 Ok(vp) => {
@@ -112,7 +114,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     };
     let show_fan_at = move |css: [f64; 2]| {
         let at = world_of(css);
-        let new = at.and_then(|p| state.with_untracked(|s| Fan::at(&s.chain, p)));
+        let new = at.and_then(|p| state.with_untracked(|s| Fan::at(&s.chain, p).map(|f| (s.chain.clone(), f))));
         if fan.with_untracked(|f| *f != new) {
             fan.set(new);
         }

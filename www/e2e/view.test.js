@@ -127,6 +127,15 @@ test('the zoom buttons are 44 px touch targets with accessible names', async () 
   await context.close();
 });
 
+// Whether the canvas shows fan pixels (`want`: wait until it does, or until it does not).
+const hasFan = (want) => {
+  const c = document.querySelector('[data-testid="canvas"]');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) n += 1;
+  return want ? n > 20 : n === 0;
+};
+
 test('hovering a reachable point draws the orientation fan; outside the workspace nothing', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
   // The free model: the fan is a range of directions.
@@ -142,6 +151,13 @@ test('hovering a reachable point draws the orientation fan; outside the workspac
   }, null, { timeout: 5000 });
   assert.ok(await fanPixels(page) > 60, 'the fan point and its φ label');
   await screenshot(page, 'view-fan');
+  // The fan belongs to the chain: switching to the coupled model drops it; hovering again draws
+  // the coupled model's few single directions.
+  await page.selectOption('[data-testid="model-select"]', 'coupled');
+  await page.waitForFunction(hasFan, false, { timeout: 5000 });
+  await page.mouse.move(inside.x + 3, inside.y + 2);
+  await page.waitForFunction(hasFan, true, { timeout: 5000 });
+  await screenshot(page, 'view-fan-coupled');
   // (−70, 70) is 99 mm from M, beyond the index finger's 86 mm reach.
   const outside = await pagePoint(page, [-70, 70]);
   await page.mouse.move(outside.x, outside.y, { steps: 3 });
