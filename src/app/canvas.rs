@@ -269,6 +269,18 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let on_key = move |ev: KeyboardEvent| {
         let step = if ev.shift_key() { 10.0 * NUDGE_MM } else { NUDGE_MM };
         let [x, y] = state.with_untracked(|s| s.target);
+        let v = state.with_untracked(|s| s.view);
+        let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+        let view_action = match ev.key().as_str() {
+            "+" | "=" => Some(Action::ZoomAt { centre, factor: 2.0 }),
+            "-" => Some(Action::ZoomAt { centre, factor: 0.5 }),
+            "0" => Some(Action::FitView),
+            _ => None,
+        };
+        if let Some(action) = view_action {
+            ev.prevent_default();
+            return dispatch(state, action);
+        }
         let target = match ev.key().as_str() {
             "ArrowLeft" => [x - step, y],
             "ArrowRight" => [x + step, y],
@@ -286,7 +298,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 node_ref=canvas
                 data-testid="canvas"
                 tabindex="0"
-                aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm). Wheel or pinch to zoom; Shift+drag, the middle button or two fingers to pan. Hover (or long-press) a point to see the directions of the distal phalanx that reach it."
+                aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm). Wheel, pinch or the + and − keys to zoom, 0 to fit; Shift+drag, the middle button or two fingers to pan. Hover (or long-press) a point to see the directions of the distal phalanx that reach it."
                 on:pointerdown=on_down
                 on:pointermove=on_move
                 on:pointerup=on_up

@@ -123,6 +123,17 @@ test('the zoom buttons are 44 px touch targets with accessible names', async () 
     assert.equal(r[2], name);
   }
   await screenshot(page, 'view-phone');
+  // The keyboard does the same on the focused canvas: + zooms in ×2, − out, 0 fits.
+  const initial = await page.getAttribute('[data-testid="canvas"]', 'data-viewport');
+  const v0 = await viewportOf(page);
+  await page.focus('[data-testid="canvas"]');
+  await page.keyboard.press('+');
+  const v1 = await viewportOf(page);
+  assert.ok(Math.abs((v0.x1 - v0.x0) / (v1.x1 - v1.x0) - 2) < 1e-9, JSON.stringify(v1));
+  await page.keyboard.press('-');
+  await page.keyboard.press('+');
+  await page.keyboard.press('0');
+  assert.equal(await page.getAttribute('[data-testid="canvas"]', 'data-viewport'), initial);
   assert.deepEqual(problems, []);
   await context.close();
 });
