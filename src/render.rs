@@ -2,11 +2,15 @@
 //!
 //! It returns the [`Viewport`] it drew with, so that pointer events map back to millimetres.
 
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-use crate::scene::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport};
+use crate::scene::{
+    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, label_decimals, tick_label,
+};
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
@@ -18,11 +22,13 @@ const REACH: RGBColor = RGBColor(86, 180, 233);
 /// How many of the latest iterates get a dot and a number on the canvas.
 const MARKED_ITERATES: usize = 200;
 /// The manipulability ellipse at the tip.
-pub const ELLIPSE: RGBColor = RGBColor(128, 60, 160);
+pub const ELLIPSE: RGBColor = RGBColor(150, 110, 20);
 /// The error-vs-iteration line (e2e tests look for this colour).
 pub const ERROR_LINE: RGBColor = RGBColor(0, 114, 178);
 /// The marker of the iteration shown on the error plot (e2e tests look for this colour).
 pub const ERROR_MARKER: RGBColor = RGBColor(213, 94, 0);
+/// The orientation fan at a hovered point (a purple no other element uses).
+pub const FAN: RGBColor = RGBColor(117, 63, 176);
 
 /// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
 /// high-DPI screens) and returns the layout to draw with.
@@ -58,12 +64,24 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         .y_label_area_size(layout.y_label_area() as u32)
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
         .map_err(err)?;
+    // As many labels as fit (about one per 90 CSS px across, 45 px up), with as many decimals as
+    // the spacing plotters chooses for that many needs: 12.000, 12.005 … at a 0.05 mm wide view.
+    let x_labels = ((viewport.width / dpr / 90.0) as usize).clamp(3, 12);
+    let y_labels = ((viewport.height / dpr / 45.0) as usize).clamp(3, 12);
+    let step = |a: f64, b: f64, n: usize| {
+        let ticks = RangedCoordf64::from(a..b).key_points(n);
+        ticks.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min)
+    };
+    let x_decimals = label_decimals(step(view.x_min, view.x_max, x_labels));
+    let y_decimals = label_decimals(step(view.y_min, view.y_max, y_labels));
     chart
         .configure_mesh()
         .x_desc("x (mm)")
         .y_desc("y (mm)")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .x_labels(x_labels)
+        .y_labels(y_labels)
+        .x_label_formatter(&|v| tick_label(*v, x_decimals))
+        .y_label_formatter(&|v| tick_label(*v, y_decimals))
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .max_light_lines(1)
@@ -72,65 +90,108 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
         .draw()
         .map_err(err)?;
 
+    // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
+    let context = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| wasm_bindgen::JsCast::dyn_into::<web_sys::CanvasRenderingContext2d>(c).ok())
+        .ok_or("no 2D canvas context")?;
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
+
+    // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
+    // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
+    let runs = |pts: &[[f64; 2]]| -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        for w in pts.windows(2) {
+            if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
+                match out.last_mut() {
+                    Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
+                    _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
+                }
+            }
+        }
+        out
+    };
+    let inside = |p: [f64; 2]| view.contains(p);
+
     // The reachable workspace of the tip (overlay).
     for boundary in &scene.workspace {
-        let pts: Vec<(f64, f64)> = boundary.iter().map(|p| (p[0], p[1])).collect();
-        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), REACH.mix(0.12).filled()))).map_err(err)?;
-        let mut closed = pts;
+        let pts: Vec<(f64, f64)> = view.clip_polygon(boundary).iter().map(|p| (p[0], p[1])).collect();
+        if pts.len() >= 3 {
+            chart.draw_series(std::iter::once(Polygon::new(pts, REACH.mix(0.12).filled()))).map_err(err)?;
+        }
+        let mut closed = boundary.clone();
         if let Some(&first) = closed.first() {
             closed.push(first);
         }
-        chart.draw_series(LineSeries::new(closed, REACH.stroke_width(px(1.5)))).map_err(err)?;
+        for run in runs(&closed) {
+            chart.draw_series(LineSeries::new(run, REACH.stroke_width(px(1.5)))).map_err(err)?;
+        }
     }
 
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
-    chart
-        .draw_series(std::iter::once(Rectangle::new(
-            [(view.x_min, view.y_min), (view.x_max, scene.wall_y)],
-            WALL.mix(0.25).filled(),
-        )))
-        .map_err(err)?;
-    chart
-        .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
-        .map_err(err)?;
-    for t in &scene.touch {
+    if scene.wall_y >= view.y_min {
         chart
-            .draw_series(LineSeries::new([(t[0], scene.wall_y), (t[1], scene.wall_y)], TOUCH.stroke_width(px(5.0))))
+            .draw_series(std::iter::once(Rectangle::new(
+                [(view.x_min, view.y_min), (view.x_max, scene.wall_y.min(view.y_max))],
+                WALL.mix(0.25).filled(),
+            )))
             .map_err(err)?;
     }
+    if (view.y_min..=view.y_max).contains(&scene.wall_y) {
+        chart
+            .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
+            .map_err(err)?;
+    }
+    for t in &scene.touch {
+        for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
+            chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(5.0)))).map_err(err)?;
+        }
+    }
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
-    chart
-        .draw_series(std::iter::once(Text::new(
-            format!("wall O: y ≤ {} mm", scene.wall_y),
-            (view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)),
-            wall_font,
-        )))
-        .map_err(err)?;
+    let wall_label = [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)];
+    if inside(wall_label) {
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("wall O: y ≤ {} mm", scene.wall_y),
+                (wall_label[0], wall_label[1]),
+                wall_font,
+            )))
+            .map_err(err)?;
+    }
 
     // Ghost poses of earlier iterations, as in the report's figures 9–14.
     for ghost in &scene.ghosts {
-        let pts: Vec<(f64, f64)> = ghost.iter().map(|p| (p[0], p[1])).collect();
-        chart.draw_series(LineSeries::new(pts, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+        for run in runs(ghost) {
+            chart.draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+        }
     }
 
     // The tip path of the iterations, numbered as in the report's figure 15.
-    let path: Vec<(f64, f64)> = scene.tip_path.iter().map(|p| (p[0], p[1])).collect();
     // Long runs (10 000 passes) would cost a segment, a dot and a label each (stroking thousands
     // of overlapping segments takes Chromium ~0.2 s): draw and mark only the latest ones.
-    let marked = path.len().saturating_sub(MARKED_ITERATES);
-    chart.draw_series(LineSeries::new(path[marked..].iter().copied(), PATH.stroke_width(px(2.0)))).map_err(err)?;
-    chart.draw_series(path[marked..].iter().map(|&p| Circle::new(p, px(3.5), PATH.filled()))).map_err(err)?;
+    let marked = scene.tip_path.len().saturating_sub(MARKED_ITERATES);
+    let recent = &scene.tip_path[marked..];
+    for run in runs(recent) {
+        chart.draw_series(LineSeries::new(run, PATH.stroke_width(px(2.0)))).map_err(err)?;
+    }
+    chart
+        .draw_series(recent.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), PATH.filled())))
+        .map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
     let offset = 0.012 * (view.x_max - view.x_min);
-    let mut labelled: Vec<(f64, f64)> = Vec::new();
-    for (i, &p) in path.iter().enumerate().skip(marked) {
+    let mut labelled: Vec<[f64; 2]> = Vec::new();
+    for (i, &p) in scene.tip_path.iter().enumerate().skip(marked) {
         // Like the report's figure 15, skip labels that would overprint an earlier one (a run
         // that cycles revisits the same points).
-        let far = labelled.iter().all(|q| ((p.0 - q.0).powi(2) + (p.1 - q.1).powi(2)).sqrt() > 2.5 * offset);
-        if far {
-            chart
-                .draw_series(std::iter::once(Text::new(i.to_string(), (p.0 + offset, p.1 + offset), number_font.clone())))
-                .map_err(err)?;
+        let far = labelled.iter().all(|q| (p[0] - q[0]).hypot(p[1] - q[1]) > 2.5 * offset);
+        let at = [p[0] + offset, p[1] + offset];
+        if far && inside(at) {
+            chart.draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone()))).map_err(err)?;
             labelled.push(p);
         }
     }
@@ -138,22 +199,30 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
     // Its label only where there is room (the Jacobian panel explains it on small screens too).
     if let Some(e) = &scene.ellipse {
-        let outline: Vec<(f64, f64)> = e.outline(72).iter().map(|p| (p[0], p[1])).collect();
-        chart.draw_series(std::iter::once(Polygon::new(outline.clone(), ELLIPSE.mix(0.10).filled()))).map_err(err)?;
-        chart.draw_series(LineSeries::new(outline, ELLIPSE.stroke_width(px(2.0)))).map_err(err)?;
+        let outline = e.outline(72);
+        let fill: Vec<(f64, f64)> = view.clip_polygon(&outline).iter().map(|p| (p[0], p[1])).collect();
+        if fill.len() >= 3 {
+            chart.draw_series(std::iter::once(Polygon::new(fill, ELLIPSE.mix(0.10).filled()))).map_err(err)?;
+        }
+        let mut closed = outline.clone();
+        if let Some(&first) = closed.first() {
+            closed.push(first);
+        }
+        for run in runs(&closed) {
+            chart.draw_series(LineSeries::new(run, ELLIPSE.stroke_width(px(2.0)))).map_err(err)?;
+        }
         let [a, _] = e.semi_axes;
         let roomy = viewport.width / dpr > 480.0;
+        let at = [e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset];
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
-            .draw_series(roomy.then(|| Text::new(
-                "manipulability ellipse".to_string(),
-                (e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset),
-                tip_font,
-            )))
+            .draw_series(
+                (roomy && inside(at)).then(|| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
+            )
             .map_err(err)?;
     }
 
-    if let Some(t) = scene.target {
+    if let Some(t) = scene.target.filter(|t| inside(*t)) {
         chart
             .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
             .map_err(err)?;
@@ -177,21 +246,42 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, Strin
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
     for (i, pair) in scene.joints.windows(2).enumerate() {
         let colour = LINK_COLOURS[i % LINK_COLOURS.len()];
-        chart
-            .draw_series(LineSeries::new(
-                [(pair[0].at[0], pair[0].at[1]), (pair[1].at[0], pair[1].at[1])],
-                colour.stroke_width(px(7.0)),
-            ))
-            .map_err(err)?;
+        for run in runs(&[pair[0].at, pair[1].at]) {
+            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(7.0)))).map_err(err)?;
+        }
     }
-    chart.draw_series(scene.joints.iter().map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled()))).map_err(err)?;
+    chart
+        .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled())))
+        .map_err(err)?;
     let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK);
     chart
-        .draw_series(scene.joints.iter().map(|j| {
-            Text::new(j.label.to_string(), (j.at[0] + offset, j.at[1] + 1.5 * offset), joint_font.clone())
-        }))
+        .draw_series(scene.joints.iter().map(|j| (j, [j.at[0] + offset, j.at[1] + 1.5 * offset])).filter(|(_, at)| inside(*at)).map(
+            |(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone()),
+        ))
         .map_err(err)?;
+
+    // The orientations of the distal phalanx with which the tip reaches the hovered point.
+    if let Some(fan) = &scene.fan {
+        for [d, e] in &fan.segments {
+            for run in runs(&[*d, *e]) {
+                chart.draw_series(LineSeries::new(run, FAN.mix(0.45).stroke_width(px(3.0)))).map_err(err)?;
+            }
+        }
+        if inside(fan.at) {
+            chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled()))).map_err(err)?;
+            let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
+            // The label goes on the tip's side of the point, away from the phalanges drawn.
+            let mid = fan.ranges.iter().map(|r| 0.5 * (r[0] + r[1])).sum::<f64>() / fan.ranges.len().max(1) as f64;
+            let (cx, cy) = (mid.cos(), mid.sin());
+            let text_width = 0.95 * offset * fan.label.chars().count() as f64;
+            let x = fan.at[0] + 2.5 * offset * cx - if cx < 0.0 { text_width } else { 0.0 };
+            let y = fan.at[1] + 2.5 * offset * cy + if cy > 0.0 { 2.0 * offset } else { 0.0 };
+            let at = [x.clamp(view.x_min, view.x_max), y.clamp(view.y_min, view.y_max)];
+            chart.draw_series(std::iter::once(Text::new(fan.label.clone(), (at[0], at[1]), fan_font))).map_err(err)?;
+        }
+    }
     root.present().map_err(err)?;
+    context.restore();
     Ok(viewport)
 }
 

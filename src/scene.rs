@@ -3,8 +3,9 @@
 //! Pure: the page builds a [`Scene`] from the kinematics and hands it to the renderer, so what
 //! is drawn is tested natively; only `render` knows plotters.
 
-use nalgebra::Vector2;
+use nalgebra::{Point2, Vector2};
 
+use crate::analysis::orientation::reachable_orientations;
 use crate::kinematics::{Chain, JointAngles, Solution, Variables, joint_names};
 use crate::state::AppState;
 
@@ -22,6 +23,100 @@ pub struct ViewBox {
 }
 
 impl ViewBox {
+    /// The finger's whole reach around M, and the wall below it (the default view).
+    pub fn fit_reach(chain: &Chain) -> ViewBox {
+        // The finger bends towards +x (flexion is negative): more room on that side.
+        let reach = chain.total_length() * 1.08;
+        ViewBox { x_min: -0.55 * reach, x_max: 1.1 * reach, y_min: -reach, y_max: 0.95 * reach }
+    }
+
+    /// Whether `p` lies in the box (edges included).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        (self.x_min..=self.x_max).contains(&p[0]) && (self.y_min..=self.y_max).contains(&p[1])
+    }
+
+    /// The part of the segment a–b inside the box (Liang–Barsky), or `None` if it misses it.
+    /// The renderer needs this: plotters pins points outside the plot onto its edge, which
+    /// would bend every line that leaves a zoomed-in view.
+    pub fn clip_segment(&self, a: [f64; 2], b: [f64; 2]) -> Option<[[f64; 2]; 2]> {
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+        for (p, q) in [
+            (-d[0], a[0] - self.x_min),
+            (d[0], self.x_max - a[0]),
+            (-d[1], a[1] - self.y_min),
+            (d[1], self.y_max - a[1]),
+        ] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else {
+                let t = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(t);
+                } else {
+                    t1 = t1.min(t);
+                }
+            }
+        }
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
+            return None;
+        }
+        let at = |t: f64| [(a[0] + t * d[0]).clamp(self.x_min, self.x_max), (a[1] + t * d[1]).clamp(self.y_min, self.y_max)];
+        Some([if t0 == 0.0 { a } else { at(t0) }, if t1 == 1.0 { b } else { at(t1) }])
+    }
+
+    /// The part of a polygon inside the box (Sutherland–Hodgman against its four edges).
+    pub fn clip_polygon(&self, polygon: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let mut out: Vec<[f64; 2]> = polygon.to_vec();
+        let edges: [(usize, f64, bool); 4] = [(0, self.x_min, true), (0, self.x_max, false), (1, self.y_min, true), (1, self.y_max, false)];
+        for (axis, limit, keep_above) in edges {
+            let inside = |p: &[f64; 2]| if keep_above { p[axis] >= limit } else { p[axis] <= limit };
+            let input = std::mem::take(&mut out);
+            for (i, cur) in input.iter().enumerate() {
+                let prev = input[(i + input.len() - 1) % input.len()];
+                let cross = |a: [f64; 2], b: [f64; 2]| {
+                    let t = (limit - a[axis]) / (b[axis] - a[axis]);
+                    let mut p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+                    p[axis] = limit;
+                    p
+                };
+                match (inside(&prev), inside(cur)) {
+                    (true, true) => out.push(*cur),
+                    (true, false) => out.push(cross(prev, *cur)),
+                    (false, true) => {
+                        out.push(cross(prev, *cur));
+                        out.push(*cur);
+                    }
+                    (false, false) => {}
+                }
+            }
+        }
+        out
+    }
+
+    /// The box scaled by 1/`factor` about `centre` (which therefore keeps its place on screen),
+    /// the factor first limited so that the shorter side stays ≥ `min_side` and the longer
+    /// side ≤ `max_side` (mm). A non-finite or non-positive factor leaves the box as it is.
+    pub fn zoomed(&self, centre: [f64; 2], factor: f64, min_side: f64, max_side: f64) -> ViewBox {
+        let (w, h) = (self.x_max - self.x_min, self.y_max - self.y_min);
+        if !(factor.is_finite() && factor > 0.0 && w > 0.0 && h > 0.0) {
+            return *self;
+        }
+        // The side lengths after zooming would be w/f, h/f: keep them in [min_side, max_side].
+        let f = factor.min(w.min(h) / min_side).max(w.max(h) / max_side);
+        // A box already outside the bounds may only move towards them.
+        let f = if f > 1.0 && factor < 1.0 || f < 1.0 && factor > 1.0 { 1.0 } else { f };
+        let scale = |v: f64, c: f64| c + (v - c) / f;
+        ViewBox {
+            x_min: scale(self.x_min, centre[0]),
+            x_max: scale(self.x_max, centre[0]),
+            y_min: scale(self.y_min, centre[1]),
+            y_max: scale(self.y_max, centre[1]),
+        }
+    }
+
     /// The box grown about its centre so that its aspect ratio equals `width_px / height_px`,
     /// keeping millimetres square on screen.
     pub fn fit_aspect(&self, width_px: f64, height_px: f64) -> ViewBox {
@@ -63,6 +158,70 @@ pub struct Scene {
     pub view: ViewBox,
     /// The manipulability ellipse at the tip, when the state asks for it.
     pub ellipse: Option<Ellipse>,
+    /// The orientations of the distal phalanx at a hovered point of the workspace, if any.
+    pub fan: Option<Fan>,
+}
+
+/// The directions of the distal phalanx with which the tip reaches one point, as a fan of
+/// segments ending at that point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fan {
+    /// The point (mm).
+    pub at: [f64; 2],
+    /// The reachable distal angles φ: intervals, degenerate [φ, φ] for isolated poses (rad).
+    pub ranges: Vec<[f64; 2]>,
+    /// Distal phalanges, DIP (or IP) joint first and the tip at `at` last (mm).
+    pub segments: Vec<[[f64; 2]; 2]>,
+    /// The text drawn beside the point, e.g. "φ ∈ [−80°, −20°]".
+    pub label: String,
+}
+
+/// The largest gap between two drawn directions of a fan (rad): 3°.
+const FAN_STEP: f64 = std::f64::consts::PI / 60.0;
+
+impl Fan {
+    /// The fan at `p` for `chain`, or `None` when the tip cannot reach `p` (or `p` is not finite).
+    pub fn at(chain: &Chain, p: [f64; 2]) -> Option<Fan> {
+        let o = reachable_orientations(chain, Point2::new(p[0], p[1])).ok()?;
+        if o.ranges.is_empty() {
+            return None;
+        }
+        let l3 = chain.lengths().last().copied()?;
+        let mut segments = Vec::new();
+        for &[a, b] in &o.ranges {
+            let n = ((b - a) / FAN_STEP).ceil().clamp(0.0, 120.0) as usize;
+            for i in 0..=n {
+                let phi = if n == 0 { a } else { a + (b - a) * i as f64 / n as f64 };
+                segments.push([[p[0] - l3 * phi.cos(), p[1] - l3 * phi.sin()], p]);
+            }
+        }
+        let deg = |v: f64| format!("{:.0}°", v.to_degrees()).replace('-', "−");
+        let label = if o.ranges.iter().all(|r| r[0] == r[1]) {
+            format!("φ = {}", o.ranges.iter().map(|r| deg(r[0])).collect::<Vec<_>>().join(", "))
+        } else {
+            let parts: Vec<String> =
+                o.ranges.iter().map(|r| if r[0] == r[1] { deg(r[0]) } else { format!("[{}, {}]", deg(r[0]), deg(r[1])) }).collect();
+            format!("φ ∈ {}", parts.join(" ∪ "))
+        };
+        Some(Fan { at: p, ranges: o.ranges, segments, label })
+    }
+}
+
+/// How many decimals the axis labels need for ticks `step` mm apart (steps are 1, 2 or 5 × 10ᵏ):
+/// none for steps of 1 mm or more, k for a step of 10⁻ᵏ … 9·10⁻ᵏ; at most 9.
+pub fn label_decimals(step: f64) -> usize {
+    if !(step.is_finite() && step > 0.0) {
+        return 0;
+    }
+    // A little slack so 0.001 (stored as 0.00099999…) still counts as 10⁻³.
+    (-(step.log10() + 1e-9)).ceil().clamp(0.0, 9.0) as usize
+}
+
+/// One axis label: `value` with `decimals` decimals, "0" rather than "-0", a true minus sign.
+pub fn tick_label(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    let zero = text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.');
+    if zero { text.trim_start_matches('-').to_string() } else { text.replace('-', "−") }
 }
 
 /// How many earlier poses are drawn as ghosts at most (the report's figures 9–14 show six).
@@ -98,10 +257,8 @@ impl Scene {
             .iter()
             .map(|it| labelled(chain, &it.q).into_iter().map(|j| j.at).collect())
             .collect();
-        // Show the whole reach of the finger, which bends towards +x (flexion is negative),
-        // and the wall below it.
-        let reach = chain.total_length() * 1.08;
-        let view = ViewBox { x_min: -0.55 * reach, x_max: 1.1 * reach, y_min: -reach, y_max: 0.95 * reach };
+        // Show the whole reach of the finger around M, and the wall below it.
+        let view = ViewBox::fit_reach(chain);
         Scene {
             joints: labelled(chain, q),
             ghosts,
@@ -112,6 +269,7 @@ impl Scene {
             touch: Vec::new(),
             view,
             ellipse: None,
+            fan: None,
         }
     }
 
@@ -131,6 +289,7 @@ impl Scene {
         }
         scene.touch.clone_from(&state.touch);
         scene.ellipse = Some(Ellipse::at(&state.chain, &state.pose, ELLIPSE_SCALE_RAD));
+        scene.view = state.view;
         scene
     }
 }
@@ -164,7 +323,8 @@ impl Layout {
 
     /// Width of the y-axis label area (device px).
     pub fn y_label_area(&self) -> f64 {
-        (72.0 * self.dpr).round()
+        // Room for labels like "−18.005" beside the axis title.
+        (84.0 * self.dpr).round()
     }
 
     /// The viewport of `view` on this canvas, its box grown to keep millimetres square.
@@ -439,6 +599,8 @@ mod tests {
     use super::*;
     use crate::kinematics::{Finger, Model};
 
+
+
     #[test]
     fn pixel_and_world_are_inverse_maps() {
         let vp = Viewport {
@@ -506,6 +668,7 @@ mod tests {
             assert_eq!(scene.joints.last().map(|j| j.at), Some([tip.x, tip.y]));
         }
     }
+
     /// The tip by forward kinematics, written out independently of the crate: the sum of the
     /// links along their absolute angles.
     fn fk(lengths: &[f64], q: &[f64]) -> [f64; 2] {
@@ -717,5 +880,109 @@ mod tests {
         let tip = state.chain.tip(&trace[0].q);
         assert!((a[0] * tip.x + a[1] * tip.y).abs() < 1e-9 * a[0].hypot(a[1]) * tip.coords.norm());
         assert!(Scene::of_state(&state, false).ellipse.is_some());
+    }
+
+    #[test]
+    fn label_decimals_follow_the_tick_spacing() {
+        for (step, decimals) in
+            [(20.0, 0), (10.0, 0), (5.0, 0), (1.0, 0), (0.5, 1), (0.2, 1), (0.1, 1), (0.05, 2), (0.01, 2), (0.005, 3), (0.002, 3), (0.001, 3), (1e-4, 4)]
+        {
+            assert_eq!(label_decimals(step), decimals, "step {step}");
+            // Neighbouring ticks at that spacing print differently (the labels stay distinct).
+            let a = tick_label(12.0, decimals);
+            let b = tick_label(12.0 + step, decimals);
+            assert_ne!(a, b, "step {step}");
+            // And the printed value is the tick to better than a tenth of the spacing.
+            let parsed: f64 = b.replace('−', "-").parse().expect("a number");
+            assert!((parsed - (12.0 + step)).abs() < 0.1 * step, "{b} for {}", 12.0 + step);
+        }
+        assert_eq!(label_decimals(f64::NAN), 0);
+        assert_eq!(label_decimals(0.0), 0);
+        assert_eq!(tick_label(12.005, 3), "12.005");
+        assert_eq!(tick_label(-18.0, 3), "−18.000");
+        assert_eq!(tick_label(-1e-17, 3), "0.000");
+        assert_eq!(tick_label(-0.2, 0), "0");
+    }
+
+    #[test]
+    fn the_view_is_the_states_and_zooming_keeps_picking_exact() {
+        let mut state = AppState::default();
+        state.apply(crate::state::Action::ZoomAt { centre: [15.0, -18.0], factor: 5000.0 });
+        let scene = Scene::of_state(&state, false);
+        assert_eq!(scene.view, state.view);
+        let vp = Layout { width: 1760.0, height: 1210.0, dpr: 2.0 }.viewport(&scene.view);
+        assert!(vp.view.x_max - vp.view.x_min < 0.1, "{:?}", vp.view);
+        // At this zoom one device pixel is well under a micron, and picking is still exact.
+        for p in [[15.0, -18.0], [15.004, -18.003], [14.999, -17.9995]] {
+            let back = vp.to_world(vp.to_pixel(p));
+            assert!((back[0] - p[0]).abs() < 1e-11 && (back[1] - p[1]).abs() < 1e-11, "{p:?} → {back:?}");
+        }
+        let px = vp.to_pixel([15.001, -18.0])[0] - vp.to_pixel([15.0, -18.0])[0];
+        assert!(px > 10.0, "0.001 mm is {px} px");
+    }
+
+    #[test]
+    fn a_fan_ends_at_its_point_with_the_distal_length_inside_the_ranges() {
+        for (finger, model) in
+            [(Finger::Index, Model::Free), (Finger::Index, Model::REPORT_COUPLED), (Finger::Thumb, Model::Free), (Finger::Little, Model::Free)]
+        {
+            let chain = crate::kinematics::Chain::finger(finger, model).expect("catalogue");
+            let l3 = chain.lengths().last().copied().expect("links");
+            // A point the finger reaches: the tip of one of its own poses, whose φ must be in the fan.
+            let q = chain.joint_angles(&chain.clamp(&crate::kinematics::Variables::new(-0.4, -0.7, -0.5)));
+            let pose = chain.pose(&q);
+            let tip = chain.tip(&q);
+            let p = [tip.x, tip.y];
+            let fan = Fan::at(&chain, p).expect("a reachable point has a fan");
+            assert!(!fan.segments.is_empty());
+            let inside = |phi: f64| {
+                fan.ranges.iter().any(|r| {
+                    (0..3).any(|k| {
+                        let f = phi + (k as f64 - 1.0) * std::f64::consts::TAU;
+                        f >= r[0] - 1e-7 && f <= r[1] + 1e-7
+                    })
+                })
+            };
+            assert!(inside(pose.tip_angle), "{finger:?} {model:?}: φ = {} not in {:?}", pose.tip_angle, fan.ranges);
+            for [d, e] in &fan.segments {
+                assert_eq!(*e, p);
+                let (dx, dy) = (e[0] - d[0], e[1] - d[1]);
+                assert!(((dx * dx + dy * dy).sqrt() - l3).abs() < 1e-9);
+                assert!(inside(dy.atan2(dx)), "{finger:?}: segment angle {} outside {:?}", dy.atan2(dx), fan.ranges);
+            }
+            let expect = if fan.ranges.iter().all(|r| r[0] == r[1]) { "φ = " } else { "φ ∈ [" };
+            assert!(fan.label.starts_with(expect) && fan.label.trim_end_matches(']').ends_with('°'), "{}", fan.label);
+            // Far outside the reach, and at a non-finite point, there is no fan.
+            assert_eq!(Fan::at(&chain, [2.0 * chain.total_length(), 0.0]), None);
+            assert_eq!(Fan::at(&chain, [f64::NAN, 0.0]), None);
+        }
+    }
+
+    #[test]
+    fn clipping_keeps_the_part_inside_the_view_on_the_same_line() {
+        let b = ViewBox { x_min: 0.0, x_max: 10.0, y_min: 0.0, y_max: 5.0 };
+        assert_eq!(b.clip_segment([1.0, 1.0], [2.0, 3.0]), Some([[1.0, 1.0], [2.0, 3.0]]), "inside: untouched");
+        assert_eq!(b.clip_segment([-5.0, 1.0], [-1.0, 3.0]), None, "left of the box");
+        assert_eq!(b.clip_segment([-10.0, 2.5], [20.0, 2.5]), Some([[0.0, 2.5], [10.0, 2.5]]));
+        // A diagonal through the box: the clipped ends lie on the edges and on the original line.
+        let (a, c) = ([-4.0, -2.0], [16.0, 8.0]);
+        let [p, q] = b.clip_segment(a, c).expect("crosses");
+        for r in [p, q] {
+            let cross = (c[0] - a[0]) * (r[1] - a[1]) - (c[1] - a[1]) * (r[0] - a[0]);
+            assert!(cross.abs() < 1e-9 && b.contains(r), "{r:?}");
+        }
+        assert_eq!((p, q), ([0.0, 0.0], [10.0, 5.0]));
+        // A square around the box clips to the box; one inside is kept.
+        let around = b.clip_polygon(&[[-1.0, -1.0], [11.0, -1.0], [11.0, 6.0], [-1.0, 6.0]]);
+        let area = |pts: &[[f64; 2]]| {
+            0.5 * (0..pts.len()).map(|i| {
+                let (u, v) = (pts[i], pts[(i + 1) % pts.len()]);
+                u[0] * v[1] - v[0] * u[1]
+            }).sum::<f64>()
+        };
+        assert!((area(&around) - 50.0).abs() < 1e-9, "{around:?}");
+        let small = [[1.0, 1.0], [2.0, 1.0], [2.0, 2.0]];
+        assert_eq!(b.clip_polygon(&small), small.to_vec());
+        assert!(b.clip_polygon(&[[20.0, 20.0], [21.0, 20.0], [21.0, 21.0]]).is_empty());
     }
 }

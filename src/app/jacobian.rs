@@ -59,7 +59,7 @@ pub fn Jacobian(state: RwSignal<AppState>) -> impl IntoView {
                 )))}
             </p>
             <p class="note">
-                {format!("The purple ellipse at the tip on the canvas is where the tip goes for joint changes ‖Δu‖ ≤ {ELLIPSE_SCALE_RAD} rad: semi-axes σᵢ·{ELLIPSE_SCALE_RAD} rad along J's left singular vectors.")}
+                {format!("The ochre ellipse at the tip on the canvas is where the tip goes for joint changes ‖Δu‖ ≤ {ELLIPSE_SCALE_RAD} rad: semi-axes σᵢ·{ELLIPSE_SCALE_RAD} rad along J's left singular vectors.")}
             </p>
         </section>
     }

@@ -9,6 +9,7 @@ mod jacobian;
 mod playback;
 mod readouts;
 mod runs;
+mod zoom;
 
 use std::time::Duration;
 

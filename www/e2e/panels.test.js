@@ -149,7 +149,7 @@ test('the singular warning shows at the straight start pose and not at the conve
 
 test('the manipulability ellipse is drawn at the tip; the panels fit a phone', async () => {
   const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
-  const ellipse = await pixelsOf(page, 'canvas', [128, 60, 160], 10);
+  const ellipse = await pixelsOf(page, 'canvas', [150, 110, 20], 10);
   assert.ok(ellipse.n > 40, `ellipse pixels ${ellipse.n}`);
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 0, `page wider than the phone by ${overflow} px`);
@@ -207,7 +207,7 @@ test('the ellipse reaches as high above the tip as J says: s·‖row y of J‖',
     for (let y = 0; y < h; y++) {
       for (let x = 0; x < w; x++) {
         const i = 4 * (y * w + x);
-        if (Math.abs(data[i] - 128) <= 10 && Math.abs(data[i + 1] - 60) <= 10 && Math.abs(data[i + 2] - 160) <= 10) return box[1] + y;
+        if (Math.abs(data[i] - 150) <= 10 && Math.abs(data[i + 1] - 110) <= 10 && Math.abs(data[i + 2] - 20) <= 10) return box[1] + y;
       }
     }
     return null;
