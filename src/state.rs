@@ -1069,6 +1069,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(not(target_arch = "wasm32"))] // serde_json is a native-only dependency
     fn the_trace_json_lists_the_tips() {
         let s = AppState::default();
         let json: serde_json::Value = serde_json::from_str(&s.trace_json()).expect("valid JSON");
