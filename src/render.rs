@@ -44,9 +44,9 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     Layout { width: w, height: h, dpr }
 }
 
-/// Draws the scene and returns the world ↔ pixel mapping used.
-pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene) -> Result<Viewport, String> {
-    let layout = fit_canvas(canvas);
+/// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
+/// world ↔ pixel mapping used.
+pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
     let viewport = layout.viewport(&scene.view);
     let view = viewport.view;
     let dpr = layout.dpr;

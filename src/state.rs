@@ -268,6 +268,9 @@ pub struct AppState {
     pub solver: SolverChoice,
     /// Whether the iterations are being played.
     pub playing: bool,
+    /// Whether the target is being dragged: the panels below the canvas wait for the release
+    /// (the canvas itself follows every move).
+    pub dragging: bool,
     /// Animation speed (iterations per second).
     pub speed: f64,
     /// The last refused input, if any.
@@ -306,6 +309,7 @@ impl Default for AppState {
             shown: 0,
             solver: SolverChoice::Report,
             playing: false,
+            dragging: false,
             speed: 2.0,
             notice: None,
             workspace: Vec::new(),
@@ -398,8 +402,10 @@ impl AppState {
             Action::DragTarget(target) => {
                 self.playing = false;
                 self.apply(Action::SetTarget(target));
+                self.dragging = true;
             }
             Action::ReleaseTarget => {
+                self.dragging = false;
                 if self.trace_len() > 1 {
                     self.show(0);
                     self.playing = true;
@@ -876,8 +882,9 @@ mod tests {
         let last = s.trace_len() - 1;
         assert_eq!(s.shown, last);
         assert!(!s.playing);
+        assert!(s.dragging);
         s.apply(Action::ReleaseTarget);
-        assert_eq!((s.shown, s.playing), (0, true));
+        assert_eq!((s.shown, s.playing, s.dragging), (0, true, false));
     }
 
     #[test]

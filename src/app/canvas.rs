@@ -12,7 +12,7 @@ use super::dispatch;
 use super::zoom::ZoomButtons;
 use crate::kinematics::Chain;
 use crate::render;
-use crate::scene::{Fan, Scene, Viewport};
+use crate::scene::{Fan, Layout, Scene, Viewport};
 use crate::state::{Action, AppState};
 
 /// How close to the wall line (CSS px) a press snaps the target onto it.
@@ -67,6 +67,9 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     on_cleanup(move || resize.remove());
     // How many frames were drawn: `data-frame` on the canvas, for the frame-time benchmark.
     let frames = StoredValue::new(0u64);
+    // The canvas's size, measured when not dragging: reading the CSS box forces a layout of the
+    // page, which would cost every drag move a few milliseconds.
+    let layout = StoredValue::new(None::<Layout>);
 
     Effect::new(move |_| {
         resized.track();
@@ -74,7 +77,12 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
         scene.fan = fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
-            match render::draw(&element, &scene) {
+            let size = match layout.get_value() {
+                Some(cached) if state.with_untracked(|s| s.dragging) => cached,
+                _ => render::fit_canvas(&element),
+            };
+            layout.set_value(Some(size));
+            match render::draw(&element, &scene, size) {
                 Ok(vp) => {
                     // The mapping, for tests and tools: view box (mm) then plot rectangle (device px).
                     let v = vp.view;
@@ -94,10 +102,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     });
 
     // Device pixels per CSS pixel of the canvas.
-    let dpr = move || -> Option<f64> {
-        let element = canvas.get_untracked()?;
-        Some(f64::from(element.width()) / f64::from(element.client_width().max(1)))
-    };
+    let dpr = move || -> Option<f64> { layout.get_value().map(|l| l.dpr) };
     // The point in mm under a position in CSS px.
     let world_of = move |css: [f64; 2]| -> Option<[f64; 2]> {
         let (vp, dpr) = (viewport.get_value()?, dpr()?);

@@ -10,7 +10,13 @@ use crate::state::AppState;
 #[component]
 pub fn ErrorPlotCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
-    let plot = Memo::new(move |_| state.with(ErrorPlot::of_state));
+    // While the target is dragged the plot keeps its last drawing; it follows on release.
+    let plot = Memo::new(move |previous: Option<&ErrorPlot>| {
+        state.with(|s| match previous {
+            Some(p) if s.dragging => p.clone(),
+            _ => ErrorPlot::of_state(s),
+        })
+    });
     let (draw_error, set_draw_error) = signal(None::<String>);
     let (size, set_size) = signal(0u32);
     let _resize = window_event_listener(leptos::ev::resize, move |_| set_size.update(|n| *n = n.wrapping_add(1)));

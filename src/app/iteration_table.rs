@@ -20,7 +20,13 @@ pub(crate) fn format_error(e: f64) -> String {
 
 #[component]
 pub fn IterationTable(state: RwSignal<AppState>) -> impl IntoView {
-    let window = Memo::new(move |_| state.with(|s| TableWindow::of_state(s, TABLE_HALF_WINDOW)));
+    // While the target is dragged the table keeps its rows; it follows on release.
+    let window = Memo::new(move |previous: Option<&TableWindow>| {
+        state.with(|s| match previous {
+            Some(w) if s.dragging => w.clone(),
+            _ => TableWindow::of_state(s, TABLE_HALF_WINDOW),
+        })
+    });
     let symbols = Memo::new(move |_| state.with(|s| angle_symbols(s.chain.joint_count())));
     let scroller = NodeRef::<Div>::new();
 
