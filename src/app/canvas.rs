@@ -108,7 +108,19 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         let (vp, dpr) = (viewport.get_value()?, dpr()?);
         Some(vp.to_world([css[0] * dpr, css[1] * dpr]))
     };
-    let css_of = |ev: &PointerEvent| [f64::from(ev.offset_x()), f64::from(ev.offset_y())];
+    // Where the canvas's content box starts, in client px: measured when a pointer enters or
+    // presses (reading `offsetX` on every move would force a layout of the page each time).
+    let origin = StoredValue::new(None::<[f64; 2]>);
+    let measure_origin = move || {
+        if let Some(element) = canvas.get_untracked() {
+            let r = element.get_bounding_client_rect();
+            origin.set_value(Some([r.left() + f64::from(element.client_left()), r.top() + f64::from(element.client_top())]));
+        }
+    };
+    let css_of = move |ev: &PointerEvent| match origin.get_value() {
+        Some([x, y]) => [f64::from(ev.client_x()) - x, f64::from(ev.client_y()) - y],
+        None => [f64::from(ev.offset_x()), f64::from(ev.offset_y())],
+    };
     // Whether a position in CSS px is on the wall line.
     let on_wall_line = move |css: [f64; 2], p: [f64; 2]| -> bool {
         let (Some(vp), Some(dpr)) = (viewport.get_value(), dpr()) else { return false };
@@ -163,6 +175,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     };
 
     let on_down = move |ev: PointerEvent| {
+        measure_origin();
         let css = css_of(&ev);
         pointers.update_value(|ps| {
             ps.retain(|(id, _)| *id != ev.pointer_id());
@@ -313,6 +326,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 on:pointerup=on_up
                 on:pointercancel=on_up
                 on:pointerleave=on_leave
+                on:pointerenter=move |_| measure_origin()
                 on:wheel=on_wheel
                 on:keydown=on_key
             ></canvas>
