@@ -30,6 +30,9 @@ pub const ERROR_MARKER: RGBColor = RGBColor(213, 94, 0);
 /// The orientation fan at a hovered point (a purple no other element uses).
 pub const FAN: RGBColor = RGBColor(117, 63, 176);
 
+/// The finger chart: millimetres on both axes, drawn on the canvas.
+type Chart<'a> = ChartContext<'a, CanvasBackend, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 /// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
 /// high-DPI screens) and returns the layout to draw with.
 pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
@@ -118,19 +121,25 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     };
     let inside = |p: [f64; 2]| view.contains(p);
 
-    // The reachable workspace of the tip (overlay).
-    for boundary in &scene.workspace {
-        let pts: Vec<(f64, f64)> = view.clip_polygon(boundary).iter().map(|p| (p[0], p[1])).collect();
+    // A closed outline in mm: its translucent fill and its edge, both cut to the view.
+    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| -> Result<(), String> {
+        let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
         if pts.len() >= 3 {
-            chart.draw_series(std::iter::once(Polygon::new(pts, REACH.mix(0.12).filled()))).map_err(err)?;
+            chart.draw_series(std::iter::once(Polygon::new(pts, colour.mix(fill).filled()))).map_err(err)?;
         }
-        let mut closed = boundary.clone();
+        let mut closed = outline.to_vec();
         if let Some(&first) = closed.first() {
             closed.push(first);
         }
         for run in runs(&closed) {
-            chart.draw_series(LineSeries::new(run, REACH.stroke_width(px(1.5)))).map_err(err)?;
+            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(width)))).map_err(err)?;
         }
+        Ok(())
+    };
+
+    // The reachable workspace of the tip (overlay).
+    for boundary in &scene.workspace {
+        outlined(&mut chart, boundary, REACH, 0.12, 1.5)?;
     }
 
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
@@ -199,18 +208,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
     // Its label only where there is room (the Jacobian panel explains it on small screens too).
     if let Some(e) = &scene.ellipse {
-        let outline = e.outline(72);
-        let fill: Vec<(f64, f64)> = view.clip_polygon(&outline).iter().map(|p| (p[0], p[1])).collect();
-        if fill.len() >= 3 {
-            chart.draw_series(std::iter::once(Polygon::new(fill, ELLIPSE.mix(0.10).filled()))).map_err(err)?;
-        }
-        let mut closed = outline.clone();
-        if let Some(&first) = closed.first() {
-            closed.push(first);
-        }
-        for run in runs(&closed) {
-            chart.draw_series(LineSeries::new(run, ELLIPSE.stroke_width(px(2.0)))).map_err(err)?;
-        }
+        outlined(&mut chart, &e.outline(72), ELLIPSE, 0.10, 2.0)?;
         let [a, _] = e.semi_axes;
         let roomy = viewport.width / dpr > 480.0;
         let at = [e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset];
