@@ -221,13 +221,9 @@ impl Chain {
     /// a singular pose held by a limit, joints held at limits; then inside r_min; else the
     /// run had not settled.
     pub(crate) fn diagnose_report(&self, u: &Variables, target: Point2<f64>, last_step: f64) -> Diagnosis {
-        let reach = self.radial_reach();
-        let distance = target.x.hypot(target.y);
-        if distance > reach.r_max {
-            return Diagnosis::OutsideReach {
-                distance,
-                r_max: reach.r_max,
-            };
+        let radial = self.radial_diagnosis(target);
+        if let Some(outside @ Diagnosis::OutsideReach { .. }) = radial {
+            return outside;
         }
         // Rounding can leave a held joint a few ulps inside its limit, where the next
         // Newton step pushes it out again: count it as held.
@@ -240,12 +236,20 @@ impl Chain {
         if !held.is_empty() {
             return Diagnosis::HeldAtLimit { joints: held };
         }
-        if distance < reach.r_min {
-            return Diagnosis::InsideInnerLimit {
-                distance,
-                r_min: reach.r_min,
-            };
+        radial.unwrap_or(Diagnosis::NotSettled { last_step })
+    }
+
+    /// The target against the radial reach of the chain: [`Diagnosis::OutsideReach`] beyond
+    /// r_max, [`Diagnosis::InsideInnerLimit`] inside r_min, `None` in between.
+    pub(crate) fn radial_diagnosis(&self, target: Point2<f64>) -> Option<Diagnosis> {
+        let reach = self.radial_reach();
+        let distance = target.x.hypot(target.y);
+        if distance > reach.r_max {
+            Some(Diagnosis::OutsideReach { distance, r_max: reach.r_max })
+        } else if distance < reach.r_min {
+            Some(Diagnosis::InsideInnerLimit { distance, r_min: reach.r_min })
+        } else {
+            None
         }
-        Diagnosis::NotSettled { last_step }
     }
 }

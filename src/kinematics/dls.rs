@@ -561,19 +561,8 @@ impl Chain {
     /// Why the robust solver's best pose `u` is not on `target`: outside r_max, inside r_min,
     /// held at limits beside the limit boundary, on a fold, or (budget spent) not settled.
     fn diagnose_nearest(&self, u: &Variables, target: Point2<f64>, status: Status, last_step: f64) -> Diagnosis {
-        let reach = self.radial_reach();
-        let distance = target.x.hypot(target.y);
-        if distance > reach.r_max {
-            return Diagnosis::OutsideReach {
-                distance,
-                r_max: reach.r_max,
-            };
-        }
-        if distance < reach.r_min {
-            return Diagnosis::InsideInnerLimit {
-                distance,
-                r_min: reach.r_min,
-            };
+        if let Some(radial) = self.radial_diagnosis(target) {
+            return radial;
         }
         if status == Status::IterationLimit {
             return Diagnosis::NotSettled { last_step };
