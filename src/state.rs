@@ -108,6 +108,11 @@ impl WallMode {
 /// iteration cap, so every solve with the report's options finishes at once, in one frame.
 pub const PASSES_PER_FRAME: u64 = REPORT_MAX_ITERATIONS;
 
+/// Passes per frame while the target is dragged: a failing report solve (10 000 passes, about
+/// 15 ms in the browser) would make every move of the drag late, so it is spread over a few
+/// frames instead; a converging solve (a few dozen passes) still shows its pose at once.
+pub const DRAG_PASSES_PER_FRAME: u64 = 1_000;
+
 /// The report's pose for its target (12, −18), where its wall sequence starts.
 pub const WALL_SEQUENCE_START: Variables = Variables::new(-0.1439013, -2.03578803, 0.0);
 
@@ -281,6 +286,8 @@ pub struct AppState {
     pub touch: Vec<[f64; 2]>,
     /// A report solve too long for one frame, advanced by [`Action::Advance`].
     pub pending: Option<ReportRun>,
+    /// The target was released while its solve was still pending: replay it once it ends.
+    pub replay_when_solved: bool,
     /// What the last run was, in words, when the status line says more than a plain solve
     /// (a cancelled run, the wall sequence, the closed form).
     pub headline: Option<String>,
@@ -316,6 +323,7 @@ impl Default for AppState {
             touch: Vec::new(),
             view,
             pending: None,
+            replay_when_solved: false,
             headline: None,
         };
         state.analyse();
@@ -401,11 +409,12 @@ impl AppState {
             }
             Action::DragTarget(target) => {
                 self.playing = false;
-                self.apply(Action::SetTarget(target));
                 self.dragging = true;
+                self.apply(Action::SetTarget(target));
             }
             Action::ReleaseTarget => {
                 self.dragging = false;
+                self.replay_when_solved = self.pending.is_some();
                 if self.trace_len() > 1 {
                     self.show(0);
                     self.playing = true;
@@ -473,6 +482,10 @@ impl AppState {
                         Some(solution) => {
                             self.pending = None;
                             self.adopt(solution);
+                            if std::mem::take(&mut self.replay_when_solved) && self.trace_len() > 1 {
+                                self.show(0);
+                                self.playing = true;
+                            }
                         }
                         None => {
                             if let Some(it) = run.last() {
@@ -483,6 +496,7 @@ impl AppState {
                 }
             }
             Action::Cancel => {
+                self.replay_when_solved = false;
                 if let Some(run) = self.pending.take() {
                     let (done, cap) = (run.passes(), run.options().max_iterations);
                     let why = match run.snapshot() {
@@ -652,6 +666,11 @@ impl AppState {
         }
     }
 
+    /// How many passes of a pending solve one frame computes: fewer while dragging.
+    pub fn passes_per_frame(&self) -> u64 {
+        if self.dragging { DRAG_PASSES_PER_FRAME } else { PASSES_PER_FRAME }
+    }
+
     /// What happened, in words: the status line under the canvas.
     pub fn status_line(&self) -> String {
         if let Some(run) = &self.pending {
@@ -737,10 +756,11 @@ impl AppState {
         let target = Point2::new(self.target[0], self.target[1]);
         let start = self.chain.clamp(&start);
         self.pending = None;
+        self.replay_when_solved = false;
         self.headline = None;
         let result = match self.solver {
             SolverChoice::Report => match ReportRun::new(&self.chain, &start, target, &self.options) {
-                Ok(mut run) => match run.advance(PASSES_PER_FRAME) {
+                Ok(mut run) => match run.advance(self.passes_per_frame()) {
                     Some(solution) => Ok(solution),
                     None => {
                         // Too long for one frame: the page advances it frame by frame.
@@ -990,6 +1010,34 @@ mod tests {
         s.apply(Action::Advance { passes: 10 });
         s.apply(Action::Cancel);
         assert_eq!(s, before);
+    }
+
+    #[test]
+    fn a_failing_solve_while_dragging_is_spread_over_frames_and_replays_after_release() {
+        // (75, 30) is out of reach: the report's solver runs to its cap of 10 000 passes.
+        let mut whole = AppState::default();
+        whole.apply(Action::SetTarget([75.0, 30.0]));
+        let expected = whole.solution.clone().expect("one frame is enough when not dragging");
+        assert_eq!(expected.iterations, REPORT_MAX_ITERATIONS);
+
+        let mut s = AppState::default();
+        s.apply(Action::DragTarget([75.0, 30.0]));
+        assert_eq!(s.passes_per_frame(), DRAG_PASSES_PER_FRAME);
+        assert_eq!(s.pending.as_ref().map(ReportRun::passes), Some(DRAG_PASSES_PER_FRAME));
+        assert_eq!(s.status_line(), "solving… 1 000 of 10 000 passes");
+        s.apply(Action::ReleaseTarget);
+        assert_eq!(s.passes_per_frame(), PASSES_PER_FRAME);
+        assert!(!s.playing, "nothing to replay yet");
+        s.apply(Action::Advance { passes: s.passes_per_frame() });
+        // The same run as in one go, and it replays from its first iteration.
+        assert!(s.pending.is_none());
+        assert_eq!(s.solution.as_ref(), Some(&expected));
+        assert_eq!((s.shown, s.playing), (0, true));
+        // A new drag forgets the replay of a run it replaced.
+        s.apply(Action::DragTarget([75.0, 30.0]));
+        s.apply(Action::ReleaseTarget);
+        s.apply(Action::DragTarget([12.0, -18.0]));
+        assert!(!s.replay_when_solved);
     }
 
     #[test]

@@ -16,7 +16,7 @@ use std::time::Duration;
 use leptos::prelude::*;
 use wasm_bindgen::prelude::wasm_bindgen;
 
-use crate::state::{Action, AppState, PASSES_PER_FRAME};
+use crate::state::{Action, AppState};
 
 /// Entry point called by the wasm-bindgen glue when the module loads.
 #[wasm_bindgen(start)]
@@ -53,7 +53,10 @@ fn App() -> impl IntoView {
     Effect::new(move |_| {
         if progress.get().is_some()
             && let Ok(handle) =
-                request_animation_frame_with_handle(move || dispatch(state, Action::Advance { passes: PASSES_PER_FRAME }))
+                request_animation_frame_with_handle(move || {
+                    let passes = state.with_untracked(AppState::passes_per_frame);
+                    dispatch(state, Action::Advance { passes });
+                })
         {
             on_cleanup(move || handle.cancel());
         }

@@ -1,8 +1,15 @@
 // Frame-time benchmark (not a test): a scripted 200-step drag of the target in headless
-// Chromium; for each pointer move, the time from the event to the end of the redraw it caused
-// (the canvas's data-frame attribute changes when a frame is drawn). Prints median and p95.
-// Also the time from navigation to the first drawn frame.
-// Run after `bash .ci/build`:  node www/e2e/bench-frames.js
+// Chromium. For each pointer move it records
+//   - the input delay: the event's timestamp → its handler starting. Chromium holds pointer
+//     moves back to the start of the next display frame (rAF-aligned input), so this is up to
+//     one 16.7 ms frame, whatever the page does;
+//   - the redraw time: the handler starting → the redraw it caused finished and rasterised
+//     (the canvas's data-frame attribute changes when a frame is drawn; reading a pixel then
+//     flushes the drawing): the app's own work per move, solving and drawing, the number the
+//     ≤ 8 ms target is about;
+//   - the total: the event's timestamp → the redraw finished.
+// Prints median and p95 of each, and as a control the input delay of a blank page. Also the time from navigation to the first drawn frame.
+// Run after `bash .ci/build`:  node www/e2e/bench-frames.js   (NO_OVERLAY=1 hides the workspace)
 import { serveDist, launch, pagePoint } from './harness.js';
 
 const STEPS = 200;
@@ -18,11 +25,18 @@ try {
   const wall = Date.now() - t0;
   await page.evaluate(() => {
     const canvas = document.querySelector('[data-testid="canvas"]');
-    window.__frameTimes = [];
+    window.__frames = [];
     let pending = null;
-    canvas.addEventListener('pointermove', (e) => { pending = e.timeStamp; }, { capture: true });
+    canvas.addEventListener('pointermove', (e) => { pending = { event: e.timeStamp, handler: performance.now() }; }, { capture: true });
     new MutationObserver(() => {
-      if (pending !== null) { window.__frameTimes.push(performance.now() - pending); pending = null; }
+      if (pending !== null) {
+        // Reading a pixel makes Chromium rasterise the drawing commands now, so the time
+        // includes putting the pixels in the canvas, not only issuing the commands.
+        canvas.getContext('2d').getImageData(0, 0, 1, 1);
+        const drawn = performance.now();
+        window.__frames.push({ delay: pending.handler - pending.event, redraw: drawn - pending.handler, total: drawn - pending.event });
+        pending = null;
+      }
     }).observe(canvas, { attributes: true, attributeFilter: ['data-frame'] });
   });
   if (process.env.NO_OVERLAY) await page.click('[data-testid="workspace-toggle"]');
@@ -37,10 +51,34 @@ try {
     await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok())));
   }
   await page.mouse.up();
-  const times = (await page.evaluate(() => window.__frameTimes)).sort((a, b) => a - b);
-  const at = (q) => times[Math.min(times.length - 1, Math.floor(q * times.length))];
-  console.log(`pointer move → redrawn frame over a ${STEPS}-step drag: ${times.length} frames, ` +
-    `median ${at(0.5).toFixed(2)} ms, p95 ${at(0.95).toFixed(2)} ms, max ${times[times.length - 1].toFixed(2)} ms`);
+  const frames = await page.evaluate(() => window.__frames);
+  const summary = (key) => {
+    const times = frames.map((f) => f[key]).sort((a, b) => a - b);
+    const at = (q) => times[Math.min(times.length - 1, Math.floor(q * times.length))];
+    return `median ${at(0.5).toFixed(2)} ms, p95 ${at(0.95).toFixed(2)} ms, max ${times[times.length - 1].toFixed(2)} ms`;
+  };
+  console.log(`pointer move → redrawn frame over a ${STEPS}-step drag, ${frames.length} frames:`);
+  console.log(`  redraw (handler → frame drawn; target ≤ 8 ms median): ${summary('redraw')}`);
+  console.log(`  input delay (event → handler, Chromium's frame-aligned input): ${summary('delay')}`);
+  console.log(`  total (event → frame drawn): ${summary('total')}`);
+  // The control: the same drag over a blank page, which does nothing on a move. Its input
+  // delay is the browser's alone.
+  const blank = await context.newPage();
+  await blank.setContent('<div id="pad" style="width:800px;height:600px"></div>');
+  await blank.evaluate(() => {
+    window.__delays = [];
+    document.getElementById('pad').addEventListener('pointermove', (e) => window.__delays.push(performance.now() - e.timeStamp));
+  });
+  await blank.mouse.move(100, 100);
+  await blank.mouse.down();
+  for (let i = 1; i <= STEPS; i++) {
+    await blank.mouse.move(100 + 2 * i, 100 + i);
+    await blank.evaluate(() => new Promise((ok) => requestAnimationFrame(() => ok())));
+  }
+  await blank.mouse.up();
+  const delays = (await blank.evaluate(() => window.__delays)).sort((a, b) => a - b);
+  console.log(`  control, a blank page's input delay over the same drag: median ${delays[delays.length >> 1].toFixed(2)} ms, ` +
+    `p95 ${delays[Math.floor(0.95 * delays.length)].toFixed(2)} ms`);
   console.log(`page load → first drawn frame: ${firstFrame.toFixed(0)} ms after navigation start (${wall} ms wall clock)`);
   await context.close();
 } finally {

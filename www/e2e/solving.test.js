@@ -94,6 +94,28 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   await context.close();
 });
 
+test('dragging to an unreachable target spreads its 10 000 passes over frames, then replays them', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  // (40, −70) is out of reach (80.6 mm from M): the report's solver swings on to its cap.
+  const from = await pagePoint(page, [40, 10]);
+  const to = await pagePoint(page, [40, -70]);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 4 });
+  // While the pointer is held, a frame computes at most 1 000 passes: the status counts them.
+  const seen = await status(page);
+  assert.match(seen, /^(solving… [\d ]+ of 10 000 passes|not found after 10 000 iterations.*)$/, seen);
+  await page.waitForFunction(() => document.querySelector('[data-testid="status"]').textContent.startsWith('not found after 10 000 iterations'),
+    null, { timeout: 10000 });
+  await page.mouse.up();
+  // On release the iterations replay from the start.
+  await page.waitForFunction(() => document.querySelector('[data-testid="play"]').textContent.includes('pause'), null, { timeout: 5000 });
+  const [shown, total] = (await page.textContent('[data-testid="iteration"]')).match(/(\d+) of (\d+)/).slice(1).map(Number);
+  assert.equal(total, 9999, 'the trace has all 10 000 passes (iterations 0 … 9 999)');
+  assert.ok(shown < 1000, `replay starts near the first iteration, not at ${shown}`);
+  assert.deepEqual(problems, []);
+});
+
 test('the wall sequence by waypoints: the iterates leave the wall by the measured amount', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
   await page.selectOption('[data-testid="finger-select"]', 'ring');
