@@ -3,6 +3,7 @@
 //! - [`kinematics`]: the pure core (finger chains, forward kinematics, Jacobian, solvers).
 //! - [`analysis`]: pure analysis on top of the core (workspace, wall contact).
 //! - [`syntax`]: the number and list syntax shared by the CLI and (later) the URL state.
+//! - [`state`]: the page's one state, its typed actions and their pure update; [`lessons`]: the report's experiments as one-click scenes.
 //! - [`scene`]: what to draw, as plain data, and the world ↔ pixel mapping.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
@@ -10,6 +11,7 @@
 
 pub mod analysis;
 pub mod kinematics;
+pub mod lessons;
 pub mod scene;
 pub mod state;
 pub mod syntax;

@@ -237,9 +237,13 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         )))
         .map_err(err)?;
     let palm_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(120, 95, 75));
-    chart
-        .draw_series(std::iter::once(Text::new("palm", (-0.95 * palm, 0.14 * palm), palm_font)))
-        .map_err(err)?;
+    // Plotters pins a point outside the plot to its edge: the label only when its spot is in view.
+    let palm_label = [-0.95 * palm, 0.14 * palm];
+    if inside(palm_label) {
+        chart
+            .draw_series(std::iter::once(Text::new("palm", (palm_label[0], palm_label[1]), palm_font)))
+            .map_err(err)?;
+    }
 
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
     for (i, pair) in scene.joints.windows(2).enumerate() {

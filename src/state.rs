@@ -9,6 +9,7 @@ use nalgebra::Point2;
 
 use crate::analysis::wall::touch_intervals;
 use crate::analysis::workspace::Workspace;
+use crate::lessons::Lesson;
 use crate::scene::ViewBox;
 use crate::kinematics::{
     CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, Model, Status,
@@ -234,6 +235,12 @@ pub enum Action {
     },
     /// Show the finger's whole reach again.
     FitView,
+    /// Show or hide the reachable workspace on the canvas.
+    ShowWorkspace(bool),
+    /// Set up the scene of one of the report's experiments and open its card.
+    OpenLesson(Lesson),
+    /// Close the lesson card (the scene stays).
+    CloseLesson,
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -293,6 +300,10 @@ pub struct AppState {
     pub headline: Option<String>,
     /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
     pub view: ViewBox,
+    /// Whether the canvas shows the reachable workspace.
+    pub show_workspace: bool,
+    /// The lesson whose card is open, if any.
+    pub lesson: Option<Lesson>,
 }
 
 impl Default for AppState {
@@ -324,6 +335,8 @@ impl Default for AppState {
             view,
             pending: None,
             replay_when_solved: false,
+            show_workspace: true,
+            lesson: None,
             headline: None,
         };
         state.analyse();
@@ -476,6 +489,9 @@ impl AppState {
             }
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
             Action::Reset => *self = AppState::default(),
+            Action::ShowWorkspace(shown) => self.show_workspace = shown,
+            Action::OpenLesson(lesson) => lesson.open(self),
+            Action::CloseLesson => self.lesson = None,
             Action::Advance { passes } => {
                 if let Some(run) = &mut self.pending {
                     match run.advance(passes) {

@@ -48,7 +48,6 @@ fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
 pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) -> impl IntoView {
     let canvas = NodeRef::<Canvas>::new();
     let viewport = StoredValue::new(None::<Viewport>);
-    let (overlay, set_overlay) = signal(true);
     let (draw_error, set_draw_error) = signal(None::<String>);
     let gesture = StoredValue::new(Gesture::Idle);
     // The pointers pressed on the canvas: id and position (CSS px from the canvas's padding edge).
@@ -73,7 +72,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
 
     Effect::new(move |_| {
         resized.track();
-        let mut scene = state.with(|s| Scene::of_state(s, overlay.get()));
+        let mut scene = state.with(|s| Scene::of_state(s, s.show_workspace));
         // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
         scene.fan = fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
@@ -335,8 +334,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 <input
                     type="checkbox"
                     data-testid="workspace-toggle"
-                    prop:checked=move || overlay.get()
-                    on:change=move |ev| set_overlay.set(event_target_checked(&ev))
+                    prop:checked=move || state.with(|s| s.show_workspace)
+                    on:change=move |ev| dispatch(state, Action::ShowWorkspace(event_target_checked(&ev)))
                 />
                 " show the reachable workspace"
             </label>

@@ -20,6 +20,8 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
     let dof = Memo::new(move |_| state.with(|s| s.chain.dof()));
     view! {
         <aside class="controls" aria-label="Controls">
+            <super::lessons::LessonList state/>
+            <super::lessons::LessonCard state/>
             <fieldset>
                 <legend>"Finger"</legend>
                 <label>

@@ -6,6 +6,7 @@ mod controls;
 mod error_plot;
 mod iteration_table;
 mod jacobian;
+mod lessons;
 mod playback;
 mod readouts;
 mod runs;

@@ -1,0 +1,96 @@
+//! The lessons: a list of the report's experiments (each sets up its scene in one click) and
+//! the open lesson's card, "the report says …" beside "computed here …" with a verdict.
+
+use leptos::prelude::*;
+
+use super::dispatch;
+use crate::analysis::claims::Claim;
+use crate::analysis::report::all_claims;
+use crate::lessons::Lesson;
+use crate::state::{Action, AppState};
+
+/// The buttons that open a lesson.
+#[component]
+pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
+    let open = Memo::new(move |_| state.with(|s| s.lesson));
+    view! {
+        <nav class="lessons" aria-label="Lessons from the report">
+            <h2>"Lessons from the report"</h2>
+            <ol>
+                {Lesson::ALL
+                    .into_iter()
+                    .map(|lesson| {
+                        view! {
+                            <li>
+                                <button
+                                    data-testid=format!("lesson-{}", lesson.name())
+                                    aria-pressed=move || (open.get() == Some(lesson)).to_string()
+                                    aria-label=format!("lesson: {}", lesson.title())
+                                    on:click=move |_| dispatch(state, Action::OpenLesson(lesson))
+                                >
+                                    {lesson.short_title()}
+                                </button>
+                            </li>
+                        }
+                    })
+                    .collect_view()}
+            </ol>
+        </nav>
+    }
+}
+
+/// The open lesson: its explanation and its claims, checked. The claims are computed once, when
+/// the first lesson opens (the workspace and wall analysis take a few milliseconds).
+#[component]
+pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
+    let claims = StoredValue::new(None::<Result<Vec<Claim>, String>>);
+    let open = Memo::new(move |_| state.with(|s| s.lesson));
+    move || {
+        let lesson = open.get()?;
+        if claims.with_value(Option::is_none) {
+            claims.set_value(Some(all_claims().map_err(|e| e.to_string())));
+        }
+        let (rows, error) = claims.with_value(|c| match c {
+            Some(Ok(all)) => (lesson.claims(all).into_iter().cloned().collect::<Vec<_>>(), None),
+            Some(Err(e)) => (Vec::new(), Some(format!("the report's claims could not be computed: {e}"))),
+            None => (Vec::new(), None),
+        });
+        Some(view! {
+            <section class="lesson panel" data-testid="lesson-card" aria-labelledby="lesson-title">
+                <div class="lesson-head">
+                    <h2 id="lesson-title">{lesson.title()}</h2>
+                    <button data-testid="lesson-close" aria-label="close the lesson" on:click=move |_| dispatch(state, Action::CloseLesson)>
+                        "✕"
+                    </button>
+                </div>
+                <p class="lesson-text">{lesson.explanation()}</p>
+                <p class="error">{error}</p>
+                <ol class="claims">
+                    {rows
+                        .into_iter()
+                        .map(|c| {
+                            view! {
+                                <li data-testid=format!("claim-{}", c.id)>
+                                    <p class="statement">{c.statement}</p>
+                                    <dl>
+                                        <dt>"the report says"</dt>
+                                        <dd data-testid="claim-report">{c.report}</dd>
+                                        <dt>"computed here"</dt>
+                                        <dd data-testid="claim-exact">{c.exact}</dd>
+                                    </dl>
+                                    <p>
+                                        <span class=format!("verdict {}", c.verdict.name()) data-testid="claim-verdict">
+                                            {c.verdict.label()}
+                                        </span>
+                                        " "
+                                        <span class="why">{c.reason}</span>
+                                    </p>
+                                </li>
+                            }
+                        })
+                        .collect_view()}
+                </ol>
+            </section>
+        })
+    }
+}

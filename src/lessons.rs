@@ -1,0 +1,283 @@
+//! The report as lessons: one entry per experiment of the report, each of which sets up the
+//! scene in one click and pairs "the report says …" with "computed here …".
+//!
+//! A lesson is data: a title, a short explanation, which of the report's claims it shows (by
+//! the ids of [`crate::analysis::report::all_claims`], computed at run time, never stored), and
+//! how it sets up the scene ([`Lesson::open`]: a list of ordinary [`Action`]s, applied through
+//! the same validation as the user's own).
+
+use crate::analysis::claims::Claim;
+use crate::analysis::workspace::Workspace;
+use crate::state::{Action, AppState, ModelKind, StartPose, WallMode};
+
+/// One experiment of the report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Lesson {
+    /// Forward kinematics two ways: eq. (1) and the homogeneous-transform product.
+    ForwardKinematics,
+    /// The fingertip on the wall y = −18 mm: cases (a), (b) and (c).
+    WallCases,
+    /// The reachability space (d): the workspace and its inner radius.
+    Reachability,
+    /// IK run (1): from (−π/6, 0) to (12, −18), converging in 5 iterations.
+    RunOne,
+    /// IK run (2): from (−π/6, −π/4) to (7, −6), stopped by the iteration cap.
+    RunTwo,
+    /// The wall sequence 12 → 18 mm and its illusion of sliding (figures 26–27).
+    WallSequence,
+    /// The coupled model θD = 2/3 θP.
+    CoupledModel,
+}
+
+impl Lesson {
+    /// Every lesson, in the report's order.
+    pub const ALL: [Lesson; 7] = [
+        Self::ForwardKinematics,
+        Self::WallCases,
+        Self::Reachability,
+        Self::CoupledModel,
+        Self::RunOne,
+        Self::RunTwo,
+        Self::WallSequence,
+    ];
+
+    /// A short stable name, e.g. for a link or a test id: "fk", "wall", "reach" …
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::ForwardKinematics => "fk",
+            Self::WallCases => "wall",
+            Self::Reachability => "reach",
+            Self::RunOne => "run1",
+            Self::RunTwo => "run2",
+            Self::WallSequence => "sliding",
+            Self::CoupledModel => "coupled",
+        }
+    }
+
+    /// The lesson named `name` (see [`Lesson::name`]).
+    pub fn from_name(name: &str) -> Option<Lesson> {
+        Self::ALL.into_iter().find(|l| l.name() == name)
+    }
+
+    /// The title shown on its button and card.
+    pub fn title(self) -> &'static str {
+        match self {
+            Self::ForwardKinematics => "Forward kinematics, two ways",
+            Self::WallCases => "The fingertip on the wall: cases (a), (b), (c)",
+            Self::Reachability => "The reachable workspace (d)",
+            Self::CoupledModel => "The coupled model θD = 2/3 θP",
+            Self::RunOne => "IK run (1): converges in 5 iterations",
+            Self::RunTwo => "IK run (2): stuck until the cap",
+            Self::WallSequence => "The wall sequence: sliding, or not?",
+        }
+    }
+
+    /// A short title for its button.
+    pub fn short_title(self) -> &'static str {
+        match self {
+            Self::ForwardKinematics => "FK two ways",
+            Self::WallCases => "Wall (a) (b) (c)",
+            Self::Reachability => "Workspace (d)",
+            Self::CoupledModel => "Coupled θD = ⅔θP",
+            Self::RunOne => "IK run (1)",
+            Self::RunTwo => "IK run (2)",
+            Self::WallSequence => "Wall sequence",
+        }
+    }
+
+    /// Two or three sentences on what the experiment shows and why the numbers differ.
+    pub fn explanation(self) -> &'static str {
+        match self {
+            Self::ForwardKinematics => {
+                "The tip is the sum of the three link vectors, each turned by the sum of the joint angles before it \
+                 (eq. 1), or the last column of the product of three homogeneous transforms T₀³; the two agree, \
+                 here at the report's start pose (−π/6, 0) of run (1). The report's expanded rotation \
+                 entry drops every sin θD term: the entry is simply cos(θM + θP + θD)."
+            }
+            Self::WallCases => {
+                "The green stretch of the wall line is where the tip can touch it with no joint inside the wall. \
+                 The report finds its intervals using only the PIP limit (cos θP ∈ [−1/2, 1]); with every joint \
+                 limit, the MCP range rules out the whole x < 0 side, and the PIP limit moves the near end of \
+                 case (c)."
+            }
+            Self::Reachability => {
+                "The blue region is every point the tip reaches within the limits, traced exactly from arcs with \
+                 a joint at a limit and from the singular curves. The report takes the inner radius at the corner \
+                 θP = θD = −2π/3, but opening the DIP from there brings the tip closer to M: the pose shown is the \
+                 true nearest one."
+            }
+            Self::CoupledModel => {
+                "Tying the DIP to the PIP (θD = 2/3 θP) leaves two joint variables for the two tip coordinates: the \
+                 Jacobian is square, and a reachable point has at most two poses, which the closed-form solver \
+                 finds. The DIP's range follows from the PIP's; the workspace shrinks to a thin band."
+            }
+            Self::RunOne => {
+                "From the start pose (−π/6, 0) the report's solver clamps to the limits, takes the Newton step \
+                 u += J⁺·e with the pseudo-inverse, and repeats. Here it converges within the tolerance in five \
+                 steps, iterate for iterate as the report prints."
+            }
+            Self::RunTwo => {
+                "The target (7, −6) lies inside the inner boundary of the workspace: no pose reaches it. The first \
+                 steps push both joints past their lower limits; clamped there, the Newton step keeps pointing out \
+                 of the limits, so the iterate never changes again and only the iteration cap ends the run."
+            }
+            Self::WallSequence => {
+                "Solving for the waypoints (13, −18) … (18, −18), each solve starting where the last ended, looks \
+                 like the tip sliding along the wall, but the first Newton step of each solve lifts the tip off \
+                 the wall and overshoots. The view is zoomed onto the largest departure; the Cartesian mode (true \
+                 sliding) stays on the wall."
+            }
+        }
+    }
+
+    /// Whether the report claim with this id belongs to this lesson.
+    pub fn shows_claim(self, id: &str) -> bool {
+        match self {
+            Self::ForwardKinematics => id.starts_with("fk."),
+            Self::WallCases => id.starts_with("wall."),
+            Self::Reachability => id.starts_with("workspace."),
+            Self::CoupledModel => id.starts_with("coupled."),
+            Self::RunOne => id == "ik.run_1",
+            Self::RunTwo => id == "ik.run_2",
+            Self::WallSequence => id == "ik.run_3_illusion",
+        }
+    }
+
+    /// The lesson's claims, from all the report's claims (computed at run time).
+    pub fn claims(self, all: &[Claim]) -> Vec<&Claim> {
+        all.iter().filter(|c| self.shows_claim(c.id)).collect()
+    }
+
+    /// Sets up the lesson's scene: back to the report's defaults, then the lesson's own actions.
+    pub fn open(self, state: &mut AppState) {
+        state.apply(Action::Reset);
+        match self {
+            // The report's start pose of run (1), as the joint sliders would set it.
+            Self::ForwardKinematics => state.apply(Action::ShowIteration(0)),
+            // The report's scene: the tip on the wall at (12, −18), the touch intervals marked.
+            Self::WallCases => {}
+            Self::Reachability => {
+                state.apply(Action::SelectModel(ModelKind::Free));
+                state.apply(Action::ShowWorkspace(true));
+                // The pose of the true inner radius, set joint by joint (free model: u = q).
+                let nearest = Workspace::of(&state.chain).r_min.q;
+                for (joint, value) in nearest.iter().enumerate() {
+                    state.apply(Action::SetJointAngle { joint, value: *value });
+                }
+            }
+            Self::CoupledModel => state.apply(Action::ShowWorkspace(true)),
+            Self::RunOne => state.apply(Action::Play),
+            Self::RunTwo => {
+                state.apply(Action::SetJointAngle { joint: 0, value: -std::f64::consts::FRAC_PI_6 });
+                state.apply(Action::SetJointAngle { joint: 1, value: -std::f64::consts::FRAC_PI_4 });
+                state.apply(Action::SelectStart(StartPose::Current));
+                state.apply(Action::SetTarget([7.0, -6.0]));
+                state.apply(Action::Play);
+            }
+            Self::WallSequence => {
+                state.apply(Action::RunWallSequence(WallMode::Waypoints));
+                // The iterate farthest from the wall line, shown and zoomed onto.
+                let wall_y = state.wall_y;
+                let farthest = state.solution.as_ref().and_then(|s| {
+                    s.trace
+                        .iter()
+                        .enumerate()
+                        .max_by(|a, b| (a.1.tip.y - wall_y).abs().total_cmp(&(b.1.tip.y - wall_y).abs()))
+                        .map(|(i, it)| (i, [it.tip.x, it.tip.y]))
+                });
+                if let Some((i, tip)) = farthest {
+                    state.apply(Action::ShowIteration(i));
+                    let width = state.view.x_max - state.view.x_min;
+                    state.apply(Action::ZoomAt { centre: [tip[0], wall_y], factor: width / WALL_SEQUENCE_VIEW_MM });
+                }
+            }
+        }
+        state.lesson = Some(self);
+    }
+}
+
+/// How wide the wall-sequence lesson's view is (mm): narrow enough that the tip's 0.03 mm
+/// departure from the wall line is plain to see.
+pub const WALL_SEQUENCE_VIEW_MM: f64 = 0.25;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::report::all_claims;
+    use crate::kinematics::Status;
+
+    #[test]
+    fn every_claim_of_the_report_belongs_to_exactly_one_lesson() {
+        let all = all_claims().expect("the report's claims compute");
+        for claim in &all {
+            let owners: Vec<_> = Lesson::ALL.into_iter().filter(|l| l.shows_claim(claim.id)).collect();
+            assert_eq!(owners.len(), 1, "{} belongs to {owners:?}", claim.id);
+        }
+        for lesson in Lesson::ALL {
+            assert!(!lesson.claims(&all).is_empty(), "{lesson:?} shows no claim");
+            assert_eq!(Lesson::from_name(lesson.name()), Some(lesson));
+            let sentences = lesson.explanation().matches(". ").count() + 1;
+            assert!((2..=3).contains(&sentences), "{lesson:?}: {sentences} sentences");
+        }
+    }
+
+    #[test]
+    fn each_lesson_sets_up_its_experiment() {
+        let opened = |lesson: Lesson| {
+            let mut s = AppState::default();
+            s.apply(Action::SelectFinger(crate::kinematics::Finger::Little));
+            lesson.open(&mut s);
+            assert_eq!(s.lesson, Some(lesson));
+            s
+        };
+        // FK: the report's start pose (−π/6, 0) of run (1), whose tip eq. (1) gives directly.
+        let s = opened(Lesson::ForwardKinematics);
+        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
+        let (m, p, d) = (-std::f64::consts::FRAC_PI_6, 0.0, 0.0);
+        let [l1, l2, l3] = [39.8, 22.4, 15.8];
+        let x = l1 * f64::cos(m) + l2 * f64::cos(m + p) + l3 * f64::cos(m + p + d);
+        let y = l1 * f64::sin(m) + l2 * f64::sin(m + p) + l3 * f64::sin(m + p + d);
+        assert!((tip.x - x).abs() < 1e-9 && (tip.y - y).abs() < 1e-9, "{tip:?} vs ({x}, {y})");
+        // Run (1) replays from its first iteration; run (2) from (−π/6, −π/4) hits the cap.
+        let s = opened(Lesson::RunOne);
+        assert_eq!((s.shown, s.playing), (0, true));
+        assert_eq!(s.solution.as_ref().map(|x| (x.status, x.iterations)), Some((Status::Converged, 5)));
+        let s = opened(Lesson::RunTwo);
+        let run = s.solution.as_ref().expect("solved");
+        assert_eq!((run.status, run.iterations), (Status::IterationLimit, 10_000));
+        assert!((run.variables.x + std::f64::consts::FRAC_PI_3).abs() < 1e-12);
+        assert!((run.variables.y + 2.0 * std::f64::consts::FRAC_PI_3).abs() < 1e-12);
+        // Reachability: the pose shown is at the true inner radius, closer to M than the
+        // report's corner θP = θD = −2π/3 (checked against a sampled minimum of |E|).
+        let s = opened(Lesson::Reachability);
+        assert!(s.show_workspace && s.model == ModelKind::Free);
+        let r = s.chain.tip(&s.chain.joint_angles(&s.pose)).coords.norm();
+        let corner = s.chain.tip(&nalgebra::Vector3::new(0.0, -2.0 * std::f64::consts::FRAC_PI_3, -2.0 * std::f64::consts::FRAC_PI_3));
+        assert!(r < corner.coords.norm() - 1.0, "{r} vs the corner's {}", corner.coords.norm());
+        let limits = s.chain.limits().to_vec();
+        let mut sampled = f64::INFINITY;
+        for i in 0..=60 {
+            for j in 0..=60 {
+                for k in 0..=60 {
+                    let at = |l: &crate::kinematics::JointLimit, n: i32| l.min + (l.max - l.min) * f64::from(n) / 60.0;
+                    let q = nalgebra::Vector3::new(at(&limits[0], i), at(&limits[1], j), at(&limits[2], k));
+                    sampled = sampled.min(s.chain.tip(&q).coords.norm());
+                }
+            }
+        }
+        assert!(r <= sampled + 1e-9 && r > sampled - 0.5, "r = {r}, sampled minimum {sampled}");
+        // The wall sequence: zoomed onto the iterate farthest from the wall line, which is off it.
+        let s = opened(Lesson::WallSequence);
+        let it = s.solution.as_ref().and_then(|x| x.trace.get(s.shown)).expect("an iterate is shown");
+        let off = (it.tip.y - s.wall_y).abs();
+        assert!(off > 0.01, "the shown iterate is {off} mm off the wall");
+        assert!((s.view.x_max - s.view.x_min - WALL_SEQUENCE_VIEW_MM).abs() < 1e-9, "{:?}", s.view);
+        assert!(s.view.contains([it.tip.x, it.tip.y]));
+        // Any action the user takes afterwards keeps the scene (the lesson card stays open).
+        let mut s = opened(Lesson::WallCases);
+        s.apply(Action::SnapTargetToWall(40.0));
+        assert_eq!(s.lesson, Some(Lesson::WallCases));
+        s.apply(Action::CloseLesson);
+        assert_eq!(s.lesson, None);
+    }
+}

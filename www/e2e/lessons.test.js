@@ -1,0 +1,119 @@
+// The lessons: each of the report's experiments opens in one click, sets up its scene, and
+// shows the report's value beside the computed one with a verdict. Expected values here come
+// from independent computations in the test (eq. 1 by hand, distances from the readouts), and
+// the verdicts are checked against those numbers, not against copies of the page's text.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serveDist, launch, openPage, screenshot, numbersIn, Lab } from './harness.js';
+
+let server;
+let browser;
+before(async () => { server = await serveDist(); browser = await launch(); });
+after(async () => { await browser?.close(); await server?.close(); });
+
+const LESSONS = ['fk', 'wall', 'reach', 'coupled', 'run1', 'run2', 'sliding'];
+const claim = (page, id, part) => page.textContent(`[data-testid="claim-${id}"] [data-testid="claim-${part}"]`);
+
+async function open(lab, name) {
+  await lab.click(`lesson-${name}`);
+  await lab.page.waitForSelector('[data-testid="lesson-card"]');
+  assert.equal(await lab.page.getAttribute(`[data-testid="lesson-${name}"]`, 'aria-pressed'), 'true');
+}
+
+test('every lesson opens a card with its claims, each with the report\'s value, the computed one and a verdict', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  const seen = new Set();
+  for (const name of LESSONS) {
+    await open(lab, name);
+    const items = await page.$$eval('[data-testid="lesson-card"] [data-testid^="claim-"]:is(li)', (els) => els.map((el) => ({
+      id: el.dataset.testid,
+      report: el.querySelector('[data-testid="claim-report"]').textContent,
+      exact: el.querySelector('[data-testid="claim-exact"]').textContent,
+      verdict: el.querySelector('[data-testid="claim-verdict"]').textContent,
+    })));
+    assert.ok(items.length >= 1, `${name}: no claims`);
+    for (const it of items) {
+      assert.ok(!seen.has(it.id), `${it.id} shown by two lessons`);
+      seen.add(it.id);
+      assert.ok(it.report.length > 0 && it.exact.length > 0, JSON.stringify(it));
+      assert.match(it.verdict, /^(right|right up to rounding|wrong|right only under fewer limits)$/);
+    }
+    const sentences = (await page.textContent('.lesson-text')).split(/[.:;]\s/).length;
+    assert.ok(sentences >= 2, `${name}: the explanation is a single sentence`);
+  }
+  assert.equal(seen.size, 17, `all 17 claims of the report, each once: ${[...seen].join(', ')}`);
+  await lab.click('lesson-close');
+  assert.equal(await page.$('[data-testid="lesson-card"]'), null);
+  assert.deepEqual(problems, []);
+});
+
+test('forward kinematics: the start pose of run (1), its tip as eq. (1) gives it by hand', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await lab.setInput('scrubber', 3);
+  await open(lab, 'fk');
+  const [l1, l2, l3] = [39.8, 22.4, 15.8];
+  const m = -Math.PI / 6;
+  const x = l1 * Math.cos(m) + l2 * Math.cos(m) + l3 * Math.cos(m);
+  const y = l1 * Math.sin(m) + l2 * Math.sin(m) + l3 * Math.sin(m);
+  const [tx, ty] = await lab.tip();
+  assert.ok(Math.abs(tx - x) < 5e-4 && Math.abs(ty - y) < 5e-4, `tip ${tx}, ${ty} vs eq. (1) ${x}, ${y}`);
+  assert.match(await lab.iteration(), /iteration 0 of 5/);
+  // The report prints (67.54, −39): the exact 67.5500 rounds to 67.55, hence "up to rounding".
+  assert.match(await claim(page, 'fk.start_tip', 'report'), /67\.54/);
+  assert.equal(await claim(page, 'fk.start_tip', 'verdict'), 'right up to rounding');
+  assert.equal(await claim(page, 'fk.transform_rotation', 'verdict'), 'wrong');
+  assert.deepEqual(problems, []);
+});
+
+test('the workspace lesson shows the pose at the true inner radius, nearer to M than the report\'s 21.47 mm', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await open(lab, 'reach');
+  assert.equal(await page.isChecked('[data-testid="workspace-toggle"]'), true);
+  assert.equal(await page.inputValue('[data-testid="model-select"]'), 'free');
+  const [tx, ty] = await lab.tip();
+  const r = Math.hypot(tx, ty);
+  const exact = await claim(page, 'workspace.r_min', 'exact');
+  const shown = Number(exact.match(/r_min = ([\d.]+)/)[1]);
+  assert.ok(Math.abs(r - shown) < 2e-3, `the tip is ${r} mm from M; the card says r_min = ${shown}`);
+  assert.ok(r < 21.47 - 1, `r = ${r}`);
+  assert.equal(await claim(page, 'workspace.r_min', 'verdict'), 'wrong');
+  await screenshot(page, 'lesson-workspace');
+  assert.deepEqual(problems, []);
+});
+
+test('run (2): from (−π/6, −π/4) to (7, −6) the joints end at their lower limits after 10 000 iterations', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await open(lab, 'run2');
+  assert.match(await lab.status(), /^not found after 10 000 iterations/);
+  const [tx, ty] = await numbersIn(page, 'target');
+  assert.deepEqual([tx, ty], [7, -6]);
+  // The target is 9.2 mm from M, inside the smallest distance the tip can have (the workspace
+  // lesson's r_min), so no pose reaches it.
+  assert.ok(Math.hypot(7, -6) < 18);
+  await lab.showLast();
+  const [θM, θP] = await numbersIn(page, 'angles');
+  assert.ok(Math.abs(θM + 60) < 0.05 && Math.abs(θP + 120) < 0.05, `angles ${θM}, ${θP}`);
+  assert.equal(await claim(page, 'ik.run_2', 'verdict'), 'right');
+  assert.deepEqual(problems, []);
+});
+
+test('the wall sequence lesson zooms onto the iterate farthest from the wall line', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await open(lab, 'sliding');
+  const [xMin, xMax, yMin, yMax] = (await page.getAttribute('[data-testid="canvas"]', 'data-viewport')).split(',').map(Number);
+  assert.ok(xMax - xMin < 1, `the view is ${xMax - xMin} mm wide`);
+  const [tx, ty] = await lab.tip();
+  assert.ok(ty > -18 + 0.01, `the shown tip is ${ty + 18} mm above the wall`);
+  assert.ok(tx > xMin && tx < xMax && ty > yMin && ty < yMax, 'the shown tip is in view');
+  // The card's departure is this tip's height above the wall.
+  const exact = await claim(page, 'ik.run_3_illusion', 'exact');
+  const departure = Number(exact.match(/largest departure from the wall is ([\d.]+) mm/)[1]);
+  assert.ok(Math.abs(departure - (ty + 18)) < 1e-3, `card ${departure}, tip ${ty + 18}`);
+  await screenshot(page, 'lesson-wall-sequence');
+  assert.deepEqual(problems, []);
+});
