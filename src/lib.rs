@@ -10,6 +10,7 @@
 //! See ARCHITECTURE.md for the map and its invariants.
 
 pub mod analysis;
+pub mod export;
 pub mod kinematics;
 pub mod lessons;
 pub mod scene;

@@ -298,6 +298,12 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let font = ("sans-serif", 13.0 * dpr).into_font();
+    if plot.points.is_empty() {
+        // No solve (forward-kinematics mode): say so instead of drawing empty axes.
+        let note = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(74, 82, 99));
+        root.draw(&Text::new("no solve yet: drag the target", (px(16.0) as i32, px(16.0) as i32), note)).map_err(err)?;
+        return Ok([0.0, 0.0, layout.width, layout.height]);
+    }
     let [x0, x1] = plot.x_range;
     let [y0, y1] = plot.y_range;
     let mut chart = ChartBuilder::on(&root)

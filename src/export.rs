@@ -1,0 +1,159 @@
+//! The current iteration trace as files: CSV for a spreadsheet, JSON for a notebook.
+//!
+//! Pure text from the state (the page turns it into a download). Every row is one pass of the
+//! solver as the trace records it: the pass number, the joint angles (rad, every physical
+//! joint, θD derived in the coupled model), the tip and the error target − tip (mm). Numbers are
+//! written in Rust's shortest round-trip form, so reading a file back gives the very values.
+
+use std::fmt::Write as _;
+
+use crate::kinematics::{Iterate, Solution, joint_names};
+use crate::state::AppState;
+
+/// The pass number of trace entry `index`: entries after a [`crate::kinematics::TraceGap`] come
+/// that many passes later.
+pub fn pass_of(solution: &Solution, index: usize) -> u64 {
+    match solution.trace_gap {
+        Some(gap) if index > gap.after => index as u64 + gap.passes,
+        _ => index as u64,
+    }
+}
+
+/// The column names of [`trace_csv`], e.g. `pass,MCP_rad,PIP_rad,DIP_rad,tip_x_mm,…`.
+pub fn csv_header(joints: usize) -> String {
+    let mut header = String::from("pass");
+    for name in joint_names(joints) {
+        let _ = write!(header, ",{name}_rad");
+    }
+    header.push_str(",tip_x_mm,tip_y_mm,error_x_mm,error_y_mm,error_mm");
+    header
+}
+
+fn rows(state: &AppState) -> Option<(&Solution, usize)> {
+    let solution = state.solution.as_ref().filter(|s| !s.trace.is_empty())?;
+    Some((solution, state.chain.joint_count()))
+}
+
+fn angles(it: &Iterate, joints: usize) -> impl Iterator<Item = f64> + '_ {
+    it.q.iter().copied().take(joints)
+}
+
+/// The trace as CSV (a header line, then one line per recorded pass), or `None` when nothing
+/// is solved.
+pub fn trace_csv(state: &AppState) -> Option<String> {
+    let (solution, joints) = rows(state)?;
+    let mut out = csv_header(joints);
+    out.push('\n');
+    for (i, it) in solution.trace.iter().enumerate() {
+        let _ = write!(out, "{}", pass_of(solution, i));
+        for a in angles(it, joints) {
+            let _ = write!(out, ",{a}");
+        }
+        let _ = writeln!(out, ",{},{},{},{},{}", it.tip.x, it.tip.y, it.error.x, it.error.y, it.error.norm());
+    }
+    Some(out)
+}
+
+/// The trace as JSON: the finger, model, target and outcome, then one object per recorded
+/// pass, `{"pass": n, "q_rad": […], "tip_mm": [x, y], "error_mm": [x, y]}`. `None` when nothing
+/// is solved.
+pub fn trace_json(state: &AppState) -> Option<String> {
+    let (solution, joints) = rows(state)?;
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "{{\"finger\":\"{}\",\"model\":\"{}\",\"joints\":[{}],\"target_mm\":[{},{}],\"status\":\"{}\",\"iterations\":{},\"passes_left_out\":{},\"trace\":[",
+        state.finger.name(),
+        state.chain.model().name(),
+        joint_names(joints).iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(","),
+        state.target[0],
+        state.target[1],
+        solution.status.name(),
+        solution.iterations,
+        solution.trace_gap.map_or(0, |g| g.passes),
+    );
+    for (i, it) in solution.trace.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        let q: Vec<String> = angles(it, joints).map(|a| a.to_string()).collect();
+        let _ = write!(
+            out,
+            "{{\"pass\":{},\"q_rad\":[{}],\"tip_mm\":[{},{}],\"error_mm\":[{},{}]}}",
+            pass_of(solution, i),
+            q.join(","),
+            it.tip.x,
+            it.tip.y,
+            it.error.x,
+            it.error.y
+        );
+    }
+    out.push_str("]}");
+    Some(out)
+}
+
+/// A file name for an export of this scene, e.g. `finger-ik-index-coupled-trace.csv`.
+pub fn file_name(state: &AppState, what: &str, extension: &str) -> String {
+    format!("finger-ik-{}-{}-{what}.{extension}", state.finger.name(), state.chain.model().name())
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::state::Action;
+
+    #[test]
+    fn the_csv_of_run_1_has_one_row_per_pass_and_rereads_to_the_trace() {
+        let s = AppState::default();
+        let csv = trace_csv(&s).expect("run (1) is solved");
+        let solution = s.solution.as_ref().expect("solved");
+        let mut lines = csv.lines();
+        assert_eq!(lines.next(), Some("pass,MCP_rad,PIP_rad,DIP_rad,tip_x_mm,tip_y_mm,error_x_mm,error_y_mm,error_mm"));
+        let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect()).collect();
+        assert_eq!(rows.len(), solution.trace.len());
+        for (i, (row, it)) in rows.iter().zip(&solution.trace).enumerate() {
+            assert_eq!(row[0], i as f64);
+            // Bit for bit: the shortest round-trip form reads back exactly.
+            assert_eq!(&row[1..4], it.q.as_slice());
+            assert_eq!([row[4], row[5], row[6], row[7]], [it.tip.x, it.tip.y, it.error.x, it.error.y]);
+            // The columns agree with each other: error = target − tip, and its norm.
+            assert!((row[6] - (12.0 - row[4])).abs() < 1e-12 && (row[7] - (-18.0 - row[5])).abs() < 1e-12);
+            assert!((row[8] - row[6].hypot(row[7])).abs() < 1e-12);
+        }
+        // The coupled model derives θD = 2/3 θP.
+        assert!(rows.iter().all(|r| (r[3] - 2.0 / 3.0 * r[2]).abs() < 1e-12));
+        assert_eq!(trace_json(&AppState { solution: None, ..s.clone() }), None);
+    }
+
+    #[test]
+    fn the_json_parses_and_numbers_passes_across_a_gap() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectFinger(crate::kinematics::Finger::Thumb));
+        s.apply(Action::SetTarget([30.0, -20.0]));
+        let json: serde_json::Value = serde_json::from_str(&trace_json(&s).expect("solved")).expect("valid JSON");
+        assert_eq!(json["finger"], "thumb");
+        assert_eq!(json["joints"], serde_json::json!(["MCP", "IP"]));
+        let trace = json["trace"].as_array().expect("an array");
+        let solution = s.solution.as_ref().expect("solved");
+        assert_eq!(trace.len(), solution.trace.len());
+        assert_eq!(trace[0]["q_rad"].as_array().map(Vec::len), Some(2));
+        // A long run keeps its first 10 000 and last 1 000 passes: numbered as computed.
+        let mut long = AppState::default();
+        long.apply(Action::SetMaxIterations(25_000));
+        long.apply(Action::SetTarget([-30.0, -85.0]));
+        while long.pending.is_some() {
+            long.apply(Action::Advance { passes: 10_000 });
+        }
+        let solution = long.solution.as_ref().expect("solved");
+        if let Some(gap) = solution.trace_gap {
+            let csv = trace_csv(&long).expect("solved");
+            let passes: Vec<u64> = csv.lines().skip(1).map(|l| l.split(',').next().and_then(|p| p.parse().ok()).expect("a pass")).collect();
+            assert_eq!(passes[gap.after], gap.after as u64);
+            assert_eq!(passes[gap.after + 1], gap.after as u64 + 1 + gap.passes);
+            assert_eq!(passes.last().copied(), Some(solution.iterations - 1));
+        } else {
+            panic!("a 25 000-pass run to (−30, −85) should leave passes out: {:?}", solution.status);
+        }
+        assert_eq!(file_name(&long, "trace", "csv"), "finger-ik-index-coupled-trace.csv");
+    }
+}
