@@ -15,12 +15,17 @@ const types = {
   '.js': 'text/javascript; charset=utf-8',
   '.css': 'text/css; charset=utf-8',
   '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
 };
 
-/** Serves dist/ on 127.0.0.1 at a free port; resolves to { url, close }. */
-export async function serveDist() {
+/** Serves dist/ on 127.0.0.1 at a free port, under `prefix` (e.g. '/finger-ik/': anything outside
+ * it is a 404, the prefix without its slash redirects, as static hosts do); resolves to { url, close }. */
+export async function serveDist({ prefix = '/' } = {}) {
   const server = createServer(async (req, res) => {
-    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^([/\\])+/, '');
+    const pathname = new URL(req.url, 'http://x').pathname;
+    if (`${pathname}/` === prefix) return res.writeHead(301, { location: prefix }).end();
+    if (!pathname.startsWith(prefix)) return res.writeHead(404).end('not found');
+    const path = normalize(decodeURIComponent(pathname.slice(prefix.length - 1))).replace(/^([/\\])+/, '');
     const file = join(distDir, path === '' ? 'index.html' : path);
     try {
       const body = await readFile(file);
@@ -32,7 +37,7 @@ export async function serveDist() {
   });
   await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
   const { port } = server.address();
-  return { url: `http://127.0.0.1:${port}/`, close: () => new Promise((ok) => server.close(ok)) };
+  return { url: `http://127.0.0.1:${port}${prefix}`, close: () => new Promise((ok) => server.close(ok)) };
 }
 
 /** Launches Debian's Chromium headless with the flags this closed network needs
@@ -47,20 +52,26 @@ export async function launch() {
   });
 }
 
-/** A new page that records problems into `problems` (console errors, exceptions, foreign requests). */
+/** A new page that records problems into `problems` (console errors, exceptions, foreign requests,
+ * Content-Security-Policy violations) and every URL it requests into `requests`. */
 export async function openPage(browser, url, { width = 1280, height = 800, deviceScaleFactor = 1 } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
-  const page = await context.newPage();
   const problems = [];
+  const requests = [];
+  await context.exposeBinding('__cspViolation', (_, v) => problems.push(`CSP violation: ${v}`));
+  await context.addInitScript(() => document.addEventListener('securitypolicyviolation', (e) =>
+    window.__cspViolation(`${e.effectiveDirective} blocked ${e.blockedURI || 'inline'}`)));
+  const page = await context.newPage();
   page.on('console', (msg) => { if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`); });
   page.on('pageerror', (err) => problems.push(`uncaught: ${err.message}`));
   page.on('request', (req) => {
+    requests.push(req.url());
     const u = new URL(req.url());
     if (!['127.0.0.1', ''].includes(u.hostname) && u.protocol !== 'data:') problems.push(`foreign request: ${req.url()}`);
   });
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
-  return { page, problems, context };
+  return { page, problems, context, requests };
 }
 
 /** Saves a screenshot under www/e2e/screenshots/ (git-ignored) for a person to look at. */
