@@ -1,5 +1,5 @@
 // Shared e2e harness: a static server for dist/ and a headless Chromium page that records
-// console errors, uncaught exceptions and any request leaving 127.0.0.1.
+// console errors, uncaught exceptions, CSP violations and any request outside the page's own origin.
 import { createServer } from 'node:http';
 import { readFile, mkdir } from 'node:fs/promises';
 import { extname, join, normalize, dirname } from 'node:path';
@@ -67,7 +67,7 @@ export async function openPage(browser, url, { width = 1280, height = 800, devic
   page.on('request', (req) => {
     requests.push(req.url());
     const u = new URL(req.url());
-    if (!['127.0.0.1', ''].includes(u.hostname) && u.protocol !== 'data:') problems.push(`foreign request: ${req.url()}`);
+    if (u.origin !== new URL(url).origin && !['data:', 'blob:'].includes(u.protocol)) problems.push(`foreign request: ${req.url()}`);
   });
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });

@@ -48,11 +48,13 @@ function countColour(page, [r, g, b]) {
   }, [r, g, b]);
 }
 
-/** SHA-256 of the canvas pixels, to compare two renderings exactly. */
-async function canvasDigest(page) {
-  const pixels = await page.$eval('[data-testid="canvas"]', (canvas) =>
-    Array.from(canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data));
-  return createHash('sha256').update(Uint8Array.from(pixels)).digest('hex');
+/** SHA-256 of the canvas pixels (computed in the page), to compare two renderings exactly. */
+function canvasDigest(page) {
+  return page.$eval('[data-testid="canvas"]', async (canvas) => {
+    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+    const digest = new Uint8Array(await crypto.subtle.digest('SHA-256', data));
+    return `${canvas.width}x${canvas.height} ${Array.from(digest, (b) => b.toString(16).padStart(2, '0')).join('')}`;
+  });
 }
 
 /** Waits until the browser has asked for the favicon and the network has been idle for 500 ms. */
@@ -130,6 +132,7 @@ test('dist/ served under /finger-ik/ works: relative paths only, the main checks
 test('the single file opened from disk (file://) works offline and requests nothing but itself', async () => {
   const { page, problems, context, requests } = await openPage(browser, fileUrl);
   assert.equal(await page.evaluate(() => `${location.protocol} ${origin}`), 'file: null');
+  await screenshot(page, 'offline-file-loaded');
   const fromDisk = await mainChecks(page);
   await page.waitForTimeout(500);
   assert.deepEqual(requests, [fileUrl]);
@@ -247,6 +250,29 @@ test('the CSP reports no violation while the lab is used: drag, click, keys, pla
     const fonts = await page.evaluate(() => document.fonts.size);
     assert.equal(fonts, 0, 'no web font');
     assert.deepEqual(problems, [], url);
+    await context.close();
+  }
+});
+
+test('styles: the page uses no style attribute, which the CSP would refuse; CSSOM styles (Leptos style:) apply', async () => {
+  for (const url of [root.url, fileUrl]) {
+    const { page, problems, context } = await openPage(browser, url);
+    await new Lab(page).drag([20, 0], [40, -30]);
+    assert.equal(await page.$$eval('[style]', (els) => els.length), 0, 'no element carries a style attribute');
+    const [attribute, cssom] = await page.evaluate(async () => {
+      const a = document.createElement('p');
+      a.setAttribute('style', 'color: rgb(1, 2, 3)');
+      const b = document.createElement('p');
+      b.style.setProperty('color', 'rgb(4, 5, 6)');
+      document.body.append(a, b);
+      await new Promise((ok) => setTimeout(ok, 200));
+      return [getComputedStyle(a).color, getComputedStyle(b).color];
+    });
+    assert.equal(cssom, 'rgb(4, 5, 6)', 'a CSSOM style applies');
+    assert.notEqual(attribute, 'rgb(1, 2, 3)', 'a style attribute is refused');
+    assert.deepEqual(problems.filter((p) => p.startsWith('CSP violation:')), ['CSP violation: style-src-attr blocked inline']);
+    assert.equal(problems.length, 2, `the violation and its console message: ${problems}`);
+    assert.match(problems.find((p) => !p.startsWith('CSP violation:')), /^console error: Applying inline style violates the following Content Security Policy directive/);
     await context.close();
   }
 });
