@@ -110,6 +110,16 @@ test('a page load requests exactly the page\'s own files, each once, from its ow
   await context.close();
 });
 
+test('the harness reports every request outside the page\'s origin, another port of 127.0.0.1 too', async () => {
+  const { page, problems, context, requests } = await openPage(browser, root.url);
+  assert.deepEqual(problems, []);
+  await page.goto(sub.url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  await settle(page, requests);
+  assert.deepEqual(problems, ownFiles.map((f) => `foreign request: ${sub.url}${f}`));
+  await context.close();
+});
+
 test('dist/ served under /finger-ik/ works: relative paths only, the main checks pass', async () => {
   // The sub-path server refuses the root, so an absolute path in the page would fail this test.
   assert.equal((await fetch(new URL('/main.js', sub.url))).status, 404);
