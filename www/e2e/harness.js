@@ -53,7 +53,8 @@ export async function launch() {
 }
 
 /** A new page that records problems into `problems` (console errors, exceptions, foreign requests,
- * Content-Security-Policy violations) and every URL it requests into `requests`. */
+ * Content-Security-Policy violations) and every URL it requests into `requests`. The page's CSP
+ * refuses page.addScriptTag; code a test adds goes through page.evaluate (exempt from the CSP). */
 export async function openPage(browser, url, { width = 1280, height = 800, deviceScaleFactor = 1 } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
   const problems = [];

@@ -4,7 +4,9 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { createHash } from 'node:crypto';
-import { readFile } from 'node:fs/promises';
+import { spawn } from 'node:child_process';
+import { mkdtemp, readFile, rm, symlink } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { serveDist, launch, openPage, screenshot, distDir, Lab } from './harness.js';
@@ -139,6 +141,28 @@ test('dist/ served under /finger-ik/ works: relative paths only, the main checks
   await context.close();
 });
 
+test('a real static host, python3 -m http.server, serves dist/ under /finger-ik/ and the page works', async () => {
+  const top = await mkdtemp(join(tmpdir(), 'finger-ik-host-'));
+  await symlink(distDir, join(top, 'finger-ik'));
+  const python = spawn('python3', ['-u', '-m', 'http.server', '0', '--bind', '127.0.0.1', '--directory', top]);
+  try {
+    const port = await new Promise((ok, fail) => {
+      python.stdout.on('data', (d) => { const m = /port (\d+)/.exec(String(d)); if (m) ok(Number(m[1])); });
+      python.on('exit', (code) => fail(new Error(`http.server exited with ${code}`)));
+    });
+    const url = `http://127.0.0.1:${port}/finger-ik/`;
+    const { page, problems, context, requests } = await openPage(browser, url);
+    await mainChecks(page);
+    await settle(page, requests);
+    assert.deepEqual(requests, ownFiles.map((f) => url + f));
+    assert.deepEqual(problems, []);
+    await context.close();
+  } finally {
+    python.kill();
+    await rm(top, { recursive: true });
+  }
+});
+
 test('the single file opened from disk (file://) works offline and requests nothing but itself', async () => {
   const { page, problems, context, requests } = await openPage(browser, fileUrl);
   assert.equal(await page.evaluate(() => `${location.protocol} ${origin}`), 'file: null');
@@ -152,6 +176,21 @@ test('the single file opened from disk (file://) works offline and requests noth
   assert.equal(await canvasDigest(served.page), fromDisk);
   assert.deepEqual(served.problems, []);
   await served.context.close();
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the single file also starts where Uint8Array.fromBase64 is missing (it decodes with atob there)', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await context.addInitScript(() => { delete Uint8Array.fromBase64; });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') problems.push(`console error: ${msg.text()}`); });
+  page.on('pageerror', (err) => problems.push(`uncaught: ${err.message}`));
+  await page.goto(fileUrl);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  assert.equal(await page.evaluate(() => typeof Uint8Array.fromBase64), 'undefined');
+  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
   assert.deepEqual(problems, []);
   await context.close();
 });
