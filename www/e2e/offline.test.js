@@ -78,6 +78,7 @@ async function policyOf(page) {
  * Returns the canvas digest of the first drawing.
  */
 async function mainChecks(page) {
+  assert.equal(await page.isVisible('[data-testid="boot-hint"]'), false, 'the start-up hint has gone');
   assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
   // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke.
@@ -192,6 +193,23 @@ test('the single file also starts where Uint8Array.fromBase64 is missing (it dec
   assert.equal(await page.evaluate(() => typeof Uint8Array.fromBase64), 'undefined');
   assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('dist/index.html opened from disk cannot start and says to open the single file; served, the hint goes', async () => {
+  const { page, problems, context } = await openPage(browser, root.url);
+  assert.equal(await page.isVisible('[data-testid="boot-hint"]'), false, 'hidden once the lab has drawn');
+  assert.deepEqual(problems, []);
+  const disk = await context.newPage();
+  const errors = [];
+  disk.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  await disk.goto(pathToFileURL(join(distDir, 'index.html')).href);
+  await disk.waitForTimeout(1000);
+  assert.equal(await disk.evaluate(() => document.body.dataset.ready), undefined);
+  assert.match(await disk.textContent('[data-testid="boot-hint"]'), /use finger-ik\.html, the single-file version/);
+  assert.ok(await disk.isVisible('[data-testid="boot-hint"]'));
+  // Chromium refuses the module script from the null origin (CORS), as ../shared/TOOLCHAIN.md says.
+  assert.ok(errors.some((e) => /main\.js' from origin 'null' has been blocked by CORS policy/.test(e)), errors.join('\n'));
   await context.close();
 });
 
