@@ -215,6 +215,7 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                     />
                 </label>
             </fieldset>
+            <super::share::Share state/>
         </aside>
     }
 }

@@ -10,6 +10,7 @@ mod lessons;
 mod playback;
 mod readouts;
 mod runs;
+mod share;
 mod zoom;
 
 use std::time::Duration;
