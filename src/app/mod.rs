@@ -23,8 +23,23 @@ use crate::state::{Action, AppState};
 /// Entry point called by the wasm-bindgen glue when the module loads.
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        announce_panic(&info.to_string());
+    }));
+    // The debug trigger of the panic banner (e2e tests): only this event, sent from the console.
+    let _ = window_event_listener_untyped("finger-ik-debug-panic", |_| panic!("debug panic requested by the page"));
     leptos::mount::mount_to_body(App);
+}
+
+/// Tells the page (www/main.js) that the module has stopped, with the panic's message, so it
+/// shows its error banner with "reload" and "reset scene" buttons.
+fn announce_panic(message: &str) {
+    let init = web_sys::CustomEventInit::new();
+    init.set_detail(&wasm_bindgen::JsValue::from_str(message));
+    if let Ok(event) = web_sys::CustomEvent::new_with_event_init_dict("finger-ik-panic", &init) {
+        let _ = window().dispatch_event(&event);
+    }
 }
 
 /// Applies an action to the state (the only way components change it).
