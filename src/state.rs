@@ -241,6 +241,8 @@ pub enum Action {
     OpenLesson(Lesson),
     /// Close the lesson card (the scene stays).
     CloseLesson,
+    /// Text typed into a field could not be read: show why; nothing else changes.
+    Unreadable(crate::syntax::SyntaxError),
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -492,6 +494,10 @@ impl AppState {
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
             Action::OpenLesson(lesson) => lesson.open(self),
             Action::CloseLesson => self.lesson = None,
+            Action::Unreadable(e) => {
+                let input = e.what.clone();
+                self.refuse(&input, e.to_string());
+            }
             Action::Advance { passes } => {
                 if let Some(run) = &mut self.pending {
                     match run.advance(passes) {
@@ -1054,6 +1060,18 @@ mod tests {
         s.apply(Action::ReleaseTarget);
         s.apply(Action::DragTarget([12.0, -18.0]));
         assert!(!s.replay_when_solved);
+    }
+
+    #[test]
+    fn unreadable_text_only_sets_the_notice() {
+        let mut s = AppState::default();
+        let before = s.clone();
+        let e = crate::syntax::parse_count("abc", "max iterations").expect_err("not a count");
+        s.apply(Action::Unreadable(e));
+        let notice = s.notice.clone().expect("a notice");
+        assert_eq!(notice.input, "max iterations");
+        assert_eq!(notice.message, "max iterations \"abc\": is not a whole number (digits only, like 10000)");
+        assert_eq!(AppState { notice: None, ..s }, before);
     }
 
     #[test]

@@ -37,11 +37,36 @@ fn error(what: &str, input: &str, rule: &str) -> SyntaxError {
 /// ```
 pub fn parse_number(text: &str, what: &str) -> Result<f64, SyntaxError> {
     let t = text.trim();
+    if t.is_empty() {
+        return Err(error(what, text, "is empty (type a number like 12.5)"));
+    }
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err(error(what, text, "must be a finite number (e.g. 12.5)")),
         Err(_) => Err(error(what, text, "is not a number (write it like 12.5 or -18)")),
     }
+}
+
+/// A whole count, e.g. an iteration cap `10000` (digits only, at most 18 of them).
+///
+/// ```
+/// use finger_ik::syntax::parse_count;
+/// assert_eq!(parse_count(" 10000 ", "max iterations"), Ok(10_000));
+/// assert!(parse_count("1e3", "max iterations").is_err());
+/// assert!(parse_count("-1", "max iterations").is_err());
+/// ```
+pub fn parse_count(text: &str, what: &str) -> Result<u64, SyntaxError> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Err(error(what, text, "is empty (type a whole number like 10000)"));
+    }
+    if !t.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(error(what, text, "is not a whole number (digits only, like 10000)"));
+    }
+    if t.len() > 18 {
+        return Err(error(what, text, "is too large (at most 18 digits; 1000000000 is already a very long run)"));
+    }
+    t.parse::<u64>().map_err(|_| error(what, text, "is not a whole number (digits only, like 10000)"))
 }
 
 /// An angle: radians, or degrees with a `deg`/`°` suffix, e.g. `-0.52`, `-30deg`.

@@ -5,6 +5,7 @@ use leptos::prelude::*;
 use super::dispatch;
 use crate::kinematics::{Finger, joint_names};
 use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
+use crate::syntax::{parse_count, parse_number};
 
 /// Slider range of a joint limit, in degrees.
 const LIMIT_RANGE_DEG: (f64, f64) = (-180.0, 180.0);
@@ -65,9 +66,9 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                         data-testid="coupling"
                         disabled=move || state.with(|s| s.model == ModelKind::Free)
                         prop:value=move || state.with(|s| format!("{:.4}", s.coupling))
-                        on:change=move |ev| match number(&event_target_value(&ev)) {
-                            Some(k) => dispatch(state, Action::SetCoupling(k)),
-                            None => dispatch(state, Action::SetCoupling(f64::NAN)),
+                        on:change=move |ev| match parse_number(&event_target_value(&ev), "coupling ratio k") {
+                            Ok(k) => dispatch(state, Action::SetCoupling(k)),
+                            Err(e) => dispatch(state, Action::Unreadable(e)),
                         }
                     />
                 </label>
@@ -196,7 +197,10 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                         data-testid="tolerance"
                         prop:value=move || state.with(|s| s.options.tolerance.to_string())
                         on:change=move |ev| {
-                            dispatch(state, Action::SetTolerance(number(&event_target_value(&ev)).unwrap_or(f64::NAN)));
+                            match parse_number(&event_target_value(&ev), "tolerance") {
+                                Ok(t) => dispatch(state, Action::SetTolerance(t)),
+                                Err(e) => dispatch(state, Action::Unreadable(e)),
+                            }
                         }
                     />
                 </label>
@@ -209,8 +213,10 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                         data-testid="max-iterations"
                         prop:value=move || state.with(|s| s.options.max_iterations.to_string())
                         on:change=move |ev| {
-                            let n = event_target_value(&ev).trim().parse::<u64>().unwrap_or(0);
-                            dispatch(state, Action::SetMaxIterations(n));
+                            match parse_count(&event_target_value(&ev), "max iterations") {
+                                Ok(n) => dispatch(state, Action::SetMaxIterations(n)),
+                                Err(e) => dispatch(state, Action::Unreadable(e)),
+                            }
                         }
                     />
                 </label>

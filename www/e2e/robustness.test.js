@@ -32,3 +32,89 @@ test('a panic shows the error banner; "reset scene" brings back a working page w
   assert.match(await lab.status(), /^converged after \d+ iterations/);
   assert.deepEqual(problems, []);
 });
+
+/** The tip readout as numbers; both must be finite. */
+async function finiteTip(lab) {
+  const [x, y] = await lab.tip();
+  assert.ok(Number.isFinite(x) && Number.isFinite(y), `tip ${x}, ${y}`);
+  return [x, y];
+}
+
+test('junk in every number field is refused with a message naming the field; the scene is kept', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await lab.clickAt([30, -30]);
+  await lab.showLast();
+  const before = { status: await lab.status(), tip: await finiteTip(lab) };
+  const good = {};
+  for (const id of ['coupling', 'tolerance', 'max-iterations']) good[id] = await page.inputValue(`[data-testid="${id}"]`);
+  const junk = ['abc', '', '1e999', 'NaN', '0x10', 'Infinity', '<img src=x onerror=alert(1)>', '9'.repeat(400)];
+  const fields = {
+    coupling: ['coupling ratio k', junk],
+    tolerance: ['tolerance', [...junk, '-1', '0']],
+    'max-iterations': ['max iterations', [...junk, '-1', '0', '2.5', '1e3']],
+  };
+  for (const [testid, [name, values]] of Object.entries(fields)) {
+    for (const value of values) {
+      await page.$eval(`[data-testid="${testid}"]`, (el, v) => {
+        // A number input refuses such text from the keyboard; set it as a script or paste would.
+        el.type = 'text';
+        el.value = v;
+        el.type = 'number';
+        el.value = el.value || v;
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      }, value);
+      // Refused with a message that names the field and the rule; the field shows its last good value.
+      const notice = await page.textContent('[data-testid="notice"]');
+      assert.ok(notice.includes(name) && /must|is not|is empty|is too large|at least|needs/.test(notice),
+        `${testid} = ${JSON.stringify(value.slice(0, 20))}: notice "${notice}"`);
+      assert.equal(await page.inputValue(`[data-testid="${testid}"]`), good[testid], `${testid} shows its last good value`);
+      await finiteTip(lab);
+    }
+  }
+  // The model select must still be coupled with its k, and the last good solve is still shown.
+  assert.equal(await lab.status(), before.status);
+  assert.deepEqual(await finiteTip(lab), before.tip);
+  assert.equal(await page.$('img[src="x"]'), null, 'no input reaches the DOM as HTML');
+  assert.deepEqual(problems, []);
+});
+
+test('extreme slider values from the keyboard, rapid drags and window resizes: the page still answers', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  const sliders = await page.$$eval('input[type=range]', (els) => els.map((el) => el.dataset.testid));
+  assert.ok(sliders.length >= 8, `${sliders.length} sliders`);
+  for (const testid of sliders) {
+    await page.focus(`[data-testid="${testid}"]`);
+    for (const key of ['End', 'End', 'PageUp', 'Home', 'Home', 'PageDown', 'ArrowLeft', 'End']) await page.keyboard.press(key);
+  }
+  // Joint limits stay ordered: min ≤ max for each joint, whatever the keys asked for.
+  const limits = await page.$$eval('input[type=range][data-testid^="limit-"]', (els) => els.map((el) => [el.dataset.testid, Number(el.value)]));
+  const byJoint = {};
+  for (const [id, v] of limits) { const [, j, b] = id.split('-'); (byJoint[j] ??= {})[b] = v; }
+  for (const [j, l] of Object.entries(byJoint)) assert.ok(l.min <= l.max, `joint ${j}: min ${l.min} > max ${l.max}`);
+  await finiteTip(lab);
+  // Rapid drags, some leaving the canvas.
+  const box = await page.$eval('[data-testid="canvas"]', (c) => { const r = c.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; });
+  let seed = 7;
+  const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+  for (let i = 0; i < 30; i++) {
+    await page.mouse.move(box[0] + random() * box[2], box[1] + random() * box[3]);
+    await page.mouse.down();
+    await page.mouse.move(box[0] - 50 + random() * (box[2] + 100), box[1] - 50 + random() * (box[3] + 100), { steps: 2 });
+    await page.mouse.up();
+  }
+  // Window resizes, down to a tiny window and back.
+  for (const [w, h] of [[200, 150], [1920, 1080], [390, 844], [320, 240], [1280, 720]]) {
+    const frame = Number(await page.getAttribute('[data-testid="canvas"]', 'data-frame'));
+    await page.setViewportSize({ width: w, height: h });
+    await page.waitForFunction((f) => Number(document.querySelector('[data-testid="canvas"]').dataset.frame) > f, frame, { timeout: 5000 });
+  }
+  // Still answering: a click on the wall line solves onto it.
+  await lab.click('zoom-fit');
+  await lab.clickAt([40, -18]);
+  assert.match(await lab.status(), /^(converged|not found|stuck|held|unreachable)/);
+  const [, ty] = await finiteTip(lab);
+  assert.ok(Math.abs((await lab.target())[1] + 18) < 1e-9 || ty < 100);
+  assert.deepEqual(problems, []);
+});
