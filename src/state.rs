@@ -676,6 +676,7 @@ impl AppState {
                 format!("not found after {} iterations{why}{kept}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
+            Status::Stagnated => format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations)),
         }
     }
 

@@ -52,5 +52,5 @@ pub use weakness::{WeaknessTally, random_reachable_target, report_weakness};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status,
-    TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
+    STAGNATION_PASSES, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
 };

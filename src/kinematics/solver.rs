@@ -60,6 +60,10 @@ pub enum Status {
     /// farther than the tolerance, so the target is out of reach and the tip is the nearest
     /// reachable point found.
     OutOfReach,
+    /// The report's solver stopped before its cap (a huge cap never hangs): for
+    /// [`STAGNATION_PASSES`] passes the tip came no nearer to the target than it had been,
+    /// and the loop had not settled into a fixed point or a short cycle either.
+    Stagnated,
 }
 
 impl Status {
@@ -69,6 +73,7 @@ impl Status {
             Self::Converged => "converged",
             Self::IterationLimit => "iteration_limit",
             Self::OutOfReach => "out_of_reach",
+            Self::Stagnated => "stagnated",
         }
     }
 }
@@ -104,9 +109,12 @@ pub struct Solution {
     /// Every pass, from the start pose on. When a pass reproduces the previous one exactly
     /// (a fixed point: every moving joint held at its limit), the loop cannot change any
     /// more; the trace then ends there and [`repeats_from`](Self::repeats_from) says which
-    /// entry every later pass repeats, up to [`iterations`](Self::iterations).
+    /// entry every later pass repeats, up to [`iterations`](Self::iterations). Likewise when
+    /// a pass reproduces one a few passes back (a cycle): the trace ends after one turn of
+    /// the cycle, and the final pose is the cycle's pose at the cap.
     pub trace: Vec<Iterate>,
-    /// The trace entry that all remaining passes repeat exactly, if the loop reached a fixed point.
+    /// The trace entry from which all remaining passes repeat the rest of the trace exactly
+    /// (cyclically), if the loop reached a fixed point (the last entry) or a cycle.
     pub repeats_from: Option<usize>,
     /// Why the tip did not reach the target; `None` when converged.
     pub diagnosis: Option<Diagnosis>,
@@ -115,6 +123,13 @@ pub struct Solution {
     /// [`TRACE_TAIL`] iterates. `None` when every pass is in the trace.
     pub trace_gap: Option<TraceGap>,
 }
+
+/// A report run that for this many passes comes no nearer to its target than its best so far
+/// stops as [`Status::Stagnated`] (100 × the report's cap, so the report's runs never do).
+pub const STAGNATION_PASSES: u64 = 1_000_000;
+
+/// The longest cycle of passes a report run detects (and then stops, as at a fixed point).
+const MAX_CYCLE: u64 = TRACE_TAIL as u64;
 
 /// The first this many iterates of a run are always kept in its trace (the report's cap).
 pub const TRACE_HEAD: usize = 10_000;
@@ -191,13 +206,12 @@ impl Chain {
         iterations: u64,
         last: Iterate,
         (trace, trace_gap): (Vec<Iterate>, Option<TraceGap>),
-        repeats: bool,
+        repeats_from: Option<usize>,
         target: Point2<f64>,
     ) -> Solution {
-        let repeats_from = repeats.then(|| trace.len() - 1);
         let diagnosis = (status != Status::Converged).then(|| {
-            let last_step = match (repeats, trace.len().checked_sub(2).and_then(|i| trace.get(i))) {
-                (false, Some(before)) => (last.variables - before.variables).norm(),
+            let last_step = match (repeats_from, trace.len().checked_sub(2).and_then(|i| trace.get(i))) {
+                (None, Some(before)) => (last.variables - before.variables).norm(),
                 _ => 0.0,
             };
             self.diagnose_report(&last.variables, target, last_step)
@@ -232,6 +246,12 @@ pub struct ReportRun {
     head: Vec<Iterate>,
     tail: VecDeque<Iterate>,
     omitted: u64,
+    /// Brent's cycle detection: the variables of a saved pass and its index.
+    checkpoint: (Variables, u64),
+    /// The pass after which the checkpoint moves on (it doubles each time).
+    checkpoint_span: u64,
+    /// The smallest distance to the target so far (mm) and the pass that reached it.
+    best: (f64, u64),
 }
 
 impl ReportRun {
@@ -254,6 +274,9 @@ impl ReportRun {
             head: Vec::new(),
             tail: VecDeque::new(),
             omitted: 0,
+            checkpoint: (Variables::repeat(f64::NAN), 0),
+            checkpoint_span: 1,
+            best: (f64::INFINITY, 0),
         })
     }
 
@@ -298,7 +321,32 @@ impl ReportRun {
 
     fn end(&mut self, status: Status, iterations: u64, last: Iterate, repeats: bool) -> Solution {
         let trace = self.take_trace();
-        self.chain.finish(status, iterations, last, trace, repeats, self.target)
+        let repeats_from = repeats.then(|| trace.0.len() - 1);
+        self.chain.finish(status, iterations, last, trace, repeats_from, self.target)
+    }
+
+    /// The recorded iterate of pass `pass`, if it is still in the trace.
+    fn recorded(&self, pass: u64) -> Option<&Iterate> {
+        let head = self.head.len() as u64;
+        if pass < head {
+            return self.head.get(usize::try_from(pass).ok()?);
+        }
+        let first_tail = self.iteration.checked_sub(self.tail.len() as u64)?;
+        self.tail.get(usize::try_from(pass.checked_sub(first_tail)?).ok()?)
+    }
+
+    /// Ends a run whose pass `self.iteration` reproduces pass `from` exactly: every later pass
+    /// repeats passes `from … self.iteration − 1` in turn, so the pose at the cap is known.
+    fn end_in_cycle(&mut self, from: u64) -> Option<Solution> {
+        let period = self.iteration - from;
+        let cap = self.options.max_iterations;
+        let at_cap = *self.recorded(from + (cap - 1 - from) % period)?;
+        let first_tail = self.iteration - self.tail.len() as u64;
+        let index = if from < self.head.len() as u64 { from } else { self.head.len() as u64 + (from - first_tail) };
+        let trace = self.take_trace();
+        self.iteration = cap;
+        let repeats_from = usize::try_from(index).ok();
+        Some(self.chain.finish(Status::IterationLimit, cap, at_cap, trace, repeats_from, self.target))
     }
 
     /// Computes up to `passes` more passes; returns the solution when the run ends within
@@ -320,6 +368,12 @@ impl ReportRun {
                 self.iteration = cap;
                 return Some(self.end(Status::IterationLimit, cap, last, true));
             }
+            if self.checkpoint.0 == u && self.iteration - self.checkpoint.1 <= MAX_CYCLE {
+                // A cycle: this pass repeats the checkpoint's, so the run goes round for ever.
+                if let Some(solution) = self.end_in_cycle(self.checkpoint.1) {
+                    return Some(solution);
+                }
+            }
             let now = self.chain.iterate(u, self.target);
             self.record(now);
             if self.iteration + 1 >= self.options.max_iterations {
@@ -331,6 +385,18 @@ impl ReportRun {
                 let done = self.iteration;
                 self.iteration = self.options.max_iterations;
                 return Some(self.end(Status::Converged, done, now, false));
+            }
+            let distance = now.error.norm();
+            if distance < self.best.0 {
+                self.best = (distance, self.iteration);
+            } else if self.iteration - self.best.1 >= STAGNATION_PASSES {
+                let done = self.iteration + 1;
+                self.iteration = self.options.max_iterations;
+                return Some(self.end(Status::Stagnated, done, now, false));
+            }
+            if self.iteration - self.checkpoint.1 >= self.checkpoint_span {
+                self.checkpoint = (u, self.iteration);
+                self.checkpoint_span = self.checkpoint_span.saturating_mul(2);
             }
             self.u = u + pseudo_inverse(&self.chain.jacobian(&u)) * now.error;
             self.iteration += 1;
@@ -345,6 +411,6 @@ impl ReportRun {
         let last = *self.last()?;
         let mut copy = self.clone();
         let trace = copy.take_trace();
-        Some(self.chain.finish(Status::IterationLimit, self.iteration, last, trace, false, self.target))
+        Some(self.chain.finish(Status::IterationLimit, self.iteration, last, trace, None, self.target))
     }
 }

@@ -343,6 +343,7 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
         Status::Converged => format!("converged after {} iterations", s.iterations),
         Status::IterationLimit => format!("not found after {} iterations", s.iterations),
         Status::OutOfReach => format!("out of reach, nearest reachable point found after {} iterations", s.iterations),
+        Status::Stagnated => format!("stopped after {} iterations: no nearer to the target for a long while", s.iterations),
     };
     let mut text = text
         + &format!(
