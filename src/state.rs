@@ -934,12 +934,14 @@ mod tests {
         assert!(s.notice.is_some());
     }
 
-    /// The report's run far from its reach, (90, −30) from its start, never settles; with a
+    /// The report's run far from its reach, (−30, −85) from its start, never settles (it
+    /// wanders without repeating a pass, until it stagnates after about 1.1·10⁶ passes; the
+    /// run to (90, −30) used before falls into a short cycle, now detected at once); with a
     /// cap of 10⁹ it becomes a pending run that the frames advance and Cancel stops.
     fn a_long_run() -> AppState {
         let mut s = AppState::default();
         s.apply(Action::SetMaxIterations(1_000_000_000));
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         s
     }
 
@@ -953,7 +955,7 @@ mod tests {
         s.apply(Action::Advance { passes: 2_500 });
         assert_eq!(s.status_line(), "solving… 12 500 of 1 000 000 000 passes");
         // The pose shown is the run's latest iterate, the same as a plain solve capped there.
-        let capped = s.chain.solve_report(&REPORT_START, Point2::new(90.0, -30.0), &ReportOptions { max_iterations: 12_500, ..s.options });
+        let capped = s.chain.solve_report(&REPORT_START, Point2::new(-30.0, -85.0), &ReportOptions { max_iterations: 12_500, ..s.options });
         assert_eq!(Some(s.pose), capped.map(|c| c.variables).ok());
         s.apply(Action::Cancel);
         assert!(s.pending.is_none());
@@ -973,7 +975,7 @@ mod tests {
     fn a_pending_run_ends_on_its_own_and_a_new_target_replaces_it() {
         let mut s = AppState::default();
         s.apply(Action::SetMaxIterations(25_000));
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         assert!(s.pending.is_some());
         s.apply(Action::Advance { passes: PASSES_PER_FRAME });
         s.apply(Action::Advance { passes: PASSES_PER_FRAME });
@@ -981,7 +983,7 @@ mod tests {
         let solution = s.solution.clone().expect("finished");
         assert_eq!((solution.status, solution.iterations), (Status::IterationLimit, 25_000));
         assert!(s.status_line().contains("(trace: the first 10000 and last 1000 passes)"), "{}", s.status_line());
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         assert!(s.pending.is_some());
         s.apply(Action::DragTarget([12.0, -18.0]));
         assert!(s.pending.is_none(), "a short solve finishes in the same frame");

@@ -71,10 +71,14 @@ fn chunked_runs_equal_the_whole_run_and_the_reference_loop() {
                 assert_eq!(whole.variables, last.variables, "final pose at {target}");
                 assert_eq!(whole.status == Status::Converged, ok);
                 match whole.repeats_from {
-                    // The fixed-point shortcut: the rest of the reference repeats the last entry.
+                    // The fixed-point and cycle shortcuts: the rest of the reference repeats the
+                    // trace from entry r on, round and round.
                     Some(r) => {
-                        assert_eq!(&reference[..=r], &whole.trace[..]);
-                        assert!(reference[r..].iter().all(|it| it.variables == last.variables));
+                        let period = whole.trace.len() - r;
+                        assert_eq!(&reference[..whole.trace.len()], &whole.trace[..]);
+                        for (i, it) in reference.iter().enumerate().skip(r) {
+                            assert_eq!(it, &whole.trace[r + (i - r) % period], "pass {i} at {target}");
+                        }
                     }
                     None => assert_eq!(reference, whole.trace, "trace at {target}"),
                 }
@@ -85,12 +89,12 @@ fn chunked_runs_equal_the_whole_run_and_the_reference_loop() {
     assert!(converged > 10 && capped > 5, "both outcomes exercised: {converged} converged, {capped} capped");
 }
 
-/// A run that never settles, (90, −30) from the report's start (the tip swings around the
-/// straight finger with θP ≈ 10⁻¹⁷, never exactly repeating), keeps its first and last iterates.
+/// A run that never settles, (−30, −85) from the report's start (it wanders without repeating
+/// a pass, until it stagnates after about 1.1·10⁶ passes), keeps its first and last iterates.
 #[test]
 fn a_long_run_keeps_the_head_and_tail_of_its_trace() {
     let chain = index_coupled();
-    let target = Point2::new(90.0, -30.0);
+    let target = Point2::new(-30.0, -85.0);
     let cap = (TRACE_HEAD + TRACE_TAIL) as u64 + 2_345;
     let options = ReportOptions { tolerance: 0.01, max_iterations: cap };
     let solution = run_in_chunks(&chain, REPORT_START, target, &options, 1_000);
@@ -109,7 +113,7 @@ fn a_long_run_keeps_the_head_and_tail_of_its_trace() {
 #[test]
 fn a_snapshot_is_the_run_so_far() {
     let chain = index_coupled();
-    let target = Point2::new(90.0, -30.0);
+    let target = Point2::new(-30.0, -85.0);
     let options = ReportOptions { tolerance: 0.01, max_iterations: 1_000_000_000 };
     let mut run = ReportRun::new(&chain, &REPORT_START, target, &options).expect("valid");
     assert!(run.snapshot().is_none(), "nothing computed yet");

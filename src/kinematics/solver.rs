@@ -247,7 +247,7 @@ pub struct ReportRun {
     tail: VecDeque<Iterate>,
     omitted: u64,
     /// Brent's cycle detection: the variables of a saved pass and its index.
-    checkpoint: (Variables, u64),
+    checkpoint: Option<(Variables, u64)>,
     /// The pass after which the checkpoint moves on (it doubles each time).
     checkpoint_span: u64,
     /// The smallest distance to the target so far (mm) and the pass that reached it.
@@ -274,9 +274,9 @@ impl ReportRun {
             head: Vec::new(),
             tail: VecDeque::new(),
             omitted: 0,
-            checkpoint: (Variables::repeat(f64::NAN), 0),
+            checkpoint: None,
             checkpoint_span: 1,
-            best: (f64::INFINITY, 0),
+            best: (f64::MAX, 0),
         })
     }
 
@@ -368,11 +368,13 @@ impl ReportRun {
                 self.iteration = cap;
                 return Some(self.end(Status::IterationLimit, cap, last, true));
             }
-            if self.checkpoint.0 == u && self.iteration - self.checkpoint.1 <= MAX_CYCLE {
+            if let Some((saved, from)) = self.checkpoint
+                && saved == u
+                && self.iteration - from <= MAX_CYCLE
+                && let Some(solution) = self.end_in_cycle(from)
+            {
                 // A cycle: this pass repeats the checkpoint's, so the run goes round for ever.
-                if let Some(solution) = self.end_in_cycle(self.checkpoint.1) {
-                    return Some(solution);
-                }
+                return Some(solution);
             }
             let now = self.chain.iterate(u, self.target);
             self.record(now);
@@ -394,8 +396,8 @@ impl ReportRun {
                 self.iteration = self.options.max_iterations;
                 return Some(self.end(Status::Stagnated, done, now, false));
             }
-            if self.iteration - self.checkpoint.1 >= self.checkpoint_span {
-                self.checkpoint = (u, self.iteration);
+            if self.checkpoint.is_none_or(|(_, from)| self.iteration - from >= self.checkpoint_span) {
+                self.checkpoint = Some((u, self.iteration));
                 self.checkpoint_span = self.checkpoint_span.saturating_mul(2);
             }
             self.u = u + pseudo_inverse(&self.chain.jacobian(&u)) * now.error;
