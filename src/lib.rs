@@ -3,6 +3,7 @@
 //! - [`kinematics`]: the pure core (finger chains, forward kinematics, Jacobian, solvers).
 //! - [`analysis`]: pure analysis on top of the core (workspace, wall contact).
 //! - [`syntax`]: the number and list syntax shared by the CLI and (later) the URL state.
+//! - [`share`]: the scene as a link (URL query) and as a scene file (flat JSON).
 //! - [`scene`]: what to draw, as plain data, and the world ↔ pixel mapping.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
@@ -11,6 +12,7 @@
 pub mod analysis;
 pub mod kinematics;
 pub mod scene;
+pub mod share;
 pub mod state;
 pub mod syntax;
 

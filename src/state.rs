@@ -229,6 +229,10 @@ pub enum Action {
     },
     /// Show the finger's whole reach again.
     FitView,
+    /// Load a shared scene (from a link or a scene file): checked like the controls' input,
+    /// then the scene is solved (or posed) as it was and its iteration and view are shown.
+    /// An invalid scene is refused as a whole and the state kept.
+    LoadShared(crate::share::SharedScene),
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -286,6 +290,11 @@ pub struct AppState {
     pub headline: Option<String>,
     /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
     pub view: ViewBox,
+    /// The pose shown when the last solve began: where it starts with [`StartPose::Current`]
+    /// and the closed form's reference pose (kept so that a shared scene solves the same).
+    pub solved_from: Variables,
+    /// The wall sequence shown, if the last run was one.
+    pub sequence: Option<WallMode>,
 }
 
 impl Default for AppState {
@@ -317,6 +326,8 @@ impl Default for AppState {
             view,
             pending: None,
             headline: None,
+            solved_from: REPORT_START,
+            sequence: None,
         };
         state.analyse();
         state.solve();
@@ -368,6 +379,7 @@ impl AppState {
                 let mut pose = self.pose;
                 pose[joint] = value;
                 self.pose = self.chain.clamp(&pose);
+                self.sequence = None;
                 self.solution = None;
                 self.shown = 0;
                 self.pending = None;
@@ -501,7 +513,78 @@ impl AppState {
                 }
             }
             Action::RunWallSequence(mode) => self.run_wall_sequence(mode),
+            Action::LoadShared(scene) => self.load_shared(scene),
         }
+    }
+
+    /// Checks a whole shared scene and adopts it, or refuses it and keeps everything.
+    fn load_shared(&mut self, scene: crate::share::SharedScene) {
+        let model = match scene.model {
+            ModelKind::Free => Model::Free,
+            ModelKind::Coupled => Model::Coupled { ratio: scene.coupling },
+        };
+        let spec = ChainSpec { lengths: scene.finger.phalanx_lengths().to_vec(), limits: scene.limits.clone(), model };
+        let view = scene.view;
+        let view_ok = [view.x_min, view.x_max, view.y_min, view.y_max].iter().all(|v| v.is_finite())
+            && view.x_min < view.x_max
+            && view.y_min < view.y_max;
+        let checked = spec.build().and_then(|chain| {
+            if !scene.coupling.is_finite() {
+                return Err(InputError::CouplingRatio { value: scene.coupling });
+            }
+            if !scene.wall_y.is_finite() {
+                return Err(InputError::WallHeight { value: scene.wall_y });
+            }
+            self.check_target(scene.target)?;
+            scene.options.validate()?;
+            chain.variables_from(&scene.pose[..chain.dof()], "shared pose")?;
+            if let Some((i, &value)) = scene.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(InputError::ValueNotFinite { what: "shared pose", name: ["θM", "θP", "θD"][i.min(2)], value });
+            }
+            Ok(chain)
+        });
+        let chain = match checked {
+            Ok(chain) => chain,
+            Err(e) => return self.refuse("shared scene", e.to_string()),
+        };
+        if !view_ok {
+            return self.refuse("shared scene", format!("view {view:?}: the view needs finite edges, min below max (use fit)"));
+        }
+        let closed_ok = scene.model == ModelKind::Coupled || chain.joint_count() == 2;
+        if scene.solver == SolverChoice::Closed && !closed_ok {
+            return self.refuse("shared scene", CLOSED_NEEDS_TIP_ANGLE.to_string());
+        }
+        self.finger = scene.finger;
+        self.model = scene.model;
+        self.coupling = scene.coupling;
+        self.limits = scene.limits;
+        self.chain = chain;
+        self.wall_y = scene.wall_y;
+        self.target = scene.target;
+        self.options = scene.options;
+        self.start = scene.start;
+        self.solver = scene.solver;
+        self.playing = false;
+        self.dragging = false;
+        self.analyse();
+        let pose = self.chain.clamp(&Variables::from_column_slice(&scene.pose));
+        if let Some(mode) = scene.sequence {
+            self.run_wall_sequence(mode);
+        } else if scene.posed {
+            self.pose = pose;
+            self.solution = None;
+            self.shown = 0;
+            self.pending = None;
+            self.headline = None;
+            self.sequence = None;
+        } else {
+            self.pose = pose;
+            self.solve();
+        }
+        if let Some(n) = scene.shown {
+            self.show(n);
+        }
+        self.view = view;
     }
 
     /// Whether the closed form can solve this chain without a tip angle (coupled or thumb).
@@ -589,6 +672,8 @@ impl AppState {
             Some(solution) => {
                 self.adopt(solution);
                 self.headline = Some(headline);
+                self.sequence = Some(mode);
+                self.solved_from = WALL_SEQUENCE_START;
             }
             None => self.refuse("wall sequence", "the run produced no pose".into()),
         }
@@ -737,8 +822,10 @@ impl AppState {
         };
         let target = Point2::new(self.target[0], self.target[1]);
         let start = self.chain.clamp(&start);
+        self.solved_from = self.pose;
         self.pending = None;
         self.headline = None;
+        self.sequence = None;
         let result = match self.solver {
             SolverChoice::Report => match ReportRun::new(&self.chain, &start, target, &self.options) {
                 Ok(mut run) => match run.advance(PASSES_PER_FRAME) {
