@@ -4,6 +4,7 @@
 //! - [`analysis`]: pure analysis on top of the core (workspace, wall contact).
 //! - [`syntax`]: the number and list syntax shared by the CLI and (later) the URL state.
 //! - [`state`]: the page's one state, its typed actions and their pure update; [`lessons`]: the report's experiments as one-click scenes.
+//! - [`share`]: the scene as a link (URL query) and as a scene file (flat JSON).
 //! - [`scene`]: what to draw, as plain data, and the world ↔ pixel mapping.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
@@ -14,6 +15,7 @@ pub mod export;
 pub mod kinematics;
 pub mod lessons;
 pub mod scene;
+pub mod share;
 pub mod state;
 pub mod syntax;
 

@@ -243,6 +243,10 @@ pub enum Action {
     CloseLesson,
     /// Text typed into a field could not be read: show why; nothing else changes.
     Unreadable(crate::syntax::SyntaxError),
+    /// Load a shared scene (from a link or a scene file): checked like the controls' input,
+    /// then the scene is solved (or posed) as it was and its iteration and view are shown.
+    /// An invalid scene is refused as a whole and the state kept.
+    LoadShared(crate::share::SharedScene),
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -306,6 +310,11 @@ pub struct AppState {
     pub show_workspace: bool,
     /// The lesson whose card is open, if any.
     pub lesson: Option<Lesson>,
+    /// The pose shown when the last solve began: where it starts with [`StartPose::Current`]
+    /// and the closed form's reference pose (kept so that a shared scene solves the same).
+    pub solved_from: Variables,
+    /// The wall sequence shown, if the last run was one.
+    pub sequence: Option<WallMode>,
 }
 
 impl Default for AppState {
@@ -340,6 +349,8 @@ impl Default for AppState {
             show_workspace: true,
             lesson: None,
             headline: None,
+            solved_from: REPORT_START,
+            sequence: None,
         };
         state.analyse();
         state.solve();
@@ -391,6 +402,7 @@ impl AppState {
                 let mut pose = self.pose;
                 pose[joint] = value;
                 self.pose = self.chain.clamp(&pose);
+                self.sequence = None;
                 self.solution = None;
                 self.shown = 0;
                 self.pending = None;
@@ -537,7 +549,78 @@ impl AppState {
                 }
             }
             Action::RunWallSequence(mode) => self.run_wall_sequence(mode),
+            Action::LoadShared(scene) => self.load_shared(scene),
         }
+    }
+
+    /// Checks a whole shared scene and adopts it, or refuses it and keeps everything.
+    fn load_shared(&mut self, scene: crate::share::SharedScene) {
+        let model = match scene.model {
+            ModelKind::Free => Model::Free,
+            ModelKind::Coupled => Model::Coupled { ratio: scene.coupling },
+        };
+        let spec = ChainSpec { lengths: scene.finger.phalanx_lengths().to_vec(), limits: scene.limits.clone(), model };
+        let view = scene.view;
+        let view_ok = [view.x_min, view.x_max, view.y_min, view.y_max].iter().all(|v| v.is_finite())
+            && view.x_min < view.x_max
+            && view.y_min < view.y_max;
+        let checked = spec.build().and_then(|chain| {
+            if !scene.coupling.is_finite() {
+                return Err(InputError::CouplingRatio { value: scene.coupling });
+            }
+            if !scene.wall_y.is_finite() {
+                return Err(InputError::WallHeight { value: scene.wall_y });
+            }
+            self.check_target(scene.target)?;
+            scene.options.validate()?;
+            chain.variables_from(&scene.pose[..chain.dof()], "shared pose")?;
+            if let Some((i, &value)) = scene.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(InputError::ValueNotFinite { what: "shared pose", name: ["θM", "θP", "θD"][i.min(2)], value });
+            }
+            Ok(chain)
+        });
+        let chain = match checked {
+            Ok(chain) => chain,
+            Err(e) => return self.refuse("shared scene", e.to_string()),
+        };
+        if !view_ok {
+            return self.refuse("shared scene", format!("view {view:?}: the view needs finite edges, min below max (use fit)"));
+        }
+        let closed_ok = scene.model == ModelKind::Coupled || chain.joint_count() == 2;
+        if scene.solver == SolverChoice::Closed && !closed_ok {
+            return self.refuse("shared scene", CLOSED_NEEDS_TIP_ANGLE.to_string());
+        }
+        self.finger = scene.finger;
+        self.model = scene.model;
+        self.coupling = scene.coupling;
+        self.limits = scene.limits;
+        self.chain = chain;
+        self.wall_y = scene.wall_y;
+        self.target = scene.target;
+        self.options = scene.options;
+        self.start = scene.start;
+        self.solver = scene.solver;
+        self.playing = false;
+        self.dragging = false;
+        self.analyse();
+        let pose = self.chain.clamp(&Variables::from_column_slice(&scene.pose));
+        if let Some(mode) = scene.sequence {
+            self.run_wall_sequence(mode);
+        } else if scene.posed {
+            self.pose = pose;
+            self.solution = None;
+            self.shown = 0;
+            self.pending = None;
+            self.headline = None;
+            self.sequence = None;
+        } else {
+            self.pose = pose;
+            self.solve();
+        }
+        if let Some(n) = scene.shown {
+            self.show(n);
+        }
+        self.view = view;
     }
 
     /// Whether the closed form can solve this chain without a tip angle (coupled or thumb).
@@ -625,6 +708,8 @@ impl AppState {
             Some(solution) => {
                 self.adopt(solution);
                 self.headline = Some(headline);
+                self.sequence = Some(mode);
+                self.solved_from = WALL_SEQUENCE_START;
             }
             None => self.refuse("wall sequence", "the run produced no pose".into()),
         }
@@ -717,6 +802,7 @@ impl AppState {
                 format!("not found after {} iterations{why}{kept}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
+            Status::Stagnated => format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations)),
         }
     }
 
@@ -777,9 +863,11 @@ impl AppState {
         };
         let target = Point2::new(self.target[0], self.target[1]);
         let start = self.chain.clamp(&start);
+        self.solved_from = self.pose;
         self.pending = None;
         self.replay_when_solved = false;
         self.headline = None;
+        self.sequence = None;
         let result = match self.solver {
             SolverChoice::Report => match ReportRun::new(&self.chain, &start, target, &self.options) {
                 Ok(mut run) => match run.advance(self.passes_per_frame()) {
@@ -975,12 +1063,14 @@ mod tests {
         assert!(s.notice.is_some());
     }
 
-    /// The report's run far from its reach, (90, −30) from its start, never settles; with a
+    /// The report's run far from its reach, (−30, −85) from its start, never settles (it
+    /// wanders without repeating a pass, until it stagnates after about 1.1·10⁶ passes; the
+    /// run to (90, −30) used before falls into a short cycle, now detected at once); with a
     /// cap of 10⁹ it becomes a pending run that the frames advance and Cancel stops.
     fn a_long_run() -> AppState {
         let mut s = AppState::default();
         s.apply(Action::SetMaxIterations(1_000_000_000));
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         s
     }
 
@@ -994,7 +1084,7 @@ mod tests {
         s.apply(Action::Advance { passes: 2_500 });
         assert_eq!(s.status_line(), "solving… 12 500 of 1 000 000 000 passes");
         // The pose shown is the run's latest iterate, the same as a plain solve capped there.
-        let capped = s.chain.solve_report(&REPORT_START, Point2::new(90.0, -30.0), &ReportOptions { max_iterations: 12_500, ..s.options });
+        let capped = s.chain.solve_report(&REPORT_START, Point2::new(-30.0, -85.0), &ReportOptions { max_iterations: 12_500, ..s.options });
         assert_eq!(Some(s.pose), capped.map(|c| c.variables).ok());
         s.apply(Action::Cancel);
         assert!(s.pending.is_none());
@@ -1014,7 +1104,7 @@ mod tests {
     fn a_pending_run_ends_on_its_own_and_a_new_target_replaces_it() {
         let mut s = AppState::default();
         s.apply(Action::SetMaxIterations(25_000));
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         assert!(s.pending.is_some());
         s.apply(Action::Advance { passes: PASSES_PER_FRAME });
         s.apply(Action::Advance { passes: PASSES_PER_FRAME });
@@ -1022,7 +1112,7 @@ mod tests {
         let solution = s.solution.clone().expect("finished");
         assert_eq!((solution.status, solution.iterations), (Status::IterationLimit, 25_000));
         assert!(s.status_line().contains("(trace: the first 10000 and last 1000 passes)"), "{}", s.status_line());
-        s.apply(Action::SetTarget([90.0, -30.0]));
+        s.apply(Action::SetTarget([-30.0, -85.0]));
         assert!(s.pending.is_some());
         s.apply(Action::DragTarget([12.0, -18.0]));
         assert!(s.pending.is_none(), "a short solve finishes in the same frame");
@@ -1036,14 +1126,15 @@ mod tests {
 
     #[test]
     fn a_failing_solve_while_dragging_is_spread_over_frames_and_replays_after_release() {
-        // (75, 30) is out of reach: the report's solver runs to its cap of 10 000 passes.
+        // (−30, −85) is out of reach and the report's solver never repeats a pass there: it runs
+        // to its cap of 10 000 passes.
         let mut whole = AppState::default();
-        whole.apply(Action::SetTarget([75.0, 30.0]));
+        whole.apply(Action::SetTarget([-30.0, -85.0]));
         let expected = whole.solution.clone().expect("one frame is enough when not dragging");
         assert_eq!(expected.iterations, REPORT_MAX_ITERATIONS);
 
         let mut s = AppState::default();
-        s.apply(Action::DragTarget([75.0, 30.0]));
+        s.apply(Action::DragTarget([-30.0, -85.0]));
         assert_eq!(s.passes_per_frame(), DRAG_PASSES_PER_FRAME);
         assert_eq!(s.pending.as_ref().map(ReportRun::passes), Some(DRAG_PASSES_PER_FRAME));
         assert_eq!(s.status_line(), "solving… 1 000 of 10 000 passes");
@@ -1056,7 +1147,7 @@ mod tests {
         assert_eq!(s.solution.as_ref(), Some(&expected));
         assert_eq!((s.shown, s.playing), (0, true));
         // A new drag forgets the replay of a run it replaced.
-        s.apply(Action::DragTarget([75.0, 30.0]));
+        s.apply(Action::DragTarget([-30.0, -85.0]));
         s.apply(Action::ReleaseTarget);
         s.apply(Action::DragTarget([12.0, -18.0]));
         assert!(!s.replay_when_solved);
