@@ -16,7 +16,7 @@ fn number(text: &str) -> Option<f64> {
 }
 
 #[component]
-pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
+pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::share::Restored>>) -> impl IntoView {
     let joint_count = Memo::new(move |_| state.with(|s| s.chain.joint_count()));
     let dof = Memo::new(move |_| state.with(|s| s.chain.dof()));
     view! {
@@ -221,7 +221,7 @@ pub fn Controls(state: RwSignal<AppState>) -> impl IntoView {
                     />
                 </label>
             </fieldset>
-            <super::share::Share state/>
+            <super::share::Share state restored/>
         </aside>
     }
 }

@@ -50,6 +50,9 @@ pub(crate) fn dispatch(state: RwSignal<AppState>, action: Action) {
 #[component]
 fn App() -> impl IntoView {
     let state = RwSignal::new(AppState::default());
+    // The scene of the link, or else the one the browser kept, and what was wrong with it.
+    let restored = RwSignal::new(share::restore(state));
+    share::keep_in_step(state, restored.with_untracked(|r| r.as_ref().is_some_and(|r| !r.notices.is_empty())));
     let drawn_once = StoredValue::new(false);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.
@@ -89,6 +92,7 @@ fn App() -> impl IntoView {
             </header>
             <div class="lab">
                 <section class="stage">
+                    <share::ReadNotices restored/>
                     <canvas::FingerCanvas state on_drawn=move || {
                         if !drawn_once.get_value() {
                             drawn_once.set_value(true);
@@ -107,7 +111,7 @@ fn App() -> impl IntoView {
                         <jacobian::Jacobian state/>
                     </div>
                 </section>
-                <controls::Controls state/>
+                <controls::Controls state restored/>
             </div>
         </main>
     }

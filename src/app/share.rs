@@ -1,13 +1,109 @@
-//! Share and export: the canvas as a PNG picture, the iteration trace as CSV or JSON.
+//! Share and export: the scene in the page's URL and in the browser's storage (restored on
+//! load), a "copy link" button, the scene as a JSON file (saved and opened again), the canvas
+//! as a PNG picture and the iteration trace as CSV or JSON.
 //!
-//! The files are made by the pure [`crate::export`] module; this component only turns text
-//! into a download (a Blob behind an object URL, clicked through a temporary link).
+//! The texts are made by the pure [`crate::share`] and [`crate::export`] modules; this file
+//! only moves them between the state and the browser (URL, localStorage, clipboard, files).
+
+use std::time::Duration;
 
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
+use super::dispatch;
 use crate::export;
-use crate::state::AppState;
+use crate::share::SharedScene;
+use crate::state::{Action, AppState, Notice};
+
+/// Where the last scene is kept in the browser (www/main.js's "reset scene" clears it too).
+pub const SCENE_KEY: &str = "finger-ik.scene";
+/// How long the scene must stay unchanged before the URL and the storage follow it.
+const SAVE_DELAY: Duration = Duration::from_millis(250);
+
+fn storage() -> Option<web_sys::Storage> {
+    window().local_storage().ok().flatten()
+}
+
+/// What was read when the page opened, and what was wrong with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Restored {
+    /// "link" or "saved scene", or "scene file" after an import.
+    pub source: &'static str,
+    /// The fields that could not be read (each fell back to its default).
+    pub notices: Vec<Notice>,
+}
+
+/// Loads the scene of the page's link, or else the one kept in the browser, into the state.
+pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
+    let search = window().location().search().unwrap_or_default();
+    let query = search.strip_prefix('?').unwrap_or(&search).to_string();
+    let (source, text) = if !query.is_empty() {
+        ("link", query)
+    } else {
+        let saved = storage().and_then(|s| s.get_item(SCENE_KEY).ok().flatten())?;
+        ("saved scene", saved)
+    };
+    let (scene, mut notices) = SharedScene::from_query(&text);
+    dispatch(state, Action::LoadShared(scene));
+    if let Some(refused) = state.with_untracked(|s| s.notice.clone()) {
+        notices.push(refused);
+    }
+    Some(Restored { source, notices })
+}
+
+/// Keeps the URL and the browser's storage in step with the scene, a moment after it last
+/// changed (not during a drag). Until the first change after a load that had problems, nothing
+/// is written: a malformed link does not replace the last good scene kept in the browser.
+pub fn keep_in_step(state: RwSignal<AppState>, hold: bool) {
+    let query = Memo::new(move |_| state.with(|s| (!s.dragging).then(|| s.shared().to_query())));
+    let held = StoredValue::new(hold.then(|| query.get_untracked()));
+    Effect::new(move |_| {
+        let Some(text) = query.get() else { return };
+        if let Some(first) = held.get_value() {
+            if first.as_deref() == Some(text.as_str()) {
+                return;
+            }
+            held.set_value(None);
+        }
+        if let Ok(handle) = set_timeout_with_handle(
+            move || {
+                if let Some(s) = storage() {
+                    let _ = s.set_item(SCENE_KEY, &text);
+                }
+                if let Ok(history) = window().history() {
+                    let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&format!("?{text}")));
+                }
+            },
+            SAVE_DELAY,
+        ) {
+            on_cleanup(move || handle.clear());
+        }
+    });
+}
+
+/// The problems of the link or file that was read, above the canvas, until dismissed.
+#[component]
+pub fn ReadNotices(restored: RwSignal<Option<Restored>>) -> impl IntoView {
+    move || {
+        let r = restored.get().filter(|r| !r.notices.is_empty())?;
+        Some(view! {
+            <div class="read-notices" role="alert" data-testid="read-notices">
+                <p>
+                    {format!(
+                        "The {} could not be read in full; these fields use the report's defaults instead:",
+                        r.source
+                    )}
+                </p>
+                <ul>
+                    {r.notices.into_iter().map(|n| view! { <li>{n.message}</li> }).collect_view()}
+                </ul>
+                <button data-testid="read-notices-close" aria-label="dismiss these messages" on:click=move |_| restored.set(None)>
+                    "OK"
+                </button>
+            </div>
+        })
+    }
+}
 
 /// Downloads `text` as a file named `name` of type `mime`.
 fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
@@ -53,9 +149,63 @@ fn download_png(name: &str) -> Result<(), String> {
     click_link(name, &url)
 }
 
+/// The page's address without its query and fragment, with `query` as the new query.
+fn link_with(query: &str) -> String {
+    let href = window().location().href().unwrap_or_default();
+    let base = href.split(['?', '#']).next().unwrap_or_default();
+    format!("{base}?{query}")
+}
+
+/// Reads a scene file the user picked and loads it; its problems go to `restored`.
+fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>, input: web_sys::HtmlInputElement) {
+    let Some(file) = input.files().and_then(|files| files.get(0)) else { return };
+    // The same file can be chosen again later.
+    input.set_value("");
+    if file.size() > crate::share::MAX_SHARED_LEN as f64 {
+        let notice = Notice {
+            input: "scene file".into(),
+            message: format!(
+                "scene file {:?}: {} bytes is more than a scene file can be ({} bytes); choose a file saved by \"scene (JSON)\"",
+                file.name(),
+                file.size(),
+                crate::share::MAX_SHARED_LEN
+            ),
+        };
+        restored.set(Some(Restored { source: "scene file", notices: vec![notice] }));
+        return;
+    }
+    leptos::task::spawn_local(async move {
+        let text = wasm_bindgen_futures::JsFuture::from(file.text()).await.ok().and_then(|t| t.as_string());
+        let (scene, mut notices) = match text {
+            Some(text) => SharedScene::from_json(&text),
+            None => (
+                SharedScene::default(),
+                vec![Notice { input: "scene file".into(), message: "the browser could not read the file".into() }],
+            ),
+        };
+        dispatch(state, Action::LoadShared(scene));
+        if let Some(refused) = state.with_untracked(|s| s.notice.clone()) {
+            notices.push(refused);
+        }
+        restored.set(Some(Restored { source: "scene file", notices }));
+    });
+}
+
 #[component]
-pub fn Share(state: RwSignal<AppState>) -> impl IntoView {
+pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) -> impl IntoView {
     let (message, set_message) = signal(None::<String>);
+    let (link, set_link) = signal(None::<String>);
+    let copy_link = move |_| {
+        let href = link_with(&state.with_untracked(|s| s.shared().to_query()));
+        set_link.set(Some(href.clone()));
+        let promise = window().navigator().clipboard().write_text(&href);
+        leptos::task::spawn_local(async move {
+            set_message.set(Some(match wasm_bindgen_futures::JsFuture::from(promise).await {
+                Ok(_) => "link copied: opening it shows this very scene".into(),
+                Err(_) => "the browser did not allow copying: select the link below and copy it".into(),
+            }));
+        });
+    };
     let solved = Memo::new(move |_| state.with(|s| s.solution.as_ref().is_some_and(|x| !x.trace.is_empty())));
     let report = move |result: Result<(), String>, what: &str| {
         set_message.set(match result {
@@ -79,7 +229,52 @@ pub fn Share(state: RwSignal<AppState>) -> impl IntoView {
     };
     view! {
         <fieldset class="share">
-            <legend>"Save"</legend>
+            <legend>"Share and save"</legend>
+            <div class="share-row">
+                <button data-testid="copy-link" aria-label="copy a link to this scene" on:click=copy_link>
+                    "copy link"
+                </button>
+                <button
+                    data-testid="export-scene"
+                    aria-label="save the scene as a JSON file"
+                    on:click=move |_| {
+                        let (name, text) = state.with_untracked(|s| (export::file_name(s, "scene", "json"), s.shared().to_json()));
+                        report(download_text(&name, "application/json", &text), &name);
+                    }
+                >
+                    "scene (JSON)"
+                </button>
+                <label class="file-button">
+                    "open scene…"
+                    <input
+                        type="file"
+                        accept=".json,application/json"
+                        data-testid="import-scene"
+                        aria-label="open a scene file"
+                        on:change=move |ev| {
+                            if let Some(input) = ev.target().and_then(|t| t.dyn_into::<web_sys::HtmlInputElement>().ok()) {
+                                open_scene_file(state, restored, input);
+                            }
+                        }
+                    />
+                </label>
+                <button
+                    data-testid="reset-scene"
+                    aria-label="reset to the report's scene"
+                    on:click=move |_| {
+                        restored.set(None);
+                        dispatch(state, Action::Reset);
+                    }
+                >
+                    "reset"
+                </button>
+            </div>
+            <Show when=move || link.get().is_some()>
+                <label class="link-box">
+                    "link "
+                    <input type="text" readonly data-testid="share-link" prop:value=move || link.get().unwrap_or_default()/>
+                </label>
+            </Show>
             <div class="share-row">
                 <button
                     data-testid="export-png"
