@@ -52,7 +52,7 @@ fn App() -> impl IntoView {
     let state = RwSignal::new(AppState::default());
     // The scene of the link, or else the one the browser kept, and what was wrong with it.
     let restored = RwSignal::new(share::restore(state));
-    share::keep_in_step(state, restored.with_untracked(|r| r.as_ref().is_some_and(|r| !r.notices.is_empty())));
+    share::keep_in_step(state);
     let drawn_once = StoredValue::new(false);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.

@@ -52,11 +52,12 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
 }
 
 /// Keeps the URL and the browser's storage in step with the scene, a moment after it last
-/// changed (not during a drag). Until the first change after a load that had problems, nothing
-/// is written: a malformed link does not replace the last good scene kept in the browser.
-pub fn keep_in_step(state: RwSignal<AppState>, hold: bool) {
+/// changed (not during a drag). Nothing is written until the scene first changes after the
+/// page opened: a malformed link does not replace the last good scene kept in the browser, and
+/// opening the page does not rewrite its address.
+pub fn keep_in_step(state: RwSignal<AppState>) {
     let query = Memo::new(move |_| state.with(|s| (!s.dragging).then(|| s.shared().to_query())));
-    let held = StoredValue::new(hold.then(|| query.get_untracked()));
+    let held = StoredValue::new(Some(query.get_untracked()));
     Effect::new(move |_| {
         let Some(text) = query.get() else { return };
         if let Some(first) = held.get_value() {

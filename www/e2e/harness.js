@@ -86,6 +86,9 @@ export async function pagePoint(page, [x, y]) {
   return page.$eval('[data-testid="canvas"]', (canvas, [x, y]) => {
     const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
     const dpr = canvas.width / canvas.clientWidth;
+    // The mouse acts in the viewport: bring the canvas into it first (a Tab may have scrolled).
+    const before = canvas.getBoundingClientRect();
+    if (before.top < 0 || before.bottom > innerHeight) canvas.scrollIntoView({ block: 'nearest' });
     // Pointer offsets are measured from the padding edge: inside the border.
     const r = canvas.getBoundingClientRect();
     return {

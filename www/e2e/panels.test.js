@@ -159,11 +159,9 @@ test('the manipulability ellipse is drawn at the tip; the panels fit a phone', a
 });
 
 test('a 10 000-iteration trace renders only a window of rows and scrubbing stays fast', async () => {
-  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 720 });
-  // Far outside the workspace: the report's solver runs to its cap of 10 000 passes.
-  const p = await pagePoint(page, [-80, -80]);
-  await page.mouse.click(p.x, p.y);
-  if ((await page.textContent('[data-testid="play"]')).includes('pause')) await page.click('[data-testid="play"]');
+  // Out of reach, at a target where the report's solver never repeats a pass: it runs to its
+  // cap of 10 000 passes (the link sets the target exactly).
+  const { page, problems, context } = await openPage(browser, `${server.url}?target=-30,-85`, { width: 1280, height: 720 });
   await page.waitForFunction(() => /of 9999$/.test(document.querySelector('[data-testid="iteration"]').textContent));
   const times = [];
   for (const n of [5000, 9999, 0, 7321]) {

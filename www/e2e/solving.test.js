@@ -41,12 +41,13 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   const { page, problems, context } = await openPage(browser, server.url);
   await setNumber(page, 'max-iterations', 1000000000);
   assert.match(await status(page), /^converged after 5 iterations/, 'a short solve still ends at once');
-  // (40, −70) from the report's start: 80.6 mm from M, beyond the reach (78 mm); the loop
-  // swings on without ever repeating a pose exactly (for every target within 0.5 mm of it),
-  // so only the cap would end it.
-  await pressAt(page, [40, -70]);
+  // (−30, −85) from the report's start: 90.1 mm from M, beyond the reach (78 mm); the loop
+  // swings on without ever repeating a pass, so only the cap would end it. The link sets this
+  // exact target (a click would land within a pixel of it, where some targets cycle).
+  await page.goto(`${server.url}?iter=1000000000&target=-30,-85`);
+  await page.waitForSelector('body[data-ready="true"]');
   const [tx, ty] = await numbersIn(page, 'target');
-  assert.ok(Math.abs(tx - 40) < 0.5 && Math.abs(ty + 70) < 0.5, `target ${tx}, ${ty}`);
+  assert.deepEqual([tx, ty], [-30, -85]);
   assert.match(await status(page), /^solving… [\d ]+ of 1 000 000 000 passes$/);
   const first = passesIn(await status(page));
   await page.waitForFunction((n) => {
@@ -96,9 +97,25 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
 
 test('dragging to an unreachable target spreads its 10 000 passes over frames, then replays them', async () => {
   const { page, problems } = await openPage(browser, server.url);
-  // (40, −70) is out of reach (80.6 mm from M): the report's solver swings on to its cap.
+  // Near (−20, −84), 86 mm from M and out of reach, most targets make the report's solver swing
+  // on to its cap without ever repeating a pass (others fall into a cycle, which ends the run at
+  // once). The pointer lands on whole pixels: find, by clicks, a pixel whose target runs all
+  // 10 000 passes, then drag there.
+  const around = await pagePoint(page, [-20, -84]);
+  let to = null;
+  for (let i = 0; i < 25 && !to; i++) {
+    const candidate = { x: Math.round(around.x) + (i % 5) - 2, y: Math.round(around.y) + Math.floor(i / 5) - 2 };
+    await page.mouse.click(candidate.x, candidate.y);
+    await page.waitForFunction(() => !document.querySelector('[data-testid="status"]').textContent.startsWith('solving'), null, { timeout: 10000 });
+    if ((await traceOf(page)).length === 10000) to = candidate;
+  }
+  assert.ok(to, 'a pixel near (−20, −84) whose target runs to the cap');
+  // The same pixel of the canvas after the reset (the button may have scrolled the page).
+  const origin = await pagePoint(page, [0, 0]);
+  await page.click('[data-testid="reset-scene"]');
   const from = await pagePoint(page, [40, 10]);
-  const to = await pagePoint(page, [40, -70]);
+  const shift = await pagePoint(page, [0, 0]);
+  to = { x: to.x + shift.x - origin.x, y: to.y + shift.y - origin.y };
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await page.mouse.move(to.x, to.y, { steps: 4 });
