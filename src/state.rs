@@ -234,6 +234,8 @@ pub enum Action {
     },
     /// Show the finger's whole reach again.
     FitView,
+    /// The viewer asks for reduced motion (`prefers-reduced-motion: reduce`): no automatic replays.
+    SetReducedMotion(bool),
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -293,6 +295,9 @@ pub struct AppState {
     pub headline: Option<String>,
     /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
     pub view: ViewBox,
+    /// The viewer prefers reduced motion: a release or a finished solve shows the final
+    /// iteration instead of replaying the iterations (Play still plays them).
+    pub reduced_motion: bool,
 }
 
 impl Default for AppState {
@@ -325,6 +330,7 @@ impl Default for AppState {
             pending: None,
             replay_when_solved: false,
             headline: None,
+            reduced_motion: false,
         };
         state.analyse();
         state.solve();
@@ -415,10 +421,7 @@ impl AppState {
             Action::ReleaseTarget => {
                 self.dragging = false;
                 self.replay_when_solved = self.pending.is_some();
-                if self.trace_len() > 1 {
-                    self.show(0);
-                    self.playing = true;
-                }
+                self.replay();
             }
             Action::Play => {
                 if self.shown + 1 >= self.trace_len() {
@@ -475,16 +478,15 @@ impl AppState {
                 self.view = ViewBox { x_min: v.x_min + dx, x_max: v.x_max + dx, y_min: v.y_min + dy, y_max: v.y_max + dy };
             }
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
-            Action::Reset => *self = AppState::default(),
+            Action::Reset => *self = AppState { reduced_motion: self.reduced_motion, ..AppState::default() },
             Action::Advance { passes } => {
                 if let Some(run) = &mut self.pending {
                     match run.advance(passes) {
                         Some(solution) => {
                             self.pending = None;
                             self.adopt(solution);
-                            if std::mem::take(&mut self.replay_when_solved) && self.trace_len() > 1 {
-                                self.show(0);
-                                self.playing = true;
+                            if std::mem::take(&mut self.replay_when_solved) {
+                                self.replay();
                             }
                         }
                         None => {
@@ -515,6 +517,21 @@ impl AppState {
                 }
             }
             Action::RunWallSequence(mode) => self.run_wall_sequence(mode),
+            Action::SetReducedMotion(reduce) => {
+                self.reduced_motion = reduce;
+                if reduce {
+                    self.playing = false;
+                }
+            }
+        }
+    }
+
+    /// The automatic replay of a new solve from its first iteration, unless the viewer prefers
+    /// reduced motion (then the final iteration stays shown).
+    fn replay(&mut self) {
+        if self.trace_len() > 1 && !self.reduced_motion {
+            self.show(0);
+            self.playing = true;
         }
     }
 
@@ -696,6 +713,43 @@ impl AppState {
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
         }
+    }
+
+    /// The canvas in words, for screen readers (its `aria-describedby`): finger, model, tip,
+    /// target, the iteration shown, the wall and where the tip can touch it, and the status line.
+    pub fn scene_description(&self) -> String {
+        let q = self.chain.joint_angles(&self.pose);
+        let tip = self.chain.tip(&q);
+        let model = match self.model {
+            ModelKind::Free => "free model".to_string(),
+            ModelKind::Coupled => format!("coupled model θD = {:.4}·θP", self.coupling),
+        };
+        let angles: Vec<String> = crate::kinematics::angle_symbols(self.chain.joint_count())
+            .iter()
+            .zip(q.iter())
+            .map(|(n, a)| format!("{n} = {:.1}°", a.to_degrees()))
+            .collect();
+        let [x, y] = self.target;
+        let away = (tip.x - x).hypot(tip.y - y);
+        let iteration = match self.trace_len() {
+            0 => "no solve shown".to_string(),
+            n => format!("iteration {} of {}", self.shown, n - 1),
+        };
+        let touch = if self.touch.is_empty() {
+            "the tip cannot touch it".to_string()
+        } else {
+            let spans: Vec<String> = self.touch.iter().map(|t| format!("x = {:.1} to {:.1} mm", t[0], t[1])).collect();
+            format!("the tip can touch it for {}", spans.join(" and "))
+        };
+        format!(
+            "{} finger, {model}; joint angles {}. Tip at x = {:.3} mm, y = {:.3} mm; target at x = {x:.3} mm, y = {y:.3} mm, {away:.4} mm away; {iteration}. Wall line y = {} mm: {touch}. Status: {}.",
+            self.finger.name(),
+            angles.join(", "),
+            tip.x,
+            tip.y,
+            self.wall_y,
+            self.status_line()
+        )
     }
 
     /// Adopts valid solver options and re-solves; refuses invalid ones.
@@ -1010,6 +1064,79 @@ mod tests {
         s.apply(Action::Advance { passes: 10 });
         s.apply(Action::Cancel);
         assert_eq!(s, before);
+    }
+
+    #[test]
+    fn the_scene_description_reads_the_pose_target_and_status() {
+        let mut s = AppState::default();
+        s.apply(Action::SetTarget([20.0, -30.0]));
+        s.apply(Action::ShowIteration(1));
+        let text = s.scene_description();
+        // The tip of iteration 1, from the trace itself (not from the pose the state keeps).
+        let tip = s.solution.as_ref().and_then(|x| x.trace.get(1)).map(|it| it.tip).expect("a trace");
+        for part in [
+            "index finger, coupled model θD = 0.6667·θP".to_string(),
+            format!("Tip at x = {:.3} mm, y = {:.3} mm", tip.x, tip.y),
+            "target at x = 20.000 mm, y = -30.000 mm".to_string(),
+            format!("iteration 1 of {}", s.trace_len() - 1),
+            format!("Status: {}.", s.status_line()),
+        ] {
+            assert!(text.contains(&part), "{part:?} missing from {text:?}");
+        }
+        // Every touch interval of the wall is given in words (not only as a green bar).
+        assert!(!s.touch.is_empty());
+        for t in &s.touch {
+            assert!(text.contains(&format!("x = {:.1} to {:.1} mm", t[0], t[1])), "{text}");
+        }
+        s.apply(Action::SelectFinger(Finger::Thumb));
+        assert!(s.scene_description().starts_with("thumb finger, free model; joint angles θM = "));
+    }
+
+    #[test]
+    fn reduced_motion_shows_the_final_iteration_instead_of_replaying() {
+        // A drag release: with motion the replay starts at iteration 0; reduced, the last one stays.
+        let mut moving = AppState::default();
+        moving.apply(Action::DragTarget([20.0, -30.0]));
+        let last = moving.trace_len() - 1;
+        assert!(last > 1, "the solve takes several iterations");
+        let mut still = moving.clone();
+        moving.apply(Action::ReleaseTarget);
+        assert_eq!((moving.shown, moving.playing), (0, true));
+        still.apply(Action::SetReducedMotion(true));
+        still.apply(Action::ReleaseTarget);
+        assert_eq!((still.shown, still.playing, still.dragging), (last, false, false));
+        assert_eq!(still.pose, still.solution.as_ref().map(|x| x.variables).unwrap_or_default(), "posed at the final iteration");
+        // Play still plays on request, from the first iteration, to the end.
+        still.apply(Action::Play);
+        assert_eq!((still.shown, still.playing), (0, true));
+        for _ in 0..last {
+            still.apply(Action::Tick);
+        }
+        assert_eq!((still.shown, still.playing), (last, false));
+
+        // A long solve finished after the release: no replay either.
+        let mut s = AppState::default();
+        s.apply(Action::SetReducedMotion(true));
+        s.apply(Action::DragTarget([75.0, 30.0]));
+        s.apply(Action::ReleaseTarget);
+        assert!(s.replay_when_solved);
+        s.apply(Action::Advance { passes: s.passes_per_frame() });
+        assert!(s.pending.is_none());
+        assert_eq!((s.shown, s.playing), (s.trace_len() - 1, false));
+        let mut whole = AppState::default();
+        whole.apply(Action::SetTarget([75.0, 30.0]));
+        assert_eq!(s.solution, whole.solution, "the same run as in one go");
+
+        // Turning reduced motion on stops a replay; Reset keeps the viewer's preference.
+        let mut p = AppState::default();
+        p.apply(Action::Play);
+        assert!(p.playing);
+        p.apply(Action::SetReducedMotion(true));
+        assert!(!p.playing);
+        p.apply(Action::Reset);
+        assert!(p.reduced_motion);
+        p.apply(Action::SetReducedMotion(false));
+        assert!(!p.reduced_motion);
     }
 
     #[test]
