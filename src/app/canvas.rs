@@ -127,6 +127,11 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         let wall_y = state.with_untracked(|s| s.wall_y);
         (vp.to_pixel([p[0], wall_y])[1] / dpr - css[1]).abs() <= WALL_SNAP_PX
     };
+    // A drag that started on the wall line slides along it; either way it is a drag (the panels
+    // and the live status line wait for the release).
+    let drag_to = move |on_wall: bool, p: [f64; 2]| {
+        Action::DragTarget(if on_wall { [p[0], state.with_untracked(|s| s.wall_y)] } else { p })
+    };
     let cancel_long_press = move || {
         if let Some(handle) = long_press.get_value() {
             handle.clear();
@@ -199,7 +204,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         if let Some(p) = world_of(css) {
             let on_wall = on_wall_line(css, p);
             gesture.set_value(Gesture::Drag { on_wall, from: css });
-            dispatch(state, if on_wall { Action::SnapTargetToWall(p[0]) } else { Action::DragTarget(p) });
+            dispatch(state, drag_to(on_wall, p));
             if ev.pointer_type() != "mouse"
                 && let Ok(handle) = set_timeout_with_handle(
                     move || {
@@ -231,7 +236,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                     cancel_long_press();
                 }
                 if let Some(p) = world_of(css) {
-                    dispatch(state, if on_wall { Action::SnapTargetToWall(p[0]) } else { Action::DragTarget(p) });
+                    dispatch(state, drag_to(on_wall, p));
                 }
             }
             Gesture::Pan { last } => {
@@ -320,6 +325,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 node_ref=canvas
                 data-testid="canvas"
                 tabindex="0"
+                aria-describedby="canvas-description"
                 aria-label="The finger and its target. Drag the target, click the wall line to place it there, or use the arrow keys (Shift for 5 mm). Wheel, pinch or the + and − keys to zoom, 0 to fit; Shift+drag, the middle button or two fingers to pan. Hover (or long-press) a point to see the directions of the distal phalanx that reach it."
                 on:pointerdown=on_down
                 on:pointermove=on_move
@@ -330,6 +336,9 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 on:wheel=on_wheel
                 on:keydown=on_key
             ></canvas>
+            <p id="canvas-description" class="visually-hidden" data-testid="canvas-description">
+                {move || state.with(AppState::scene_description)}
+            </p>
             <ZoomButtons state/>
             <label class="toggle">
                 <input

@@ -58,7 +58,14 @@ pub fn IterationTable(state: RwSignal<AppState>) -> impl IntoView {
                     })
                 }}
             </p>
-            <div class="table-scroll" node_ref=scroller>
+            <div
+                class="table-scroll"
+                node_ref=scroller
+                tabindex="0"
+                role="region"
+                aria-label="iteration rows (scrolls with the arrow keys)"
+                data-testid="iteration-rows"
+            >
                 <table>
                     <thead>
                         <tr>

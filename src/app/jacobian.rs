@@ -16,7 +16,7 @@ pub fn Jacobian(state: RwSignal<AppState>) -> impl IntoView {
             <table class="matrix" data-testid="jacobian-matrix">
                 <thead>
                     <tr>
-                        <th></th>
+                        <td></td>
                         {move || symbols.get().iter().map(|s| view! { <th scope="col">{format!("∂/∂{s}")}</th> }).collect_view()}
                     </tr>
                 </thead>
@@ -53,7 +53,7 @@ pub fn Jacobian(state: RwSignal<AppState>) -> impl IntoView {
                     ))}
                 </dd>
             </dl>
-            <p class="warning" data-testid="singular-warning" role="alert">
+            <p class="warning" data-testid="singular-warning">
                 {move || panel.with(|p| p.near_singular.then(|| format!(
                     "⚠ near a singular pose: the phalanges are almost in line — the Newton step is unreliable (σ₂/σ₁ < {NEAR_SINGULAR_RATIO})"
                 )))}

@@ -4,11 +4,13 @@
 mod canvas;
 mod controls;
 mod error_plot;
+mod help;
 mod iteration_table;
 mod jacobian;
 mod playback;
 mod readouts;
 mod runs;
+mod shortcuts;
 mod zoom;
 
 use std::time::Duration;
@@ -34,6 +36,10 @@ pub(crate) fn dispatch(state: RwSignal<AppState>, action: Action) {
 fn App() -> impl IntoView {
     let state = RwSignal::new(AppState::default());
     let drawn_once = StoredValue::new(false);
+    // Keyboard shortcuts, the help overlay they share, and the viewer's reduced-motion setting.
+    let help_open = RwSignal::new(false);
+    shortcuts::install(state, help_open);
+    shortcuts::follow_reduced_motion(state);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.
     let clock = Memo::new(move |_| state.with(|s| (s.playing, s.speed, s.shown)));
@@ -65,7 +71,10 @@ fn App() -> impl IntoView {
     view! {
         <main data-testid="app">
             <header>
-                <h1>"Finger IK"</h1>
+                <div class="title-row">
+                    <h1>"Finger IK"</h1>
+                    <help::Help open=help_open/>
+                </div>
                 <p class="subtitle">
                     "Drag the target (or click the wall to put it on the wall line) and watch the solver move the finger, iteration by iteration."
                 </p>

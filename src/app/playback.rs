@@ -11,7 +11,7 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
     let playing = Memo::new(move |_| state.with(|s| s.playing));
     view! {
         <div class="playback" role="group" aria-label="Iterations">
-            <button data-testid="step-back" aria-label="previous iteration" on:click=move |_| dispatch(state, Action::StepBack)>
+            <button data-testid="step-back" aria-label="step back to the previous iteration" on:click=move |_| dispatch(state, Action::StepBack)>
                 "◀ step"
             </button>
             <button
@@ -21,7 +21,7 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
             >
                 {move || if playing.get() { "❚❚ pause" } else { "▶ play" }}
             </button>
-            <button data-testid="step-forward" aria-label="next iteration" on:click=move |_| dispatch(state, Action::StepForward)>
+            <button data-testid="step-forward" aria-label="step forward to the next iteration" on:click=move |_| dispatch(state, Action::StepForward)>
                 "step ▶"
             </button>
             <input

@@ -8,9 +8,22 @@ use crate::state::AppState;
 #[component]
 pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
     let tip = move || state.with(|s| s.chain.tip(&s.chain.joint_angles(&s.pose)));
+    // What screen readers hear: the status line once a solve has settled. It holds still while
+    // the target is dragged and says only "solving…" while a long solve counts its passes, so a
+    // drag or a replay does not flood the reader (the iteration counter is not live either).
+    let announced = Memo::new(move |previous: Option<&String>| {
+        state.with(|s| match previous {
+            Some(p) if s.dragging => p.clone(),
+            _ if s.pending.is_some() => "solving…".to_string(),
+            _ => s.status_line(),
+        })
+    });
     view! {
-        <p class="status" data-testid="status" role="status" aria-live="polite">
+        <p class="status" data-testid="status" aria-hidden="true">
             {move || state.with(|s| s.status_line())}
+        </p>
+        <p class="visually-hidden" data-testid="status-live" role="status" aria-live="polite" aria-atomic="true">
+            {move || announced.get()}
         </p>
         <p class="notice" data-testid="notice" role="alert">
             {move || state.with(|s| s.notice.as_ref().map(|n| format!("{}: {}", n.input, n.message)))}

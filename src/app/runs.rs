@@ -45,7 +45,7 @@ pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
             </label>
             <button
                 data-testid="wall-sequence"
-                aria-label="run the report's wall sequence, x = 12 to 18 mm on y = −18 mm"
+                aria-label="wall 12 → 18 mm: run the report's wall sequence on y = −18 mm"
                 on:click=move |_| dispatch(state, Action::RunWallSequence(mode.get_untracked()))
             >
                 "▶ wall 12 → 18 mm"

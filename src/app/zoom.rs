@@ -6,16 +6,19 @@ use super::dispatch;
 use crate::state::{Action, AppState};
 
 /// How much one click of "+" or "−" zooms.
-const ZOOM_STEP: f64 = 2.0;
+pub(crate) const ZOOM_STEP: f64 = 2.0;
+
+/// Zooms by `factor` about the centre of the view (the buttons and the + / − keys).
+pub(crate) fn zoom_about_centre(state: RwSignal<AppState>, factor: f64) {
+    let v = state.with_untracked(|s| s.view);
+    let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+    dispatch(state, Action::ZoomAt { centre, factor });
+}
 
 /// "+", "−" and "fit", each a 44 px touch target.
 #[component]
 pub fn ZoomButtons(state: RwSignal<AppState>) -> impl IntoView {
-    let zoom = move |factor: f64| {
-        let v = state.with_untracked(|s| s.view);
-        let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
-        dispatch(state, Action::ZoomAt { centre, factor });
-    };
+    let zoom = move |factor: f64| zoom_about_centre(state, factor);
     view! {
         <div class="zoom" role="group" aria-label="Zoom">
             <button data-testid="zoom-in" aria-label="zoom in" title="zoom in (or use the wheel)" on:click=move |_| zoom(ZOOM_STEP)>
