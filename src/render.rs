@@ -156,9 +156,16 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
             .map_err(err)?;
     }
+    // Bracketed by end ticks, so the touchable part differs from the wall line by shape, not only colour.
+    let tick = 0.02 * (view.y_max - view.y_min);
     for t in &scene.touch {
         for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
             chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(5.0)))).map_err(err)?;
+        }
+        for x in *t {
+            for run in runs(&[[x, scene.wall_y - tick], [x, scene.wall_y + tick]]) {
+                chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(3.0)))).map_err(err)?;
+            }
         }
     }
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));

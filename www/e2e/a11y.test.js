@@ -383,3 +383,54 @@ for (const [name, size] of [['projector', PROJECTOR], ['phone', PHONE]]) {
     await context.close();
   });
 }
+
+// Machado, Oliveira & Fernandes (2009) colour-vision-deficiency matrices (severity 1, linear RGB).
+const CVD = {
+  protanopia: [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+  deuteranopia: [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+  tritanopia: [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+};
+/** CIELAB of an sRGB colour as a viewer with the deficiency `matrix` (or none) sees it. */
+function seenAs(rgb, matrix) {
+  const l = rgb.map((c) => { const v = c / 255; return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; });
+  const [r, g, b] = matrix ? matrix.map((row) => Math.min(1, Math.max(0, row[0] * l[0] + row[1] * l[1] + row[2] * l[2]))) : l;
+  const f = (t) => (t > 216 / 24389 ? Math.cbrt(t) : (24389 / 27 * t + 16) / 116);
+  const [x, y, z] = [(0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047, 0.2126 * r + 0.7152 * g + 0.0722 * b, (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883];
+  return [116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))];
+}
+const deltaE = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+test('the touchable part of the wall differs from the wall line by shape and, for colour-blind viewers, by colour', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, PROJECTOR);
+  const described = await page.textContent('[data-testid="canvas-description"]');
+  const [, a, b] = described.match(/the tip can touch it for x = (-?[\d.]+) to (-?[\d.]+) mm/).map(Number);
+  const wallY = -18;
+  // A column of canvas pixels (device px) through the wall line at x (mm): the colour on the
+  // line and how many pixels of that colour the column has (the mark's thickness).
+  const column = (x) => page.$eval('[data-testid="canvas"]', (c, [x, y]) => {
+    const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
+    const px = Math.round(left + ((x - x0) / (x1 - x0)) * width);
+    const py = Math.round(top + ((y1 - y) / (y1 - y0)) * height);
+    const data = c.getContext('2d').getImageData(px, py - 40, 1, 81).data;
+    const at = (i) => [data[4 * i], data[4 * i + 1], data[4 * i + 2]];
+    const centre = at(40);
+    let run = 0;
+    for (let i = 0; i < 81; i += 1) if (at(i).every((v, k) => Math.abs(v - centre[k]) <= 8)) run += 1;
+    return { centre, run, background: at(0), below: at(80) };
+  }, [x, wallY]);
+  const bar = await column(a + 0.8 * (b - a));
+  const end = await column(a);
+  const line = await column(-50);
+  console.log(`touch bar ${bar.centre} × ${bar.run} px, end tick × ${end.run} px, wall line ${line.centre} × ${line.run} px, shading ${line.below}`);
+  assert.ok(bar.run >= 2 * line.run, `bar ${bar.run} px vs line ${line.run} px thick`);
+  assert.ok(end.run >= 2 * bar.run, `the end tick (${end.run} px) is not taller than the bar (${bar.run} px)`);
+  // The bar against the wall line, the shading under it and the white canvas, as each viewer sees them.
+  for (const [who, matrix] of [['normal', null], ...Object.entries(CVD)]) {
+    for (const [what, other] of [['wall line', line.centre], ['wall shading', line.below], ['background', line.background]]) {
+      const d = deltaE(seenAs(bar.centre, matrix), seenAs(other, matrix));
+      assert.ok(d >= 10, `${who}: the touch bar and the ${what} differ by ΔE ${d.toFixed(1)} only`);
+    }
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
