@@ -25,7 +25,7 @@ pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
                                 <button
                                     data-testid=format!("lesson-{}", lesson.name())
                                     aria-pressed=move || (open.get() == Some(lesson)).to_string()
-                                    aria-label=format!("lesson: {}", lesson.title())
+                                    title=lesson.title()
                                     on:click=move |_| dispatch(state, Action::OpenLesson(lesson))
                                 >
                                     {lesson.short_title()}

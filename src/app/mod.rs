@@ -4,6 +4,7 @@
 mod canvas;
 mod controls;
 mod error_plot;
+mod help;
 mod iteration_table;
 mod jacobian;
 mod lessons;
@@ -11,6 +12,7 @@ mod playback;
 mod readouts;
 mod runs;
 mod share;
+mod shortcuts;
 mod zoom;
 
 use std::time::Duration;
@@ -54,6 +56,10 @@ fn App() -> impl IntoView {
     let restored = RwSignal::new(share::restore(state));
     share::keep_in_step(state);
     let drawn_once = StoredValue::new(false);
+    // Keyboard shortcuts, the help overlay they share, and the viewer's reduced-motion setting.
+    let help_open = RwSignal::new(false);
+    shortcuts::install(state, help_open);
+    shortcuts::follow_reduced_motion(state);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.
     let clock = Memo::new(move |_| state.with(|s| (s.playing, s.speed, s.shown)));
@@ -85,7 +91,10 @@ fn App() -> impl IntoView {
     view! {
         <main data-testid="app">
             <header>
-                <h1>"Finger IK"</h1>
+                <div class="title-row">
+                    <h1>"Finger IK"</h1>
+                    <help::Help open=help_open/>
+                </div>
                 <p class="subtitle">
                     "Drag the target (or click the wall to put it on the wall line) and watch the solver move the finger, iteration by iteration."
                 </p>
