@@ -98,7 +98,7 @@ pub fn ReadNotices(restored: RwSignal<Option<Restored>>) -> impl IntoView {
                 <ul>
                     {r.notices.into_iter().map(|n| view! { <li>{n.message}</li> }).collect_view()}
                 </ul>
-                <button data-testid="read-notices-close" aria-label="dismiss these messages" on:click=move |_| restored.set(None)>
+                <button data-testid="read-notices-close" aria-label="OK, dismiss these messages" on:click=move |_| restored.set(None)>
                     "OK"
                 </button>
             </div>
@@ -232,12 +232,12 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
         <fieldset class="share">
             <legend>"Share and save"</legend>
             <div class="share-row">
-                <button data-testid="copy-link" aria-label="copy a link to this scene" on:click=copy_link>
+                <button data-testid="copy-link" aria-label="copy link to this scene" on:click=copy_link>
                     "copy link"
                 </button>
                 <button
                     data-testid="export-scene"
-                    aria-label="save the scene as a JSON file"
+                    aria-label="scene (JSON): save the scene as a file"
                     on:click=move |_| {
                         let (name, text) = state.with_untracked(|s| (export::file_name(s, "scene", "json"), s.shared().to_json()));
                         report(download_text(&name, "application/json", &text), &name);
@@ -251,7 +251,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                         type="file"
                         accept=".json,application/json"
                         data-testid="import-scene"
-                        aria-label="open a scene file"
+                        aria-label="open scene… from a file"
                         on:change=move |ev| {
                             if let Some(input) = ev.target().and_then(|t| t.dyn_into::<web_sys::HtmlInputElement>().ok()) {
                                 open_scene_file(state, restored, input);
@@ -279,7 +279,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
             <div class="share-row">
                 <button
                     data-testid="export-png"
-                    aria-label="save the canvas as a PNG picture"
+                    aria-label="picture (PNG): save the canvas"
                     on:click=move |_| {
                         let name = state.with_untracked(|s| export::file_name(s, "canvas", "png"));
                         report(download_png(&name), &name);
@@ -289,7 +289,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                 </button>
                 <button
                     data-testid="export-csv"
-                    aria-label="save the iteration trace as CSV"
+                    aria-label="trace (CSV): save the iterations"
                     prop:disabled=move || !solved.get()
                     on:click=move |_| trace(true)
                 >
@@ -297,7 +297,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                 </button>
                 <button
                     data-testid="export-json"
-                    aria-label="save the iteration trace as JSON"
+                    aria-label="trace (JSON): save the iterations"
                     prop:disabled=move || !solved.get()
                     on:click=move |_| trace(false)
                 >

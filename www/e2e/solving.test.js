@@ -73,7 +73,8 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   assert.ok(lag < 200, `timer lag ${lag} ms`);
   const before = passesIn(await status(page));
   assert.ok(before < 1e9, `${before}`);
-  await screenshot(page, 'solving-long-run');
+  // Cancel at once: the solver itself would stop after 10⁶ passes without getting nearer
+  // (about two seconds of frames here), long before the cap.
   await page.click('[data-testid="cancel"]');
   const line = await status(page);
   const m = line.match(/^cancelled after ([\d ]+) of 1 000 000 000 passes — /);
