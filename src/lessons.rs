@@ -96,9 +96,9 @@ impl Lesson {
             }
             Self::WallCases => {
                 "The green stretch of the wall line is where the tip can touch it with no joint inside the wall. \
-                 The report finds its intervals using only the PIP limit (cos θP ∈ [−1/2, 1]); with every joint \
-                 limit, the MCP range rules out the whole x < 0 side, and the PIP limit moves the near end of \
-                 case (c)."
+                 The report derives its intervals from one joint's limit at a time (cos θP or cos θD ∈ [−1/2, 1]); \
+                 with every joint limit, no pose reaches the x < 0 part of case (b), and the near part of case (c) \
+                 starts farther out."
             }
             Self::Reachability => {
                 "The blue region is every point the tip reaches within the limits, traced exactly from arcs with \

@@ -173,7 +173,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     if inside(wall_label) {
         chart
             .draw_series(std::iter::once(Text::new(
-                format!("wall O: y ≤ {} mm", scene.wall_y),
+                format!("wall O: y ≤ {} mm", scene.wall_y).replace('-', "−"),
                 (wall_label[0], wall_label[1]),
                 wall_font,
             )))
