@@ -48,7 +48,9 @@ pub use slide::{
     CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
     WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
 };
-pub use weakness::{WeaknessTally, random_reachable_target, report_weakness};
+pub use weakness::{
+    WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked,
+};
 pub use fk::Pose;
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status,

@@ -14,7 +14,8 @@ use super::chain::{Chain, Variables};
 use super::diagnosis::Diagnosis;
 use super::error::InputError;
 use super::rng::SplitMix64;
-use super::solver::{REPORT_START, ReportOptions, Status};
+use super::dls::DlsOptions;
+use super::solver::{REPORT_START, REPORT_TOLERANCE, ReportOptions, Status};
 
 /// A reachable target: the tip of uniformly random variables inside the limits.
 /// Returns the variables drawn and the tip they give.
@@ -24,6 +25,68 @@ pub fn random_reachable_target(chain: &Chain, rng: &mut SplitMix64) -> (Variable
         u[i] = rng.uniform(l.min, l.max);
     }
     (u, chain.tip(&chain.joint_angles(&u)))
+}
+
+/// The seeded workload shared by the tests, the benchmarks and the CLI: `n` reachable
+/// targets, each the tip of uniformly random variables inside the limits (drawn in turn by
+/// [`random_reachable_target`] from one [`SplitMix64`] seeded with `seed`), with the
+/// variables that give it. The same `seed` gives the same targets natively and in wasm.
+pub fn reachable_targets(chain: &Chain, n: usize, seed: u64) -> Vec<(Variables, Point2<f64>)> {
+    let mut rng = SplitMix64::new(seed);
+    (0..n).map(|_| random_reachable_target(chain, &mut rng)).collect()
+}
+
+/// The solvers of the benchmark workload (see [`solve_checked`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WorkloadSolver {
+    /// The report's Newton/pseudo-inverse solver with clamp, from the report's start.
+    Report,
+    /// The robust damped least-squares solver, from the report's start.
+    Robust,
+    /// The closed form (the free 3-joint finger with the drawn pose's tip angle).
+    Closed,
+}
+
+impl WorkloadSolver {
+    /// All three, in the order of the benchmark table.
+    pub const ALL: [WorkloadSolver; 3] = [Self::Report, Self::Robust, Self::Closed];
+
+    /// The name in tables and JSON: "report", "robust", "closed".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Report => "report",
+            Self::Robust => "robust",
+            Self::Closed => "closed",
+        }
+    }
+}
+
+/// Solves one workload target (`u` the drawn variables, `target` their tip) and checks the
+/// answer independently of the solver's own status: a success is a pose whose joints are
+/// inside their limits and whose tip, by forward kinematics, is within 0.01 mm of the target.
+/// Returns the success and the iterations the solver took (the closed form: 0).
+///
+/// The iterative solvers start from the report's start (−π/6, 0); the closed form of the free
+/// 3-joint finger is given the tip angle φ = θM + θP + θD of the drawn pose.
+pub fn solve_checked(chain: &Chain, solver: WorkloadSolver, u: &Variables, target: Point2<f64>) -> Result<(bool, u64), InputError> {
+    let hit = |q: &super::chain::JointAngles| {
+        chain.within_limits(q, 0.0) && (chain.tip(q) - target).norm() < REPORT_TOLERANCE
+    };
+    match solver {
+        WorkloadSolver::Report => {
+            let run = chain.solve_report(&REPORT_START, target, &ReportOptions::default())?;
+            Ok((run.status == Status::Converged && hit(&run.q), run.iterations))
+        }
+        WorkloadSolver::Robust => {
+            let run = chain.solve_dls(&REPORT_START, target, &DlsOptions::default())?;
+            Ok((run.status == Status::Converged && hit(&run.q), run.iterations))
+        }
+        WorkloadSolver::Closed => {
+            let tip_angle = (chain.dof() == 3).then(|| u.x + u.y + u.z);
+            let form = chain.solve_closed(target, tip_angle)?;
+            Ok((form.solutions.iter().any(|s| hit(&s.q)), 0))
+        }
+    }
 }
 
 /// How the report's solver fared on a batch of reachable targets, counted by outcome.

@@ -1,0 +1,287 @@
+//! `cargo bench --bench solvers`: the performance table of Finger IK, then criterion's means.
+//!
+//! The table: each solver (the report's, the robust damped least squares, the closed form)
+//! on the seeded workload of 1000 reachable targets per finger and model
+//! ([`reachable_targets`], seed 1), with the success rate, the mean iterations and the median
+//! and p99 time per solve; the report's own IK runs; forward kinematics, the Jacobian and the
+//! exact workspace per finger and model.
+//!
+//! A solve's time is taken per target: the same target is solved `REPEATS` times in a row
+//! under one clock reading and the time divided by `REPEATS`; the whole sweep is done `PASSES`
+//! times and the fastest pass of each target kept (the machine is shared and noisy; a slower
+//! pass is someone else's work). Median and p99 are over the 1000 targets.
+//!
+//! Arguments after `--`:
+//! - `--table-only`: print the table and skip criterion;
+//! - `--targets FILE`: also write the robust solver's workload of the coupled index finger as
+//!   JSON (`[[x, y], …]`, the format of `finger ik --targets-file`) and time the robust
+//!   solver on exactly those targets (used by `.ci/bench-compare`);
+//! - anything else is passed to criterion (e.g. a benchmark name filter).
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::Criterion;
+use finger_ik::analysis::workspace::Workspace;
+use finger_ik::kinematics::{
+    Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets,
+    solve_checked,
+};
+use nalgebra::Point2;
+
+/// Targets per finger and model.
+const TARGETS: usize = 1000;
+/// The workload's seed.
+const SEED: u64 = 1;
+/// Solves of one target under one clock reading.
+const REPEATS: u32 = 8;
+/// Sweeps over the targets; the fastest of each target counts.
+const PASSES: usize = 3;
+
+/// The fingers and models of the table (the thumb has the free model only).
+fn chains() -> Vec<(String, Chain)> {
+    let mut out = Vec::new();
+    for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little, Finger::Thumb] {
+        for model in [Model::Free, Model::REPORT_COUPLED] {
+            if let Ok(chain) = Chain::finger(finger, model) {
+                out.push((format!("{} {}", finger.name(), model.name()), chain));
+            }
+        }
+    }
+    out
+}
+
+/// Median and p99 of a list of times (ns), sorting it.
+fn median_p99(times: &mut [f64]) -> (f64, f64) {
+    times.sort_by(f64::total_cmp);
+    let at = |q: f64| times[((times.len() - 1) as f64 * q).round() as usize];
+    (at(0.5), at(0.99))
+}
+
+/// The time (ns) of `f`, run `REPEATS` times under one clock reading, per run.
+fn per_run(mut f: impl FnMut()) -> f64 {
+    let t = Instant::now();
+    for _ in 0..REPEATS {
+        f();
+    }
+    t.elapsed().as_nanos() as f64 / f64::from(REPEATS)
+}
+
+/// One row of the solver table.
+struct Row {
+    successes: usize,
+    iterations: u64,
+    median_ns: f64,
+    p99_ns: f64,
+}
+
+/// Runs `solver` on one target as [`solve_checked`] does, without the check (what is timed).
+#[inline(never)]
+fn solve_only(chain: &Chain, solver: WorkloadSolver, u: &Variables, target: Point2<f64>) {
+    match solver {
+        WorkloadSolver::Report => drop(black_box(chain.solve_report(&REPORT_START, target, &ReportOptions::default()))),
+        WorkloadSolver::Robust => drop(black_box(chain.solve_dls(&REPORT_START, target, &DlsOptions::default()))),
+        WorkloadSolver::Closed => {
+            let tip_angle = (chain.dof() == 3).then(|| u.x + u.y + u.z);
+            drop(black_box(chain.solve_closed(target, tip_angle)));
+        }
+    }
+}
+
+/// Solves the workload of `chain` with `solver`: successes, iterations and per-solve times.
+fn measure(chain: &Chain, solver: WorkloadSolver, targets: &[(Variables, Point2<f64>)]) -> Row {
+    let mut successes = 0;
+    let mut iterations = 0;
+    for (u, target) in targets {
+        let (ok, n) = solve_checked(chain, solver, u, *target).expect("workload targets are valid input");
+        successes += usize::from(ok);
+        iterations += n;
+    }
+    let mut best = vec![f64::INFINITY; targets.len()];
+    for _ in 0..PASSES {
+        for (slot, (u, target)) in best.iter_mut().zip(targets) {
+            let t = per_run(|| solve_only(chain, solver, black_box(u), black_box(*target)));
+            *slot = slot.min(t);
+        }
+    }
+    let (median_ns, p99_ns) = median_p99(&mut best);
+    Row { successes, iterations, median_ns, p99_ns }
+}
+
+/// Times (ns) in µs with three decimals.
+fn us(ns: f64) -> String {
+    format!("{:.3}", ns / 1000.0)
+}
+
+fn solver_table() {
+    println!("## solvers: {TARGETS} seeded reachable targets per finger and model (seed {SEED})");
+    println!("success = joints inside their limits and tip within 0.01 mm of the target, checked by FK");
+    println!();
+    println!("| chain | solver | success | mean iterations | median µs | p99 µs |");
+    println!("|---|---|---|---|---|---|");
+    let mut overall: Vec<(WorkloadSolver, Vec<f64>)> = WorkloadSolver::ALL.iter().map(|&s| (s, Vec::new())).collect();
+    for (name, chain) in chains() {
+        let targets = reachable_targets(&chain, TARGETS, SEED);
+        for (solver, medians) in overall.iter_mut() {
+            let row = measure(&chain, *solver, &targets);
+            medians.push(row.median_ns);
+            println!(
+                "| {name} | {} | {:.1} % | {:.2} | {} | {} |",
+                solver.name(),
+                100.0 * row.successes as f64 / TARGETS as f64,
+                row.iterations as f64 / TARGETS as f64,
+                us(row.median_ns),
+                us(row.p99_ns)
+            );
+        }
+    }
+    println!();
+}
+
+/// The report's own IK runs (tests/report_runs.rs), the report's solver.
+fn report_runs_table() {
+    use std::f64::consts::PI;
+    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
+    let mut runs: Vec<(String, Variables, Point2<f64>)> = vec![
+        ("run 1: (−π/6, 0) → (12, −18)".into(), REPORT_START, Point2::new(12.0, -18.0)),
+        ("run 2: (−π/6, −π/4) → (7, −6)".into(), Variables::new(-PI / 6.0, -PI / 4.0, 0.0), Point2::new(7.0, -6.0)),
+    ];
+    let options = ReportOptions::default();
+    let mut start = Variables::new(-0.1439013, -2.03578803, 0.0);
+    for x in 13..=18 {
+        let target = Point2::new(f64::from(x), -18.0);
+        runs.push((format!("run 3: waypoint ({x}, −18), warm"), start, target));
+        if let Ok(s) = chain.solve_report(&start, target, &options) {
+            start = s.variables;
+        }
+    }
+    println!("## the report's solver on the report's own runs (index finger, coupled)");
+    println!();
+    println!("| run | status | iterations | median µs |");
+    println!("|---|---|---|---|");
+    for (name, start, target) in &runs {
+        let Ok(solution) = chain.solve_report(start, *target, &options) else { continue };
+        let mut times: Vec<f64> = (0..200)
+            .map(|_| per_run(|| drop(black_box(chain.solve_report(black_box(start), *target, &options)))))
+            .collect();
+        let (median, _) = median_p99(&mut times);
+        println!("| {name} | {} | {} | {} |", solution.status.name(), solution.iterations, us(median));
+    }
+    println!();
+}
+
+/// FK, Jacobian and the exact workspace per finger and model.
+fn kinematics_table() {
+    println!("## forward kinematics, Jacobian and the exact workspace");
+    println!();
+    println!("| chain | FK ns | Jacobian ns | workspace ms |");
+    println!("|---|---|---|---|");
+    for (name, chain) in chains() {
+        let poses: Vec<Variables> = reachable_targets(&chain, 256, SEED).into_iter().map(|(u, _)| u).collect();
+        let sweep = |f: &dyn Fn(&Variables)| {
+            let mut times: Vec<f64> = (0..50)
+                .map(|_| {
+                    let t = Instant::now();
+                    for u in &poses {
+                        f(black_box(u));
+                    }
+                    t.elapsed().as_nanos() as f64 / poses.len() as f64
+                })
+                .collect();
+            median_p99(&mut times).0
+        };
+        let fk = sweep(&|u| {
+            black_box(chain.tip(&chain.joint_angles(u)));
+        });
+        let jac = sweep(&|u| {
+            black_box(chain.jacobian(u));
+        });
+        let mut ws: Vec<f64> = (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                black_box(Workspace::of(black_box(&chain)));
+                t.elapsed().as_secs_f64() * 1e3
+            })
+            .collect();
+        let (ws, _) = median_p99(&mut ws);
+        println!("| {name} | {fk:.1} | {jac:.1} | {ws:.2} |");
+    }
+    println!();
+}
+
+/// Writes the coupled index finger's workload to `path` and times the robust solver on it.
+fn compare_targets(path: &str) {
+    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
+    let targets = reachable_targets(&chain, TARGETS, SEED);
+    let list: Vec<String> = targets.iter().map(|(_, p)| format!("[{:?}, {:?}]", p.x, p.y)).collect();
+    std::fs::write(path, format!("[{}]\n", list.join(", "))).expect("the targets file is writable");
+    let row = measure(&chain, WorkloadSolver::Robust, &targets);
+    println!(
+        "finger-ik robust (index coupled, {TARGETS} targets in {path}): success {:.1} %, median {} µs, p99 {} µs",
+        100.0 * row.successes as f64 / TARGETS as f64,
+        us(row.median_ns),
+        us(row.p99_ns)
+    );
+    println!("COMPARE_MEDIAN_US {}", row.median_ns / 1000.0);
+}
+
+fn criterion_benches(c: &mut Criterion) {
+    let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
+    let free = Chain::finger(Finger::Index, Model::Free).expect("the catalogue index finger is valid");
+    let u = Variables::new(-0.3, -1.0, -0.6);
+    c.bench_function("fk index coupled", |b| b.iter(|| index.tip(&index.joint_angles(black_box(&u)))));
+    c.bench_function("jacobian index coupled", |b| b.iter(|| index.jacobian(black_box(&u))));
+    for (name, chain) in [("coupled", &index), ("free", &free)] {
+        let targets = reachable_targets(chain, TARGETS, SEED);
+        for solver in WorkloadSolver::ALL {
+            let mut i = 0;
+            c.bench_function(&format!("{} index {name} (cycling 1000 targets)", solver.name()), |b| {
+                b.iter(|| {
+                    let (u, t) = &targets[i % targets.len()];
+                    i += 1;
+                    solve_only(chain, solver, black_box(u), black_box(*t))
+                })
+            });
+        }
+    }
+    let options = ReportOptions::default();
+    c.bench_function("report run 1", |b| {
+        b.iter(|| index.solve_report(&REPORT_START, black_box(Point2::new(12.0, -18.0)), &options).ok())
+    });
+    let dls = DlsOptions::default();
+    c.bench_function("robust run 1", |b| {
+        b.iter(|| index.solve_dls(&REPORT_START, black_box(Point2::new(12.0, -18.0)), &dls).ok())
+    });
+    c.bench_function("workspace index coupled", |b| b.iter(|| Workspace::of(black_box(&index))));
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(i) = args.iter().position(|a| a == "--targets") {
+        match args.get(i + 1) {
+            Some(path) => compare_targets(path),
+            None => eprintln!("--targets needs a file name"),
+        }
+        return;
+    }
+    // `cargo bench` passes --bench; `cargo test --benches` does not: then just check it runs.
+    if !args.iter().any(|a| a == "--bench") {
+        println!("solvers bench: not benchmarking (run `cargo bench --bench solvers`)");
+        return;
+    }
+    solver_table();
+    report_runs_table();
+    kinematics_table();
+    if args.iter().any(|a| a == "--table-only") {
+        return;
+    }
+    let filter: Vec<String> = args.into_iter().filter(|a| a != "--bench").collect();
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    if let Some(f) = filter.first() {
+        c = c.with_filter(f.clone());
+    }
+    criterion_benches(&mut c);
+    c.final_summary();
+}
