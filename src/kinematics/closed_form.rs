@@ -410,13 +410,13 @@ impl SubChain {
     }
 }
 
-/// Bisection of a bracketed sign change of `f` on [l, r] down to [`POLISH_WIDTH`].
-fn bisect(f: impl Fn(f64) -> f64, mut l: f64, mut r: f64) -> f64 {
-    let mut fl = f(l);
+/// Bisection of a bracketed sign change of `f` on [l, r] down to [`POLISH_WIDTH`], given
+/// `fl` = f(l) and `fr` = f(r).
+fn bisect_bracket(f: impl Fn(f64) -> f64, mut l: f64, mut r: f64, mut fl: f64, fr: f64) -> f64 {
     if fl == 0.0 {
         return l;
     }
-    if f(r) == 0.0 {
+    if fr == 0.0 {
         return r;
     }
     for _ in 0..200 {
@@ -488,8 +488,7 @@ impl Chain {
         let mut roots: Vec<f64> = Vec::new();
         // The extremes of g over the θP limit, and where: the inner and outer radii.
         let (mut g_min, mut g_max) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
-        let mut note = |tp: f64| {
-            let g = sub.g(tp);
+        let mut note = |tp: f64, g: f64| {
             if g < g_min.0 {
                 g_min = (g, tp);
             }
@@ -500,16 +499,23 @@ impl Chain {
         // Each root lies in exactly one cell where the sign of g − |p|² changes (a zero
         // counts as positive); a tangency (no sign change) can only sit in a critical cell or
         // at an end of the θP limit, where it is accepted within rounding.
+        // The cells tile the θP limit left to right: g at a cell's left end is usually g at
+        // the previous cell's right end, evaluated once.
+        let mut previous_end = (f64::NAN, 0.0);
         for (a, b, monotone) in sub.monotone_cells(tp_limit.min, tp_limit.max) {
-            let (fa, fb) = (f(a), f(b));
-            note(a);
-            note(b);
+            let ga = if a == previous_end.0 { previous_end.1 } else { sub.g(a) };
+            let gb = sub.g(b);
+            previous_end = (b, gb);
+            let (fa, fb) = (ga - r2, gb - r2);
+            note(a, ga);
+            note(b, gb);
             if (fa < 0.0) != (fb < 0.0) {
-                roots.push(bisect(f, a, b));
+                roots.push(bisect_bracket(f, a, b, fa, fb));
             } else if !monotone {
                 let m = 0.5 * (a + b);
-                note(m);
-                if f(m).abs() <= tangency {
+                let gm = sub.g(m);
+                note(m, gm);
+                if (gm - r2).abs() <= tangency {
                     roots.push(m);
                 }
             }

@@ -16,6 +16,8 @@
 //! - `--targets FILE`: also write the robust solver's workload of the coupled index finger as
 //!   JSON (`[[x, y], …]`, the format of `finger ik --targets-file`) and time the robust
 //!   solver on exactly those targets (used by `.ci/bench-compare`);
+//! - `--profile SOLVER MODEL`: run one solver once over the index finger's workload, untimed
+//!   (for `valgrind --tool=callgrind`);
 //! - anything else is passed to criterion (e.g. a benchmark name filter).
 
 use std::hint::black_box;
@@ -225,6 +227,20 @@ fn compare_targets(path: &str) {
     println!("COMPARE_MEDIAN_US {}", row.median_ns / 1000.0);
 }
 
+/// Runs one solver over the index finger's workload, untimed: a fixed load for
+/// `valgrind --tool=callgrind` (instruction counts are repeatable on a noisy machine).
+fn profile(solver: &str, model: &str) {
+    let model = if model == "free" { Model::Free } else { Model::REPORT_COUPLED };
+    let chain = Chain::finger(Finger::Index, model).expect("the catalogue index finger is valid");
+    let Some(solver) = WorkloadSolver::ALL.into_iter().find(|s| s.name() == solver) else {
+        eprintln!("--profile report|robust|closed [free|coupled]");
+        return;
+    };
+    for (u, target) in reachable_targets(&chain, TARGETS, SEED) {
+        solve_only(&chain, solver, &u, target);
+    }
+}
+
 fn criterion_benches(c: &mut Criterion) {
     let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
     let free = Chain::finger(Finger::Index, Model::Free).expect("the catalogue index finger is valid");
@@ -262,6 +278,10 @@ fn main() {
             Some(path) => compare_targets(path),
             None => eprintln!("--targets needs a file name"),
         }
+        return;
+    }
+    if let Some(i) = args.iter().position(|a| a == "--profile") {
+        profile(args.get(i + 1).map_or("robust", String::as_str), args.get(i + 2).map_or("coupled", String::as_str));
         return;
     }
     // `cargo bench` passes --bench; `cargo test --benches` does not: then just check it runs.
