@@ -18,3 +18,5 @@ pub mod syntax;
 mod app;
 #[cfg(target_arch = "wasm32")]
 mod render;
+#[cfg(all(target_arch = "wasm32", feature = "bench-exports"))]
+mod bench_exports;

@@ -13,12 +13,14 @@
 //!
 //! Arguments after `--`:
 //! - `--table-only`: print the table and skip criterion;
-//! - `--targets FILE`: also write the robust solver's workload of the coupled index finger as
-//!   JSON (`[[x, y], …]`, the format of `finger ik --targets-file`) and time the robust
+//! - `--json FILE`: also write the solver table as JSON (for the wasm/native ratio of
+//!   `www/bench/node-solvers.mjs`);
+//! - `--targets FILE`: only write the free index finger's workload as JSON (`[[x, y], …]`,
+//!   the format of `finger ik --targets-file`) with its chain beside it, and time the robust
 //!   solver on exactly those targets (used by `.ci/bench-compare`);
 //! - `--profile SOLVER MODEL`: run one solver once over the index finger's workload, untimed
 //!   (for `valgrind --tool=callgrind`);
-//! - anything else is passed to criterion (e.g. a benchmark name filter).
+//! - `--filter NAME`: run only the criterion benchmarks whose name contains NAME.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -115,18 +117,26 @@ fn us(ns: f64) -> String {
     format!("{:.3}", ns / 1000.0)
 }
 
-fn solver_table() {
+/// Prints the solver table; returns it as JSON, `{"index free": {"robust": {"median_ns": …}}}`.
+fn solver_table() -> String {
     println!("## solvers: {TARGETS} seeded reachable targets per finger and model (seed {SEED})");
     println!("success = joints inside their limits and tip within 0.01 mm of the target, checked by FK");
     println!();
     println!("| chain | solver | success | mean iterations | median µs | p99 µs |");
     println!("|---|---|---|---|---|---|");
-    let mut overall: Vec<(WorkloadSolver, Vec<f64>)> = WorkloadSolver::ALL.iter().map(|&s| (s, Vec::new())).collect();
+    let mut json = Vec::new();
     for (name, chain) in chains() {
         let targets = reachable_targets(&chain, TARGETS, SEED);
-        for (solver, medians) in overall.iter_mut() {
-            let row = measure(&chain, *solver, &targets);
-            medians.push(row.median_ns);
+        let mut per_solver = Vec::new();
+        for solver in WorkloadSolver::ALL {
+            let row = measure(&chain, solver, &targets);
+            per_solver.push(format!(
+                "\"{}\": {{\"median_ns\": {:.1}, \"p99_ns\": {:.1}, \"successes\": {}}}",
+                solver.name(),
+                row.median_ns,
+                row.p99_ns,
+                row.successes
+            ));
             println!(
                 "| {name} | {} | {:.1} % | {:.2} | {} | {} |",
                 solver.name(),
@@ -136,8 +146,10 @@ fn solver_table() {
                 us(row.p99_ns)
             );
         }
+        json.push(format!("\"{name}\": {{{}}}", per_solver.join(", ")));
     }
     println!();
+    format!("{{{}}}\n", json.join(", "))
 }
 
 /// The report's own IK runs (tests/report_runs.rs), the report's solver.
@@ -211,20 +223,33 @@ fn kinematics_table() {
     println!();
 }
 
-/// Writes the coupled index finger's workload to `path` and times the robust solver on it.
+/// Writes the free index finger's workload to `path` (`[[x, y], …]` in mm, the format of
+/// `finger ik --targets-file`) and its chain to `path` + ".chain.json" (lengths, limits and the
+/// start, for the other libraries), then times the robust solver on exactly those targets.
 fn compare_targets(path: &str) {
-    let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("the catalogue index finger is valid");
     let targets = reachable_targets(&chain, TARGETS, SEED);
     let list: Vec<String> = targets.iter().map(|(_, p)| format!("[{:?}, {:?}]", p.x, p.y)).collect();
     std::fs::write(path, format!("[{}]\n", list.join(", "))).expect("the targets file is writable");
+    let limits: Vec<String> = chain.limits().iter().map(|l| format!("[{:?}, {:?}]", l.min, l.max)).collect();
+    let chain_json = format!(
+        "{{\"lengths\": {:?}, \"limits\": [{}], \"start\": [{:?}, {:?}, {:?}], \"tolerance_mm\": 0.01}}\n",
+        chain.lengths(),
+        limits.join(", "),
+        REPORT_START.x,
+        REPORT_START.y,
+        REPORT_START.z
+    );
+    std::fs::write(format!("{path}.chain.json"), chain_json).expect("the chain file is writable");
     let row = measure(&chain, WorkloadSolver::Robust, &targets);
     println!(
-        "finger-ik robust (index coupled, {TARGETS} targets in {path}): success {:.1} %, median {} µs, p99 {} µs",
+        "finger-ik robust (index free, {TARGETS} targets in {path}): success {:.1} %, median {} µs, p99 {} µs",
         100.0 * row.successes as f64 / TARGETS as f64,
         us(row.median_ns),
         us(row.p99_ns)
     );
     println!("COMPARE_MEDIAN_US {}", row.median_ns / 1000.0);
+    println!("COMPARE_SUCCESS {}", row.successes);
 }
 
 /// Runs one solver over the index finger's workload, untimed: a fixed load for
@@ -289,17 +314,20 @@ fn main() {
         println!("solvers bench: not benchmarking (run `cargo bench --bench solvers`)");
         return;
     }
-    solver_table();
+    let json = solver_table();
+    if let Some(path) = args.iter().position(|a| a == "--json").and_then(|i| args.get(i + 1)) {
+        std::fs::write(path, json).expect("the JSON file is writable");
+    }
     report_runs_table();
     kinematics_table();
     if args.iter().any(|a| a == "--table-only") {
         return;
     }
-    let filter: Vec<String> = args.into_iter().filter(|a| a != "--bench").collect();
+    let filter = args.iter().position(|a| a == "--filter").and_then(|i| args.get(i + 1));
     let mut c = Criterion::default()
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
-    if let Some(f) = filter.first() {
+    if let Some(f) = filter {
         c = c.with_filter(f.clone());
     }
     criterion_benches(&mut c);
