@@ -7,7 +7,8 @@
 //! exact workspace per finger and model.
 //!
 //! A solve's time is taken per target: the same target is solved `REPEATS` times in a row
-//! under one clock reading and the time divided by `REPEATS`; the whole sweep is done `PASSES`
+//! under one clock reading and the time divided by `REPEATS` (a solve over 20 µs, the report's
+//! solver at its iteration cap, is timed singly); the whole sweep is done `PASSES`
 //! times and the fastest pass of each target kept (the machine is shared and noisy; a slower
 //! pass is someone else's work). Median and p99 are over the 1000 targets.
 //!
@@ -62,8 +63,15 @@ fn median_p99(times: &mut [f64]) -> (f64, f64) {
     (at(0.5), at(0.99))
 }
 
-/// The time (ns) of `f`, run `REPEATS` times under one clock reading, per run.
+/// The time (ns) of `f`, run `REPEATS` times under one clock reading, per run (a run slower
+/// than 20 µs is timed once: the clock's resolution is then no concern).
 fn per_run(mut f: impl FnMut()) -> f64 {
+    let t = Instant::now();
+    f();
+    let once = t.elapsed().as_nanos() as f64;
+    if once > 20_000.0 {
+        return once;
+    }
     let t = Instant::now();
     for _ in 0..REPEATS {
         f();

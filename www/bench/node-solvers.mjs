@@ -1,6 +1,6 @@
 // The solver workload of `cargo bench --bench solvers`, compiled to wasm and run in Node:
 // the same 1000 seeded reachable targets per finger and model, each solved REPEATS times
-// under one clock reading, the fastest of PASSES sweeps kept per target; median and p99 per
+// under one clock reading (singly when a solve takes over 20 µs), the fastest of PASSES sweeps kept per target; median and p99 per
 // solve, the success rate, and the wasm/native ratio of the medians when the native table's
 // JSON is given. Also the exact workspace per finger and model.
 //
@@ -39,9 +39,15 @@ for (const finger of FINGERS) {
       const best = new Array(TARGETS).fill(Infinity);
       for (let pass = 0; pass < PASSES; pass++) {
         for (let i = 0; i < TARGETS; i++) {
-          const t0 = process.hrtime.bigint();
-          const success = wasm.bench_solve(code, i, REPEATS);
-          const ns = Number(process.hrtime.bigint() - t0) / REPEATS;
+          // As natively: a solve over 20 µs is timed singly, others REPEATS times in a row.
+          let t0 = process.hrtime.bigint();
+          let success = wasm.bench_solve(code, i, 1);
+          let ns = Number(process.hrtime.bigint() - t0);
+          if (ns <= 20000) {
+            t0 = process.hrtime.bigint();
+            success = wasm.bench_solve(code, i, REPEATS);
+            ns = Number(process.hrtime.bigint() - t0) / REPEATS;
+          }
           if (ns < best[i]) best[i] = ns;
           if (pass === 0 && success) ok++;
         }
