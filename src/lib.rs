@@ -14,9 +14,10 @@ pub mod scene;
 pub mod state;
 pub mod syntax;
 
-#[cfg(target_arch = "wasm32")]
+// The benchmark build for Node has no page (its start function would look for a window).
+#[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]
 mod app;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]
 mod render;
 #[cfg(all(target_arch = "wasm32", feature = "bench-exports"))]
 mod bench_exports;
