@@ -40,7 +40,7 @@ use std::fmt;
 
 use nalgebra::{Point2, Vector2};
 
-use super::chain::{Chain, JointAngles, JointLimit, Model, Variables, joint_names};
+use super::chain::{Chain, JointAngles, JointLimit, MAX_JOINTS, Model, Variables, joint_names};
 use super::error::{InputError, deg};
 
 /// Cells narrower than this (rad) are not split further by the root search.
@@ -205,14 +205,43 @@ fn e(angle: f64) -> Vector2<f64> {
     Vector2::new(c, s)
 }
 
+/// Up to [`MAX_TURNS`] angles of one joint (its 2π-equivalent representatives inside the
+/// limit), held inline so that offering a candidate allocates nothing.
+#[derive(Clone, Copy)]
+struct Representatives {
+    angles: [f64; MAX_TURNS],
+    len: usize,
+}
+
+impl Representatives {
+    const NONE: Self = Self { angles: [0.0; MAX_TURNS], len: 0 };
+
+    fn one(angle: f64) -> Self {
+        let mut r = Self::NONE;
+        r.push(angle);
+        r
+    }
+
+    fn push(&mut self, angle: f64) {
+        if let Some(slot) = self.angles.get_mut(self.len) {
+            *slot = angle;
+            self.len += 1;
+        }
+    }
+
+    fn as_slice(&self) -> &[f64] {
+        &self.angles[..self.len]
+    }
+}
+
 /// The representatives a + 2πn of an angle inside a limit, or how far the nearest one is outside.
-fn wrap_into(angle: f64, limit: &JointLimit) -> Result<Vec<f64>, f64> {
+fn wrap_into(angle: f64, limit: &JointLimit) -> Result<Representatives, f64> {
     let lo = limit.min - LIMIT_ROUNDING;
     let hi = limit.max + LIMIT_ROUNDING;
     let first = ((lo - angle) / TAU).ceil();
-    let mut out = Vec::new();
+    let mut out = Representatives::NONE;
     let mut n = first;
-    while out.len() < MAX_TURNS {
+    while out.len < MAX_TURNS {
         let a = angle + n * TAU;
         if a > hi {
             break;
@@ -220,7 +249,7 @@ fn wrap_into(angle: f64, limit: &JointLimit) -> Result<Vec<f64>, f64> {
         out.push(limit.clamp(a));
         n += 1.0;
     }
-    if out.is_empty() {
+    if out.len == 0 {
         // Below min by (min − a) mod 2π going up, or above max by (a − max) mod 2π going down.
         let up = (limit.min - angle).rem_euclid(TAU);
         let down = (angle - limit.max).rem_euclid(TAU);
@@ -260,24 +289,23 @@ impl<'a> Collector<'a> {
         self.candidates += 1;
         let n = self.chain.joint_count();
         let limits = self.chain.limits();
-        let mut choices: Vec<Vec<f64>> = Vec::with_capacity(n);
+        let mut choices = [Representatives::NONE; MAX_JOINTS];
         let mut worst: Option<(f64, usize, f64)> = None;
         for (j, limit) in limits.iter().enumerate() {
             let fitted = if turns[j] {
                 wrap_into(raw[j], limit)
             } else if limit.contains(raw[j], LIMIT_ROUNDING) {
-                Ok(vec![limit.clamp(raw[j])])
+                Ok(Representatives::one(limit.clamp(raw[j])))
             } else {
                 Err((limit.min - raw[j]).max(raw[j] - limit.max))
             };
             match fitted {
-                Ok(list) => choices.push(list),
+                Ok(list) => choices[j] = list,
                 Err(excess) => {
                     if worst.is_none_or(|w| excess > w.0) {
                         let angle = if turns[j] { nearest_representative(raw[j], limit).0 } else { raw[j] };
                         worst = Some((excess, j, angle));
                     }
-                    choices.push(Vec::new());
                 }
             }
         }
@@ -288,11 +316,11 @@ impl<'a> Collector<'a> {
             return;
         }
         // Every combination of in-limit representatives (one, unless a limit spans over 2π).
-        let mut index = vec![0usize; n];
+        let mut index = [0usize; MAX_JOINTS];
         loop {
             let mut q = JointAngles::zeros();
             for j in 0..n {
-                q[j] = choices[j][index[j]];
+                q[j] = choices[j].as_slice().get(index[j]).copied().unwrap_or(0.0);
             }
             self.push(q);
             let mut j = 0;
@@ -301,7 +329,7 @@ impl<'a> Collector<'a> {
                     return;
                 }
                 index[j] += 1;
-                if index[j] < choices[j].len() {
+                if index[j] < choices[j].len {
                     break;
                 }
                 index[j] = 0;
@@ -560,7 +588,7 @@ impl Chain {
 
     /// The two-link law of cosines: the joint-2 angles (both branches) that put a link of
     /// length `l2` at distance `d` from the base, after a link of length `l1`, aimed at `at`.
-    fn two_link(l1: f64, l2: f64, at: Vector2<f64>) -> Option<Vec<[f64; 2]>> {
+    fn two_link(l1: f64, l2: f64, at: Vector2<f64>) -> Option<impl Iterator<Item = [f64; 2]>> {
         let d = at.x.hypot(at.y);
         // A distance within rounding of the full stretch or the full fold is on it.
         let rounding = 1e-12 * (l1 + l2);
@@ -576,14 +604,12 @@ impl Chain {
         let c = if 1.0 - c.abs() <= 8.0 * f64::EPSILON { c.signum() } else { c };
         let bend = c.acos();
         let direction = at.y.atan2(at.x);
-        let mut out = Vec::with_capacity(2);
         // At the full stretch (bend 0) or fold (bend π = −π) there is one branch, not two.
         let branches = if c.abs() == 1.0 { 1 } else { 2 };
-        for t2 in [bend, -bend].into_iter().take(branches) {
+        Some([bend, -bend].into_iter().take(branches).map(move |t2| {
             let t1 = direction - (l2 * t2.sin()).atan2(l1 + l2 * t2.cos());
-            out.push([t1, t2]);
-        }
-        Some(out)
+            [t1, t2]
+        }))
     }
 
     /// (b) The free 3-joint finger with the distal phalanx at angle φ.
