@@ -14,9 +14,12 @@ use crate::kinematics::{
     Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets, solve_checked,
 };
 
+/// A chain and its seeded targets (each with the variables that reach it).
+type Workload = (Chain, Vec<(Variables, Point2<f64>)>);
+
 thread_local! {
-    /// The prepared chain and its targets (see [`bench_prepare`]).
-    static WORKLOAD: RefCell<Option<(Chain, Vec<(Variables, Point2<f64>)>)>> = const { RefCell::new(None) };
+    /// The prepared workload (see [`bench_prepare`]).
+    static WORKLOAD: RefCell<Option<Workload>> = const { RefCell::new(None) };
 }
 
 fn chain_of(finger: &str, model: &str) -> Option<Chain> {
