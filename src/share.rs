@@ -336,11 +336,7 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             Some(&k) => values.push((k, value)),
             None => notices.push(Notice {
                 input: format!("{source} field {}", quote(&key)),
-                message: format!(
-                    "{} is not a scene field (the fields are {}); it is ignored",
-                    quote(&key),
-                    KEYS.join(", ")
-                ),
+                message: format!("{}: not a scene field (the fields are {}); it is ignored", quote(&key), KEYS.join(", ")),
             }),
         }
     }

@@ -353,7 +353,7 @@ impl AppState {
             Action::SetLimit { joint, bound, value } => {
                 let names = joint_names(self.limits.len());
                 let Some(&name) = names.get(joint) else {
-                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger"));
+                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger (its {} joints are numbered from 0)", names.len()));
                 };
                 let mut limits = self.limits.clone();
                 let label = match bound {
@@ -371,7 +371,7 @@ impl AppState {
             Action::SetJointAngle { joint, value } => {
                 let symbols = self.chain.variable_symbols();
                 let Some(&symbol) = symbols.get(joint) else {
-                    return self.refuse("joint angle", format!("this model has no variable number {joint}"));
+                    return self.refuse("joint angle", format!("this model has no variable number {joint} (its variables are {}, numbered from 0)", symbols.join(",")));
                 };
                 if !value.is_finite() {
                     return self.refuse(symbol, format!("{value} is not a finite angle (give degrees like -30)"));
@@ -412,6 +412,10 @@ impl AppState {
                 self.solve();
             }
             Action::DragTarget(target) => {
+                // A refused target changes nothing (it used to stop playing and start a drag).
+                if let Err(e) = self.check_target(target) {
+                    return self.refuse("target", e.to_string());
+                }
                 self.playing = false;
                 self.apply(Action::SetTarget(target));
                 self.dragging = true;
@@ -461,13 +465,13 @@ impl AppState {
             }
             Action::ZoomAt { centre, factor } => {
                 if !(centre.iter().all(|v| v.is_finite()) && factor.is_finite() && factor > 0.0) {
-                    return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0"));
+                    return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0 (e.g. 1.25 to zoom in)"));
                 }
                 self.view = self.view.zoomed(centre, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
             }
             Action::Pan { by } => {
                 if !by.iter().all(|v| v.is_finite()) {
-                    return self.refuse("pan", format!("pan by {by:?}: give finite millimetres"));
+                    return self.refuse("pan", format!("pan by {by:?}: give finite millimetres (e.g. [5, 0])"));
                 }
                 // Keep the centre of the view within the widest view of the finger, so it cannot get lost.
                 let bound = 0.5 * MAX_VIEW_REACHES * self.chain.total_length();
@@ -880,7 +884,7 @@ fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
         variables: last.variables,
         q: last.q,
         tip: last.tip,
-        residual: last.error.norm(),
+        residual: last.error.x.hypot(last.error.y),
         trace,
         repeats_from: None,
         diagnosis: None,

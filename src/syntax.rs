@@ -64,7 +64,7 @@ pub fn parse_angle(text: &str, what: &str) -> Result<f64, SyntaxError> {
         error(what, text, "is not an angle (write radians like -0.52, or degrees like -30deg)")
     })?;
     let v = if degrees { v.to_radians() } else { v };
-    if v.is_finite() { Ok(v) } else { Err(error(what, text, "must be a finite angle")) }
+    if v.is_finite() { Ok(v) } else { Err(error(what, text, "must be a finite angle (e.g. -0.52 or -30deg)")) }
 }
 
 /// A comma-separated list, each item read by `item`, e.g. `-0.52,0`.

@@ -107,7 +107,7 @@ fn syntax_messages() {
         err(parse_angle("-30 degrees", "--q")),
         "--q \"-30 degrees\": is not an angle (write radians like -0.52, or degrees like -30deg)"
     );
-    assert_eq!(err(parse_angle("1e999deg", "--q")), "--q \"1e999deg\": must be a finite angle");
+    assert_eq!(err(parse_angle("1e999deg", "--q")), "--q \"1e999deg\": must be a finite angle (e.g. -0.52 or -30deg)");
     assert_eq!(
         parse_point("1,2,3", "--target").expect_err("three").to_string(),
         "--target \"1,2,3\": needs exactly two numbers x,y in mm, got 3 (e.g. 12,-18)"

@@ -88,7 +88,7 @@ fn hostile_links_are_plain_data() {
     let (scene, notices) = SharedScene::from_query("finger=%6Diddle&target=1%2C2&%3Cb%3E=1&finger=thumb");
     assert_eq!((scene.finger, scene.target), (Finger::Middle, [1.0, 2.0]));
     assert_eq!(notices.len(), 2, "{notices:?}");
-    assert!(notices[0].message.starts_with("\"<b>\" is not a scene field (the fields are finger, model,"), "{}", notices[0].message);
+    assert!(notices[0].message.starts_with("\"<b>\": not a scene field (the fields are finger, model,"), "{}", notices[0].message);
     assert!(notices[1].message.starts_with("\"finger\" given again"), "{}", notices[1].message);
     // Huge numbers, NaN, infinities, broken escapes and control characters.
     let (scene, notices) = SharedScene::from_query("wall=1e308&k=inf&tol=%ZZ&target=1e300,-1e300&shown=99999999999999999999999");

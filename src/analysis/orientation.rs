@@ -311,9 +311,13 @@ pub fn region_with_tip_angle(chain: &Chain, phi: f64) -> Result<TipAngleRegion, 
     if !phi.is_finite() {
         return Err(InputError::TipAngleNotFinite { value: phi });
     }
+    let given = phi;
+    // Millions of turns are the same direction: reduce such an angle to one turn, so that the
+    // count of turns below stays a small integer (an angle like 1e300 overflowed it).
+    let phi = if phi.abs() > 1e6 { phi.rem_euclid(TAU) } else { phi };
     let empty = Region { loops: vec![], area: 0.0, closure_gap: 0.0 };
     let Some(free) = Free::of(chain) else {
-        return Ok(TipAngleRegion { tip_angle: phi, region: empty, curves: tip_angle_curves(chain, phi) });
+        return Ok(TipAngleRegion { tip_angle: given, region: empty, curves: tip_angle_curves(chain, phi) });
     };
     let (m, p, d) = (free.m, free.p, free.d);
     let mut segments = Vec::new();
@@ -366,7 +370,7 @@ pub fn region_with_tip_angle(chain: &Chain, phi: f64) -> Result<TipAngleRegion, 
         }
     }
     let region = trace(&free.l, &segments, &|pt| free.pose(pt, phi, 0.0).is_some());
-    Ok(TipAngleRegion { tip_angle: phi, region, curves: vec![] })
+    Ok(TipAngleRegion { tip_angle: given, region, curves: vec![] })
 }
 
 /// One step of Sutherland–Hodgman: keeps the part of a convex polygon where `side` ≥ 0.

@@ -263,6 +263,9 @@ pub fn analyse_wall(chain: &Chain, h: f64) -> Result<WallAnalysis, InputError> {
     })
 }
 
+/// The most curves [`contact_curves`] draws for the free model (each is a whole polyline).
+pub const MAX_CONTACT_CURVES: usize = 1_000;
+
 /// The wall-contact set in joint space as polylines inside the limit box.
 ///
 /// Coupled model: the curve(s) in the (θM, θP) plane; thumb: in (θM, θIP); free model: the
@@ -277,8 +280,8 @@ pub fn contact_curves(chain: &Chain, h: f64, distal_count: usize) -> Result<Cont
     let e_p = Vector3::y();
     let (axes, sheets): ([&'static str; 2], Vec<(Option<f64>, Sheet)>) = match shape(chain) {
         Shape::Free3 => {
-            if distal_count == 0 {
-                return Err(InputError::ContactCurveCount { value: 0 });
+            if !(1..=MAX_CONTACT_CURVES).contains(&distal_count) {
+                return Err(InputError::ContactCurveCount { value: distal_count });
             }
             let values: Vec<f64> = if distal_count == 1 {
                 vec![0.5 * (bx.lo[2] + bx.hi[2])]

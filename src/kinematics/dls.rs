@@ -103,6 +103,13 @@ impl DlsOptions {
                 rule: "each start needs at least 1 step (default 100)",
             });
         }
+        if self.restarts > MAX_RESTARTS {
+            return Err(InputError::SolverOption {
+                option: "restarts",
+                value: f64::from(self.restarts),
+                rule: "at most 1000 restarts, each a whole run of up to max_iterations_per_start steps (default 16)",
+            });
+        }
         if !(self.initial_damping.is_finite() && self.initial_damping > 0.0) {
             return Err(InputError::SolverOption {
                 option: "initial_damping",
@@ -120,6 +127,9 @@ impl DlsOptions {
         Ok(())
     }
 }
+
+/// The most restarts [`DlsOptions::restarts`] may ask for, so that a huge count cannot hang a solve.
+pub const MAX_RESTARTS: u32 = 1_000;
 
 /// A start whose Jacobian has σ_min/σ_max below this counts as singular and is nudged.
 const SINGULAR_NUDGE_RATIO: f64 = 1e-3;

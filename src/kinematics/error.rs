@@ -162,7 +162,7 @@ pub enum InputError {
         /// The rejected value in mm.
         value: f64,
     },
-    /// Too few curves were asked for to draw the free model's wall-contact surface.
+    /// Too few or too many curves were asked for to draw the free model's wall-contact surface.
     ContactCurveCount {
         /// The rejected count.
         value: usize,
@@ -293,7 +293,7 @@ impl fmt::Display for InputError {
             Self::ContactCurveCount { value } => write!(
                 f,
                 "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
-                 curves at fixed θD, so at least 1 is needed (e.g. 9)"
+                 curves at fixed θD, from 1 to 1000 of them (e.g. 9)"
             ),
             Self::SolverOption { option, value, rule } => write!(f, "solver option {option} = {value}: {rule}"),
             Self::TargetList { problem } => write!(

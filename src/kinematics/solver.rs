@@ -222,7 +222,8 @@ impl Chain {
             variables: last.variables,
             q: last.q,
             tip: last.tip,
-            residual: last.error.norm(),
+            // hypot: |error| of a target 1e300 mm away overflows when squared.
+            residual: last.error.x.hypot(last.error.y),
             trace,
             repeats_from,
             diagnosis,
@@ -388,7 +389,7 @@ impl ReportRun {
                 self.iteration = self.options.max_iterations;
                 return Some(self.end(Status::Converged, done, now, false));
             }
-            let distance = now.error.norm();
+            let distance = now.error.x.hypot(now.error.y);
             if distance < self.best.0 {
                 self.best = (distance, self.iteration);
             } else if self.iteration - self.best.1 >= STAGNATION_PASSES {
