@@ -598,7 +598,7 @@ impl Reader<'_> {
     fn expect(&mut self, want: u8) -> Result<(), String> {
         match self.next() {
             Some(b) if b == want => Ok(()),
-            _ => Err(format!("expected {} at byte {}", char::from(want), self.i.saturating_sub(1))),
+            _ => Err(format!("expected '{}' at byte {}", char::from(want), self.i.saturating_sub(1))),
         }
     }
 

@@ -118,3 +118,73 @@ fn syntax_messages() {
     );
     assert_eq!(parse_points("13,-18 14,-18;15,-18", "--targets"), Ok(vec![[13.0, -18.0], [14.0, -18.0], [15.0, -18.0]]));
 }
+
+/// Messages added for hostile input (issue 7): caps that keep a solve or a drawing bounded,
+/// the state's refusals, and the shared scene's per-field notices.
+#[wasm_bindgen_test(unsupported = test)]
+fn robustness_messages() {
+    use finger_ik::analysis::wall::contact_curves;
+    use finger_ik::kinematics::DlsOptions;
+    use finger_ik::share::SharedScene;
+    use finger_ik::state::{Action, AppState, Bound};
+    let free = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    assert_eq!(
+        contact_curves(&free, -18.0, 1_000_000_000).map(|_| ()).expect_err("too many").to_string(),
+        "1000000000 contact curves asked for: the free model's wall-contact surface is drawn as curves at fixed θD, \
+         from 1 to 1000 of them (e.g. 9)"
+    );
+    let options = DlsOptions { restarts: u32::MAX, ..DlsOptions::default() };
+    assert_eq!(
+        free.solve_dls(&Variables::zeros(), Point2::new(40.0, -30.0), &options).map(|_| ()).expect_err("restarts").to_string(),
+        "solver option restarts = 4294967295: at most 1000 restarts, each a whole run of up to max_iterations_per_start steps (default 16)"
+    );
+    let mut state = AppState::default();
+    let notice = |state: &mut AppState, action: Action| {
+        state.apply(action);
+        state.notice.clone().map(|n| format!("{}: {}", n.input, n.message)).unwrap_or_default()
+    };
+    assert_eq!(
+        notice(&mut state, Action::SetLimit { joint: 7, bound: Bound::Min, value: 0.0 }),
+        "joint limit: joint 7 does not exist on this finger (its 3 joints are numbered from 0)"
+    );
+    assert_eq!(
+        notice(&mut state, Action::SetJointAngle { joint: 2, value: 0.0 }),
+        "joint angle: this model has no variable number 2 (its variables are θM,θP, numbered from 0)"
+    );
+    assert_eq!(
+        notice(&mut state, Action::ZoomAt { centre: [0.0, 0.0], factor: -1.0 }),
+        "zoom: zoom by -1 about [0.0, 0.0]: give a finite point and a factor > 0 (e.g. 1.25 to zoom in)"
+    );
+    assert_eq!(
+        notice(&mut state, Action::Pan { by: [f64::NAN, 0.0] }),
+        "pan: pan by [NaN, 0.0]: give finite millimetres (e.g. [5, 0])"
+    );
+    assert_eq!(
+        notice(&mut state, Action::DragTarget([0.0, f64::INFINITY])),
+        "target: target (0, inf): both coordinates must be finite numbers of millimetres (e.g. 12,-18 on the report's wall)"
+    );
+    let (_, notices) = SharedScene::from_query("finger=toe&k=1e999&lim=0,1&iter=-5&view=0,1e9,0,1&colour=red&k=2");
+    let got: Vec<String> = notices.iter().map(|n| format!("{}: {}", n.input, n.message)).collect();
+    assert_eq!(
+        got,
+        [
+            "link field \"colour\": \"colour\": not a scene field (the fields are finger, model, k, lim, wall, target, solver, \
+             tol, iter, start, pose, fk, seq, shown, view); it is ignored",
+            "link field \"k\": \"k\" given again: each field is read once (the first value is kept)",
+            "link field finger: finger \"toe\": is not a finger (one of index, middle, ring, little, thumb); the default is used",
+            "link field k: k \"1e999\": must be a finite number (e.g. 12.5) (the report's ratio is 0.6666666666666666); \
+             the default is used",
+            "link field lim: lim \"0,1\": needs 6 comma-separated numbers, got 2 (MCP min,max, PIP min,max, DIP min,max in \
+             radians); the default is used",
+            "link field iter: iter \"-5\": must be a whole number of iterations from 1 (the report uses 10000); the default is used",
+            "link field view: view \"0,1e9,0,1\": each side must be from 0.005 mm to 390 mm long, min before max \
+             (x_min,x_max,y_min,y_max in mm); the default is used",
+        ]
+    );
+    let (_, notices) = SharedScene::from_json("{\"finger\": \"index\",}");
+    assert_eq!(
+        notices[0].message,
+        "scene file: expected '\"' at byte 19 (a scene file is one JSON object like {\"finger\":\"index\",\"tol\":0.01}); \
+         the default scene is used"
+    );
+}

@@ -170,6 +170,7 @@ mod native {
             S::Value: Debug,
         {
             let tally = Tally::default();
+            let clock = std::time::Instant::now();
             let cases = ((f64::from(self.cases) * weight).ceil() as u32).max(1);
             let config = Config { cases, failure_persistence: None, max_shrink_iters: 256, ..Config::default() };
             self.entry += 1;
@@ -190,11 +191,12 @@ mod native {
             let long = tally.long.get();
             let long_text = if long > 0 { format!(", {long} long") } else { String::new() };
             println!(
-                "robustness: {name} — {} cases, {} panics, {} non-finite ({} rejected{long_text})",
+                "robustness: {name} — {} cases, {} panics, {} non-finite ({} rejected{long_text}; {:.1} s)",
                 tally.cases.get(),
                 tally.panics.get(),
                 tally.non_finite.get(),
-                tally.rejected.get()
+                tally.rejected.get(),
+                clock.elapsed().as_secs_f64()
             );
             self.total += tally.cases.get();
             self.panics += tally.panics.get();

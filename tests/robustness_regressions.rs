@@ -1,0 +1,113 @@
+//! Regression tests of the bugs the robustness harness (tests/robustness.rs) found, one each.
+//! Expected values come from an independent re-implementation of the report's loop written
+//! here, or from the rule the fix enforces.
+
+use finger_ik::analysis::orientation::region_with_tip_angle;
+use finger_ik::analysis::wall::contact_curves;
+use finger_ik::kinematics::{
+    Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, STAGNATION_PASSES, Status, Variables, pseudo_inverse,
+};
+use finger_ik::state::{Action, AppState};
+use nalgebra::Point2;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+/// The report's loop pass by pass, with no shortcut: the final variables and whether it converged.
+fn reference_loop(chain: &Chain, start: Variables, target: Point2<f64>, cap: u64) -> (Variables, bool) {
+    let mut u = start;
+    for i in 0..cap {
+        u = chain.clamp(&u);
+        let error = target - chain.tip(&chain.joint_angles(&u));
+        if i + 1 >= cap {
+            return (u, false);
+        }
+        if error.norm() < 0.01 {
+            return (u, true);
+        }
+        u += pseudo_inverse(&chain.jacobian(&u)) * error;
+    }
+    (u, false)
+}
+
+/// Bug: with a cap of 10⁹ the report's run to (90, −30) went round a cycle of passes (not a
+/// fixed point) 10⁹ times. Now the cycle is found after a few passes, and the result is the
+/// whole loop's: the same final pose as the reference loop at the same cap.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
+    let chain = Chain::report_index();
+    let target = Point2::new(90.0, -30.0);
+    let huge = chain.solve_report(&REPORT_START, target, &ReportOptions { tolerance: 0.01, max_iterations: 1_000_000_000 });
+    let huge = huge.expect("valid input");
+    let from = huge.repeats_from.expect("a cycle");
+    let period = huge.trace.len() - from;
+    assert!(period >= 2, "a cycle, not a fixed point: period {period}");
+    assert!(huge.trace.len() < 10_000, "found after {} passes", huge.trace.len());
+    assert_eq!((huge.status, huge.iterations), (Status::IterationLimit, 1_000_000_000));
+    for cap in [20_011, 20_012, 20_013] {
+        let options = ReportOptions { tolerance: 0.01, max_iterations: cap };
+        let run = chain.solve_report(&REPORT_START, target, &options).expect("valid input");
+        let (u, converged) = reference_loop(&chain, REPORT_START, target, cap);
+        assert_eq!((run.variables, run.status == Status::Converged), (u, converged), "cap {cap}");
+    }
+}
+
+/// Bug: a finite target 10³⁰⁰ mm away gave residual = ∞ (the squared norm overflowed).
+#[wasm_bindgen_test(unsupported = test)]
+fn a_far_finite_target_gives_a_finite_residual() {
+    let chain = Chain::report_index();
+    let options = ReportOptions { tolerance: 0.01, max_iterations: 3 };
+    let run = chain.solve_report(&REPORT_START, Point2::new(0.0, 1e300), &options).expect("valid input");
+    assert!(run.residual.is_finite() && (run.residual / 1e300 - 1.0).abs() < 1e-12, "{}", run.residual);
+    assert!(run.trace.iter().all(|it| it.q.iter().all(|v| v.is_finite())));
+}
+
+/// Bug: region_with_tip_angle(1e300) panicked (its count of turns overflowed i64).
+#[wasm_bindgen_test(unsupported = test)]
+fn a_huge_tip_angle_is_one_direction() {
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    let region = region_with_tip_angle(&chain, 1e300).expect("finite angle");
+    assert_eq!(region.tip_angle, 1e300);
+    // Reduced to one turn: the same region as the reduced angle.
+    let reduced = region_with_tip_angle(&chain, 1e300f64.rem_euclid(std::f64::consts::TAU)).expect("finite");
+    assert_eq!(region.region, reduced.region);
+}
+
+/// Bug: contact_curves(…, usize::MAX) tried to draw 2⁶⁴ − 1 curves; DLS with u32::MAX
+/// restarts and a cap of 10⁹ could run 10⁹ steps. Both are refused now.
+#[wasm_bindgen_test(unsupported = test)]
+fn huge_counts_are_refused() {
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
+    assert!(contact_curves(&chain, -18.0, usize::MAX).is_err());
+    assert!(contact_curves(&chain, -18.0, 1000).is_ok());
+    let options = DlsOptions { restarts: u32::MAX, max_iterations: 1_000_000_000, ..DlsOptions::default() };
+    assert!(chain.solve_dls(&REPORT_START, Point2::new(200.0, 0.0), &options).is_err());
+    let options = DlsOptions { restarts: 1000, max_iterations: 1_000_000_000, ..DlsOptions::default() };
+    let run = chain.solve_dls(&REPORT_START, Point2::new(200.0, 0.0), &options).expect("valid");
+    assert!(run.iterations <= 1001 * options.max_iterations_per_start);
+}
+
+/// Bug: dragging the target to NaN was refused but still stopped the playback and started a drag.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_refused_drag_changes_nothing() {
+    let mut state = AppState::default();
+    state.apply(Action::Play);
+    assert!(state.playing);
+    let before = state.clone();
+    state.apply(Action::DragTarget([f64::NAN, 0.0]));
+    assert!(state.notice.is_some());
+    assert_eq!(AppState { notice: None, ..state }, before);
+}
+
+/// A run that wanders without repeating a pass, (−30, −85) from the report's start, stops as
+/// stagnated STAGNATION_PASSES passes after its nearest approach (release only: about 1.1·10⁶ passes).
+#[cfg_attr(debug_assertions, ignore = "1.1·10⁶ passes: run with --release")]
+#[test]
+fn a_wandering_run_stagnates() {
+    let chain = Chain::report_index();
+    let options = ReportOptions { tolerance: 0.01, max_iterations: 1_000_000_000 };
+    let run = chain.solve_report(&REPORT_START, Point2::new(-30.0, -85.0), &options).expect("valid input");
+    assert_eq!(run.status, Status::Stagnated);
+    assert!(run.repeats_from.is_none());
+    assert!(run.iterations > STAGNATION_PASSES && run.iterations < 3 * STAGNATION_PASSES, "{}", run.iterations);
+    let gap = run.trace_gap.expect("a long run");
+    assert_eq!(run.trace.len() as u64 + gap.passes, run.iterations);
+}
