@@ -363,10 +363,10 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
     if scene.finger == Finger::Thumb {
         scene.model = ModelKind::Free;
     }
-    if let Some(v) = get("k") {
-        if let Some(k) = number(notices, source, "k", v, "the report's ratio is 0.6666666666666666") {
-            scene.coupling = k;
-        }
+    if let Some(v) = get("k")
+        && let Some(k) = number(notices, source, "k", v, "the report's ratio is 0.6666666666666666")
+    {
+        scene.coupling = k;
     }
     if let Some(v) = get("lim") {
         let n = scene.finger.joint_count();
@@ -397,15 +397,15 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             }
         }
     }
-    if let Some(v) = get("wall") {
-        if let Some(h) = number(notices, source, "wall", v, "the report's wall is -18") {
-            scene.wall_y = h;
-        }
+    if let Some(v) = get("wall")
+        && let Some(h) = number(notices, source, "wall", v, "the report's wall is -18")
+    {
+        scene.wall_y = h;
     }
-    if let Some(v) = get("target") {
-        if let Some(t) = list(notices, source, "target", v, 2, "x,y in mm, e.g. 12,-18") {
-            scene.target = [t[0], t[1]];
-        }
+    if let Some(v) = get("target")
+        && let Some(t) = list(notices, source, "target", v, 2, "x,y in mm, e.g. 12,-18")
+    {
+        scene.target = [t[0], t[1]];
     }
     if let Some(v) = get("solver") {
         match SolverChoice::from_name(v) {
@@ -416,13 +416,13 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             None => bad(notices, source, "solver", v, "is not a solver", "report, robust or closed"),
         }
     }
-    if let Some(v) = get("tol") {
-        if let Some(t) = number(notices, source, "tol", v, "in mm above 0; the report uses 0.01") {
-            if t > 0.0 {
-                scene.options.tolerance = t;
-            } else {
-                bad(notices, source, "tol", v, "must be a distance above 0 mm", "the report uses 0.01");
-            }
+    if let Some(v) = get("tol")
+        && let Some(t) = number(notices, source, "tol", v, "in mm above 0; the report uses 0.01")
+    {
+        if t > 0.0 {
+            scene.options.tolerance = t;
+        } else {
+            bad(notices, source, "tol", v, "must be a distance above 0 mm", "the report uses 0.01");
         }
     }
     if let Some(v) = get("iter") {
@@ -438,10 +438,10 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             _ => bad(notices, source, "start", v, "is not a start pose", "current or report"),
         }
     }
-    if let Some(v) = get("pose") {
-        if let Some(p) = list(notices, source, "pose", v, 3, "three angles in radians, e.g. -0.5236,0,0") {
-            scene.pose = [p[0], p[1], p[2]];
-        }
+    if let Some(v) = get("pose")
+        && let Some(p) = list(notices, source, "pose", v, 3, "three angles in radians, e.g. -0.5236,0,0")
+    {
+        scene.pose = [p[0], p[1], p[2]];
     }
     if let Some(v) = get("fk") {
         match v {
@@ -465,10 +465,9 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
         }
     }
     let reach = scene.finger.phalanx_lengths().iter().sum::<f64>();
-    scene.view = ViewBox::fit_reach(&ChainSpec::finger(scene.finger, Model::Free).build().map_or_else(
-        |_| crate::kinematics::Chain::report_index(),
-        |c| c,
-    ));
+    scene.view = ViewBox::fit_reach(
+        &ChainSpec::finger(scene.finger, Model::Free).build().unwrap_or_else(|_| crate::kinematics::Chain::report_index()),
+    );
     if let Some(v) = get("view") {
         let hint = "x_min,x_max,y_min,y_max in mm";
         if let Some(b) = list(notices, source, "view", v, 4, hint) {

@@ -361,7 +361,7 @@ mod native {
             ok(s),
             Check::Ok(message),
             broken_if(outside.is_some(), || format!("iterate {outside:?} outside the limits")),
-            broken_if(s.status == Status::Converged && !(s.residual < tolerance), || {
+            broken_if(s.status == Status::Converged && s.residual.partial_cmp(&tolerance) != Some(std::cmp::Ordering::Less), || {
                 format!("converged with residual {} ≥ tolerance {tolerance}", s.residual)
             }),
             broken_if(s.iterations > cap, || format!("{} iterations over the cap {cap}", s.iterations)),
@@ -370,6 +370,7 @@ mod native {
     }
 
     /// The report's solver on this input, advanced in chunks within `budget` passes.
+    #[allow(clippy::too_many_arguments)]
     fn report_case(
         chain: &Chain,
         start: Variables,
@@ -631,7 +632,7 @@ mod native {
             let tip = |q: &JointAngles| chain.tip(q).coords.norm();
             Check::All(vec![
                 ok(&r),
-                broken_if(!(r.r_min <= r.r_max + 1e-9 * r.r_max.max(1.0)), || format!("r_min {} > r_max {}", r.r_min, r.r_max)),
+                broken_if(r.r_min.partial_cmp(&(r.r_max + 1e-9 * r.r_max.max(1.0))) == Some(std::cmp::Ordering::Greater) || r.r_min.is_nan(), || format!("r_min {} > r_max {}", r.r_min, r.r_max)),
                 broken_if((tip(&r.q_max) - r.r_max).abs() > 1e-9 * r.r_max.max(1e-9), || "q_max does not attain r_max".into()),
             ])
         });
@@ -762,7 +763,7 @@ mod native {
                 result(&ws.contains(p), &["point"]),
                 result(&pose, &["point"]),
                 broken_if(bad_pose, || "a workspace pose outside the limits".into()),
-                broken_if(!(ws.area() >= 0.0), || "negative area".into()),
+                broken_if(ws.area() < 0.0 || ws.area().is_nan(), || "negative area".into()),
             ])
         });
         h.entry("reachable_orientations / pose_with_tip_angle", 1.0, (valid_chain(), hostile_point(100.0), hostile(-4.0..4.0)), |(chain, p, phi)| {
