@@ -762,7 +762,13 @@ impl AppState {
                 let kept = s.trace_gap.map_or_else(String::new, |g| {
                     format!(" (trace: the first {} and last {} passes)", g.after + 1, s.trace.len() - g.after - 1)
                 });
-                format!("not found after {} iterations{why}{kept}", grouped(s.iterations))
+                // A cycle of passes was found and cut short (a fixed point says so in its diagnosis).
+                let cycle = s
+                    .repeats_from
+                    .filter(|r| s.trace.len() - r >= 2)
+                    .map(|r| format!(" (the passes go round a cycle of {} from iteration {r})", s.trace.len() - r))
+                    .unwrap_or_default();
+                format!("not found after {} iterations{why}{kept}{cycle}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
             Status::Stagnated => format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations)),

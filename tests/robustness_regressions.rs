@@ -42,6 +42,13 @@ fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
     assert!(period >= 2, "a cycle, not a fixed point: period {period}");
     assert!(huge.trace.len() < 10_000, "found after {} passes", huge.trace.len());
     assert_eq!((huge.status, huge.iterations), (Status::IterationLimit, 1_000_000_000));
+    // The page says so.
+    let mut state = AppState::default();
+    state.apply(Action::SetMaxIterations(1_000_000_000));
+    state.apply(Action::SetTarget([90.0, -30.0]));
+    assert!(state.pending.is_none(), "the cycle ends the run in its first frame");
+    let line = state.status_line();
+    assert!(line.ends_with(&format!("(the passes go round a cycle of {period} from iteration {from})")), "{line}");
     for cap in [20_011, 20_012, 20_013] {
         let options = ReportOptions { tolerance: 0.01, max_iterations: cap };
         let run = chain.solve_report(&REPORT_START, target, &options).expect("valid input");
@@ -110,4 +117,40 @@ fn a_wandering_run_stagnates() {
     assert!(run.iterations > STAGNATION_PASSES && run.iterations < 3 * STAGNATION_PASSES, "{}", run.iterations);
     let gap = run.trace_gap.expect("a long run");
     assert_eq!(run.trace.len() as u64 + gap.passes, run.iterations);
+}
+
+/// Bug: with a large coupling ratio (k = 10⁶, typed into the page) the wall analysis sampled the
+/// whole PIP range at the pace of θD = k·θP (10⁵ samples per root search; 16 s in debug per
+/// rebuild). Now it samples only the θP that keep θD inside its limit. The touch interval is
+/// checked against dense sampling written here: for each θP, θM turns the tip on its circle
+/// about M, and the crossings of y = −18 inside the MCP limit give the x that the tip touches.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_huge_coupling_ratio_is_analysed_on_its_narrow_range() {
+    use finger_ik::analysis::wall::touch_intervals;
+    let k = 1e6;
+    let chain = Chain::finger(Finger::Index, Model::Coupled { ratio: k }).expect("valid");
+    let touch = touch_intervals(&chain, -18.0).expect("finite wall");
+    let pip = chain.variable_limits()[1];
+    let mcp = chain.limits()[0];
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for i in 0..=4000 {
+        let tp = pip.min + (pip.max - pip.min) * f64::from(i) / 4000.0;
+        let tip = chain.tip(&chain.joint_angles(&Variables::new(0.0, tp, 0.0)));
+        let (r, beta) = (tip.coords.norm(), tip.y.atan2(tip.x));
+        if r < 18.0 {
+            continue;
+        }
+        let s = (-18.0 / r).asin();
+        for turn in [s - beta, std::f64::consts::PI - s - beta] {
+            for m in [turn - std::f64::consts::TAU, turn, turn + std::f64::consts::TAU] {
+                if mcp.contains(m, 0.0) {
+                    let x = r * (beta + m).cos();
+                    lo = lo.min(x);
+                    hi = hi.max(x);
+                }
+            }
+        }
+    }
+    assert_eq!(touch.len(), 1, "{touch:?}");
+    assert!((touch[0][0] - lo).abs() < 0.05 && (touch[0][1] - hi).abs() < 1e-6, "{touch:?} vs sampled [{lo}, {hi}]");
 }

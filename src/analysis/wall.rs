@@ -627,14 +627,24 @@ impl Sheet {
 
     /// The range of t over the box (through a joint that moves with t only).
     fn t_range(&self, bx: &LimitBox) -> (f64, f64) {
+        // Every joint that moves with t alone bounds t: in the coupled model both θP and
+        // θD = k·θP (with a large k the DIP limit is the narrower one, and sampling the PIP
+        // range at the pace of θD took seconds).
+        let mut range: Option<(f64, f64)> = None;
         for j in 0..3 {
             if self.a[j].abs() < 1e-15 && self.b[j].abs() > 1e-15 {
                 let x = (bx.lo[j] - self.q0[j]) / self.b[j];
                 let y = (bx.hi[j] - self.q0[j]) / self.b[j];
-                return (x.min(y), x.max(y));
+                let (lo, hi) = (x.min(y), x.max(y));
+                range = Some(range.map_or((lo, hi), |(l, h)| (l.max(lo), h.min(hi))));
             }
         }
-        (-TAU, TAU)
+        match range {
+            // Rounding can cross the ends of a range one ulp wide.
+            Some((l, h)) if l > h => (0.5 * (l + h), 0.5 * (l + h)),
+            Some(r) => r,
+            None => (-TAU, TAU),
+        }
     }
 
     fn radius(&self, chain: &Chain, t: f64) -> f64 {

@@ -336,8 +336,20 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
             text += &format!("{:>6}\n", "…");
         }
     }
-    if let Some(r) = s.repeats_from {
-        text += &format!("passes {}–{} repeat pass {r} exactly (every moving joint held at a limit)\n", n, s.iterations - 1);
+    match s.repeats_from {
+        Some(r) if r + 1 == n => {
+            text += &format!("passes {}–{} repeat pass {r} exactly (every moving joint held at a limit)\n", n, s.iterations - 1);
+        }
+        Some(r) => {
+            text += &format!(
+                "passes {}–{} go round the cycle of passes {r}–{} exactly (a cycle of {} passes, found and cut short)\n",
+                n,
+                s.iterations - 1,
+                n - 1,
+                n - r
+            );
+        }
+        None => {}
     }
     let verdict = match s.status {
         Status::Converged => format!("converged after {} iterations", s.iterations),
