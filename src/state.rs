@@ -791,10 +791,12 @@ impl AppState {
     }
 
     fn check_target(&self, target: [f64; 2]) -> Result<(), InputError> {
-        if target.iter().all(|v| v.is_finite()) {
-            Ok(())
-        } else {
+        if !target.iter().all(|v| v.is_finite()) {
             Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
+        } else if target.iter().any(|v| v.abs() > crate::kinematics::MAX_TARGET_MM) {
+            Err(InputError::TargetTooFar { x: target[0], y: target[1] })
+        } else {
+            Ok(())
         }
     }
 

@@ -57,14 +57,25 @@ fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
     }
 }
 
-/// Bug: a finite target 10³⁰⁰ mm away gave residual = ∞ (the squared norm overflowed).
+/// Bug: a finite target 10³⁰⁰ mm away gave residual = ∞ (the squared norm overflowed); the
+/// residual is now a hypot, and targets beyond 10¹⁵⁰ mm are refused.
 #[wasm_bindgen_test(unsupported = test)]
 fn a_far_finite_target_gives_a_finite_residual() {
     let chain = Chain::report_index();
     let options = ReportOptions { tolerance: 0.01, max_iterations: 3 };
-    let run = chain.solve_report(&REPORT_START, Point2::new(0.0, 1e300), &options).expect("valid input");
-    assert!(run.residual.is_finite() && (run.residual / 1e300 - 1.0).abs() < 1e-12, "{}", run.residual);
+    let run = chain.solve_report(&REPORT_START, Point2::new(0.0, 1e150), &options).expect("valid input");
+    assert!(run.residual.is_finite() && (run.residual / 1e150 - 1.0).abs() < 1e-12, "{}", run.residual);
     assert!(run.trace.iter().all(|it| it.q.iter().all(|v| v.is_finite())));
+    // Bug (found at nightly size): at (f64::MAX, f64::MAX) even hypot overflows: such a target
+    // is refused, by every solver and by the page.
+    let far = Point2::new(f64::MAX, f64::MAX);
+    let refused = "target (179769313486231570000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000, 179769313486231570000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000): it must lie within 1e150 mm of M, or its distance overflows (e.g. 12,-18 on the report's wall)";
+    assert_eq!(chain.solve_report(&REPORT_START, far, &options).map(|_| ()).map_err(|e| e.to_string()), Err(refused.to_string()));
+    assert!(chain.solve_dls(&REPORT_START, far, &DlsOptions::default()).is_err());
+    assert!(chain.solve_closed(far, None).is_err());
+    let mut state = AppState::default();
+    state.apply(Action::SetTarget([1e200, 0.0]));
+    assert_eq!(state.notice.map(|n| n.input), Some("target".to_string()));
 }
 
 /// Bug: region_with_tip_angle(1e300) panicked (its count of turns overflowed i64).

@@ -458,9 +458,7 @@ impl Chain {
     /// assert!(exact.solutions.iter().any(|s| (s.q.x + 0.1439013).abs() < 1e-3 && (s.q.y + 2.03578803).abs() < 1e-3));
     /// ```
     pub fn solve_closed(&self, target: Point2<f64>, tip_angle: Option<f64>) -> Result<ClosedForm, InputError> {
-        if !(target.x.is_finite() && target.y.is_finite()) {
-            return Err(InputError::TargetNotFinite { x: target.x, y: target.y });
-        }
+        super::solver::validate_target(target)?;
         match (self.model(), self.joint_count(), tip_angle) {
             (Model::Coupled { ratio }, _, None) => Ok(self.closed_coupled(target, ratio)),
             (Model::Free, 2, None) => Ok(self.closed_two_link(target)),

@@ -10,6 +10,9 @@ pub(crate) fn deg(rad: f64) -> String {
     format!("{:.1}°", rad.to_degrees())
 }
 
+/// The farthest a target may be from M along either axis (mm): its squared distance stays finite.
+pub const MAX_TARGET_MM: f64 = 1e150;
+
 /// Why an input was rejected.
 #[derive(Debug, Clone, PartialEq)]
 pub enum InputError {
@@ -86,6 +89,13 @@ pub enum InputError {
     },
     /// A target point has a NaN or infinite coordinate.
     TargetNotFinite {
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+    },
+    /// A target so far from M that its distance overflows (beyond [`MAX_TARGET_MM`]).
+    TargetTooFar {
         /// x in mm.
         x: f64,
         /// y in mm.
@@ -237,6 +247,11 @@ impl fmt::Display for InputError {
             Self::TargetNotFinite { x, y } => write!(
                 f,
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
+                 (e.g. 12,-18 on the report's wall)"
+            ),
+            Self::TargetTooFar { x, y } => write!(
+                f,
+                "target ({x}, {y}): it must lie within 1e150 mm of M, or its distance overflows \
                  (e.g. 12,-18 on the report's wall)"
             ),
             Self::PointNotFinite { what, x, y } => write!(

@@ -41,7 +41,7 @@ pub use chain::{
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
-pub use error::InputError;
+pub use error::{InputError, MAX_TARGET_MM};
 pub use reach::RadialReach;
 pub use rng::SplitMix64;
 pub use slide::{

@@ -155,10 +155,12 @@ pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
 }
 
 pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
-    if target.x.is_finite() && target.y.is_finite() {
-        Ok(())
-    } else {
+    if !(target.x.is_finite() && target.y.is_finite()) {
         Err(InputError::TargetNotFinite { x: target.x, y: target.y })
+    } else if target.x.abs().max(target.y.abs()) > super::error::MAX_TARGET_MM {
+        Err(InputError::TargetTooFar { x: target.x, y: target.y })
+    } else {
+        Ok(())
     }
 }
 
