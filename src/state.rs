@@ -382,7 +382,7 @@ impl AppState {
             Action::SetLimit { joint, bound, value } => {
                 let names = joint_names(self.limits.len());
                 let Some(&name) = names.get(joint) else {
-                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger"));
+                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger (its {} joints are numbered from 0)", names.len()));
                 };
                 let mut limits = self.limits.clone();
                 let label = match bound {
@@ -400,7 +400,7 @@ impl AppState {
             Action::SetJointAngle { joint, value } => {
                 let symbols = self.chain.variable_symbols();
                 let Some(&symbol) = symbols.get(joint) else {
-                    return self.refuse("joint angle", format!("this model has no variable number {joint}"));
+                    return self.refuse("joint angle", format!("this model has no variable number {joint} (its variables are {}, numbered from 0)", symbols.join(",")));
                 };
                 if !value.is_finite() {
                     return self.refuse(symbol, format!("{value} is not a finite angle (give degrees like -30)"));
@@ -441,6 +441,10 @@ impl AppState {
                 self.solve();
             }
             Action::DragTarget(target) => {
+                // A refused target changes nothing (it used to stop playing and start a drag).
+                if let Err(e) = self.check_target(target) {
+                    return self.refuse("target", e.to_string());
+                }
                 self.playing = false;
                 self.dragging = true;
                 self.apply(Action::SetTarget(target));
@@ -488,13 +492,13 @@ impl AppState {
             }
             Action::ZoomAt { centre, factor } => {
                 if !(centre.iter().all(|v| v.is_finite()) && factor.is_finite() && factor > 0.0) {
-                    return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0"));
+                    return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0 (e.g. 1.25 to zoom in)"));
                 }
                 self.view = self.view.zoomed(centre, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
             }
             Action::Pan { by } => {
                 if !by.iter().all(|v| v.is_finite()) {
-                    return self.refuse("pan", format!("pan by {by:?}: give finite millimetres"));
+                    return self.refuse("pan", format!("pan by {by:?}: give finite millimetres (e.g. [5, 0])"));
                 }
                 // Keep the centre of the view within the widest view of the finger, so it cannot get lost.
                 let bound = 0.5 * MAX_VIEW_REACHES * self.chain.total_length();
@@ -816,7 +820,13 @@ impl AppState {
                 let kept = s.trace_gap.map_or_else(String::new, |g| {
                     format!(" (trace: the first {} and last {} passes)", g.after + 1, s.trace.len() - g.after - 1)
                 });
-                format!("not found after {} iterations{why}{kept}", grouped(s.iterations))
+                // A cycle of passes was found and cut short (a fixed point says so in its diagnosis).
+                let cycle = s
+                    .repeats_from
+                    .filter(|r| s.trace.len() - r >= 2)
+                    .map(|r| format!(" (the passes go round a cycle of {} from iteration {r})", s.trace.len() - r))
+                    .unwrap_or_default();
+                format!("not found after {} iterations{why}{kept}{cycle}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
             Status::Stagnated => format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations)),
@@ -876,10 +886,12 @@ impl AppState {
     }
 
     fn check_target(&self, target: [f64; 2]) -> Result<(), InputError> {
-        if target.iter().all(|v| v.is_finite()) {
-            Ok(())
-        } else {
+        if !target.iter().all(|v| v.is_finite()) {
             Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
+        } else if target.iter().any(|v| v.abs() > crate::kinematics::MAX_TARGET_MM) {
+            Err(InputError::TargetTooFar { x: target[0], y: target[1] })
+        } else {
+            Ok(())
         }
     }
 
@@ -976,7 +988,7 @@ fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
         variables: last.variables,
         q: last.q,
         tip: last.tip,
-        residual: last.error.norm(),
+        residual: last.error.x.hypot(last.error.y),
         trace,
         repeats_from: None,
         diagnosis: None,

@@ -10,6 +10,9 @@ pub(crate) fn deg(rad: f64) -> String {
     format!("{:.1}°", rad.to_degrees())
 }
 
+/// The farthest a target may be from M along either axis (mm): its squared distance stays finite.
+pub const MAX_TARGET_MM: f64 = 1e150;
+
 /// Why an input was rejected.
 #[derive(Debug, Clone, PartialEq)]
 pub enum InputError {
@@ -91,6 +94,13 @@ pub enum InputError {
         /// y in mm.
         y: f64,
     },
+    /// A target so far from M that its distance overflows (beyond [`MAX_TARGET_MM`]).
+    TargetTooFar {
+        /// x in mm.
+        x: f64,
+        /// y in mm.
+        y: f64,
+    },
     /// A point to analyse (e.g. where to look up reachable orientations) has a NaN or
     /// infinite coordinate.
     PointNotFinite {
@@ -162,7 +172,7 @@ pub enum InputError {
         /// The rejected value in mm.
         value: f64,
     },
-    /// Too few curves were asked for to draw the free model's wall-contact surface.
+    /// Too few or too many curves were asked for to draw the free model's wall-contact surface.
     ContactCurveCount {
         /// The rejected count.
         value: usize,
@@ -239,6 +249,11 @@ impl fmt::Display for InputError {
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
                  (e.g. 12,-18 on the report's wall)"
             ),
+            Self::TargetTooFar { x, y } => write!(
+                f,
+                "target ({x}, {y}): it must lie within 1e150 mm of M, or its distance overflows \
+                 (e.g. 12,-18 on the report's wall)"
+            ),
             Self::PointNotFinite { what, x, y } => write!(
                 f,
                 "{what} ({x}, {y}): both coordinates must be finite numbers of millimetres \
@@ -293,7 +308,7 @@ impl fmt::Display for InputError {
             Self::ContactCurveCount { value } => write!(
                 f,
                 "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
-                 curves at fixed θD, so at least 1 is needed (e.g. 9)"
+                 curves at fixed θD, from 1 to 1000 of them (e.g. 9)"
             ),
             Self::SolverOption { option, value, rule } => write!(f, "solver option {option} = {value}: {rule}"),
             Self::TargetList { problem } => write!(

@@ -155,10 +155,12 @@ pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
 }
 
 pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
-    if target.x.is_finite() && target.y.is_finite() {
-        Ok(())
-    } else {
+    if !(target.x.is_finite() && target.y.is_finite()) {
         Err(InputError::TargetNotFinite { x: target.x, y: target.y })
+    } else if target.x.abs().max(target.y.abs()) > super::error::MAX_TARGET_MM {
+        Err(InputError::TargetTooFar { x: target.x, y: target.y })
+    } else {
+        Ok(())
     }
 }
 
@@ -222,7 +224,8 @@ impl Chain {
             variables: last.variables,
             q: last.q,
             tip: last.tip,
-            residual: last.error.norm(),
+            // hypot: |error| of a target 1e300 mm away overflows when squared.
+            residual: last.error.x.hypot(last.error.y),
             trace,
             repeats_from,
             diagnosis,
@@ -388,7 +391,7 @@ impl ReportRun {
                 self.iteration = self.options.max_iterations;
                 return Some(self.end(Status::Converged, done, now, false));
             }
-            let distance = now.error.norm();
+            let distance = now.error.x.hypot(now.error.y);
             if distance < self.best.0 {
                 self.best = (distance, self.iteration);
             } else if self.iteration - self.best.1 >= STAGNATION_PASSES {
