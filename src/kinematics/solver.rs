@@ -61,7 +61,8 @@ pub enum Status {
     /// reachable point found.
     OutOfReach,
     /// The report's solver stopped before its cap (a huge cap never hangs): for
-    /// [`STAGNATION_PASSES`] passes the tip came no nearer to the target than it had been,
+    /// [`STAGNATION_PASSES`] passes the tip came no nearer to the target than it had been
+    /// (by more than [`STAGNATION_GAIN`] of the tolerance),
     /// and the loop had not settled into a fixed point or a short cycle either.
     Stagnated,
 }
@@ -125,8 +126,12 @@ pub struct Solution {
 }
 
 /// A report run that for this many passes comes no nearer to its target than its best so far
-/// stops as [`Status::Stagnated`] (100 × the report's cap, so the report's runs never do).
+/// (by [`STAGNATION_GAIN`] of the tolerance) stops as [`Status::Stagnated`] (100 × the report's cap, so the report's runs never do).
 pub const STAGNATION_PASSES: u64 = 1_000_000;
+
+/// How much nearer than its best so far (as a fraction of the tolerance) a report run must get
+/// for the pass to count as progress in the stagnation rule: 1 % of 0.01 mm is 0.1 µm.
+pub const STAGNATION_GAIN: f64 = 0.01;
 
 /// The longest cycle of passes a report run detects (and then stops, as at a fixed point).
 const MAX_CYCLE: u64 = TRACE_TAIL as u64;
@@ -392,7 +397,9 @@ impl ReportRun {
                 return Some(self.end(Status::Converged, done, now, false));
             }
             let distance = now.error.x.hypot(now.error.y);
-            if distance < self.best.0 {
+            // Only a gain of at least STAGNATION_GAIN × the tolerance counts as getting nearer:
+            // a chaotic orbit near an unreachable target keeps beating its best by crumbs.
+            if distance < self.best.0 - STAGNATION_GAIN * self.options.tolerance {
                 self.best = (distance, self.iteration);
             } else if self.iteration - self.best.1 >= STAGNATION_PASSES {
                 let done = self.iteration + 1;
