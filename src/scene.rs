@@ -538,7 +538,9 @@ impl JacobianPanel {
         let rows = [(0..dof).map(|c| j[(0, c)]).collect(), (0..dof).map(|c| j[(1, c)]).collect()];
         let det = (dof == 2).then(|| j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)]);
         // The unused third column is zero, so the singular values are those of the 2×dof part.
-        let svd = j.svd(true, false);
+        // nalgebra's SVD panics on NaN singular values (an overflowed Jacobian): none then.
+        let finite = j.iter().all(|v| v.is_finite());
+        let svd = if finite { j.svd(true, false) } else { nalgebra::Matrix2x3::zeros().svd(true, false) };
         let (mut s, mut dirs) = ([svd.singular_values[0], svd.singular_values[1]], [[1.0, 0.0], [0.0, 1.0]]);
         if let Some(uu) = svd.u {
             dirs = [[uu[(0, 0)], uu[(1, 0)]], [uu[(0, 1)], uu[(1, 1)]]];

@@ -803,8 +803,9 @@ mod native {
         );
 
         // ---- the state ----
-        // OPEN: at this seed some action sequence makes `apply` run for minutes (not found yet);
-        // until it is, the state's entry runs only when asked for (ROBUSTNESS_STATE=1).
+        // OPEN: at the nightly size some action sequence still makes `apply` run for minutes (not
+        // found yet; a coupling ratio near f64::MAX, which made nalgebra's SVD panic, was found
+        // and fixed on the way). Until it is, this entry runs only when asked (ROBUSTNESS_STATE=1).
         let state_weight = if std::env::var("ROBUSTNESS_STATE").is_ok() { 0.5 } else { 0.0 };
         if state_weight == 0.0 {
             println!("robustness: AppState::apply — skipped (set ROBUSTNESS_STATE=1; a slow sequence is open)");

@@ -165,3 +165,16 @@ fn a_huge_coupling_ratio_is_analysed_on_its_narrow_range() {
     assert_eq!(touch.len(), 1, "{touch:?}");
     assert!((touch[0][0] - lo).abs() < 0.05 && (touch[0][1] - hi).abs() < 1e-6, "{touch:?} vs sampled [{lo}, {hi}]");
 }
+
+/// A coupling ratio near f64::MAX overflowed the Jacobian, and nalgebra's SVD panicked on its
+/// NaN singular values (found by the AppState entry at nightly size): now the pseudo-inverse is
+/// zero and the Jacobian panel has no singular values to show, without a panic.
+#[test]
+fn an_overflowed_jacobian_does_not_panic() {
+    let mut s = finger_ik::state::AppState::default();
+    s.apply(finger_ik::state::Action::SetCoupling(f64::MAX));
+    let panel = finger_ik::scene::JacobianPanel::at(&s.chain, &s.pose);
+    let _ = format!("{panel:?}");
+    let j = nalgebra::Matrix2x3::new(f64::INFINITY, 1.0, 0.0, f64::NAN, 2.0, 0.0);
+    assert_eq!(pseudo_inverse(&j), nalgebra::Matrix3x2::zeros());
+}

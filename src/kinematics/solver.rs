@@ -62,7 +62,7 @@ pub enum Status {
     OutOfReach,
     /// The report's solver stopped before its cap (a huge cap never hangs): for
     /// [`STAGNATION_PASSES`] passes the tip came no nearer to the target than it had been
-    /// (by more than [`STAGNATION_GAIN`] of the tolerance),
+    /// (by more than [`STAGNATION_GAIN`] of its best distance),
     /// and the loop had not settled into a fixed point or a short cycle either.
     Stagnated,
 }
@@ -126,11 +126,12 @@ pub struct Solution {
 }
 
 /// A report run that for this many passes comes no nearer to its target than its best so far
-/// (by [`STAGNATION_GAIN`] of the tolerance) stops as [`Status::Stagnated`] (100 × the report's cap, so the report's runs never do).
+/// (by [`STAGNATION_GAIN`] of that distance) stops as [`Status::Stagnated`] (100 × the report's cap, so the report's runs never do).
 pub const STAGNATION_PASSES: u64 = 1_000_000;
 
-/// How much nearer than its best so far (as a fraction of the tolerance) a report run must get
-/// for the pass to count as progress in the stagnation rule: 1 % of 0.01 mm is 0.1 µm.
+/// How much nearer than its best distance so far a report run must get for the pass to count
+/// as progress in the stagnation rule: this fraction of that distance, and at least this
+/// fraction of the tolerance. 1 %: a run stagnates when 10⁶ passes do not take 1 % off its best.
 pub const STAGNATION_GAIN: f64 = 0.01;
 
 /// The longest cycle of passes a report run detects (and then stops, as at a fixed point).
@@ -154,6 +155,11 @@ pub struct TraceGap {
 /// The Moore–Penrose pseudo-inverse J⁺ by nalgebra's SVD, with NumPy's default cut-off
 /// (singular values at most 1e-15 × the largest are dropped), as the report's `np.linalg.pinv`.
 pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
+    // nalgebra's SVD panics on NaN singular values: a Jacobian that overflowed (a coupling
+    // ratio near f64::MAX) has no pseudo-inverse here, and the step is zero.
+    if !jacobian.iter().all(|v| v.is_finite()) {
+        return Matrix3x2::zeros();
+    }
     let svd = SVD::new(*jacobian, true, true);
     let cutoff = 1e-15 * svd.singular_values.max();
     svd.pseudo_inverse(cutoff).unwrap_or_else(|_| Matrix3x2::zeros())
@@ -397,9 +403,10 @@ impl ReportRun {
                 return Some(self.end(Status::Converged, done, now, false));
             }
             let distance = now.error.x.hypot(now.error.y);
-            // Only a gain of at least STAGNATION_GAIN × the tolerance counts as getting nearer:
-            // a chaotic orbit near an unreachable target keeps beating its best by crumbs.
-            if distance < self.best.0 - STAGNATION_GAIN * self.options.tolerance {
+            // Only a real gain counts as getting nearer: STAGNATION_GAIN of the best distance so
+            // far (or of the tolerance, if more). A chaotic orbit keeps beating its best by crumbs.
+            let gain = (STAGNATION_GAIN * self.best.0).max(STAGNATION_GAIN * self.options.tolerance);
+            if distance < self.best.0 - gain {
                 self.best = (distance, self.iteration);
             } else if self.iteration - self.best.1 >= STAGNATION_PASSES {
                 let done = self.iteration + 1;
