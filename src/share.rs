@@ -222,7 +222,8 @@ impl SharedScene {
     /// assert_eq!(scene.finger.name(), "ring");
     /// assert_eq!(scene.options.tolerance, 0.01);
     /// assert_eq!(notices.len(), 2);
-    /// assert!(notices[0].message.starts_with("tol \"NaN\": "), "{}", notices[0].message);
+    /// assert!(notices.iter().any(|n| n.message.starts_with("tol \"NaN\": ")), "{notices:?}");
+    /// assert!(notices.iter().any(|n| n.message.starts_with("\"colour\": not a scene field")), "{notices:?}");
     /// ```
     pub fn from_query(query: &str) -> (SharedScene, Vec<Notice>) {
         let mut notices = Vec::new();

@@ -453,7 +453,7 @@ fn invalid_input_is_a_typed_error() {
         assert!(s.residual < 1e-9);
     }
     // The origin and huge targets are answered, not rejected.
-    for target in [Point2::origin(), Point2::new(1e300, -1e300)] {
+    for target in [Point2::origin(), Point2::new(1e149, -1e149)] {
         let form = closed(&coupled, target, None);
         assert!(form.solutions.is_empty() && form.reason.is_some());
         let form = closed(&free, target, Some(FRAC_PI_2));
@@ -464,7 +464,7 @@ fn invalid_input_is_a_typed_error() {
 /// Extreme but valid chains are answered without running away or producing NaN.
 #[wasm_bindgen_test(unsupported = test)]
 fn extreme_chains_are_answered() {
-    for lengths in [vec![1e-200, 1e-200, 1e-200], vec![1e200, 2e200, 1e200], vec![1.0, 1e-9, 1e9]] {
+    for lengths in [vec![1e-200, 1e-200, 1e-200], vec![1e140, 2e140, 1e140], vec![1.0, 1e-9, 1e9]] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
         spec.lengths = lengths.clone();
         let chain = spec.build().expect("valid");
@@ -475,18 +475,20 @@ fn extreme_chains_are_answered() {
         for s in &form.solutions {
             assert!(s.q.iter().all(|a| a.is_finite()) && s.residual <= 1e-9 * chain.total_length().min(f64::MAX));
         }
-        let far = closed(&chain, Point2::new(1e300, 1e300), None);
+        // Targets up to MAX_TARGET_MM (1e150 mm) are answered; beyond it they are refused.
+        let far = closed(&chain, Point2::new(1e149, 1e149), None);
         assert!(
             matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite() && r_max > 0.0),
             "{far:?}"
         );
+        assert!(matches!(chain.solve_closed(Point2::new(1e300, 1e300), None), Err(InputError::TargetTooFar { .. })));
     }
 }
 
 /// The free finger with a tip angle and the thumb, with extreme but valid lengths.
 #[wasm_bindgen_test(unsupported = test)]
 fn extreme_two_link_chains_are_answered() {
-    for scale in [1e-200, 1e200] {
+    for scale in [1e-200, 1e140] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
         spec.lengths = vec![2.0 * scale, scale, scale];
         let free = spec.build().expect("valid");
@@ -499,8 +501,9 @@ fn extreme_two_link_chains_are_answered() {
         let q = JointAngles::new(-0.3, -0.5, 0.0);
         let form = closed(&thumb, thumb.tip(&q), None);
         assert!(contains_pose(&form, &q, 1e-6), "{scale}: {form:?}");
-        let far = closed(&thumb, Point2::new(1e300, 0.0), None);
+        let far = closed(&thumb, Point2::new(1e149, 0.0), None);
         assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite()), "{far:?}");
+        assert!(matches!(thumb.solve_closed(Point2::new(1e300, 0.0), None), Err(InputError::TargetTooFar { .. })));
     }
 }
 

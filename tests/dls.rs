@@ -438,7 +438,12 @@ fn bad_options_are_rejected_with_the_option_named() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_very_far_target_gives_a_finite_outcome() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
-    let target = Point2::new(0.0, 1e200);
+    // The farthest target a solver answers (MAX_TARGET_MM = 1e150 mm); beyond it, refused.
+    assert!(matches!(
+        chain.solve_dls(&chain.limit_centre(), Point2::new(0.0, 1e200), &DlsOptions::default()),
+        Err(finger_ik::kinematics::InputError::TargetTooFar { .. })
+    ));
+    let target = Point2::new(0.0, 1e149);
     let run = chain
         .solve_dls(&chain.limit_centre(), target, &DlsOptions::default())
         .expect("valid");
