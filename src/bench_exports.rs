@@ -23,9 +23,7 @@ thread_local! {
 }
 
 fn chain_of(finger: &str, model: &str) -> Option<Chain> {
-    let finger = [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little, Finger::Thumb]
-        .into_iter()
-        .find(|f| f.name() == finger)?;
+    let finger = Finger::from_name(finger)?;
     let model = match model {
         "free" => Model::Free,
         "coupled" => Model::REPORT_COUPLED,

@@ -11,24 +11,12 @@ use std::f64::consts::PI;
 
 use finger_ik::kinematics::{
     Chain, DlsOptions, Finger, JointAngles, Model, REPORT_START, ReportOptions, Status, Variables, WorkloadSolver,
-    reachable_targets, solve_checked,
+    reachable_targets, solve_checked, workload_chains,
 };
 use nalgebra::Point2;
 
 const TARGETS: usize = 1000;
 const SEED: u64 = 1;
-
-fn chains() -> Vec<(String, Chain)> {
-    let mut out = Vec::new();
-    for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little, Finger::Thumb] {
-        for model in [Model::Free, Model::REPORT_COUPLED] {
-            if let Ok(chain) = Chain::finger(finger, model) {
-                out.push((format!("{} {}", finger.name(), model.name()), chain));
-            }
-        }
-    }
-    out
-}
 
 /// The tip of `q` is within 0.01 mm of `target` and every joint is inside its limit.
 fn reaches(chain: &Chain, q: &JointAngles, target: Point2<f64>) -> bool {
@@ -38,7 +26,7 @@ fn reaches(chain: &Chain, q: &JointAngles, target: Point2<f64>) -> bool {
 
 #[test]
 fn the_workload_is_nine_chains_of_distinct_reachable_targets() {
-    let chains = chains();
+    let chains = workload_chains();
     assert_eq!(chains.len(), 9, "4 fingers × 2 models + the free thumb");
     for (name, chain) in &chains {
         let targets = reachable_targets(chain, TARGETS, SEED);
@@ -53,7 +41,7 @@ fn the_workload_is_nine_chains_of_distinct_reachable_targets() {
 
 #[test]
 fn the_robust_solver_reaches_every_seeded_target() {
-    for (name, chain) in chains() {
+    for (name, chain) in workload_chains() {
         let mut failures = Vec::new();
         for (_, target) in reachable_targets(&chain, TARGETS, SEED) {
             let run = chain.solve_dls(&REPORT_START, target, &DlsOptions::default()).expect("valid input");
@@ -67,7 +55,7 @@ fn the_robust_solver_reaches_every_seeded_target() {
 
 #[test]
 fn the_closed_form_reaches_every_seeded_target() {
-    for (name, chain) in chains() {
+    for (name, chain) in workload_chains() {
         let mut failures = Vec::new();
         for (u, target) in reachable_targets(&chain, TARGETS, SEED) {
             let tip_angle = (chain.dof() == 3).then(|| u.x + u.y + u.z);

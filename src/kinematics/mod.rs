@@ -49,7 +49,7 @@ pub use slide::{
     WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
 };
 pub use weakness::{
-    WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked,
+    WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked, workload_chains,
 };
 pub use fk::Pose;
 pub use solver::{

@@ -10,7 +10,7 @@
 
 use nalgebra::Point2;
 
-use super::chain::{Chain, Variables};
+use super::chain::{Chain, Finger, Model, Variables};
 use super::diagnosis::Diagnosis;
 use super::error::InputError;
 use super::rng::SplitMix64;
@@ -25,6 +25,20 @@ pub fn random_reachable_target(chain: &Chain, rng: &mut SplitMix64) -> (Variable
         u[i] = rng.uniform(l.min, l.max);
     }
     (u, chain.tip(&chain.joint_angles(&u)))
+}
+
+/// The chains of the seeded workload: every finger of the catalogue with each model it has
+/// (the thumb has the free model only), named like "index coupled".
+pub fn workload_chains() -> Vec<(String, Chain)> {
+    let mut out = Vec::new();
+    for finger in Finger::ALL {
+        for model in [Model::Free, Model::REPORT_COUPLED] {
+            if let Ok(chain) = Chain::finger(finger, model) {
+                out.push((format!("{} {}", finger.name(), model.name()), chain));
+            }
+        }
+    }
+    out
 }
 
 /// The seeded workload shared by the tests, the benchmarks and the CLI: `n` reachable

@@ -30,7 +30,7 @@ use criterion::Criterion;
 use finger_ik::analysis::workspace::Workspace;
 use finger_ik::kinematics::{
     Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets,
-    solve_checked,
+    solve_checked, workload_chains,
 };
 use nalgebra::Point2;
 
@@ -42,19 +42,6 @@ const SEED: u64 = 1;
 const REPEATS: u32 = 8;
 /// Sweeps over the targets; the fastest of each target counts.
 const PASSES: usize = 3;
-
-/// The fingers and models of the table (the thumb has the free model only).
-fn chains() -> Vec<(String, Chain)> {
-    let mut out = Vec::new();
-    for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little, Finger::Thumb] {
-        for model in [Model::Free, Model::REPORT_COUPLED] {
-            if let Ok(chain) = Chain::finger(finger, model) {
-                out.push((format!("{} {}", finger.name(), model.name()), chain));
-            }
-        }
-    }
-    out
-}
 
 /// Median and p99 of a list of times (ns), sorting it.
 fn median_p99(times: &mut [f64]) -> (f64, f64) {
@@ -133,7 +120,7 @@ fn solver_table() -> String {
     println!("| chain | solver | success | mean iterations | median µs | p99 µs |");
     println!("|---|---|---|---|---|---|");
     let mut json = Vec::new();
-    for (name, chain) in chains() {
+    for (name, chain) in workload_chains() {
         let targets = reachable_targets(&chain, TARGETS, SEED);
         let mut per_solver = Vec::new();
         for solver in WorkloadSolver::ALL {
@@ -198,7 +185,7 @@ fn kinematics_table() {
     println!();
     println!("| chain | FK ns | Jacobian ns | workspace ms |");
     println!("|---|---|---|---|");
-    for (name, chain) in chains() {
+    for (name, chain) in workload_chains() {
         let poses: Vec<Variables> = reachable_targets(&chain, 256, SEED).into_iter().map(|(u, _)| u).collect();
         let sweep = |f: &dyn Fn(&Variables)| {
             let mut times: Vec<f64> = (0..50)
