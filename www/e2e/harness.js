@@ -81,6 +81,18 @@ export async function screenshot(page, name) {
   await page.screenshot({ path: join(screenshotDir, `${name}.png`), fullPage: true });
 }
 
+/** Counts canvas pixels of an exact RGB colour (within ±8 per channel). */
+export async function countColour(page, [r, g, b]) {
+  return page.$eval('[data-testid="canvas"]', (canvas, [r, g, b]) => {
+    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - r) <= 8 && Math.abs(data[i + 1] - g) <= 8 && Math.abs(data[i + 2] - b) <= 8) n++;
+    }
+    return n;
+  }, [r, g, b]);
+}
+
 /** The page coordinates (CSS px) of a point in mm on the chain canvas, from its data-viewport. */
 export async function pagePoint(page, [x, y]) {
   return page.$eval('[data-testid="canvas"]', (canvas, [x, y]) => {

@@ -9,7 +9,7 @@ import { mkdtemp, readFile, rm, symlink } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { serveDist, launch, openPage, screenshot, distDir, Lab } from './harness.js';
+import { serveDist, launch, openPage, screenshot, distDir, Lab, countColour } from './harness.js';
 
 const singleFile = join(distDir, 'finger-ik.html');
 const fileUrl = pathToFileURL(singleFile).href;
@@ -37,18 +37,6 @@ before(async () => {
 after(async () => { await browser?.close(); await root?.close(); await sub?.close(); });
 
 const close = (a, b, tol) => Math.abs(a - b) <= tol;
-
-/** Counts canvas pixels of an RGB colour (±8 per channel). */
-function countColour(page, [r, g, b]) {
-  return page.$eval('[data-testid="canvas"]', (canvas, [r, g, b]) => {
-    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
-    let n = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - r) <= 8 && Math.abs(data[i + 1] - g) <= 8 && Math.abs(data[i + 2] - b) <= 8) n++;
-    }
-    return n;
-  }, [r, g, b]);
-}
 
 /** SHA-256 of the canvas pixels (computed in the page), to compare two renderings exactly. */
 function canvasDigest(page) {

@@ -1,24 +1,12 @@
 // The page loads the wasm, solves the report's run (1) and draws the index finger with plotters.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot } from './harness.js';
+import { serveDist, launch, openPage, screenshot, countColour } from './harness.js';
 
 let server;
 let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
-
-/** Counts canvas pixels of an exact RGB colour (within ±8 per channel). */
-async function countColour(page, [r, g, b]) {
-  return page.$eval('[data-testid="canvas"]', (canvas, [r, g, b]) => {
-    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
-    let n = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - r) <= 8 && Math.abs(data[i + 1] - g) <= 8 && Math.abs(data[i + 2] - b) <= 8) n++;
-    }
-    return n;
-  }, [r, g, b]);
-}
 
 test('the page shows run (1): converged after 5 iterations at the report\'s tip', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
