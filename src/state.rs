@@ -494,19 +494,18 @@ impl AppState {
                 if !(centre.iter().all(|v| v.is_finite()) && factor.is_finite() && factor > 0.0) {
                     return self.refuse("zoom", format!("zoom by {factor} about {centre:?}: give a finite point and a factor > 0 (e.g. 1.25 to zoom in)"));
                 }
+                // A zoom about a point far off (10³⁰⁸ mm) would overflow the box: the point is
+                // taken no farther than the widest view, and the view's centre kept in it.
+                let bound = self.view_centre_bound();
+                let centre = centre.map(|c| c.clamp(-bound, bound));
                 self.view = self.view.zoomed(centre, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+                self.pan_by([0.0, 0.0]);
             }
             Action::Pan { by } => {
                 if !by.iter().all(|v| v.is_finite()) {
                     return self.refuse("pan", format!("pan by {by:?}: give finite millimetres (e.g. [5, 0])"));
                 }
-                // Keep the centre of the view within the widest view of the finger, so it cannot get lost.
-                let bound = 0.5 * MAX_VIEW_REACHES * self.chain.total_length();
-                let v = self.view;
-                let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
-                let dx = (c[0] + by[0]).clamp(-bound, bound) - c[0];
-                let dy = (c[1] + by[1]).clamp(-bound, bound) - c[1];
-                self.view = ViewBox { x_min: v.x_min + dx, x_max: v.x_max + dx, y_min: v.y_min + dy, y_max: v.y_max + dy };
+                self.pan_by(by);
             }
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
             Action::Reset => *self = AppState { reduced_motion: self.reduced_motion, ..AppState::default() },
@@ -919,6 +918,22 @@ impl AppState {
             }
             Err(e) => self.refuse(input, e.to_string()),
         }
+    }
+
+    /// How far from M the view's centre may go (mm): half the widest view of the finger.
+    fn view_centre_bound(&self) -> f64 {
+        0.5 * MAX_VIEW_REACHES * self.chain.total_length()
+    }
+
+    /// Moves the view by `by` mm, keeping its centre within the widest view of the finger, so
+    /// it cannot get lost.
+    fn pan_by(&mut self, by: [f64; 2]) {
+        let bound = self.view_centre_bound();
+        let v = self.view;
+        let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+        let dx = (c[0] + by[0]).clamp(-bound, bound) - c[0];
+        let dy = (c[1] + by[1]).clamp(-bound, bound) - c[1];
+        self.view = ViewBox { x_min: v.x_min + dx, x_max: v.x_max + dx, y_min: v.y_min + dy, y_max: v.y_max + dy };
     }
 
     /// Solves for the current target from the chosen start and shows the final iteration.
@@ -1423,6 +1438,23 @@ mod tests {
             s.apply(Action::ZoomAt { centre, factor: 1.0 / 3.0 });
         }
         assert!((s.view.x_min - first.x_min).abs() < 1e-9 && (s.view.y_max - first.y_max).abs() < 1e-9, "{:?}", s.view);
+    }
+
+    /// Found by the robustness harness: a zoom about (0, f64::MAX) by a tiny factor made the
+    /// view −∞ tall. The point is clamped into the widest view, the view stays finite and its
+    /// centre within it, as a pan keeps it.
+    #[test]
+    fn a_zoom_about_a_far_point_keeps_the_view_finite_and_near() {
+        let bound = 0.5 * MAX_VIEW_REACHES * AppState::default().chain.total_length();
+        for (centre, factor) in [([0.0, f64::MAX], 1.86e-308), ([f64::MIN, 1e300], 1e308), ([1e6, -1e6], 0.5)] {
+            let mut s = AppState::default();
+            s.apply(Action::ZoomAt { centre, factor });
+            let v = s.view;
+            assert!([v.x_min, v.x_max, v.y_min, v.y_max].iter().all(|c| c.is_finite()), "{v:?}");
+            assert!(v.x_min < v.x_max && v.y_min < v.y_max, "{v:?}");
+            let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+            assert!(c[0].abs() <= bound * (1.0 + 1e-12) && c[1].abs() <= bound * (1.0 + 1e-12), "{c:?} beyond {bound}");
+        }
     }
 
     #[test]

@@ -37,12 +37,25 @@ fn chain_messages() {
             "joint DIP: limit [28.6°, -28.6°] has min above max (swap them?)",
         ),
         (
+            build_error(|s| s.limits[0] = JointLimit { min: -1.0, max: 1e15 }),
+            "joint MCP: limit [-57.29577951308232°, 5.729577951308232e16°] goes beyond ±360° (a hinge turns at most one full turn each way; e.g. -60deg,60deg)",
+        ),
+        (
             build_error(|s| s.limits.pop().map(drop).unwrap_or(())),
             "joint limits: 2 values given, this model needs 3 (MCP,PIP,DIP)",
         ),
         (
             build_error(|s| s.model = Model::Coupled { ratio: f64::INFINITY }),
-            "coupling ratio k = inf: k in θD = k·θP must be a finite number (the report uses k = 2/3 ≈ 0.6667)",
+            "coupling ratio k = inf: k in θD = k·θP must be a finite number from −100 to 100 (the report uses k = 2/3 ≈ 0.6667)",
+        ),
+        (
+            build_error(|s| s.model = Model::Coupled { ratio: -1e300 }),
+            "coupling ratio k = -1e300: k in θD = k·θP must be a finite number from −100 to 100 (the report uses k = 2/3 ≈ 0.6667)",
+        ),
+        (
+            // The index finger's own limits (PIP, DIP ≤ 0) against a negative k: only θP = 0.
+            build_error(|s| s.model = Model::Coupled { ratio: -1.0 }),
+            "coupling ratio k = -1: only θP = 0.0° in PIP [-120.0°, 0.0°] gives θD = k·θP inside DIP [-120.0°, 0.0°], so the finger could not bend (a k of the other sign turns the DIP against the PIP; the report uses k = 2/3)",
         ),
         (
             build_error(|s| {

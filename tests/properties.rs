@@ -8,8 +8,10 @@ fn any_finger() -> impl Strategy<Value = Finger> {
     prop::sample::select(Finger::ALL.to_vec())
 }
 
+/// The catalogue limits (PIP and DIP ≤ 0) leave a negative ratio only θP = 0, a rigid finger
+/// that ChainSpec::build refuses; so k ≥ 0 here.
 fn any_model() -> impl Strategy<Value = Model> {
-    prop_oneof![Just(Model::Free), (-2.0..2.0f64).prop_map(|ratio| Model::Coupled { ratio })]
+    prop_oneof![Just(Model::Free), (0.0..2.0f64).prop_map(|ratio| Model::Coupled { ratio })]
 }
 
 fn chain(finger: Finger, model: Model) -> Chain {

@@ -185,7 +185,13 @@ mod native {
             let mut runner = TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &seed));
             let outcome = runner.run(&strategy, |value| {
                 tally.cases.set(tally.cases.get() + 1);
-                match catch_unwind(AssertUnwindSafe(|| case(value))) {
+                watchdog::start(name, &value);
+                let outcome = catch_unwind(AssertUnwindSafe(|| case(value)));
+                let seconds = watchdog::stop();
+                if seconds > watchdog::slow_seconds() {
+                    return Err(TestCaseError::fail(format!("a slow case: {seconds:.1} s (ROBUSTNESS_SLOW)")));
+                }
+                match outcome {
                     Ok(check) => evaluate(check, &tally).map_err(TestCaseError::fail),
                     Err(_) => {
                         tally.panics.set(tally.panics.get() + 1);
@@ -209,6 +215,60 @@ mod native {
             if let Err(e) = outcome {
                 self.failures.push(format!("{name}: {e}"));
             }
+        }
+    }
+
+    /// A freeze is a failure too: every case is timed, and a watchdog thread prints the input
+    /// of a case still running after `ROBUSTNESS_SLOW` seconds (default 60), so a hang names
+    /// its input even if it never returns; a case that does return that late fails.
+    mod watchdog {
+        use std::fmt::Debug;
+        use std::sync::Mutex;
+        use std::time::{Duration, Instant};
+
+        struct Current {
+            entry: String,
+            input: String,
+            since: Option<Instant>,
+            reported: bool,
+        }
+
+        static CURRENT: Mutex<Current> =
+            Mutex::new(Current { entry: String::new(), input: String::new(), since: None, reported: false });
+
+        pub fn slow_seconds() -> f64 {
+            std::env::var("ROBUSTNESS_SLOW").ok().and_then(|v| v.trim().parse().ok()).unwrap_or(60.0)
+        }
+
+        /// Starts the thread that watches the running case.
+        pub fn spawn() {
+            let limit = slow_seconds();
+            std::thread::spawn(move || {
+                loop {
+                    std::thread::sleep(Duration::from_secs(1));
+                    let Ok(mut current) = CURRENT.lock() else { return };
+                    let seconds = current.since.map_or(0.0, |since| since.elapsed().as_secs_f64());
+                    if seconds > limit && !current.reported {
+                        current.reported = true;
+                        eprintln!("robustness: SLOW {} — a case running for {seconds:.0} s: {}", current.entry, current.input);
+                    }
+                }
+            });
+        }
+
+        pub fn start(entry: &str, input: &impl Debug) {
+            if let Ok(mut current) = CURRENT.lock() {
+                current.entry.clear();
+                current.entry.push_str(entry);
+                current.input = format!("{input:?}");
+                current.since = Some(Instant::now());
+                current.reported = false;
+            }
+        }
+
+        /// The seconds the case took.
+        pub fn stop() -> f64 {
+            CURRENT.lock().ok().and_then(|mut c| c.since.take()).map_or(0.0, |s| s.elapsed().as_secs_f64())
         }
     }
 
@@ -578,6 +638,7 @@ mod native {
         std::panic::set_hook(Box::new(|info| {
             LAST_PANIC.with(|p| *p.borrow_mut() = info.to_string());
         }));
+        watchdog::spawn();
         let env = |name: &str| std::env::var(name).ok().and_then(|v| v.trim().parse::<u64>().ok());
         let mut h = Harness {
             cases: env("ROBUSTNESS_CASES").map_or(96, |c| c.clamp(1, u64::from(u32::MAX)) as u32),
@@ -803,14 +864,9 @@ mod native {
         );
 
         // ---- the state ----
-        // OPEN: at the nightly size some action sequence still makes `apply` run for minutes (not
-        // found yet; a coupling ratio near f64::MAX, which made nalgebra's SVD panic, was found
-        // and fixed on the way). Until it is, this entry runs only when asked (ROBUSTNESS_STATE=1).
-        let state_weight = if std::env::var("ROBUSTNESS_STATE").is_ok() { 0.5 } else { 0.0 };
-        if state_weight == 0.0 {
-            println!("robustness: AppState::apply — skipped (set ROBUSTNESS_STATE=1; a slow sequence is open)");
-        }
-        if state_weight > 0.0 { h.entry("AppState::apply (random action sequences)", state_weight, prop::collection::vec(hostile_action(), 1..10), |actions| {
+        // (At the nightly size this entry found a sequence that froze: a coupling ratio of 10³⁰⁰
+        // after a wall sequence; see tests/robustness_regressions.rs.)
+        h.entry("AppState::apply (random action sequences)", 0.5, prop::collection::vec(hostile_action(), 1..10), |actions| {
             let mut state = AppState::default();
             let mut checks = Vec::new();
             for action in actions {
@@ -820,7 +876,7 @@ mod native {
             }
             checks.push(ok(&Scene::of_state(&state, true)));
             Check::All(checks)
-        }); }
+        });
 
         // ---- the parsers (fuzz) ----
         h.entry("parse_number", 2.0, any_text(), |text| {

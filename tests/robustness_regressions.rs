@@ -5,7 +5,7 @@
 use finger_ik::analysis::orientation::region_with_tip_angle;
 use finger_ik::analysis::wall::contact_curves;
 use finger_ik::kinematics::{
-    Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, STAGNATION_PASSES, Status, Variables, pseudo_inverse,
+    Chain, ChainSpec, DlsOptions, Finger, Model, REPORT_START, ReportOptions, STAGNATION_PASSES, Status, Variables, pseudo_inverse,
 };
 use finger_ik::state::{Action, AppState};
 use nalgebra::Point2;
@@ -69,7 +69,7 @@ fn a_far_finite_target_gives_a_finite_residual() {
     // Bug (found at nightly size): at (f64::MAX, f64::MAX) even hypot overflows: such a target
     // is refused, by every solver and by the page.
     let far = Point2::new(f64::MAX, f64::MAX);
-    let refused = "target (179769313486231570000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000, 179769313486231570000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000): it must lie within 1e150 mm of M, or its distance overflows (e.g. 12,-18 on the report's wall)";
+    let refused = "target (1.7976931348623157e308, 1.7976931348623157e308): it must lie within 1e150 mm of M, or its distance overflows (e.g. 12,-18 on the report's wall)";
     assert_eq!(chain.solve_report(&REPORT_START, far, &options).map(|_| ()).map_err(|e| e.to_string()), Err(refused.to_string()));
     assert!(chain.solve_dls(&REPORT_START, far, &DlsOptions::default()).is_err());
     assert!(chain.solve_closed(far, None).is_err());
@@ -138,7 +138,8 @@ fn a_wandering_run_stagnates() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_huge_coupling_ratio_is_analysed_on_its_narrow_range() {
     use finger_ik::analysis::wall::touch_intervals;
-    let k = 1e6;
+    // (Ratios above 100 are refused since: the largest accepted one is checked.)
+    let k = finger_ik::kinematics::MAX_COUPLING_RATIO;
     let chain = Chain::finger(Finger::Index, Model::Coupled { ratio: k }).expect("valid");
     let touch = touch_intervals(&chain, -18.0).expect("finite wall");
     let pip = chain.variable_limits()[1];
@@ -167,14 +168,63 @@ fn a_huge_coupling_ratio_is_analysed_on_its_narrow_range() {
 }
 
 /// A coupling ratio near f64::MAX overflowed the Jacobian, and nalgebra's SVD panicked on its
-/// NaN singular values (found by the AppState entry at nightly size): now the pseudo-inverse is
-/// zero and the Jacobian panel has no singular values to show, without a panic.
+/// NaN singular values (found by the AppState entry at nightly size): the pseudo-inverse of a
+/// non-finite Jacobian is now zero. Then a ratio of 10³⁰⁰ after a wall sequence froze the page:
+/// the robust solver's nearest-point polish raised its damping ×10 until it passed 10⁶·scale,
+/// and with an infinite scale it never did. Now ChainSpec::build refuses |k| > 100 (no finger
+/// comes near), the polish tries a counted 17 dampings, and the scene is kept.
 #[test]
-fn an_overflowed_jacobian_does_not_panic() {
-    let mut s = finger_ik::state::AppState::default();
-    s.apply(finger_ik::state::Action::SetCoupling(f64::MAX));
-    let panel = finger_ik::scene::JacobianPanel::at(&s.chain, &s.pose);
-    let _ = format!("{panel:?}");
+fn an_overflowing_coupling_ratio_is_refused_and_the_scene_kept() {
+    use finger_ik::state::{SolverChoice, WallMode};
+    for k in [f64::MAX, 1e300, -1e300, 100.000_000_1] {
+        let mut s = AppState::default();
+        for a in [Action::SetCoupling(0.368), Action::RunWallSequence(WallMode::Cartesian), Action::SelectSolver(SolverChoice::Robust)] {
+            s.apply(a);
+        }
+        let before = (s.coupling, s.pose, s.target, s.chain.clone());
+        s.apply(Action::SetCoupling(k));
+        let notice = s.notice.as_ref().map(|n| n.message.clone()).unwrap_or_default();
+        assert!(notice.contains("coupling ratio k") && notice.contains("from −100 to 100"), "k = {k}: {notice}");
+        assert_eq!((s.coupling, s.pose, s.target, s.chain.clone()), before, "k = {k} changed the scene");
+    }
+    // The bound itself is accepted, and the robust solver ends there as everywhere.
+    let lengths = Finger::Index.phalanx_lengths().to_vec();
+    let spec = ChainSpec { lengths, limits: Finger::Index.default_limits(), model: Model::Coupled { ratio: 100.0 } };
+    let chain = spec.build().expect("k = 100 is the bound");
+    let s = chain.solve_dls(&REPORT_START, Point2::new(50.0, -20.0), &DlsOptions::default()).expect("valid input");
+    assert!(s.residual.is_finite());
     let j = nalgebra::Matrix2x3::new(f64::INFINITY, 1.0, 0.0, f64::NAN, 2.0, 0.0);
     assert_eq!(pseudo_inverse(&j), nalgebra::Matrix3x2::zeros());
+}
+
+/// Bug (found by the AppState entry): a joint limit of 10¹⁵ rad was accepted, and the wall
+/// analysis of every rebuild sampled that range for minutes. Limits now stay within a full
+/// turn (±2π); beyond it the page says so and keeps its scene, and a limit of exactly ±2π,
+/// the widest one, is analysed at once.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_limit_beyond_a_full_turn_is_refused_and_the_widest_is_analysed() {
+    use finger_ik::analysis::wall::touch_intervals;
+    use finger_ik::kinematics::{JointLimit, MAX_LIMIT_RAD};
+    use finger_ik::state::Bound;
+    let mut s = AppState::default();
+    let before = s.clone();
+    s.apply(Action::SetLimit { joint: 0, bound: Bound::Max, value: 1e15 });
+    let notice = s.notice.as_ref().map(|n| (n.input.clone(), n.message.clone())).unwrap_or_default();
+    assert_eq!(notice.0, "MCP max");
+    assert!(notice.1.contains("beyond ±360°"), "{}", notice.1);
+    assert_eq!(AppState { notice: None, ..s }, before);
+    let widest = vec![JointLimit { min: -MAX_LIMIT_RAD, max: MAX_LIMIT_RAD }; 3];
+    for model in [Model::Free, Model::REPORT_COUPLED] {
+        let spec = ChainSpec { lengths: Finger::Index.phalanx_lengths().to_vec(), limits: widest.clone(), model };
+        let chain = spec.build().expect("±2π is the widest limit");
+        // With every joint free a full turn, the tip touches the wall y = −18 on the whole
+        // chord of the reach circle r_max = L1 + L2 + L3 inside it, and around M in between.
+        let touch = touch_intervals(&chain, -18.0).expect("finite wall");
+        let r = chain.total_length();
+        let half_chord = (r * r - 18.0 * 18.0).sqrt();
+        let (lo, hi) = (touch.first().map(|t| t[0]), touch.last().map(|t| t[1]));
+        assert!(lo.is_some_and(|x| (x + half_chord).abs() < 1e-6) && hi.is_some_and(|x| (x - half_chord).abs() < 1e-6), "{touch:?} vs ±{half_chord}");
+    }
+    let bad = ChainSpec { lengths: Finger::Index.phalanx_lengths().to_vec(), limits: vec![JointLimit { min: -7.0, max: 0.0 }; 3], model: Model::Free };
+    assert!(bad.build().is_err());
 }

@@ -26,6 +26,17 @@ pub type Variables = Vector3<f64>;
 /// The report's coupling ratio: θD = 2/3 · θP.
 pub const REPORT_COUPLING: f64 = 2.0 / 3.0;
 
+/// The farthest a joint limit may lie from 0 (rad): one full turn. A hinge's range is at most a
+/// turn each way; the analyses sample a limit's range, and a limit of 10¹⁵ rad (accepted once)
+/// made the wall analysis sample for minutes.
+pub const MAX_LIMIT_RAD: f64 = std::f64::consts::TAU;
+
+/// The largest coupling ratio |k| a chain accepts. A finger's DIP follows its PIP at about 2/3
+/// (the report) and at most about 1 (Rijpkema & Girard); 100 is already no finger, and keeps
+/// every Jacobian entry (up to k·L3 per radian) far from overflow, where a ratio like 10³⁰⁰
+/// turned the solvers' arithmetic into infinities.
+pub const MAX_COUPLING_RATIO: f64 = 100.0;
+
 /// The five fingers of the catalogue (Buryanov & Kotiuk, 2010; the report's figure 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Finger {
@@ -146,6 +157,9 @@ impl JointLimit {
         if self.min > self.max {
             return Err(InputError::LimitReversed { joint, min: self.min, max: self.max });
         }
+        if self.min.abs() > MAX_LIMIT_RAD || self.max.abs() > MAX_LIMIT_RAD {
+            return Err(InputError::LimitBeyondTurn { joint, min: self.min, max: self.max });
+        }
         Ok(())
     }
 }
@@ -229,7 +243,7 @@ impl ChainSpec {
         }
         let mut variable_limits = limits;
         if let Model::Coupled { ratio } = self.model {
-            if !ratio.is_finite() {
+            if !(ratio.is_finite() && ratio.abs() <= MAX_COUPLING_RATIO) {
                 return Err(InputError::CouplingRatio { value: ratio });
             }
             if n != 3 {
@@ -263,6 +277,11 @@ impl ChainSpec {
                     pip: (pip.min, pip.max),
                     dip: (dip.min, dip.max),
                 });
+            }
+            if lo == hi && pip.min < pip.max {
+                // Only one θP is left (a negative k against same-signed limits leaves θP = 0):
+                // the coupled finger could not move its PIP at all.
+                return Err(InputError::CouplingRigid { ratio, only: lo, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
             }
             variable_limits[1] = JointLimit { min: lo, max: hi };
             variable_limits[2] = zero;

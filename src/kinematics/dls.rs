@@ -536,16 +536,17 @@ impl Chain {
             }
             // Newton where the Hessian is positive definite, else a damped step.
             let scale = hessian.diagonal().amax().max(f64::MIN_POSITIVE);
+            // At most 17 tries: no damping, then 10⁻⁹·scale up to 10⁶·scale. (Counted, not
+            // compared: with an infinite scale the comparison never ended the loop.)
             let mut damping = 0.0;
-            let delta = loop {
+            let mut delta = None;
+            for _ in 0..17 {
                 if let Some(chol) = Cholesky::new(hessian + Matrix3::identity() * damping) {
-                    break Some(chol.solve(&rhs));
+                    delta = Some(chol.solve(&rhs));
+                    break;
                 }
                 damping = if damping == 0.0 { 1e-9 * scale } else { damping * 10.0 };
-                if damping > scale * 1e6 {
-                    break None;
-                }
-            };
+            }
             let Some(mut delta) = delta else { break };
             let mut improved = false;
             for _ in 0..POLISH_HALVINGS {

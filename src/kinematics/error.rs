@@ -10,6 +10,22 @@ pub(crate) fn deg(rad: f64) -> String {
     format!("{:.1}°", rad.to_degrees())
 }
 
+/// A number in a message: as typed for everyday magnitudes, in exponent form beyond them
+/// (1e300, not three hundred digits).
+pub(crate) struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-6..1e16).contains(&v.abs()) { write!(f, "{v}") } else { write!(f, "{v:e}") }
+    }
+}
+
+/// Wraps a number for a message (see [`Num`]).
+pub(crate) fn num(v: f64) -> Num {
+    Num(v)
+}
+
 /// The farthest a target may be from M along either axis (mm): its squared distance stays finite.
 pub const MAX_TARGET_MM: f64 = 1e150;
 
@@ -39,6 +55,15 @@ pub enum InputError {
         /// Upper bound (rad).
         max: f64,
     },
+    /// A joint limit bound lies more than a full turn (±360°) from 0.
+    LimitBeyondTurn {
+        /// Which joint, e.g. "PIP".
+        joint: &'static str,
+        /// Lower bound (rad).
+        min: f64,
+        /// Upper bound (rad).
+        max: f64,
+    },
     /// A joint limit has its lower bound above its upper bound.
     LimitReversed {
         /// Which joint.
@@ -48,7 +73,7 @@ pub enum InputError {
         /// Upper bound (rad).
         max: f64,
     },
-    /// The coupling ratio k of θD = k·θP is NaN or infinite.
+    /// The coupling ratio k of θD = k·θP is NaN, infinite or beyond ±[`MAX_COUPLING_RATIO`](super::chain::MAX_COUPLING_RATIO).
     CouplingRatio {
         /// The rejected ratio.
         value: f64,
@@ -62,6 +87,18 @@ pub enum InputError {
     CouplingInfeasible {
         /// The ratio k.
         ratio: f64,
+        /// The PIP limit (rad).
+        pip: (f64, f64),
+        /// The DIP limit (rad).
+        dip: (f64, f64),
+    },
+    /// With this ratio exactly one θP gives a θD = k·θP inside the DIP limits, although the PIP
+    /// limits allow a range: the coupled finger would be rigid.
+    CouplingRigid {
+        /// The ratio k.
+        ratio: f64,
+        /// The one PIP angle left (rad).
+        only: f64,
         /// The PIP limit (rad).
         pip: (f64, f64),
         /// The DIP limit (rad).
@@ -196,11 +233,14 @@ pub enum InputError {
 impl fmt::Display for InputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::LinkLength { link, value } => write!(
-                f,
-                "{link} phalanx length {value} mm: a length must be a finite number above 0 mm \
-                 (e.g. 39.8 for the index finger's proximal phalanx)"
-            ),
+            Self::LinkLength { link, value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "{link} phalanx length {value} mm: a length must be a finite number above 0 mm \
+                     (e.g. 39.8 for the index finger's proximal phalanx)"
+                )
+            }
             Self::LinkCount { expected, got } => write!(
                 f,
                 "{got} link lengths given: this finger has {expected} phalanges \
@@ -217,10 +257,33 @@ impl fmt::Display for InputError {
                 deg(*min),
                 deg(*max)
             ),
-            Self::CouplingRatio { value } => write!(
+            Self::LimitBeyondTurn { joint, min, max } => {
+                let (min, max) = (num(min.to_degrees()), num(max.to_degrees()));
+                write!(
+                    f,
+                    "joint {joint}: limit [{min}°, {max}°] goes beyond ±360° \
+                     (a hinge turns at most one full turn each way; e.g. -60deg,60deg)"
+                )
+            }
+            Self::CouplingRatio { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "coupling ratio k = {value}: k in θD = k·θP must be a finite number from −{max} to {max} \
+                     (the report uses k = 2/3 ≈ 0.6667)",
+                    max = super::chain::MAX_COUPLING_RATIO
+                )
+            }
+            Self::CouplingRigid { ratio, only, pip, dip } => write!(
                 f,
-                "coupling ratio k = {value}: k in θD = k·θP must be a finite number \
-                 (the report uses k = 2/3 ≈ 0.6667)"
+                "coupling ratio k = {ratio}: only θP = {} in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}], \
+                 so the finger could not bend (a k of the other sign turns the DIP against the PIP; \
+                 the report uses k = 2/3)",
+                deg(*only + 0.0), // + 0.0 turns −0 into 0
+                deg(pip.0),
+                deg(pip.1),
+                deg(dip.0),
+                deg(dip.1)
             ),
             Self::CouplingNeedsThreeJoints { joints } => write!(
                 f,
@@ -249,25 +312,34 @@ impl fmt::Display for InputError {
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
                  (e.g. 12,-18 on the report's wall)"
             ),
-            Self::TargetTooFar { x, y } => write!(
-                f,
-                "target ({x}, {y}): it must lie within 1e150 mm of M, or its distance overflows \
-                 (e.g. 12,-18 on the report's wall)"
-            ),
-            Self::PointNotFinite { what, x, y } => write!(
-                f,
-                "{what} ({x}, {y}): both coordinates must be finite numbers of millimetres \
-                 (e.g. 40,-30 inside the index finger's workspace)"
-            ),
+            Self::TargetTooFar { x, y } => {
+                let (x, y) = (num(*x), num(*y));
+                write!(
+                    f,
+                    "target ({x}, {y}): it must lie within 1e150 mm of M, or its distance overflows \
+                     (e.g. 12,-18 on the report's wall)"
+                )
+            }
+            Self::PointNotFinite { what, x, y } => {
+                let (x, y) = (num(*x), num(*y));
+                write!(
+                    f,
+                    "{what} ({x}, {y}): both coordinates must be finite numbers of millimetres \
+                     (e.g. 40,-30 inside the index finger's workspace)"
+                )
+            }
             Self::TipAngleNotFinite { value } => write!(
                 f,
                 "tip angle φ = {value}: the distal phalanx direction must be a finite angle \
                  (give radians, e.g. -1.5708 for the distal phalanx pointing straight down)"
             ),
-            Self::Tolerance { value } => write!(
-                f,
-                "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)"
-            ),
+            Self::Tolerance { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)"
+                )
+            }
             Self::MaxIterations { value } => write!(
                 f,
                 "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
@@ -282,29 +354,41 @@ impl fmt::Display for InputError {
                 "tip angle: the {model} {joints}-joint chain has only two degrees of freedom, so its tip angle \
                  follows from the target (leave the tip angle out)"
             ),
-            Self::StepSize { value } => write!(
-                f,
-                "step {value} mm: the path step must be a finite distance above 0 mm (e.g. 0.1)"
-            ),
-            Self::JointJumpBound { value } => write!(
-                f,
-                "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)"
-            ),
+            Self::StepSize { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "step {value} mm: the path step must be a finite distance above 0 mm (e.g. 0.1)"
+                )
+            }
+            Self::JointJumpBound { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)"
+                )
+            }
             Self::PathTooLong { steps, max } => write!(
                 f,
                 "path: {steps:.0} steps of this length are needed, at most {max} are rendered (use a longer step)"
             ),
             Self::NoTargets => write!(f, "targets: the path needs at least one target (e.g. \"13,-18 14,-18\")"),
-            Self::OffWall { what, x, y, wall_y, tolerance } => write!(
-                f,
-                "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance:e} mm \
-                 (sliding along the wall starts and ends on it)"
-            ),
-            Self::WallHeight { value } => write!(
-                f,
-                "wall height {value} mm: the wall line y = h needs a finite height in mm \
-                 (the report's object is y ≤ -18)"
-            ),
+            Self::OffWall { what, x, y, wall_y, tolerance } => {
+                let (x, y, wall_y) = (num(*x), num(*y), num(*wall_y));
+                write!(
+                    f,
+                    "{what} ({x}, {y}): it must lie on the wall y = {wall_y} within {tolerance:e} mm \
+                     (sliding along the wall starts and ends on it)"
+                )
+            }
+            Self::WallHeight { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "wall height {value} mm: the wall line y = h needs a finite height in mm \
+                     (the report's object is y ≤ -18)"
+                )
+            }
             Self::ContactCurveCount { value } => write!(
                 f,
                 "{value} contact curves asked for: the free model's wall-contact surface is drawn as \
