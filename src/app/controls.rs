@@ -63,6 +63,8 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     <input
                         type="number"
                         step="0.01"
+                        min="-100"
+                        max="100"
                         data-testid="coupling"
                         disabled=move || state.with(|s| s.model == ModelKind::Free)
                         prop:value=move || state.with(|s| format!("{:.4}", s.coupling))

@@ -50,7 +50,9 @@ test('junk in every number field is refused with a message naming the field; the
   for (const id of ['coupling', 'tolerance', 'max-iterations']) good[id] = await page.inputValue(`[data-testid="${id}"]`);
   const junk = ['abc', '', '1e999', 'NaN', '0x10', 'Infinity', '<img src=x onerror=alert(1)>', '9'.repeat(400)];
   const fields = {
-    coupling: ['coupling ratio k', junk],
+    // 1e300 is a number but no finger's ratio (|k| ≤ 100); −1 against the index finger's
+    // limits would leave only θP = 0, a rigid finger.
+    coupling: ['coupling ratio k', [...junk, '1e300', '-1']],
     tolerance: ['tolerance', [...junk, '-1', '0']],
     'max-iterations': ['max iterations', [...junk, '-1', '0', '2.5', '1e3']],
   };
@@ -66,7 +68,7 @@ test('junk in every number field is refused with a message naming the field; the
       }, value);
       // Refused with a message that names the field and the rule; the field shows its last good value.
       const notice = await page.textContent('[data-testid="notice"]');
-      assert.ok(notice.includes(name) && /must|is not|is empty|is too large|at least|needs/.test(notice),
+      assert.ok(notice.includes(name) && /must|is not|is empty|is too large|at least|needs|could not bend/.test(notice),
         `${testid} = ${JSON.stringify(value.slice(0, 20))}: notice "${notice}"`);
       assert.equal(await page.inputValue(`[data-testid="${testid}"]`), good[testid], `${testid} shows its last good value`);
       await finiteTip(lab);
