@@ -12,7 +12,7 @@ use crate::analysis::workspace::Workspace;
 use crate::lessons::Lesson;
 use crate::scene::ViewBox;
 use crate::kinematics::{
-    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, Model, Status,
+    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, MAX_COUPLING_RATIO, Model, Status,
     REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
     Solution, Variables, joint_names, slide_cartesian, slide_waypoints,
 };
@@ -377,6 +377,11 @@ impl AppState {
                 self.rebuild(self.finger, model, self.coupling, self.limits.clone(), "model");
             }
             Action::SetCoupling(k) => {
+                // Checked here too: on the free model (and the thumb) the chain does not use k,
+                // but the state keeps it for the coupled model, and links carry it.
+                if !(k.is_finite() && k.abs() <= MAX_COUPLING_RATIO) {
+                    return self.refuse("coupling ratio k", InputError::CouplingRatio { value: k }.to_string());
+                }
                 self.rebuild(self.finger, self.model, k, self.limits.clone(), "coupling ratio k");
             }
             Action::SetLimit { joint, bound, value } => {

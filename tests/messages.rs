@@ -18,11 +18,11 @@ fn chain_messages() {
     let snapshots = [
         (
             build_error(|s| s.lengths[0] = 0.0),
-            "proximal phalanx length 0 mm: a length must be a finite number above 0 mm (e.g. 39.8 for the index finger's proximal phalanx)",
+            "proximal phalanx length 0 mm: a length must be a number from 1 to 500 mm (human phalanges are about 10 to 50 mm; e.g. 39.8 for the index finger's proximal phalanx)",
         ),
         (
             build_error(|s| s.lengths[2] = f64::NAN),
-            "distal phalanx length NaN mm: a length must be a finite number above 0 mm (e.g. 39.8 for the index finger's proximal phalanx)",
+            "distal phalanx length NaN mm: a length must be a number from 1 to 500 mm (human phalanges are about 10 to 50 mm; e.g. 39.8 for the index finger's proximal phalanx)",
         ),
         (
             build_error(|s| s.lengths.push(10.0)),
@@ -35,6 +35,10 @@ fn chain_messages() {
         (
             build_error(|s| s.limits[2] = JointLimit { min: 0.5, max: -0.5 }),
             "joint DIP: limit [28.6°, -28.6°] has min above max (swap them?)",
+        ),
+        (
+            build_error(|s| s.lengths[2] = 1e5),
+            "distal phalanx length 100000 mm: a length must be a number from 1 to 500 mm (human phalanges are about 10 to 50 mm; e.g. 39.8 for the index finger's proximal phalanx)",
         ),
         (
             build_error(|s| s.limits[0] = JointLimit { min: -1.0, max: 1e15 }),

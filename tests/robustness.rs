@@ -43,7 +43,8 @@ mod native {
     };
     use finger_ik::analysis::workspace::Workspace;
     use finger_ik::kinematics::{
-        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, JointAngles, JointLimit, Model, REPORT_START,
+        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, JointAngles, JointLimit, MAX_COUPLING_RATIO,
+        MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_START,
         ReportOptions, ReportRun, STAGNATION_PASSES, Solution, SplitMix64, Status, Variables, joint_jump, pseudo_inverse,
         random_reachable_target, report_weakness, slide_cartesian, slide_waypoints,
     };
@@ -343,17 +344,18 @@ mod native {
     /// A valid chain, often an odd one: tiny or huge phalanges, zero-width or reversed-looking
     /// limits, extreme ratios. Specs that do not build fall back to the catalogue finger.
     fn valid_chain() -> impl Strategy<Value = Chain> {
+        // Scaled and stretched lengths are kept within the accepted 1 … 500 mm (extremes included).
         let scale = prop::sample::select(vec![1.0, 1.0, 1.0, 1e-4, 1e4]);
         let lows = prop::array::uniform3(-4.0..1.0f64);
         let widths = prop::array::uniform3(prop_oneof![1 => Just(0.0), 1 => 1e-9..1e-3f64, 6 => 0.05..3.5f64]);
-        let ratio = prop_oneof![3 => -1.5..2.0f64, 1 => Just(0.0), 1 => Just(1e6), 1 => Just(-1e-6)];
+        let ratio = prop_oneof![3 => -1.5..2.0f64, 1 => Just(0.0), 1 => Just(MAX_COUPLING_RATIO), 1 => Just(-1e-6)];
         (finger(), any::<bool>(), scale, prop::array::uniform3(0.3..3.0f64), any::<bool>(), lows, widths, any::<bool>(), ratio)
             .prop_map(|(finger, catalogue, scale, stretch, default_limits, lows, widths, coupled, ratio)| {
                 let mut spec = ChainSpec::finger(finger, Model::Free);
                 let n = spec.lengths.len();
                 if !catalogue {
                     for (l, s) in spec.lengths.iter_mut().zip(stretch) {
-                        *l *= s * scale;
+                        *l = (*l * s * scale).clamp(MIN_PHALANX_MM, MAX_PHALANX_MM);
                     }
                 }
                 if !default_limits {
@@ -727,6 +729,12 @@ mod native {
         h.entry("Chain::solve_closed / ClosedForm::nearest / joint_jump", 1.0, (valid_chain(), hostile_point(100.0), prop::option::of(hostile(-4.0..4.0)), hostile_pose()), |(chain, target, phi, near)| {
             match chain.solve_closed(target, phi) {
                 Ok(form) => {
+                    // The pose to stay near comes in as every caller reads one: checked by
+                    // variables_from (a NaN is refused there, naming the start pose), then clamped.
+                    let near = match chain.variables_from(&near.as_slice()[..chain.dof()], "start pose") {
+                        Ok(u) => u,
+                        Err(e) => return Check::Rejected(e.to_string(), &["start pose"]),
+                    };
                     let q = chain.joint_angles(&chain.clamp(&near));
                     let nearest = form.nearest(&q).copied();
                     let outside = form.solutions.iter().any(|s| !chain.within_limits(&s.q, 1e-9));

@@ -228,3 +228,50 @@ fn a_limit_beyond_a_full_turn_is_refused_and_the_widest_is_analysed() {
     let bad = ChainSpec { lengths: Finger::Index.phalanx_lengths().to_vec(), limits: vec![JointLimit { min: -7.0, max: 0.0 }; 3], model: Model::Free };
     assert!(bad.build().is_err());
 }
+
+/// Bugs found at the nightly size, one each: (1) on the thumb (free model) SetCoupling(NaN)
+/// was kept in the state, since the free chain ignores k; (2) a Cartesian slide with a joint-jump
+/// bound near f64::MAX tried the tip angle φ ± 3·bound = ±∞ and leaked "tip angle φ = NaN".
+#[wasm_bindgen_test(unsupported = test)]
+fn a_nan_ratio_on_the_thumb_and_a_huge_jump_bound_are_handled() {
+    use finger_ik::kinematics::{CartesianOptions, slide_cartesian};
+    let mut s = AppState::default();
+    s.apply(Action::SelectFinger(Finger::Thumb));
+    let before = s.clone();
+    s.apply(Action::SetCoupling(f64::NAN));
+    assert_eq!(s.notice.as_ref().map(|n| n.input.as_str()), Some("coupling ratio k"));
+    assert_eq!(AppState { notice: None, ..s }, before);
+    // The free index finger slides 1 mm along the wall under its tip: with no bound worth the
+    // name every step succeeds, and stays on the wall like with the default bound.
+    let chain = Chain::finger(Finger::Index, Model::Free).expect("catalogue");
+    let start = Variables::new(-0.3, -0.8, -0.6);
+    let tip = chain.tip(&chain.joint_angles(&start));
+    let targets = [Point2::new(tip.x + 1.0, tip.y)];
+    let mut options = CartesianOptions::with_step(tip.y, 0.1);
+    options.max_joint_jump = f64::MAX;
+    let run = slide_cartesian(&chain, &start, &targets, &options).expect("valid input");
+    assert!(run.failure.is_none(), "{:?}", run.failure);
+    assert!(run.steps.iter().all(|st| (chain.tip(&st.q).y - tip.y).abs() < 1e-9));
+}
+
+/// Bug (nightly size): a chain with phalanges of 5·10⁵ mm had a workspace of negative area: the
+/// tracing's tolerances are millimetres. Lengths are now 1 … 500 mm, and at the ends of that range
+/// the area is right: with MCP and PIP turning a full turn and the DIP held at d, the workspace
+/// is the annulus about M of radii a ± ρ, ρ = |b + c·e^{id}|, area 4π·a·ρ.
+#[wasm_bindgen_test(unsupported = test)]
+fn phalanx_lengths_are_bounded_and_right_at_the_bounds() {
+    use finger_ik::analysis::workspace::Workspace;
+    use finger_ik::kinematics::JointLimit;
+    let huge = ChainSpec { lengths: vec![542_601.08, 582_680.66, 51_900.0], limits: Finger::Index.default_limits(), model: Model::Free };
+    assert!(huge.build().is_err());
+    let d = -0.7f64;
+    let turn = JointLimit { min: -std::f64::consts::PI, max: std::f64::consts::PI };
+    for (a, b, c) in [(500.0, 1.0, 1.0), (1.0, 500.0, 500.0), (500.0, 500.0, 1.0), (1.0, 1.0, 1.0), (500.0, 1.0, 500.0)] {
+        let spec = ChainSpec { lengths: vec![a, b, c], limits: vec![turn, turn, JointLimit { min: d, max: d }], model: Model::Free };
+        let chain = spec.build().expect("lengths at the bounds");
+        let rho = (b + c * d.cos()).hypot(c * d.sin());
+        let exact = 4.0 * std::f64::consts::PI * a * rho;
+        let area = Workspace::of(&chain).area();
+        assert!((area - exact).abs() / exact < 1e-3, "({a}, {b}, {c}): {area} vs {exact}");
+    }
+}

@@ -26,6 +26,15 @@ pub type Variables = Vector3<f64>;
 /// The report's coupling ratio: θD = 2/3 · θP.
 pub const REPORT_COUPLING: f64 = 2.0 / 3.0;
 
+/// The shortest phalanx a chain accepts (mm). The analyses' tolerances are in millimetres: the
+/// workspace is exact to 10⁻⁵ of its area for every phalanx from 1 to 500 mm, and its tracing
+/// broke down at 10⁻⁴ mm or 10⁵ mm (a negative area, found by the robustness harness).
+/// Human phalanges are about 10 to 50 mm.
+pub const MIN_PHALANX_MM: f64 = 1.0;
+
+/// The longest phalanx a chain accepts (mm); see [`MIN_PHALANX_MM`].
+pub const MAX_PHALANX_MM: f64 = 500.0;
+
 /// The farthest a joint limit may lie from 0 (rad): one full turn. A hinge's range is at most a
 /// turn each way; the analyses sample a limit's range, and a limit of 10¹⁵ rad (accepted once)
 /// made the wall analysis sample for minutes.
@@ -230,7 +239,7 @@ impl ChainSpec {
         }
         let mut lengths = [0.0; MAX_JOINTS];
         for (i, &l) in self.lengths.iter().enumerate() {
-            if !(l.is_finite() && l > 0.0) {
+            if !(MIN_PHALANX_MM..=MAX_PHALANX_MM).contains(&l) {
                 return Err(InputError::LinkLength { link: link_names(n)[i], value: l });
             }
             lengths[i] = l;

@@ -32,7 +32,7 @@ pub const MAX_TARGET_MM: f64 = 1e150;
 /// Why an input was rejected.
 #[derive(Debug, Clone, PartialEq)]
 pub enum InputError {
-    /// A link (phalanx) length is not a finite positive number of millimetres.
+    /// A link (phalanx) length is not a number of millimetres from [`MIN_PHALANX_MM`](super::chain::MIN_PHALANX_MM) to [`MAX_PHALANX_MM`](super::chain::MAX_PHALANX_MM).
     LinkLength {
         /// Which phalanx, e.g. "proximal".
         link: &'static str,
@@ -237,8 +237,10 @@ impl fmt::Display for InputError {
                 let value = num(*value);
                 write!(
                     f,
-                    "{link} phalanx length {value} mm: a length must be a finite number above 0 mm \
-                     (e.g. 39.8 for the index finger's proximal phalanx)"
+                    "{link} phalanx length {value} mm: a length must be a number from {min} to {max} mm \
+                     (human phalanges are about 10 to 50 mm; e.g. 39.8 for the index finger's proximal phalanx)",
+                    min = super::chain::MIN_PHALANX_MM,
+                    max = super::chain::MAX_PHALANX_MM
                 )
             }
             Self::LinkCount { expected, got } => write!(
@@ -276,9 +278,10 @@ impl fmt::Display for InputError {
             }
             Self::CouplingRigid { ratio, only, pip, dip } => write!(
                 f,
-                "coupling ratio k = {ratio}: only θP = {} in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}], \
+                "coupling ratio k = {}: only θP = {} in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}], \
                  so the finger could not bend (a k of the other sign turns the DIP against the PIP; \
                  the report uses k = 2/3)",
+                num(*ratio),
                 deg(*only + 0.0), // + 0.0 turns −0 into 0
                 deg(pip.0),
                 deg(pip.1),
@@ -292,8 +295,9 @@ impl fmt::Display for InputError {
             ),
             Self::CouplingInfeasible { ratio, pip, dip } => write!(
                 f,
-                "coupling ratio k = {ratio}: no θP in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}] \
+                "coupling ratio k = {}: no θP in PIP [{}, {}] gives θD = k·θP inside DIP [{}, {}] \
                  (widen a limit or change k)",
+                num(*ratio),
                 deg(pip.0),
                 deg(pip.1),
                 deg(dip.0),

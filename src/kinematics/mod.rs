@@ -35,7 +35,7 @@ mod solver;
 mod weakness;
 
 pub use chain::{
-    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, Model, REPORT_COUPLING, Variables, angle_symbols,
+    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_COUPLING, Variables, angle_symbols,
     joint_names, link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};

@@ -413,6 +413,9 @@ fn next_pose(
     // The free finger: continue the tip angle φ from the previous pose's. As φ is the sum of
     // the three joint angles, a step within the bound changes φ by at most three bounds.
     let phi0 = previous.sum();
+    // Beyond half a turn either way the window would only repeat tip angles (and a bound
+    // near f64::MAX made 3·bound infinite).
+    let window = (3.0 * bound).min(PI);
     let mut best: Option<ExactPose> = None;
     let mut first_reason = None;
     let consider = |phi: f64, best: &mut Option<ExactPose>| -> Result<Option<Unreachable>, InputError> {
@@ -427,7 +430,7 @@ fn next_pose(
     for j in 0..=2 * TIP_ANGLE_TRIES {
         // 0, +1, −1, +2, −2, …: the previous tip angle first.
         let signed = if j % 2 == 1 { (j + 1) / 2 } else { -(j / 2) };
-        let phi = phi0 + 3.0 * bound * f64::from(signed) / f64::from(TIP_ANGLE_TRIES);
+        let phi = phi0 + window * f64::from(signed) / f64::from(TIP_ANGLE_TRIES);
         let reason = consider(phi, &mut best)?;
         if j == 0 {
             first_reason = reason;
