@@ -381,7 +381,9 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
         assert!((it.error - (target - it.tip)).norm() < 1e-12);
         assert!(chain.within_limits(&it.q, 0.0));
     }
-    // The report's straight start is singular: the solver first moves 5 % towards the centre.
+    // The report's straight start is singular: the solver first moves 20 % towards the centre
+    // (it was 5 % until the benchmark showed that 20 % saves about 1.5 steps per solve; the
+    // check is the same: the first recorded iterate is the nudged start, not the straight one).
     let straight = Variables::new(-PI / 6.0, 0.0, 0.0);
     let run = chain
         .solve_dls(
@@ -395,7 +397,7 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
         .expect("valid");
     let first = run.trace.first().map(|it| it.variables).unwrap_or(straight);
     assert!(
-        (first - (straight + 0.05 * (chain.limit_centre() - straight))).norm() < 1e-12,
+        (first - (straight + 0.2 * (chain.limit_centre() - straight))).norm() < 1e-12,
         "{first}"
     );
 }

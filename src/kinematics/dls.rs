@@ -15,9 +15,10 @@
 //! squared error decides; a good step (ρ > 0) is taken and λ shrinks by max(1/3, 1 − (2ρ − 1)³),
 //! a bad one is refused and λ grows by a factor that doubles each refusal.
 //!
-//! A start on a singular pose (the report's straight start) is first moved 5 % of the way
+//! A start on a singular pose (the report's straight start) is first moved 20 % of the way
 //! towards the centre of the limit box: there the distance has a saddle, and the gradient can
-//! vanish although the target is far.
+//! vanish although the target is far. Its first steps are damped more (τ ≥ 2e-2), since
+//! close to the singularity the Gauss–Newton step is far too long.
 //!
 //! A run that stops improving (tiny step, λ overflow, or its per-start cap) ends; the solver
 //! then restarts from the next pose of a fixed list (the centre of the limit box, its corners
@@ -61,7 +62,9 @@ pub struct DlsOptions {
     /// Seed of the restart poses after the first (the centre of the limit box). Default 1.
     pub seed: u64,
     /// τ of the initial damping λ₀ = τ·max diag(JᵀJ). Default 1e-3 (nearly a Gauss–Newton
-    /// step); larger starts with shorter, gradient-like steps.
+    /// step); larger starts with shorter, gradient-like steps. A start nudged off a singular
+    /// pose (see the [module](self) notes) uses at least 2e-2, since there the Gauss–Newton
+    /// step is far too long.
     pub initial_damping: f64,
     /// A start stagnates when its step in joint space is shorter than this (rad). Default
     /// 1e-12; larger stops earlier with a less precise nearest point.
@@ -134,7 +137,16 @@ pub const MAX_RESTARTS: u32 = 1_000;
 /// A start whose Jacobian has σ_min/σ_max below this counts as singular and is nudged.
 const SINGULAR_NUDGE_RATIO: f64 = 1e-3;
 /// The fraction of the way towards the centre of the limit box a singular start is moved.
-const SINGULAR_NUDGE: f64 = 0.05;
+/// A fifth of the way bends the straight finger enough that the first steps are not spent
+/// crawling out of the singularity (on the seeded workload from the report's straight start,
+/// 0.05 took about 1.5 more steps per solve; 0.15 to 0.5 do about equally well).
+const SINGULAR_NUDGE: f64 = 0.2;
+/// The least τ of the initial damping of a start nudged off a singular pose. Near the
+/// singularity the Jacobian's small singular value makes the Gauss–Newton step far too long,
+/// and with τ = 1e-3 the first steps are refused and λ grown step by step; starting at 2e-2
+/// saves those refusals (a start away from singularities keeps `initial_damping`, for which
+/// the nearly Gauss–Newton 1e-3 converges fastest).
+const SINGULAR_START_DAMPING: f64 = 2e-2;
 
 /// How far in from a corner of the limit box the corner starts sit (fraction of the way to the centre).
 const CORNER_INSET: f64 = 0.1;
@@ -217,6 +229,14 @@ impl Chain {
         (Point2::new(x, y), jac)
     }
 
+    /// Whether the variables `u` put every link in line with the first (each joint after the
+    /// first at exactly 0): the straight finger, where all Jacobian columns are parallel.
+    #[inline(always)]
+    fn is_straight(&self, u: &Variables) -> bool {
+        let q = self.joint_angles(u);
+        q.iter().take(self.joint_count()).skip(1).all(|&a| a == 0.0)
+    }
+
     /// The centre of the variables' limit box (a start pose away from every limit).
     pub fn limit_centre(&self) -> Variables {
         let mut u = Variables::zeros();
@@ -294,12 +314,21 @@ impl Chain {
                     u
                 }
             };
-            let (mut tip, mut jac) = self.tip_and_jacobian(&u);
-            if singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
-                // A singular start (the straight finger) is a saddle of the distance where the
-                // gradient can vanish although the target is far: step a little way inside.
-                u += SINGULAR_NUDGE * (self.limit_centre() - u);
+            // A singular start (the straight finger) is a saddle of the distance where the
+            // gradient can vanish although the target is far: step a little way inside. A
+            // start with every link in line (all joints but the first at 0) is singular
+            // without computing its Jacobian; any other start is judged by its Jacobian.
+            let straight = self.is_straight(&u);
+            let (mut tip, mut jac) = if straight {
+                (Point2::origin(), Matrix2x3::zeros())
+            } else {
+                self.tip_and_jacobian(&u)
+            };
+            let mut tau = options.initial_damping;
+            if straight || singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
+                u += SINGULAR_NUDGE * (centre - u);
                 (tip, jac) = self.tip_and_jacobian(&u);
+                tau = tau.max(SINGULAR_START_DAMPING);
             }
             let mut e = target - tip;
             let mut cost = e.norm_squared();
@@ -347,7 +376,7 @@ impl Chain {
                     scale = scale.max(jac[(0, i)] * jac[(0, i)] + jac[(1, i)] * jac[(1, i)]);
                 }
                 if lambda < 0.0 {
-                    lambda = options.initial_damping * scale;
+                    lambda = tau * scale;
                 }
                 // The active set: variables on a limit that the descent direction Jᵀe pushes outward.
                 let mut fixed = [false; 3];
