@@ -371,8 +371,10 @@ impl Chain {
                 steps += 1;
                 let jte = transpose_times(&jac, &e);
                 // The scale of JᵀJ: its largest diagonal entry, the longest column squared.
+                // (The loops run over all three slots: a slot beyond the model's variables has
+                // a zero Jacobian column and the zero-width limit [0, 0], so it never moves.)
                 let mut scale = f64::MIN_POSITIVE;
-                for i in 0..n {
+                for i in 0..3 {
                     scale = scale.max(jac[(0, i)] * jac[(0, i)] + jac[(1, i)] * jac[(1, i)]);
                 }
                 if lambda < 0.0 {
@@ -380,8 +382,10 @@ impl Chain {
                 }
                 // The active set: variables on a limit that the descent direction Jᵀe pushes outward.
                 let mut fixed = [false; 3];
+                let mut any_fixed = false;
                 for i in 0..3 {
-                    fixed[i] = i >= n || (u[i] <= lo[i] && jte[i] < 0.0) || (u[i] >= hi[i] && jte[i] > 0.0);
+                    fixed[i] = (u[i] <= lo[i] && jte[i] < 0.0) || (u[i] >= hi[i] && jte[i] > 0.0);
+                    any_fixed |= fixed[i];
                 }
                 let mut delta = Vector3::zeros();
                 let mut solved = false;
@@ -390,9 +394,11 @@ impl Chain {
                     // (J_fᵀJ_f + λI)⁻¹J_fᵀe equals J_fᵀ(J_fJ_fᵀ + λI)⁻¹e, a 2×2 solve however
                     // many joints move, and leaves the fixed variables exactly where they are.
                     let mut jf = jac;
-                    for (i, &f) in fixed.iter().enumerate() {
-                        if f {
-                            jf.fill_column(i, 0.0);
+                    if any_fixed {
+                        for (i, &f) in fixed.iter().enumerate() {
+                            if f {
+                                jf.fill_column(i, 0.0);
+                            }
                         }
                     }
                     let Some(y) = solve_damped_2x2(&jf, lambda, &e) else {
@@ -402,12 +408,13 @@ impl Chain {
                     solved = true;
                     // A free variable on a limit whose step leaves the box joins the active set.
                     let mut grew = false;
-                    for i in 0..n {
+                    for i in 0..3 {
                         if !fixed[i] && ((u[i] <= lo[i] && delta[i] < 0.0) || (u[i] >= hi[i] && delta[i] > 0.0)) {
                             fixed[i] = true;
                             grew = true;
                         }
                     }
+                    any_fixed |= grew;
                     if !grew {
                         break;
                     }
@@ -420,7 +427,7 @@ impl Chain {
                 let mut trial = u;
                 let mut step = Vector3::zeros();
                 let (mut step2, mut u2) = (0.0, 0.0);
-                for i in 0..n {
+                for i in 0..3 {
                     trial[i] = (u[i] + delta[i]).clamp(lo[i], hi[i]);
                     step[i] = trial[i] - u[i];
                     step2 += step[i] * step[i];
