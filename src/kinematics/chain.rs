@@ -326,6 +326,12 @@ impl Chain {
         self.lengths().iter().sum()
     }
 
+    /// The phalanx lengths padded with zeros to three (what the solver's written-out
+    /// kinematics reads).
+    pub(crate) fn padded_lengths(&self) -> &[f64; MAX_JOINTS] {
+        &self.lengths
+    }
+
     /// One limit per joint.
     pub fn limits(&self) -> &[JointLimit] {
         &self.limits[..self.joints]

@@ -204,19 +204,25 @@ impl Chain {
     #[inline(always)]
     fn tip_and_jacobian(&self, u: &Variables) -> (Point2<f64>, Matrix2x3<f64>) {
         let q = self.joint_angles(u);
-        let lengths = self.lengths();
-        let mut phi = 0.0;
-        let (mut x, mut y) = (0.0, 0.0);
-        // Each link's perpendicular, scaled by its length: how the tip moves as that link turns.
-        let mut px = [0.0; 3];
-        let mut py = [0.0; 3];
-        for (i, &l) in lengths.iter().enumerate() {
-            phi += q[i];
-            let (s, c) = phi.sin_cos();
-            x += l * c;
-            y += l * s;
-            px[i] = -l * s;
-            py[i] = l * c;
+        let lengths = self.padded_lengths();
+        // Each link's absolute angle φ, and its perpendicular scaled by its length: how the
+        // tip moves as that link turns. (Written out for two or three links: a thumb has no
+        // third link, and its padded length 0 gives zeros.)
+        let phi0 = q.x;
+        let phi1 = phi0 + q.y;
+        let (s0, c0) = phi0.sin_cos();
+        let (s1, c1) = phi1.sin_cos();
+        let (mut x, mut y) = (lengths[0] * c0, lengths[0] * s0);
+        x += lengths[1] * c1;
+        y += lengths[1] * s1;
+        let mut px = [-lengths[0] * s0, -lengths[1] * s1, 0.0];
+        let mut py = [lengths[0] * c0, lengths[1] * c1, 0.0];
+        if self.joint_count() == 3 {
+            let (s2, c2) = (phi1 + q.z).sin_cos();
+            x += lengths[2] * c2;
+            y += lengths[2] * s2;
+            px[2] = -lengths[2] * s2;
+            py[2] = lengths[2] * c2;
         }
         // Turning joint j moves every link from j on: column j sums their perpendiculars.
         let (c2x, c2y) = (px[2], py[2]);
