@@ -402,6 +402,43 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
     );
 }
 
+/// The straight start is recognised from its angles (all joints after the first at 0), without
+/// its Jacobian being computed. That shortcut must agree with the Jacobian's own verdict: the
+/// straight pose's Jacobian (SVD here) is singular, and a start bent by only 1e-9 rad, which the
+/// solver judges by its Jacobian, is nudged to the same place and solved the same way.
+#[wasm_bindgen_test(unsupported = test)]
+fn the_straight_start_is_nudged_as_its_singular_jacobian_asks() {
+    for (name, chain) in chains() {
+        let n = chain.dof();
+        let mut straight = Variables::zeros();
+        straight[0] = -PI / 6.0;
+        let sv = chain.jacobian(&straight).svd(false, false).singular_values;
+        assert!(sv.min() <= 1e-9 * sv.max(), "{name}: the straight finger is singular, {sv}");
+        let mut bent = straight;
+        for i in 1..n {
+            bent[i] = -1e-9;
+        }
+        let centre = chain.limit_centre();
+        let target = chain.tip(&chain.joint_angles(&(centre + 0.3 * (straight - centre))));
+        let options = DlsOptions {
+            record_trace: true,
+            ..DlsOptions::default()
+        };
+        let a = chain.solve_dls(&straight, target, &options).expect("valid");
+        let b = chain.solve_dls(&bent, target, &options).expect("valid");
+        let first = |run: &finger_ik::kinematics::Solution| run.trace.first().map(|it| it.variables);
+        let (fa, fb) = (first(&a).expect("traced"), first(&b).expect("traced"));
+        assert!((fa - fb).norm() < 1e-8, "{name}: nudged to {fa} and {fb}");
+        assert!((fa - straight).norm() > 0.1, "{name}: the straight start was not nudged");
+        for run in [&a, &b] {
+            assert_eq!(run.status, Status::Converged, "{name}");
+            assert!(run.residual < 0.01 && chain.within_limits(&run.q, 0.0), "{name}");
+        }
+        assert!((a.variables - b.variables).norm() < 1e-6, "{name}: {} vs {}", a.variables, b.variables);
+        assert_eq!(a.iterations, b.iterations, "{name}");
+    }
+}
+
 /// Bad options are typed errors naming the option.
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_options_are_rejected_with_the_option_named() {
