@@ -15,9 +15,10 @@
 //! squared error decides; a good step (ρ > 0) is taken and λ shrinks by max(1/3, 1 − (2ρ − 1)³),
 //! a bad one is refused and λ grows by a factor that doubles each refusal.
 //!
-//! A start on a singular pose (the report's straight start) is first moved 5 % of the way
+//! A start on a singular pose (the report's straight start) is first moved 20 % of the way
 //! towards the centre of the limit box: there the distance has a saddle, and the gradient can
-//! vanish although the target is far.
+//! vanish although the target is far. Its first steps are damped more (τ ≥ 2e-2), since
+//! close to the singularity the Gauss–Newton step is far too long.
 //!
 //! A run that stops improving (tiny step, λ overflow, or its per-start cap) ends; the solver
 //! then restarts from the next pose of a fixed list (the centre of the limit box, its corners
@@ -61,7 +62,9 @@ pub struct DlsOptions {
     /// Seed of the restart poses after the first (the centre of the limit box). Default 1.
     pub seed: u64,
     /// τ of the initial damping λ₀ = τ·max diag(JᵀJ). Default 1e-3 (nearly a Gauss–Newton
-    /// step); larger starts with shorter, gradient-like steps.
+    /// step); larger starts with shorter, gradient-like steps. A start nudged off a singular
+    /// pose (see the [module](self) notes) uses at least 2e-2, since there the Gauss–Newton
+    /// step is far too long.
     pub initial_damping: f64,
     /// A start stagnates when its step in joint space is shorter than this (rad). Default
     /// 1e-12; larger stops earlier with a less precise nearest point.
@@ -134,7 +137,16 @@ pub const MAX_RESTARTS: u32 = 1_000;
 /// A start whose Jacobian has σ_min/σ_max below this counts as singular and is nudged.
 const SINGULAR_NUDGE_RATIO: f64 = 1e-3;
 /// The fraction of the way towards the centre of the limit box a singular start is moved.
-const SINGULAR_NUDGE: f64 = 0.05;
+/// A fifth of the way bends the straight finger enough that the first steps are not spent
+/// crawling out of the singularity (on the seeded workload from the report's straight start,
+/// 0.05 took about 1.5 more steps per solve; 0.15 to 0.5 do about equally well).
+const SINGULAR_NUDGE: f64 = 0.2;
+/// The least τ of the initial damping of a start nudged off a singular pose. Near the
+/// singularity the Jacobian's small singular value makes the Gauss–Newton step far too long,
+/// and with τ = 1e-3 the first steps are refused and λ grown step by step; starting at 2e-2
+/// saves those refusals (a start away from singularities keeps `initial_damping`, for which
+/// the nearly Gauss–Newton 1e-3 converges fastest).
+const SINGULAR_START_DAMPING: f64 = 2e-2;
 
 /// How far in from a corner of the limit box the corner starts sit (fraction of the way to the centre).
 const CORNER_INSET: f64 = 0.1;
@@ -192,19 +204,25 @@ impl Chain {
     #[inline(always)]
     fn tip_and_jacobian(&self, u: &Variables) -> (Point2<f64>, Matrix2x3<f64>) {
         let q = self.joint_angles(u);
-        let lengths = self.lengths();
-        let mut phi = 0.0;
-        let (mut x, mut y) = (0.0, 0.0);
-        // Each link's perpendicular, scaled by its length: how the tip moves as that link turns.
-        let mut px = [0.0; 3];
-        let mut py = [0.0; 3];
-        for (i, &l) in lengths.iter().enumerate() {
-            phi += q[i];
-            let (s, c) = phi.sin_cos();
-            x += l * c;
-            y += l * s;
-            px[i] = -l * s;
-            py[i] = l * c;
+        let lengths = self.padded_lengths();
+        // Each link's absolute angle φ, and its perpendicular scaled by its length: how the
+        // tip moves as that link turns. (Written out for two or three links: a thumb has no
+        // third link, and its padded length 0 gives zeros.)
+        let phi0 = q.x;
+        let phi1 = phi0 + q.y;
+        let (s0, c0) = phi0.sin_cos();
+        let (s1, c1) = phi1.sin_cos();
+        let (mut x, mut y) = (lengths[0] * c0, lengths[0] * s0);
+        x += lengths[1] * c1;
+        y += lengths[1] * s1;
+        let mut px = [-lengths[0] * s0, -lengths[1] * s1, 0.0];
+        let mut py = [lengths[0] * c0, lengths[1] * c1, 0.0];
+        if self.joint_count() == 3 {
+            let (s2, c2) = (phi1 + q.z).sin_cos();
+            x += lengths[2] * c2;
+            y += lengths[2] * s2;
+            px[2] = -lengths[2] * s2;
+            py[2] = lengths[2] * c2;
         }
         // Turning joint j moves every link from j on: column j sums their perpendiculars.
         let (c2x, c2y) = (px[2], py[2]);
@@ -215,6 +233,14 @@ impl Chain {
             Model::Coupled { ratio } => Matrix2x3::new(c0x, c1x + ratio * c2x, 0.0, c0y, c1y + ratio * c2y, 0.0),
         };
         (Point2::new(x, y), jac)
+    }
+
+    /// Whether the variables `u` put every link in line with the first (each joint after the
+    /// first at exactly 0): the straight finger, where all Jacobian columns are parallel.
+    #[inline(always)]
+    fn is_straight(&self, u: &Variables) -> bool {
+        let q = self.joint_angles(u);
+        q.iter().take(self.joint_count()).skip(1).all(|&a| a == 0.0)
     }
 
     /// The centre of the variables' limit box (a start pose away from every limit).
@@ -294,12 +320,21 @@ impl Chain {
                     u
                 }
             };
-            let (mut tip, mut jac) = self.tip_and_jacobian(&u);
-            if singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
-                // A singular start (the straight finger) is a saddle of the distance where the
-                // gradient can vanish although the target is far: step a little way inside.
-                u += SINGULAR_NUDGE * (self.limit_centre() - u);
+            // A singular start (the straight finger) is a saddle of the distance where the
+            // gradient can vanish although the target is far: step a little way inside. A
+            // start with every link in line (all joints but the first at 0) is singular
+            // without computing its Jacobian; any other start is judged by its Jacobian.
+            let straight = self.is_straight(&u);
+            let (mut tip, mut jac) = if straight {
+                (Point2::origin(), Matrix2x3::zeros())
+            } else {
+                self.tip_and_jacobian(&u)
+            };
+            let mut tau = options.initial_damping;
+            if straight || singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
+                u += SINGULAR_NUDGE * (centre - u);
                 (tip, jac) = self.tip_and_jacobian(&u);
+                tau = tau.max(SINGULAR_START_DAMPING);
             }
             let mut e = target - tip;
             let mut cost = e.norm_squared();
@@ -342,17 +377,21 @@ impl Chain {
                 steps += 1;
                 let jte = transpose_times(&jac, &e);
                 // The scale of JᵀJ: its largest diagonal entry, the longest column squared.
+                // (The loops run over all three slots: a slot beyond the model's variables has
+                // a zero Jacobian column and the zero-width limit [0, 0], so it never moves.)
                 let mut scale = f64::MIN_POSITIVE;
-                for i in 0..n {
+                for i in 0..3 {
                     scale = scale.max(jac[(0, i)] * jac[(0, i)] + jac[(1, i)] * jac[(1, i)]);
                 }
                 if lambda < 0.0 {
-                    lambda = options.initial_damping * scale;
+                    lambda = tau * scale;
                 }
                 // The active set: variables on a limit that the descent direction Jᵀe pushes outward.
                 let mut fixed = [false; 3];
+                let mut any_fixed = false;
                 for i in 0..3 {
-                    fixed[i] = i >= n || (u[i] <= lo[i] && jte[i] < 0.0) || (u[i] >= hi[i] && jte[i] > 0.0);
+                    fixed[i] = (u[i] <= lo[i] && jte[i] < 0.0) || (u[i] >= hi[i] && jte[i] > 0.0);
+                    any_fixed |= fixed[i];
                 }
                 let mut delta = Vector3::zeros();
                 let mut solved = false;
@@ -361,9 +400,11 @@ impl Chain {
                     // (J_fᵀJ_f + λI)⁻¹J_fᵀe equals J_fᵀ(J_fJ_fᵀ + λI)⁻¹e, a 2×2 solve however
                     // many joints move, and leaves the fixed variables exactly where they are.
                     let mut jf = jac;
-                    for (i, &f) in fixed.iter().enumerate() {
-                        if f {
-                            jf.fill_column(i, 0.0);
+                    if any_fixed {
+                        for (i, &f) in fixed.iter().enumerate() {
+                            if f {
+                                jf.fill_column(i, 0.0);
+                            }
                         }
                     }
                     let Some(y) = solve_damped_2x2(&jf, lambda, &e) else {
@@ -373,12 +414,13 @@ impl Chain {
                     solved = true;
                     // A free variable on a limit whose step leaves the box joins the active set.
                     let mut grew = false;
-                    for i in 0..n {
+                    for i in 0..3 {
                         if !fixed[i] && ((u[i] <= lo[i] && delta[i] < 0.0) || (u[i] >= hi[i] && delta[i] > 0.0)) {
                             fixed[i] = true;
                             grew = true;
                         }
                     }
+                    any_fixed |= grew;
                     if !grew {
                         break;
                     }
@@ -391,7 +433,7 @@ impl Chain {
                 let mut trial = u;
                 let mut step = Vector3::zeros();
                 let (mut step2, mut u2) = (0.0, 0.0);
-                for i in 0..n {
+                for i in 0..3 {
                     trial[i] = (u[i] + delta[i]).clamp(lo[i], hi[i]);
                     step[i] = trial[i] - u[i];
                     step2 += step[i] * step[i];
