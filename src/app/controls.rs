@@ -97,7 +97,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                             max=LIMIT_RANGE_DEG.1
                                             step="1"
                                             aria-label=label.clone()
-                                            data-testid=format!("limit-{}-{}", name.to_lowercase(), if bound == Bound::Min { "min" } else { "max" })
+                                            data-testid=format!("limit-{}-{}", name.to_ascii_lowercase(), if bound == Bound::Min { "min" } else { "max" })
                                             prop:value=move || value().round().to_string()
                                             on:input=move |ev| {
                                                 if let Some(d) = number(&event_target_value(&ev)) {

@@ -71,10 +71,16 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   // The page's own timers also keep running: a 0 ms timeout fires within 200 ms.
   const lag = await page.evaluate(() => new Promise((r) => { const t = performance.now(); setTimeout(() => r(performance.now() - t), 0); }));
   assert.ok(lag < 200, `timer lag ${lag} ms`);
+  // Cancel: the solver itself stops after 10⁶ passes without getting nearer (about two seconds
+  // of frames here), long before the cap; on a busy machine the clicks above can take that
+  // long, so the run is started again if it has ended, and cancelled at once.
+  if (!(await page.$('[data-testid="cancel"]'))) {
+    assert.match(await status(page), /^stopped after [\d ]+ iterations: no nearer for a long while/, 'a run that ended by itself says why');
+    await page.goto(`${server.url}?iter=1000000000&target=-30,-85`);
+    await page.waitForSelector('body[data-ready="true"]');
+  }
   const before = passesIn(await status(page));
   assert.ok(before < 1e9, `${before}`);
-  // Cancel at once: the solver itself would stop after 10⁶ passes without getting nearer
-  // (about two seconds of frames here), long before the cap.
   await page.click('[data-testid="cancel"]');
   const line = await status(page);
   const m = line.match(/^cancelled after ([\d ]+) of 1 000 000 000 passes — /);
