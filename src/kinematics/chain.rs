@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
+use super::closed_form::ReachProfile;
 use super::error::InputError;
 
 /// The most joints a chain has (MCP, PIP, DIP). The thumb has two (MCP, IP).
@@ -267,7 +268,7 @@ impl ChainSpec {
             variable_limits[1] = JointLimit { min: lo, max: hi };
             variable_limits[2] = zero;
         }
-        Ok(Chain { lengths, joints: n, limits, variable_limits, model: self.model })
+        Ok(Chain { lengths, joints: n, limits, variable_limits, model: self.model, reach_profile: None }.with_reach_profile())
     }
 }
 
@@ -280,6 +281,9 @@ pub struct Chain {
     limits: [JointLimit; MAX_JOINTS],
     variable_limits: [JointLimit; MAX_JOINTS],
     model: Model,
+    /// The coupled model's squared reach g(θP) split into monotone pieces, prepared once here
+    /// for the closed form (None for the free model, or when g has too many humps to fit).
+    reach_profile: Option<ReachProfile>,
 }
 
 impl Chain {
@@ -308,7 +312,20 @@ impl Chain {
             limits: [m, p, d],
             variable_limits: [m, p, JointLimit { min: 0.0, max: 0.0 }],
             model: Model::REPORT_COUPLED,
+            reach_profile: None,
         }
+        .with_reach_profile()
+    }
+
+    /// The chain with its closed-form reach profile prepared (a few microseconds, once).
+    fn with_reach_profile(mut self) -> Chain {
+        self.reach_profile = ReachProfile::of(&self);
+        self
+    }
+
+    /// The coupled model's prepared reach profile, if any.
+    pub(crate) fn reach_profile(&self) -> Option<&ReachProfile> {
+        self.reach_profile.as_ref()
     }
 
     /// Number of hinge joints (3, or 2 for the thumb).

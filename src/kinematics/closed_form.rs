@@ -286,6 +286,13 @@ impl<'a> Collector<'a> {
     /// true for independent joints, false for θP and θD of the coupled model, where θD = k·θP
     /// ties the two and a turn of θP is not a turn of θD.
     fn offer(&mut self, raw: [f64; 3], turns: [bool; 3]) {
+        let chain = self.chain;
+        self.offer_with_tip(raw, turns, |q| chain.tip(q));
+    }
+
+    /// [`offer`](Self::offer) with the fingertip of the fitted joint angles computed by
+    /// `tip` (forward kinematics; the coupled model reuses the sub-chain it already has).
+    fn offer_with_tip(&mut self, raw: [f64; 3], turns: [bool; 3], tip: impl Fn(&JointAngles) -> Point2<f64>) {
         self.candidates += 1;
         let n = self.chain.joint_count();
         let limits = self.chain.limits();
@@ -322,7 +329,7 @@ impl<'a> Collector<'a> {
             for j in 0..n {
                 q[j] = choices[j].as_slice().get(index[j]).copied().unwrap_or(0.0);
             }
-            self.push(q);
+            self.push(q, tip(&q));
             let mut j = 0;
             loop {
                 if j == n {
@@ -338,23 +345,25 @@ impl<'a> Collector<'a> {
         }
     }
 
-    fn push(&mut self, q: JointAngles) {
+    /// Records a pose inside the limits with its fingertip `tip` by forward kinematics.
+    fn push(&mut self, q: JointAngles, tip: Point2<f64>) {
         let variables = match self.chain.model() {
             Model::Free => q,
             Model::Coupled { .. } => Variables::new(q.x, q.y, 0.0),
         };
-        let pose = self.chain.pose(&q);
-        let tip = pose.tip();
+        // The distal direction φ = θM + θP + θD, summed as `Chain::pose` sums it.
+        let tip_angle = self.chain.lengths().iter().zip(q.iter()).fold(0.0, |phi, (_, &a)| phi + a);
         self.solutions.push(ExactPose {
             variables,
             q,
             tip,
-            tip_angle: pose.tip_angle,
+            tip_angle,
             residual: (tip.x - self.target.x).hypot(tip.y - self.target.y),
         });
     }
 
-    fn finish(mut self, otherwise: Unreachable) -> ClosedForm {
+    /// The solutions found, or (computed only then) `otherwise` as the reason there are none.
+    fn finish(mut self, otherwise: impl FnOnce() -> Unreachable) -> ClosedForm {
         self.solutions
             .sort_by(|a, b| a.q.y.total_cmp(&b.q.y).then(a.q.x.total_cmp(&b.q.x)).then(a.q.z.total_cmp(&b.q.z)));
         self.solutions.dedup_by(|a, b| joint_jump(&a.q, &b.q) < SAME_SOLUTION);
@@ -369,19 +378,54 @@ impl<'a> Collector<'a> {
                 excess,
                 candidates: self.candidates,
             },
-            None => otherwise,
+            None => otherwise(),
         };
         ClosedForm { solutions: Vec::new(), reason: Some(reason) }
     }
 }
 
-/// The coupled model's sub-chain and its squared length g(θP) = |w(θP)|².
+/// The coupled model's sub-chain and its squared length g(θP) = |w(θP)|², in units of the
+/// longest phalanx.
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct SubChain {
     l: [f64; 3],
     k: f64,
 }
 
+/// The sub-chain at one θP: the cosines and sines of θP, kθP and (1+k)θP (the directions of
+/// the intermediate and distal phalanges relative to the proximal one), g and g′.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SubPose {
+    tp: f64,
+    cos: f64,
+    sin: f64,
+    cos_k: f64,
+    sin_k: f64,
+    cos_distal: f64,
+    sin_distal: f64,
+    g: f64,
+    dg: f64,
+}
+
+/// A Newton correction below this (rad) is exact to apply to cosines and sines: for
+/// |s| < 2⁻²⁷, cos s rounds to 1 and sin s to s in double precision, so turning by s is the
+/// rotation (1, s) without any approximation.
+const EXACT_TURN: f64 = 1.0 / 134_217_728.0;
+/// The accuracy (rad) a root of g = |p|² is polished to, as the bisection's [`POLISH_WIDTH`].
+const ROOT_ACCURACY: f64 = 1e-16;
+/// At most this many Newton or bisection steps per root (a guard; 2 are usual).
+const MAX_NEWTON_STEPS: usize = 200;
+
 impl SubChain {
+    /// The sub-chain of a coupled chain with lengths `l`, and the unit (the longest phalanx).
+    fn of(l: &[f64], k: f64) -> (SubChain, f64) {
+        // Work in units of the longest phalanx, so that no square overflows or underflows
+        // (the margin 10⁻¹² · G2 in the monotonicity test then covers the rounding of g′).
+        let unit = l.iter().fold(0.0_f64, |a, &b| a.max(b));
+        let at = |i: usize| l.get(i).map_or(0.0, |&x| x / unit);
+        (SubChain { l: [at(0), at(1), at(2)], k }, unit)
+    }
+
     fn w(&self, tp: f64) -> Vector2<f64> {
         Vector2::new(self.l[0], 0.0) + self.l[1] * e(tp) + self.l[2] * e((1.0 + self.k) * tp)
     }
@@ -403,6 +447,39 @@ impl SubChain {
         -2.0 * l1 * l2 * tp.sin()
             - 2.0 * l1 * l3 * (1.0 + k) * ((1.0 + k) * tp).sin()
             - 2.0 * l2 * l3 * k * (k * tp).sin()
+    }
+
+    /// The sub-chain at θP: two sine-cosine pairs (θP and kθP); the distal phalanx's
+    /// direction (1+k)θP follows by the angle-sum formulas.
+    fn at(&self, tp: f64) -> SubPose {
+        let (sin, cos) = tp.sin_cos();
+        let (sin_k, cos_k) = (self.k * tp).sin_cos();
+        self.complete(tp, cos, sin, cos_k, sin_k)
+    }
+
+    fn complete(&self, tp: f64, cos: f64, sin: f64, cos_k: f64, sin_k: f64) -> SubPose {
+        let [l1, l2, l3] = self.l;
+        let k = self.k;
+        let cos_distal = cos * cos_k - sin * sin_k;
+        let sin_distal = sin * cos_k + cos * sin_k;
+        let g = l1 * l1 + l2 * l2 + l3 * l3 + 2.0 * l1 * l2 * cos + 2.0 * l1 * l3 * cos_distal + 2.0 * l2 * l3 * cos_k;
+        let dg = -2.0 * l1 * l2 * sin - 2.0 * l1 * l3 * (1.0 + k) * sin_distal - 2.0 * l2 * l3 * k * sin_k;
+        SubPose { tp, cos, sin, cos_k, sin_k, cos_distal, sin_distal, g, dg }
+    }
+
+    /// The sub-chain at `pose.tp − s` for a correction |s|·max(1, |k|) ≤ [`EXACT_TURN`]:
+    /// the phalanx directions turned by −s and −k·s, which is exact (see [`EXACT_TURN`]).
+    fn turned(&self, pose: &SubPose, s: f64) -> SubPose {
+        let ks = self.k * s;
+        let (cos, sin) = (pose.cos + s * pose.sin, pose.sin - s * pose.cos);
+        let (cos_k, sin_k) = (pose.cos_k + ks * pose.sin_k, pose.sin_k - ks * pose.cos_k);
+        self.complete(pose.tp - s, cos, sin, cos_k, sin_k)
+    }
+
+    /// The sub-chain's tip w(θP) from a prepared pose.
+    fn tip(&self, pose: &SubPose) -> Vector2<f64> {
+        let [l1, l2, l3] = self.l;
+        Vector2::new(l1 + l2 * pose.cos + l3 * pose.cos_distal, l2 * pose.sin + l3 * pose.sin_distal)
     }
 
     /// The bound on |g″| that makes the monotonicity test rigorous.
@@ -435,6 +512,244 @@ impl SubChain {
             }
         }
         out
+    }
+
+    /// The root of g = `r2` between two nodes of a monotone piece where g − r2 changes sign.
+    ///
+    /// The first guess solves the cubic Hermite interpolant of g through the two nodes (their
+    /// g and g′; a few polynomial Newton steps, no trigonometry), typically within 10⁻⁶ rad.
+    /// Then Newton's method on g itself, kept inside the shrinking bracket (a step that would
+    /// leave it is replaced by a bisection). It stops when the next correction s is so small
+    /// that the point after it is exact to [`ROOT_ACCURACY`] (Newton's error after a step s is
+    /// at most ½·max|g″|·s²/|g′|) and applying it is exact ([`EXACT_TURN`]): usually after two
+    /// evaluations of g.
+    fn root_between(&self, a: &Node, b: &Node, r2: f64, bound: f64) -> SubPose {
+        let (fa, fb) = (a.g - r2, b.g - r2);
+        if fa == 0.0 {
+            return self.at(a.tp);
+        }
+        if fb == 0.0 {
+            return self.at(b.tp);
+        }
+        let h = b.tp - a.tp;
+        let (c0, c1) = (fa, h * a.dg);
+        let c2 = 3.0 * (fb - fa) - 2.0 * h * a.dg - h * b.dg;
+        let c3 = 2.0 * (fa - fb) + h * a.dg + h * b.dg;
+        let mut t = fa / (fa - fb);
+        for _ in 0..4 {
+            let p = ((c3 * t + c2) * t + c1) * t + c0;
+            let dp = (3.0 * c3 * t + 2.0 * c2) * t + c1;
+            let next = t - p / dp;
+            if next.is_finite() {
+                t = next.clamp(0.0, 1.0);
+            }
+        }
+        let (mut lo, mut hi, mut f_lo) = (a.tp, b.tp, fa);
+        let mut pose = self.at((a.tp + t * h).clamp(lo, hi));
+        for _ in 0..MAX_NEWTON_STEPS {
+            let f = pose.g - r2;
+            if f == 0.0 {
+                return pose;
+            }
+            if (f < 0.0) == (f_lo < 0.0) {
+                (lo, f_lo) = (pose.tp, f);
+            } else {
+                hi = pose.tp;
+            }
+            let s = f / pose.dg;
+            let next = pose.tp - s;
+            let inside = next >= lo && next <= hi;
+            if inside
+                && s.abs() * self.k.abs().max(1.0) <= EXACT_TURN
+                && 0.5 * bound * s * s <= ROOT_ACCURACY * pose.dg.abs()
+            {
+                return self.turned(&pose, s);
+            }
+            if hi - lo <= POLISH_WIDTH {
+                return pose;
+            }
+            let next = if inside && next != pose.tp { next } else { 0.5 * (lo + hi) };
+            pose = self.at(next);
+        }
+        pose
+    }
+}
+
+/// Most pieces (monotone stretches of g and tiny critical cells) a reach profile holds.
+const PROFILE_PIECES: usize = 6;
+/// Most nodes (θP with g and g′) a reach profile holds.
+const PROFILE_NODES: usize = 24;
+
+/// One sample of the squared reach: θP, g(θP) and g′(θP).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Node {
+    tp: f64,
+    g: f64,
+    dg: f64,
+}
+
+/// A stretch of θP between two nodes: either g is strictly monotone on it (then every node
+/// in between is a sample for the first guesses), or it is a critical cell narrower than
+/// [`CRITICAL_CELL`] around a turning point of g (then `mid_g` is g at its midpoint).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Piece {
+    first: u8,
+    last: u8,
+    critical: bool,
+    mid_g: f64,
+}
+
+/// The coupled finger's squared reach g(θP) = |w(θP)|² over the θP limit, prepared once per
+/// chain: where g turns (the split of [`SubChain::monotone_cells`], adjacent monotone cells
+/// merged), samples of g and g′ along each monotone piece, and the inner and outer radii.
+///
+/// None of it depends on the target, so a solve only looks up the pieces whose ends straddle
+/// |p|², and polishes one root in each.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) struct ReachProfile {
+    sub: SubChain,
+    unit: f64,
+    nodes: [Node; PROFILE_NODES],
+    node_count: u8,
+    pieces: [Piece; PROFILE_PIECES],
+    piece_count: u8,
+    /// r_min (mm) and the joint whose limit holds it.
+    inner: (f64, Option<&'static str>),
+    /// r_max (mm) and the joint whose limit holds it.
+    outer: (f64, Option<&'static str>),
+}
+
+impl fmt::Debug for ReachProfile {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("ReachProfile")
+            .field("pieces", &self.piece_count)
+            .field("nodes", &self.node_count)
+            .field("r_min", &self.inner)
+            .field("r_max", &self.outer)
+            .finish()
+    }
+}
+
+impl ReachProfile {
+    /// The profile of a coupled chain; None for the free model, and for a coupled chain whose g
+    /// turns too often over the θP limit to fit (its solves then split the limit each time).
+    pub(crate) fn of(chain: &Chain) -> Option<ReachProfile> {
+        let Model::Coupled { ratio: k } = chain.model() else { return None };
+        let (sub, unit) = SubChain::of(chain.lengths(), k);
+        let tp_limit = *chain.variable_limits().get(1)?;
+        // Runs of monotone cells in the same direction are one monotone piece.
+        let mut runs: Vec<(f64, f64, bool, bool)> = Vec::new();
+        for (a, b, monotone) in sub.monotone_cells(tp_limit.min, tp_limit.max) {
+            let rising = monotone && sub.dg(0.5 * (a + b)) > 0.0;
+            match runs.last_mut() {
+                Some(run) if monotone && !run.2 && run.3 == rising && run.1 == a => run.1 = b,
+                _ => runs.push((a, b, !monotone, rising)),
+            }
+            if runs.len() > PROFILE_PIECES {
+                return None;
+            }
+        }
+        // Share the nodes among the monotone pieces by their widths.
+        let monotone_width: f64 = runs.iter().filter(|r| !r.2).map(|r| r.1 - r.0).sum();
+        let spare = PROFILE_NODES.checked_sub(1 + runs.len()).filter(|&n| n > 0)? as f64;
+        let spacing = monotone_width / spare;
+        let zero = Node { tp: 0.0, g: 0.0, dg: 0.0 };
+        let mut profile = ReachProfile {
+            sub,
+            unit,
+            nodes: [zero; PROFILE_NODES],
+            node_count: 0,
+            pieces: [Piece { first: 0, last: 0, critical: false, mid_g: 0.0 }; PROFILE_PIECES],
+            piece_count: 0,
+            inner: (0.0, None),
+            outer: (0.0, None),
+        };
+        let node = |tp: f64| {
+            let p = sub.at(tp);
+            Node { tp, g: p.g, dg: p.dg }
+        };
+        let mut count = 0usize;
+        let mut add = |nodes: &mut [Node; PROFILE_NODES], n: Node| -> Option<u8> {
+            *nodes.get_mut(count)? = n;
+            count += 1;
+            u8::try_from(count - 1).ok()
+        };
+        let mut first_node = None;
+        for (i, &(a, b, critical, _)) in runs.iter().enumerate() {
+            // Pieces tile the limit: a piece's first node is the previous piece's last.
+            let first = match first_node {
+                Some(f) => f,
+                None => add(&mut profile.nodes, node(a))?,
+            };
+            let intervals = if critical || !(spacing > 0.0) {
+                1
+            } else {
+                (((b - a) / spacing).ceil() as usize).clamp(1, PROFILE_NODES)
+            };
+            for j in 1..intervals {
+                add(&mut profile.nodes, node(a + (b - a) * j as f64 / intervals as f64))?;
+            }
+            let last = add(&mut profile.nodes, node(b))?;
+            first_node = Some(last);
+            let mid_g = if critical { sub.at(0.5 * (a + b)).g } else { 0.0 };
+            *profile.pieces.get_mut(i)? = Piece { first, last, critical, mid_g };
+        }
+        profile.node_count = u8::try_from(count).ok()?;
+        profile.piece_count = u8::try_from(runs.len()).ok()?;
+        // The extremes of g over the θP limit, and where: the inner and outer radii.
+        let (mut g_min, mut g_max) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
+        let mut note = |tp: f64, g: f64| {
+            if g < g_min.0 {
+                g_min = (g, tp);
+            }
+            if g > g_max.0 {
+                g_max = (g, tp);
+            }
+        };
+        for piece in profile.pieces() {
+            let (a, b) = (profile.nodes[usize::from(piece.first)], profile.nodes[usize::from(piece.last)]);
+            note(a.tp, a.g);
+            if piece.critical {
+                note(0.5 * (a.tp + b.tp), piece.mid_g);
+            }
+            note(b.tp, b.g);
+        }
+        // An extreme at an end of the θP interval where g still changes is held by the limit
+        // of that end: the PIP's own, or the DIP's divided by k (when that is narrower).
+        let pip = *chain.limits().get(1)?;
+        let bound = sub.second_derivative_bound();
+        let set_by = |tp: f64| {
+            let at_end = tp == tp_limit.min || tp == tp_limit.max;
+            let slope = sub.dg(tp).abs() > 1e-9 * bound;
+            let pip_end = tp == pip.min || tp == pip.max;
+            (at_end && slope).then_some(if pip_end { "PIP" } else { "DIP" })
+        };
+        profile.inner = (unit * g_min.0.max(0.0).sqrt(), set_by(g_min.1));
+        profile.outer = (unit * g_max.0.max(0.0).sqrt(), set_by(g_max.1));
+        Some(profile)
+    }
+
+    fn pieces(&self) -> &[Piece] {
+        &self.pieces[..usize::from(self.piece_count)]
+    }
+
+    fn nodes(&self) -> &[Node] {
+        &self.nodes[..usize::from(self.node_count)]
+    }
+}
+
+/// The roots of one solve, held inline (at most one per piece and one per end of the limit).
+struct Roots {
+    list: [(f64, Option<SubPose>); PROFILE_PIECES + 2],
+    len: usize,
+}
+
+impl Roots {
+    fn push(&mut self, tp: f64, pose: Option<SubPose>) {
+        if let Some(slot) = self.list.get_mut(self.len) {
+            *slot = (tp, pose);
+            self.len += 1;
+        }
     }
 }
 
@@ -488,7 +803,10 @@ impl Chain {
     pub fn solve_closed(&self, target: Point2<f64>, tip_angle: Option<f64>) -> Result<ClosedForm, InputError> {
         super::solver::validate_target(target)?;
         match (self.model(), self.joint_count(), tip_angle) {
-            (Model::Coupled { ratio }, _, None) => Ok(self.closed_coupled(target, ratio)),
+            (Model::Coupled { ratio }, _, None) => Ok(match self.reach_profile() {
+                Some(profile) => self.closed_coupled(target, ratio, profile),
+                None => self.closed_coupled_by_cells(target, ratio),
+            }),
             (Model::Free, 2, None) => Ok(self.closed_two_link(target)),
             (Model::Free, 3, Some(phi)) if phi.is_finite() => Ok(self.closed_with_tip_angle(target, phi)),
             (Model::Free, 3, Some(phi)) => Err(InputError::TipAngleNotFinite { value: phi }),
@@ -497,13 +815,112 @@ impl Chain {
         }
     }
 
-    /// (a) The coupled model: roots of |w(θP)| = |p| over the θP limits, then θM.
-    fn closed_coupled(&self, target: Point2<f64>, k: f64) -> ClosedForm {
-        // Work in units of the longest phalanx, so that no square overflows or underflows
-        // (the margin 10⁻¹² · G2 in the monotonicity test then covers the rounding of g′).
-        let l = self.lengths();
-        let unit = l.iter().fold(0.0_f64, |a, &b| a.max(b));
-        let sub = SubChain { l: [l[0] / unit, l[1] / unit, l[2] / unit], k };
+    /// (a) The coupled model with its prepared [`ReachProfile`]: in each monotone piece of g
+    /// whose ends straddle |p|², the one root (found between two of its nodes); in each
+    /// critical cell a sign change or a tangency; then θM. The same roots, by the same rules,
+    /// as [`closed_coupled_by_cells`](Self::closed_coupled_by_cells), which splits the limit
+    /// into cells at every solve.
+    fn closed_coupled(&self, target: Point2<f64>, k: f64, profile: &ReachProfile) -> ClosedForm {
+        let sub = &profile.sub;
+        let unit = profile.unit;
+        let distance = target.x.hypot(target.y);
+        let r = distance / unit;
+        let r2 = r * r;
+        let reach: f64 = sub.l.iter().sum();
+        let tangency = 1e-13 * reach * reach;
+        let bound = sub.second_derivative_bound();
+        let nodes = profile.nodes();
+        let mut roots = Roots { list: [(0.0, None); PROFILE_PIECES + 2], len: 0 };
+        // Each root lies in exactly one piece where the sign of g − |p|² changes (a zero
+        // counts as positive); a tangency (no sign change) can only sit in a critical cell or
+        // at an end of the θP limit, where it is accepted within rounding.
+        for piece in profile.pieces() {
+            let (first, last) = (usize::from(piece.first), usize::from(piece.last));
+            let (Some(a), Some(b)) = (nodes.get(first), nodes.get(last)) else { continue };
+            let (fa, fb) = (a.g - r2, b.g - r2);
+            if (fa < 0.0) != (fb < 0.0) {
+                if piece.critical {
+                    roots.push(bisect_bracket(|tp| sub.at(tp).g - r2, a.tp, b.tp, fa, fb), None);
+                } else {
+                    // The two neighbouring nodes between which the sign changes, by bisection
+                    // of the node list (g − |p|² keeps the sign of `fa` at `lo`, not at `hi`).
+                    let (mut lo, mut hi) = (first, last);
+                    while hi - lo > 1 {
+                        let mid = (lo + hi) / 2;
+                        if (nodes[mid].g - r2 < 0.0) == (fa < 0.0) {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    let pose = sub.root_between(&nodes[lo], &nodes[hi], r2, bound);
+                    roots.push(pose.tp, Some(pose));
+                }
+            } else if piece.critical && (piece.mid_g - r2).abs() <= tangency {
+                let (a, b) = (a.tp, b.tp);
+                roots.push(0.5 * (a + b), None);
+            }
+        }
+        for end in [nodes.first(), nodes.last()].into_iter().flatten() {
+            if (end.g - r2).abs() <= tangency {
+                roots.push(end.tp, None);
+            }
+        }
+        let roots = &mut roots.list[..roots.len];
+        roots.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut collector = Collector::new(self, target);
+        let tp_limit = self.variable_limits()[1];
+        // The target in units of the longest phalanx (moderate whenever there is a root).
+        let p = target.coords / unit;
+        let mut kept: Option<f64> = None;
+        for &mut (tp, pose) in roots {
+            // Near a tangency rounding noise can split one root into several, a few 10⁻⁸ rad
+            // apart: two neighbouring roots with g − |p|² within rounding between them are one.
+            if let Some(before) = kept
+                && ((tp - before).abs() < SAME_SOLUTION || (sub.at(0.5 * (tp + before)).g - r2).abs() <= tangency)
+            {
+                continue;
+            }
+            kept = Some(tp);
+            let tp = tp_limit.clamp(tp);
+            let pose = match pose {
+                Some(pose) if pose.tp == tp => pose,
+                _ => sub.at(tp),
+            };
+            let w = sub.tip(&pose);
+            // θM turns w onto p: the angle from w to p. At p = 0 with w = 0 every θM works;
+            // MCP's angle nearest 0 stands for them all.
+            let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 {
+                0.0
+            } else {
+                (w.x * p.y - w.y * p.x).atan2(w.x * p.x + w.y * p.y)
+            };
+            // Forward kinematics of the fitted pose: the sub-chain w(θP) (its phalanx
+            // directions are those of `pose`) turned by θM about M.
+            let tip = |q: &JointAngles| {
+                if q.y == pose.tp && q.z == k * pose.tp {
+                    let (s, c) = q.x.sin_cos();
+                    Point2::new(unit * (c * w.x - s * w.y), unit * (s * w.x + c * w.y))
+                } else {
+                    self.tip(q)
+                }
+            };
+            collector.offer_with_tip([theta_m, tp, k * tp], [true, false, false], tip);
+        }
+        let (inner, outer) = (profile.inner, profile.outer);
+        collector.finish(|| {
+            if distance > outer.0 {
+                Unreachable::BeyondReach { distance, r_max: outer.0, set_by: outer.1 }
+            } else {
+                Unreachable::InsideInnerRadius { distance, r_min: inner.0, set_by: inner.1 }
+            }
+        })
+    }
+
+    /// (a) The coupled model without a prepared profile (g turns too often over the θP limit
+    /// to keep): roots of |w(θP)| = |p| over the θP limits, cell by cell, then θM.
+    fn closed_coupled_by_cells(&self, target: Point2<f64>, k: f64) -> ClosedForm {
+        let (sub, unit) = SubChain::of(self.lengths(), k);
         let tp_limit = self.variable_limits()[1];
         let distance = target.x.hypot(target.y);
         let r = distance / unit;
@@ -581,12 +998,13 @@ impl Chain {
         } else {
             Unreachable::InsideInnerRadius { distance, r_min, set_by: set_by(g_min.1) }
         };
-        collector.finish(otherwise)
+        collector.finish(|| otherwise)
     }
 
-    /// The two-link law of cosines: the joint-2 angles (both branches) that put a link of
-    /// length `l2` at distance `d` from the base, after a link of length `l1`, aimed at `at`.
-    fn two_link(l1: f64, l2: f64, at: Vector2<f64>) -> Option<impl Iterator<Item = [f64; 2]>> {
+
+    /// The two-link law of cosines for a link of length `l1` then one of length `l2` whose
+    /// end must be at `at`: the elbow (joint-2) bend, or None when |at| is out of reach.
+    fn elbow(l1: f64, l2: f64, at: Vector2<f64>) -> Option<Elbow> {
         let d = at.x.hypot(at.y);
         // A distance within rounding of the full stretch or the full fold is on it.
         let rounding = 1e-12 * (l1 + l2);
@@ -600,43 +1018,56 @@ impl Chain {
         // Within rounding of the full stretch or fold the two branches are one: acos would
         // turn a rounding error of 10⁻¹⁶ in c into a spurious pair of angles ±10⁻⁸ apart.
         let c = if 1.0 - c.abs() <= 8.0 * f64::EPSILON { c.signum() } else { c };
-        let bend = c.acos();
-        let direction = at.y.atan2(at.x);
         // At the full stretch (bend 0) or fold (bend π = −π) there is one branch, not two.
         let branches = if c.abs() == 1.0 { 1 } else { 2 };
-        Some([bend, -bend].into_iter().take(branches).map(move |t2| {
-            let t1 = direction - (l2 * t2.sin()).atan2(l1 + l2 * t2.cos());
-            [t1, t2]
-        }))
+        Some(Elbow { a, b, at: at / unit, cos: c, sin: ((1.0 - c) * (1.0 + c)).sqrt(), bend: c.acos(), branches })
     }
 
     /// (b) The free 3-joint finger with the distal phalanx at angle φ.
     fn closed_with_tip_angle(&self, target: Point2<f64>, phi: f64) -> ClosedForm {
         let l = self.lengths();
         let (l1, l2, l3) = (l[0], l[1], l[2]);
-        let mut collector = Collector::new(self, target);
         // Only φ modulo 2π matters; reducing it first keeps θD = φ − θM − θP exact in floating
         // point however many turns φ was given with.
-        let phi = {
+        let phi = if phi.abs() <= PI {
+            phi
+        } else {
             let reduced = phi.rem_euclid(TAU);
             if reduced > PI { reduced - TAU } else { reduced }
         };
         let wrist = target.coords - l3 * e(phi);
-        let distance = target.x.hypot(target.y);
-        let otherwise = if distance > self.total_length() {
-            Unreachable::BeyondReach { distance, r_max: self.total_length(), set_by: None }
-        } else {
-            Unreachable::WristOutOfReach {
-                wrist: Point2::from(wrist),
-                distance: wrist.x.hypot(wrist.y),
-                inner: (l1 - l2).abs(),
-                outer: l1 + l2,
+        let elbow = Self::elbow(l1, l2, wrist);
+        let otherwise = || {
+            let distance = target.x.hypot(target.y);
+            if distance > self.total_length() {
+                Unreachable::BeyondReach { distance, r_max: self.total_length(), set_by: None }
+            } else {
+                Unreachable::WristOutOfReach {
+                    wrist: Point2::from(wrist),
+                    distance: wrist.x.hypot(wrist.y),
+                    inner: (l1 - l2).abs(),
+                    outer: l1 + l2,
+                }
             }
         };
-        if let Some(branches) = Self::two_link(l1, l2, wrist) {
-            for [tm, tp] in branches {
-                collector.offer([tm, tp, phi - tm - tp], [true; 3]);
+        let offer_all = |collector: &mut Collector, only_fitting: bool| {
+            if let Some(elbow) = &elbow {
+                for tp in elbow.angles() {
+                    // A branch whose PIP angle cannot fit its limit only matters for the reason.
+                    if only_fitting && wrap_into(tp, &self.limits()[1]).is_err() {
+                        continue;
+                    }
+                    let tm = elbow.shoulder(tp);
+                    collector.offer([tm, tp, phi - tm - tp], [true; 3]);
+                }
             }
+        };
+        let mut collector = Collector::new(self, target);
+        offer_all(&mut collector, true);
+        if collector.solutions.is_empty() {
+            // No pose: offer every branch, in order, so that the reason names the least broken.
+            collector = Collector::new(self, target);
+            offer_all(&mut collector, false);
         }
         collector.finish(otherwise)
     }
@@ -645,36 +1076,82 @@ impl Chain {
     fn closed_two_link(&self, target: Point2<f64>) -> ClosedForm {
         let l = self.lengths();
         let (l1, l2) = (l[0], l[1]);
-        let mut collector = Collector::new(self, target);
-        if let Some(branches) = Self::two_link(l1, l2, target.coords) {
-            for [tm, ti] in branches {
-                collector.offer([tm, ti, 0.0], [true; 3]);
-            }
-        }
-        // The reach with the IP limit: r(θI)² = L1² + L2² + 2·L1·L2·cos θI over the limit.
+        let elbow = Self::elbow(l1, l2, target.coords);
         let ip = self.limits()[1];
-        let contains = |a: f64| ((ip.min - a) / TAU).ceil() * TAU + a <= ip.max;
-        let cos_max = if contains(0.0) { 1.0 } else { ip.min.cos().max(ip.max.cos()) };
-        let cos_min = if contains(PI) { -1.0 } else { ip.min.cos().min(ip.max.cos()) };
-        let unit = l1.max(l2);
-        let (a, b) = (l1 / unit, l2 / unit);
-        let reach = |c: f64| unit * (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt();
-        let distance = target.x.hypot(target.y);
-        let (r_min, r_max) = (reach(cos_min), reach(cos_max));
-        let held = |interior: bool| (!interior).then_some("IP");
-        let otherwise = if distance > r_max {
-            Unreachable::BeyondReach { distance, r_max, set_by: held(contains(0.0)) }
-        } else {
-            Unreachable::InsideInnerRadius { distance, r_min, set_by: held(contains(PI)) }
+        let offer_all = |collector: &mut Collector, only_fitting: bool| {
+            if let Some(elbow) = &elbow {
+                for ti in elbow.angles() {
+                    // A branch whose IP angle cannot fit its limit only matters for the reason.
+                    if only_fitting && wrap_into(ti, &ip).is_err() {
+                        continue;
+                    }
+                    collector.offer([elbow.shoulder(ti), ti, 0.0], [true; 3]);
+                }
+            }
         };
-        let mut form = collector.finish(otherwise);
+        let mut collector = Collector::new(self, target);
+        offer_all(&mut collector, true);
+        if collector.solutions.is_empty() {
+            // No pose: offer every branch, in order, so that the reason names the least broken.
+            collector = Collector::new(self, target);
+            offer_all(&mut collector, false);
+        }
+        // The reach with the IP limit: r(θI)² = L1² + L2² + 2·L1·L2·cos θI over the limit;
+        // the reason when there is no pose, and whether the distance is outside [r_min, r_max].
+        let radial = || {
+            let contains = |a: f64| ((ip.min - a) / TAU).ceil() * TAU + a <= ip.max;
+            let cos_max = if contains(0.0) { 1.0 } else { ip.min.cos().max(ip.max.cos()) };
+            let cos_min = if contains(PI) { -1.0 } else { ip.min.cos().min(ip.max.cos()) };
+            let unit = l1.max(l2);
+            let (a, b) = (l1 / unit, l2 / unit);
+            let reach = |c: f64| unit * (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt();
+            let distance = target.x.hypot(target.y);
+            let (r_min, r_max) = (reach(cos_min), reach(cos_max));
+            let held = |interior: bool| (!interior).then_some("IP");
+            let otherwise = if distance > r_max {
+                Unreachable::BeyondReach { distance, r_max, set_by: held(contains(0.0)) }
+            } else {
+                Unreachable::InsideInnerRadius { distance, r_min, set_by: held(contains(PI)) }
+            };
+            (otherwise, !(r_min..=r_max).contains(&distance))
+        };
+        let mut form = collector.finish(|| radial().0);
         // A branch whose IP angle breaks its limit means the distance is outside the reach of
         // the IP limit: say so in terms of radii, which is what a student can see.
-        if let Some(Unreachable::JointLimit { joint: "IP", .. }) = form.reason
-            && !(r_min..=r_max).contains(&distance)
-        {
-            form.reason = Some(otherwise);
+        if let Some(Unreachable::JointLimit { joint: "IP", .. }) = form.reason {
+            let (otherwise, outside) = radial();
+            if outside {
+                form.reason = Some(otherwise);
+            }
         }
         form
+    }
+}
+
+/// The law of cosines solved for a two-link arm, in units of the longer link: the elbow's
+/// cosine and sine (sin ≥ 0: the branch with a positive bend) and the bend itself.
+struct Elbow {
+    a: f64,
+    b: f64,
+    at: Vector2<f64>,
+    cos: f64,
+    sin: f64,
+    bend: f64,
+    branches: usize,
+}
+
+impl Elbow {
+    /// The elbow angles, the positive bend first (one at the full stretch or fold).
+    fn angles(&self) -> impl Iterator<Item = f64> + '_ {
+        [self.bend, -self.bend].into_iter().take(self.branches)
+    }
+
+    /// The shoulder (joint-1) angle for the elbow angle `t2` (one of [`angles`](Self::angles)):
+    /// the angle from the arm's reach vector v = (a + b·cos t2, b·sin t2), pointed along the
+    /// first link, to the target, atan2(v × at, v · at).
+    fn shoulder(&self, t2: f64) -> f64 {
+        let sin = if t2 < 0.0 { -self.sin } else { self.sin };
+        let v = Vector2::new(self.a + self.b * self.cos, self.b * sin);
+        (v.x * self.at.y - v.y * self.at.x).atan2(v.x * self.at.x + v.y * self.at.y)
     }
 }
