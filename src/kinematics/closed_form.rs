@@ -200,6 +200,13 @@ pub fn joint_jump(a: &JointAngles, b: &JointAngles) -> f64 {
     (a - b).amax()
 }
 
+/// |(x, y)|: the plain square root where the squares neither overflow nor underflow
+/// (every distance here up to 10¹⁵⁰ mm), `hypot` otherwise.
+fn length(x: f64, y: f64) -> f64 {
+    let r = (x * x + y * y).sqrt();
+    if r > 1e-140 && r < 1e150 { r } else { x.hypot(y) }
+}
+
 fn e(angle: f64) -> Vector2<f64> {
     let (s, c) = angle.sin_cos();
     Vector2::new(c, s)
@@ -358,7 +365,7 @@ impl<'a> Collector<'a> {
             q,
             tip,
             tip_angle,
-            residual: (tip.x - self.target.x).hypot(tip.y - self.target.y),
+            residual: length(tip.x - self.target.x, tip.y - self.target.y),
         });
     }
 
@@ -405,6 +412,7 @@ struct SubPose {
     sin_distal: f64,
     g: f64,
     dg: f64,
+    d2g: f64,
 }
 
 /// A Newton correction below this (rad) is exact to apply to cosines and sines: for
@@ -464,7 +472,10 @@ impl SubChain {
         let sin_distal = sin * cos_k + cos * sin_k;
         let g = l1 * l1 + l2 * l2 + l3 * l3 + 2.0 * l1 * l2 * cos + 2.0 * l1 * l3 * cos_distal + 2.0 * l2 * l3 * cos_k;
         let dg = -2.0 * l1 * l2 * sin - 2.0 * l1 * l3 * (1.0 + k) * sin_distal - 2.0 * l2 * l3 * k * sin_k;
-        SubPose { tp, cos, sin, cos_k, sin_k, cos_distal, sin_distal, g, dg }
+        let d2g = -2.0 * l1 * l2 * cos
+            - 2.0 * l1 * l3 * (1.0 + k) * (1.0 + k) * cos_distal
+            - 2.0 * l2 * l3 * k * k * cos_k;
+        SubPose { tp, cos, sin, cos_k, sin_k, cos_distal, sin_distal, g, dg, d2g }
     }
 
     /// The sub-chain at `pose.tp − s` for a correction |s|·max(1, |k|) ≤ [`EXACT_TURN`]:
@@ -516,13 +527,14 @@ impl SubChain {
 
     /// The root of g = `r2` between two nodes of a monotone piece where g − r2 changes sign.
     ///
-    /// The first guess solves the cubic Hermite interpolant of g through the two nodes (their
-    /// g and g′; a few polynomial Newton steps, no trigonometry), typically within 10⁻⁶ rad.
-    /// Then Newton's method on g itself, kept inside the shrinking bracket (a step that would
-    /// leave it is replaced by a bisection). It stops when the next correction s is so small
-    /// that the point after it is exact to [`ROOT_ACCURACY`] (Newton's error after a step s is
-    /// at most ½·max|g″|·s²/|g′|) and applying it is exact ([`EXACT_TURN`]): usually after two
-    /// evaluations of g.
+    /// The first guess solves the quintic Hermite interpolant of g through the two nodes
+    /// (their g, g′ and g″; a few polynomial Newton steps, no trigonometry): its error in g is
+    /// at most max|g⁽⁶⁾|·h⁶/46080 for nodes h apart, about 10⁻⁹ for h = 0.1 rad. Then
+    /// Newton's method on g itself, kept inside the shrinking bracket (a step that would leave
+    /// it is replaced by a bisection). It stops when the next correction s is so small that
+    /// the point after it is exact to [`ROOT_ACCURACY`] (Newton's error after a step s is at
+    /// most ½·max|g″|·s²/|g′|) and applying it is exact ([`EXACT_TURN`]): usually after one
+    /// evaluation of g, two near a turning point of g.
     fn root_between(&self, a: &Node, b: &Node, r2: f64, bound: f64) -> SubPose {
         let (fa, fb) = (a.g - r2, b.g - r2);
         if fa == 0.0 {
@@ -531,17 +543,26 @@ impl SubChain {
         if fb == 0.0 {
             return self.at(b.tp);
         }
+        // The quintic p(t) = g(a + t·h) − r2 to order h⁶, in powers of t ∈ [0, 1].
         let h = b.tp - a.tp;
-        let (c0, c1) = (fa, h * a.dg);
-        let c2 = 3.0 * (fb - fa) - 2.0 * h * a.dg - h * b.dg;
-        let c3 = 2.0 * (fa - fb) + h * a.dg + h * b.dg;
+        let (d0, d1) = (h * a.dg, h * b.dg);
+        let (s0, s1) = (h * h * a.d2g, h * h * b.d2g);
+        let (c0, c1, c2) = (fa, d0, 0.5 * s0);
+        let c3 = 10.0 * (fb - fa) - 6.0 * d0 - 4.0 * d1 - 1.5 * s0 + 0.5 * s1;
+        let c4 = 15.0 * (fa - fb) + 8.0 * d0 + 7.0 * d1 + 1.5 * s0 - s1;
+        let c5 = 6.0 * (fb - fa) - 3.0 * d0 - 3.0 * d1 - 0.5 * s0 + 0.5 * s1;
         let mut t = fa / (fa - fb);
-        for _ in 0..4 {
-            let p = ((c3 * t + c2) * t + c1) * t + c0;
-            let dp = (3.0 * c3 * t + 2.0 * c2) * t + c1;
-            let next = t - p / dp;
-            if next.is_finite() {
-                t = next.clamp(0.0, 1.0);
+        for _ in 0..8 {
+            let p = ((((c5 * t + c4) * t + c3) * t + c2) * t + c1) * t + c0;
+            let dp = (((5.0 * c5 * t + 4.0 * c4) * t + 3.0 * c3) * t + 2.0 * c2) * t + c1;
+            let next = (t - p / dp).clamp(0.0, 1.0);
+            if !next.is_finite() {
+                break;
+            }
+            let done = (next - t).abs() <= 1e-12;
+            t = next;
+            if done {
+                break;
             }
         }
         let (mut lo, mut hi, mut f_lo) = (a.tp, b.tp, fa);
@@ -580,12 +601,13 @@ const PROFILE_PIECES: usize = 6;
 /// Most nodes (θP with g and g′) a reach profile holds.
 const PROFILE_NODES: usize = 24;
 
-/// One sample of the squared reach: θP, g(θP) and g′(θP).
+/// One sample of the squared reach: θP, g(θP), g′(θP) and g″(θP).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Node {
     tp: f64,
     g: f64,
     dg: f64,
+    d2g: f64,
 }
 
 /// A stretch of θP between two nodes: either g is strictly monotone on it (then every node
@@ -653,7 +675,7 @@ impl ReachProfile {
         let monotone_width: f64 = runs.iter().filter(|r| !r.2).map(|r| r.1 - r.0).sum();
         let spare = PROFILE_NODES.checked_sub(1 + runs.len()).filter(|&n| n > 0)? as f64;
         let spacing = monotone_width / spare;
-        let zero = Node { tp: 0.0, g: 0.0, dg: 0.0 };
+        let zero = Node { tp: 0.0, g: 0.0, dg: 0.0, d2g: 0.0 };
         let mut profile = ReachProfile {
             sub,
             unit,
@@ -666,7 +688,7 @@ impl ReachProfile {
         };
         let node = |tp: f64| {
             let p = sub.at(tp);
-            Node { tp, g: p.g, dg: p.dg }
+            Node { tp, g: p.g, dg: p.dg, d2g: p.d2g }
         };
         let mut count = 0usize;
         let mut add = |nodes: &mut [Node; PROFILE_NODES], n: Node| -> Option<u8> {
@@ -735,21 +757,6 @@ impl ReachProfile {
 
     fn nodes(&self) -> &[Node] {
         &self.nodes[..usize::from(self.node_count)]
-    }
-}
-
-/// The roots of one solve, held inline (at most one per piece and one per end of the limit).
-struct Roots {
-    list: [(f64, Option<SubPose>); PROFILE_PIECES + 2],
-    len: usize,
-}
-
-impl Roots {
-    fn push(&mut self, tp: f64, pose: Option<SubPose>) {
-        if let Some(slot) = self.list.get_mut(self.len) {
-            *slot = (tp, pose);
-            self.len += 1;
-        }
     }
 }
 
@@ -823,24 +830,68 @@ impl Chain {
     fn closed_coupled(&self, target: Point2<f64>, k: f64, profile: &ReachProfile) -> ClosedForm {
         let sub = &profile.sub;
         let unit = profile.unit;
-        let distance = target.x.hypot(target.y);
+        let distance = length(target.x, target.y);
         let r = distance / unit;
         let r2 = r * r;
         let reach: f64 = sub.l.iter().sum();
         let tangency = 1e-13 * reach * reach;
         let bound = sub.second_derivative_bound();
         let nodes = profile.nodes();
-        let mut roots = Roots { list: [(0.0, None); PROFILE_PIECES + 2], len: 0 };
+        let tp_limit = self.variable_limits()[1];
+        // The target in units of the longest phalanx (moderate whenever there is a root).
+        let p = target.coords / unit;
+        let mut collector = Collector::new(self, target);
+        // The roots arrive sorted by θP: the lower end of the limit, then piece by piece left
+        // to right, then the upper end. Near a tangency rounding noise can split one root into
+        // several, a few 10⁻⁸ rad apart: a root with g − |p|² within rounding between it and
+        // the previous one kept is the same root.
+        let mut kept: Option<f64> = None;
+        let mut root = |tp: f64, pose: Option<SubPose>| {
+            if let Some(before) = kept
+                && ((tp - before).abs() < SAME_SOLUTION || (sub.at(0.5 * (tp + before)).g - r2).abs() <= tangency)
+            {
+                return;
+            }
+            kept = Some(tp);
+            let tp = tp_limit.clamp(tp);
+            let pose = match pose {
+                Some(pose) if pose.tp == tp => pose,
+                _ => sub.at(tp),
+            };
+            let w = sub.tip(&pose);
+            // θM turns w onto p: the angle from w to p, atan2(w × p, w · p). At p = 0 with
+            // w = 0 every θM works; MCP's angle nearest 0 stands for them all.
+            let (cross, dot) = (w.x * p.y - w.y * p.x, w.x * p.x + w.y * p.y);
+            let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 { 0.0 } else { cross.atan2(dot) };
+            // Forward kinematics of the fitted pose: the sub-chain w(θP) (its phalanx
+            // directions are those of `pose`) turned about M by θM, whose cosine and sine are
+            // dot/ρ and cross/ρ (ρ = |w|·|p|) when θM is the angle just computed.
+            let rho = length(cross, dot);
+            let tip = |q: &JointAngles| {
+                if q.x == theta_m && q.y == pose.tp && q.z == k * pose.tp && rho > 0.0 && rho.is_finite() {
+                    let (c, s) = (dot / rho, cross / rho);
+                    Point2::new(unit * (c * w.x - s * w.y), unit * (s * w.x + c * w.y))
+                } else {
+                    self.tip(q)
+                }
+            };
+            collector.offer_with_tip([theta_m, tp, k * tp], [true, false, false], tip);
+        };
         // Each root lies in exactly one piece where the sign of g − |p|² changes (a zero
         // counts as positive); a tangency (no sign change) can only sit in a critical cell or
         // at an end of the θP limit, where it is accepted within rounding.
+        if let Some(end) = nodes.first()
+            && (end.g - r2).abs() <= tangency
+        {
+            root(end.tp, None);
+        }
         for piece in profile.pieces() {
             let (first, last) = (usize::from(piece.first), usize::from(piece.last));
             let (Some(a), Some(b)) = (nodes.get(first), nodes.get(last)) else { continue };
             let (fa, fb) = (a.g - r2, b.g - r2);
             if (fa < 0.0) != (fb < 0.0) {
                 if piece.critical {
-                    roots.push(bisect_bracket(|tp| sub.at(tp).g - r2, a.tp, b.tp, fa, fb), None);
+                    root(bisect_bracket(|tp| sub.at(tp).g - r2, a.tp, b.tp, fa, fb), None);
                 } else {
                     // The two neighbouring nodes between which the sign changes, by bisection
                     // of the node list (g − |p|² keeps the sign of `fa` at `lo`, not at `hi`).
@@ -854,58 +905,16 @@ impl Chain {
                         }
                     }
                     let pose = sub.root_between(&nodes[lo], &nodes[hi], r2, bound);
-                    roots.push(pose.tp, Some(pose));
+                    root(pose.tp, Some(pose));
                 }
             } else if piece.critical && (piece.mid_g - r2).abs() <= tangency {
-                let (a, b) = (a.tp, b.tp);
-                roots.push(0.5 * (a + b), None);
+                root(0.5 * (a.tp + b.tp), None);
             }
         }
-        for end in [nodes.first(), nodes.last()].into_iter().flatten() {
-            if (end.g - r2).abs() <= tangency {
-                roots.push(end.tp, None);
-            }
-        }
-        let roots = &mut roots.list[..roots.len];
-        roots.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut collector = Collector::new(self, target);
-        let tp_limit = self.variable_limits()[1];
-        // The target in units of the longest phalanx (moderate whenever there is a root).
-        let p = target.coords / unit;
-        let mut kept: Option<f64> = None;
-        for &mut (tp, pose) in roots {
-            // Near a tangency rounding noise can split one root into several, a few 10⁻⁸ rad
-            // apart: two neighbouring roots with g − |p|² within rounding between them are one.
-            if let Some(before) = kept
-                && ((tp - before).abs() < SAME_SOLUTION || (sub.at(0.5 * (tp + before)).g - r2).abs() <= tangency)
-            {
-                continue;
-            }
-            kept = Some(tp);
-            let tp = tp_limit.clamp(tp);
-            let pose = match pose {
-                Some(pose) if pose.tp == tp => pose,
-                _ => sub.at(tp),
-            };
-            let w = sub.tip(&pose);
-            // θM turns w onto p: the angle from w to p. At p = 0 with w = 0 every θM works;
-            // MCP's angle nearest 0 stands for them all.
-            let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 {
-                0.0
-            } else {
-                (w.x * p.y - w.y * p.x).atan2(w.x * p.x + w.y * p.y)
-            };
-            // Forward kinematics of the fitted pose: the sub-chain w(θP) (its phalanx
-            // directions are those of `pose`) turned by θM about M.
-            let tip = |q: &JointAngles| {
-                if q.y == pose.tp && q.z == k * pose.tp {
-                    let (s, c) = q.x.sin_cos();
-                    Point2::new(unit * (c * w.x - s * w.y), unit * (s * w.x + c * w.y))
-                } else {
-                    self.tip(q)
-                }
-            };
-            collector.offer_with_tip([theta_m, tp, k * tp], [true, false, false], tip);
+        if let Some(end) = nodes.last()
+            && (end.g - r2).abs() <= tangency
+        {
+            root(end.tp, None);
         }
         let (inner, outer) = (profile.inner, profile.outer);
         collector.finish(|| {
@@ -1028,14 +1037,15 @@ impl Chain {
         let l = self.lengths();
         let (l1, l2, l3) = (l[0], l[1], l[2]);
         // Only φ modulo 2π matters; reducing it first keeps θD = φ − θM − θP exact in floating
-        // point however many turns φ was given with.
-        let phi = if phi.abs() <= PI {
+        // point however many turns φ was given with (within one turn it is exact as given).
+        let phi = if phi.abs() <= TAU {
             phi
         } else {
             let reduced = phi.rem_euclid(TAU);
             if reduced > PI { reduced - TAU } else { reduced }
         };
-        let wrist = target.coords - l3 * e(phi);
+        let distal = e(phi);
+        let wrist = target.coords - l3 * distal;
         let elbow = Self::elbow(l1, l2, wrist);
         let otherwise = || {
             let distance = target.x.hypot(target.y);
@@ -1057,8 +1067,16 @@ impl Chain {
                     if only_fitting && wrap_into(tp, &self.limits()[1]).is_err() {
                         continue;
                     }
-                    let tm = elbow.shoulder(tp);
-                    collector.offer([tm, tp, phi - tm - tp], [true; 3]);
+                    let (tm, directions) = elbow.shoulder(tp);
+                    let raw = [tm, tp, phi - tm - tp];
+                    // Forward kinematics of the fitted pose, L1·e(θM) + L2·e(θM + θP) +
+                    // L3·e(φ), with the directions the construction already has when the
+                    // fitted angles are the raw ones.
+                    let tip = |q: &JointAngles| match directions {
+                        Some([d1, d2]) if q.as_slice() == raw => Point2::from(l1 * d1 + l2 * d2 + l3 * distal),
+                        _ => self.tip(q),
+                    };
+                    collector.offer_with_tip(raw, [true; 3], tip);
                 }
             }
         };
@@ -1085,7 +1103,16 @@ impl Chain {
                     if only_fitting && wrap_into(ti, &ip).is_err() {
                         continue;
                     }
-                    collector.offer([elbow.shoulder(ti), ti, 0.0], [true; 3]);
+                    let (tm, directions) = elbow.shoulder(ti);
+                    let raw = [tm, ti, 0.0];
+                    // Forward kinematics of the fitted pose, L1·e(θM) + L2·e(θM + θI), with
+                    // the directions the construction already has when the fitted angles are
+                    // the raw ones.
+                    let tip = |q: &JointAngles| match directions {
+                        Some([d1, d2]) if q.as_slice() == raw => Point2::from(l1 * d1 + l2 * d2),
+                        _ => self.tip(q),
+                    };
+                    collector.offer_with_tip(raw, [true; 3], tip);
                 }
             }
         };
@@ -1149,9 +1176,18 @@ impl Elbow {
     /// The shoulder (joint-1) angle for the elbow angle `t2` (one of [`angles`](Self::angles)):
     /// the angle from the arm's reach vector v = (a + b·cos t2, b·sin t2), pointed along the
     /// first link, to the target, atan2(v × at, v · at).
-    fn shoulder(&self, t2: f64) -> f64 {
+    ///
+    /// With it the directions of both links, e(t1) = (v · at, v × at)/ρ (ρ = |v|·|at|) and
+    /// e(t1 + t2) by the angle-sum formulas, or None when ρ is 0 (the arm folded onto its base).
+    fn shoulder(&self, t2: f64) -> (f64, Option<[Vector2<f64>; 2]>) {
         let sin = if t2 < 0.0 { -self.sin } else { self.sin };
         let v = Vector2::new(self.a + self.b * self.cos, self.b * sin);
-        (v.x * self.at.y - v.y * self.at.x).atan2(v.x * self.at.x + v.y * self.at.y)
+        let (cross, dot) = (v.x * self.at.y - v.y * self.at.x, v.x * self.at.x + v.y * self.at.y);
+        let rho = length(cross, dot);
+        let directions = (rho > 0.0 && rho.is_finite()).then(|| {
+            let (c1, s1) = (dot / rho, cross / rho);
+            [Vector2::new(c1, s1), Vector2::new(c1 * self.cos - s1 * sin, s1 * self.cos + c1 * sin)]
+        });
+        (cross.atan2(dot), directions)
     }
 }
