@@ -284,7 +284,8 @@ struct Collector<'a> {
 
 impl<'a> Collector<'a> {
     fn new(chain: &'a Chain, target: Point2<f64>) -> Self {
-        Self { chain, target, solutions: Vec::new(), candidates: 0, least_broken: None }
+        // Room for both elbow branches, allocated once.
+        Self { chain, target, solutions: Vec::with_capacity(2), candidates: 0, least_broken: None }
     }
 
     /// Offers a geometric solution (ignoring limits) given by its raw joint angles.
@@ -330,6 +331,14 @@ impl<'a> Collector<'a> {
             return;
         }
         // Every combination of in-limit representatives (one, unless a limit spans over 2π).
+        if choices[..n].iter().all(|c| c.len == 1) {
+            let mut q = JointAngles::zeros();
+            for (j, c) in choices[..n].iter().enumerate() {
+                q[j] = c.angles[0];
+            }
+            self.push(q, tip(&q));
+            return;
+        }
         let mut index = [0usize; MAX_JOINTS];
         loop {
             let mut q = JointAngles::zeros();
@@ -559,7 +568,8 @@ impl SubChain {
             if !next.is_finite() {
                 break;
             }
-            let done = (next - t).abs() <= 1e-12;
+            // Newton's next error is about 0.2·Δt² here: 10⁻¹³ in t, 10⁻¹⁴ rad.
+            let done = (next - t).abs() <= 1e-6;
             t = next;
             if done {
                 break;
