@@ -1201,3 +1201,111 @@ impl Elbow {
         (cross.atan2(dot), directions)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    use super::*;
+    use crate::kinematics::{ChainSpec, Finger, SplitMix64};
+
+    /// Asserts that two closed forms of the same target agree: the same poses (within
+    /// 10⁻⁹ rad) and the same reason, with radii and excesses within 10⁻⁹.
+    fn assert_same(a: &ClosedForm, b: &ClosedForm, what: &str) {
+        assert_eq!(a.solutions.len(), b.solutions.len(), "{what}: {a:?} vs {b:?}");
+        for (x, y) in a.solutions.iter().zip(&b.solutions) {
+            assert!(joint_jump(&x.q, &y.q) < 1e-9, "{what}: {:?} vs {:?}", x.q, y.q);
+            assert!(x.residual < 1e-9 && y.residual < 1e-9, "{what}: residuals {} {}", x.residual, y.residual);
+        }
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * (1.0 + x.abs());
+        match (a.reason, b.reason) {
+            (None, None) => {}
+            (
+                Some(Unreachable::BeyondReach { distance: d1, r_max: r1, set_by: s1 }),
+                Some(Unreachable::BeyondReach { distance: d2, r_max: r2, set_by: s2 }),
+            )
+            | (
+                Some(Unreachable::InsideInnerRadius { distance: d1, r_min: r1, set_by: s1 }),
+                Some(Unreachable::InsideInnerRadius { distance: d2, r_min: r2, set_by: s2 }),
+            ) => assert!(close(d1, d2) && close(r1, r2) && s1 == s2, "{what}: {a:?} vs {b:?}"),
+            (
+                Some(Unreachable::JointLimit { joint: j1, excess: e1, candidates: c1, .. }),
+                Some(Unreachable::JointLimit { joint: j2, excess: e2, candidates: c2, .. }),
+            ) => assert!(j1 == j2 && close(e1, e2) && c1 == c2, "{what}: {a:?} vs {b:?}"),
+            (x, y) => panic!("{what}: reasons differ, {x:?} vs {y:?}"),
+        }
+    }
+
+    /// The prepared reach profile (one root per monotone piece, polished by Newton's method
+    /// from an interpolated guess) gives exactly what splitting the θP limit into cells at
+    /// every solve gives (the bisection of the original method), for every finger, several
+    /// coupling ratios, the default and wide limits, reachable targets and targets anywhere.
+    #[test]
+    fn the_reach_profile_agrees_with_the_cell_split() {
+        let mut rng = SplitMix64::new(41);
+        let mut profiled = 0;
+        for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little] {
+            for ratio in [2.0 / 3.0, 0.3, 1.0, 1.5, -0.5] {
+                for wide in [false, true] {
+                    let mut spec = ChainSpec::finger(finger, Model::Coupled { ratio });
+                    if wide {
+                        spec.limits = vec![
+                            JointLimit { min: -FRAC_PI_2, max: FRAC_PI_2 },
+                            JointLimit { min: -PI, max: PI },
+                            JointLimit { min: -PI, max: PI },
+                        ];
+                    }
+                    let Ok(chain) = spec.build() else { continue };
+                    let Some(profile) = chain.reach_profile() else { continue };
+                    profiled += 1;
+                    let lim = chain.variable_limits().to_vec();
+                    let reach = chain.total_length();
+                    for case in 0..400 {
+                        let target = if case % 2 == 0 {
+                            Point2::new(rng.uniform(-reach, reach), rng.uniform(-reach, reach))
+                        } else {
+                            let u = Variables::new(
+                                rng.uniform(lim[0].min, lim[0].max),
+                                rng.uniform(lim[1].min, lim[1].max),
+                                0.0,
+                            );
+                            chain.tip(&chain.joint_angles(&u))
+                        };
+                        let fast = chain.closed_coupled(target, ratio, profile);
+                        let cells = chain.closed_coupled_by_cells(target, ratio);
+                        assert_same(&fast, &cells, &format!("{finger:?} k={ratio} wide={wide} at {target:?}"));
+                    }
+                }
+            }
+        }
+        // Every catalogue finger with the default limits has a profile, for every ratio tried.
+        assert!(profiled >= 20, "only {profiled} chains had a profile");
+    }
+
+    /// The catalogue's coupled chains all get a profile with a handful of pieces; a chain whose
+    /// g turns too often (θP over ±20 rad) gets none and is still solved, by the cell split.
+    #[test]
+    fn profiles_exist_for_the_catalogue_and_not_for_a_wildly_turning_chain() {
+        for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little] {
+            let chain = Chain::finger(finger, Model::REPORT_COUPLED).expect("valid");
+            let profile = chain.reach_profile().expect("a catalogue finger has a profile");
+            assert!(profile.pieces().len() <= 3, "{finger:?}: {profile:?}");
+            assert!(profile.nodes().len() >= 16, "{finger:?}: {profile:?}");
+            assert!(Chain::finger(finger, Model::Free).expect("valid").reach_profile().is_none());
+        }
+        let mut spec = ChainSpec::finger(Finger::Index, Model::Coupled { ratio: 0.5 });
+        spec.limits = vec![
+            JointLimit { min: -FRAC_PI_2, max: FRAC_PI_2 },
+            JointLimit { min: -20.0, max: 20.0 },
+            JointLimit { min: -10.0, max: 10.0 },
+        ];
+        let chain = spec.build().expect("valid");
+        assert!(chain.reach_profile().is_none());
+        let q = chain.joint_angles(&Variables::new(0.4, -13.0, 0.0));
+        let form = chain.solve_closed(chain.tip(&q), None).expect("valid");
+        assert!(form.solutions.iter().any(|s| joint_jump(&s.q, &q) < 1e-7), "{form:?}");
+        for s in &form.solutions {
+            assert!((chain.tip(&s.q) - chain.tip(&q)).norm() < 1e-9 && chain.within_limits(&s.q, 0.0));
+        }
+    }
+}
