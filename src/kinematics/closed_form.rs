@@ -24,7 +24,7 @@
 //! cell and g is strictly monotone there. The cells are bisected until each either passes this
 //! test or is narrower than 10⁻¹⁰ rad (a cell around a critical point of g). On a monotone
 //! cell the equation g = |p|² has at most one root, bracketed exactly when g − |p|² changes
-//! sign between the cell's ends, then polished by bisection to 10⁻¹⁵ rad. Inside a critical
+//! sign between the cell's ends. Inside a critical
 //! cell |g′| ≤ G2·h, so g varies by at most G2·h² (about 10⁻¹⁹ in units of the longest
 //! phalanx, where the computation is done): a sign change there is bisected like any other,
 //! and without one a root can only be a tangency (the target on an extreme circle), accepted
@@ -32,8 +32,22 @@
 //! near a tangency can split one root into several 10⁻⁸ rad apart; neighbouring roots with g
 //! within rounding of |p|² between them are merged.
 //!
-//! The cost is a few hundred evaluations of g′ per critical point (about 35 halvings from the
-//! θP range down to 10⁻¹⁰ rad, a few cells each), so a solve takes microseconds.
+//! ## What is prepared once per chain, and what a solve costs
+//!
+//! None of that split depends on the target. So [`ChainSpec::build`](super::ChainSpec::build)
+//! does it once (a few microseconds) and keeps a `ReachProfile` in the chain: the monotone
+//! pieces of g (adjacent monotone cells merged) and the critical cells, with g, g′ and g″ at
+//! about twenty nodes along the pieces, and the inner and outer radii. A solve then only
+//! looks for the pieces whose ends straddle |p|², finds the two nodes between which the sign
+//! changes, takes the root of the quintic Hermite interpolant through them as a first guess
+//! (within about 10⁻⁹ rad) and polishes it by Newton's method kept inside the bracket, to
+//! 10⁻¹⁶ rad (one evaluation of g, two sine-cosine pairs, for most targets). Then θM is one
+//! atan2. The whole solve takes about 0.2 µs. A chain whose g turns too often to fit the
+//! profile (θP limits of many turns) is solved the original way, splitting at every solve,
+//! with the roots polished by bisection to 10⁻¹⁵ rad.
+//!
+//! The two-link cases are the law of cosines, one atan2 per branch whose middle joint fits its
+//! limit, and forward kinematics from the directions the construction already has.
 
 use std::f64::consts::{PI, TAU};
 use std::fmt;
@@ -511,27 +525,44 @@ impl SubChain {
 
     /// Splits [a, b] into cells on which g is monotone (`true`) or tiny critical cells (`false`).
     fn monotone_cells(&self, a: f64, b: f64) -> Vec<(f64, f64, bool)> {
-        let bound = self.second_derivative_bound();
         let mut out = Vec::new();
+        self.split_into_cells(a, b, |l, r, monotone| {
+            out.push((l, r, monotone));
+            true
+        });
+        out
+    }
+
+    /// Hands the cells of [`monotone_cells`](Self::monotone_cells) to `cell`, left to right,
+    /// until it returns false.
+    fn split_into_cells(&self, a: f64, b: f64, mut cell: impl FnMut(f64, f64, bool) -> bool) {
+        let bound = self.second_derivative_bound();
+        let mut count = 0usize;
         let mut stack = vec![(a, b)];
         while let Some((l, r)) = stack.pop() {
             let h = r - l;
             let m = 0.5 * (l + r);
-            if out.len() > MAX_CELLS {
+            let go_on = if count > MAX_CELLS {
                 // Never reached for a physical chain (a few hundred cells); kept so that no
                 // input can make the search run away. Leftover cells are treated as critical.
-                out.push((l, r, false));
+                cell(l, r, false)
             } else if self.dg(m).abs() > 0.5 * bound * h + 1e-12 * bound {
-                out.push((l, r, true));
-            } else if h <= CRITICAL_CELL {
-                out.push((l, r, false));
+                cell(l, r, true)
+            } else if h <= CRITICAL_CELL || m <= l || m >= r {
+                // Also a cell that floating point cannot halve any more (|θP| beyond 10⁶ rad,
+                // where one ulp exceeds the critical width): without this it would split forever.
+                cell(l, r, false)
             } else {
                 // Right half first, so that cells come off the stack left to right.
                 stack.push((m, r));
                 stack.push((l, m));
+                continue;
+            };
+            count += 1;
+            if !go_on {
+                return;
             }
         }
-        out
     }
 
     /// The root of g = `r2` between two nodes of a monotone piece where g − r2 changes sign.
@@ -607,7 +638,7 @@ impl SubChain {
 }
 
 /// Most pieces (monotone stretches of g and tiny critical cells) a reach profile holds.
-const PROFILE_PIECES: usize = 6;
+const PROFILE_PIECES: usize = 8;
 /// Most nodes (θP with g and g′) a reach profile holds.
 const PROFILE_NODES: usize = 24;
 
@@ -670,16 +701,22 @@ impl ReachProfile {
         let (sub, unit) = SubChain::of(chain.lengths(), k);
         let tp_limit = *chain.variable_limits().get(1)?;
         // Runs of monotone cells in the same direction are one monotone piece.
+        // Adjacent critical cells (either side of a turning point the split hit exactly) are
+        // one critical piece, at most twice the critical width. The split stops as soon as
+        // there are too many pieces, so that a chain whose g turns over and over costs no more
+        // to build than one that fits.
         let mut runs: Vec<(f64, f64, bool, bool)> = Vec::new();
-        for (a, b, monotone) in sub.monotone_cells(tp_limit.min, tp_limit.max) {
+        sub.split_into_cells(tp_limit.min, tp_limit.max, |a, b, monotone| {
             let rising = monotone && sub.dg(0.5 * (a + b)) > 0.0;
             match runs.last_mut() {
-                Some(run) if monotone && !run.2 && run.3 == rising && run.1 == a => run.1 = b,
+                Some(run) if run.1 == a && monotone && !run.2 && run.3 == rising => run.1 = b,
+                Some(run) if run.1 == a && !monotone && run.2 && b - run.0 <= 2.0 * CRITICAL_CELL => run.1 = b,
                 _ => runs.push((a, b, !monotone, rising)),
             }
-            if runs.len() > PROFILE_PIECES {
-                return None;
-            }
+            runs.len() <= PROFILE_PIECES
+        });
+        if runs.len() > PROFILE_PIECES {
+            return None;
         }
         // Share the nodes among the monotone pieces by their widths.
         let monotone_width: f64 = runs.iter().filter(|r| !r.2).map(|r| r.1 - r.0).sum();
@@ -713,7 +750,7 @@ impl ReachProfile {
                 Some(f) => f,
                 None => add(&mut profile.nodes, node(a))?,
             };
-            let intervals = if critical || !(spacing > 0.0) {
+            let intervals = if critical || spacing.is_nan() || spacing <= 0.0 {
                 1
             } else {
                 (((b - a) / spacing).ceil() as usize).clamp(1, PROFILE_NODES)
@@ -1283,7 +1320,8 @@ mod tests {
     }
 
     /// The catalogue's coupled chains all get a profile with a handful of pieces; a chain whose
-    /// g turns too often (θP over ±20 rad) gets none and is still solved, by the cell split.
+    /// g turns too often (θP over ±20 rad, or ±10⁶) gets none and is still solved, by the cell
+    /// split.
     #[test]
     fn profiles_exist_for_the_catalogue_and_not_for_a_wildly_turning_chain() {
         for finger in [Finger::Index, Finger::Middle, Finger::Ring, Finger::Little] {
@@ -1301,6 +1339,12 @@ mod tests {
         ];
         let chain = spec.build().expect("valid");
         assert!(chain.reach_profile().is_none());
+        // θP over ±10⁶ rad, where floating point cannot halve a cell down to the critical
+        // width: the split once ran forever there; now the build gives up quickly.
+        let mut huge = spec.clone();
+        huge.limits[1] = JointLimit { min: -1e6, max: 1e6 };
+        huge.limits[2] = JointLimit { min: -1e6, max: 1e6 };
+        assert!(huge.build().expect("valid").reach_profile().is_none());
         let q = chain.joint_angles(&Variables::new(0.4, -13.0, 0.0));
         let form = chain.solve_closed(chain.tip(&q), None).expect("valid");
         assert!(form.solutions.iter().any(|s| joint_jump(&s.q, &q) < 1e-7), "{form:?}");
