@@ -554,3 +554,25 @@ fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
     assert_eq!(run.status, Status::Converged);
     assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
 }
+
+/// Regression (found by tests/dls_properties.rs in about 1 % of its runs, on the coupled model
+/// and the thumb): under narrow limits the search from the limit corner, from the centre (whose
+/// first long step is clamped onto that corner) and from every restart ended at a constrained
+/// local minimum 0.057 mm off a reachable target, θP held at its lower limit where |M→tip|
+/// turns back. A two-variable chain now falls back to its exact poses. The target is the tip of
+/// an in-limit pose, by forward kinematics written in this file.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_two_variable_chain_held_in_a_local_minimum_takes_its_exact_pose() {
+    use finger_ik::kinematics::{ChainSpec, JointLimit};
+    let (lows, widths) = ([0.0, -1.838_215_523_478_840_9, -2.179_577_838_562_714], [1.961_818_126_104_275_3, 0.847_877_546_489_299_4, 0.076_153_523_799_995_76]);
+    let mut spec = ChainSpec::finger(Finger::Little, Model::Coupled { ratio: 1.204_918_652_012_740_2 });
+    spec.limits = (0..3).map(|i| JointLimit { min: lows[i], max: lows[i] + widths[i] }).collect();
+    let chain = spec.build().expect("feasible coupling");
+    let l = chain.variable_limits();
+    let u = Variables::new(l[0].min + 0.140_591_210_083_947_12 * (l[0].max - l[0].min), l[1].min + 0.525_018_968_348_328_5 * (l[1].max - l[1].min), 0.0);
+    let target = tip_of(&chain, &[u.x, u.y]);
+    let run = chain.solve_dls(&Variables::new(l[0].min, l[1].min, 0.0), target, &DlsOptions::default()).expect("valid");
+    assert_eq!(run.status, Status::Converged, "{:?}", run.diagnosis);
+    assert!((tip_of(&chain, &[run.variables.x, run.variables.y]) - target).norm() < 0.01);
+    assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
+}

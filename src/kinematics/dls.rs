@@ -494,6 +494,34 @@ impl Chain {
                 break 'starts;
             }
         }
+        // A chain of two variables (the coupled model, the thumb) has at most a few exact poses
+        // per target, known in closed form. Under narrow limits the search can end in a
+        // constrained local minimum of the distance (a variable held at a limit where the
+        // distance |M→tip| turns back, found by tests/dls_properties.rs in about 1 % of its
+        // runs); when the target is reachable, the exact pose nearest the start is the answer.
+        if n == 2
+            && !budget_spent
+            && let Ok(form) = self.solve_closed(target, None)
+            && let Some(exact) = form.nearest(&self.joint_angles(&self.clamp(&start)))
+            && (target - exact.tip).norm_squared() < tol2
+        {
+            let exact = *exact;
+            if options.record_trace {
+                trace.push(Iterate { variables: exact.variables, q: exact.q, tip: exact.tip, error: target - exact.tip });
+            }
+            return Ok(Solution {
+                status: Status::Converged,
+                iterations: total,
+                variables: exact.variables,
+                q: exact.q,
+                tip: exact.tip,
+                residual: (target - exact.tip).norm(),
+                trace,
+                repeats_from: None,
+                diagnosis: None,
+                trace_gap: None,
+            });
+        }
         let mut best = best.unwrap_or(Best {
             u: start,
             tip: self.tip(&self.joint_angles(&start)),
