@@ -918,6 +918,22 @@ impl AppState {
                 self.coupling = coupling;
                 self.limits = spec.limits;
                 self.chain = chain;
+                // The closed form has no answer for the free 3-joint finger: a change to it
+                // from the closed form goes on with the robust solver, and says so (a link
+                // never carries the pair the page cannot solve with).
+                if self.solver == SolverChoice::Closed && !self.closed_form_applies() {
+                    self.solver = SolverChoice::Robust;
+                    self.notice = Some(Notice {
+                        input: "solver".to_string(),
+                        message: format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}; the robust solver is used instead"),
+                    });
+                }
+                // A shorter finger has a narrower widest view: the view shrinks into it (as a
+                // link of this finger would be read) and its centre stays within it.
+                let v = self.view;
+                let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+                self.view = v.zoomed(centre, 1.0, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+                self.pan_by([0.0, 0.0]);
                 self.analyse();
                 self.solve();
             }
@@ -1399,6 +1415,14 @@ mod tests {
         s.apply(Action::SelectSolver(SolverChoice::Closed));
         assert_eq!(s.solver, SolverChoice::Report);
         assert!(s.notice.as_ref().is_some_and(|n| n.message.starts_with("the free finger needs a tip angle")));
+        // From the closed form to the free finger: the robust solver goes on, with a notice.
+        s.apply(Action::SelectModel(ModelKind::Coupled));
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        assert_eq!(s.solver, SolverChoice::Closed);
+        s.apply(Action::SelectModel(ModelKind::Free));
+        assert_eq!(s.solver, SolverChoice::Robust);
+        assert!(s.notice.as_ref().is_some_and(|n| n.input == "solver" && n.message.contains("the robust solver is used instead")));
+        assert_eq!(crate::share::SharedScene::from_query(&s.shared().to_query()).1, vec![], "its link reads back without a notice");
         // The thumb (free, two joints) has a closed form.
         s.apply(Action::SelectFinger(Finger::Thumb));
         s.apply(Action::SetTarget([40.0, -20.0]));
@@ -1460,6 +1484,20 @@ mod tests {
             let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
             assert!(c[0].abs() <= bound * (1.0 + 1e-12) && c[1].abs() <= bound * (1.0 + 1e-12), "{c:?} beyond {bound}");
         }
+    }
+
+    /// Found by tests/share.rs (a latent flake): zoomed out to the index finger's widest view,
+    /// then the thumb: the view was wider than the thumb's widest, and its link read back with
+    /// a notice. The view now shrinks into the new finger's bounds on every rebuild.
+    #[test]
+    fn a_shorter_finger_shrinks_a_wide_view_into_its_bounds() {
+        let mut s = AppState::default();
+        s.apply(Action::ZoomAt { centre: [0.0, 0.0], factor: 0.2 });
+        s.apply(Action::SelectFinger(Finger::Thumb));
+        let widest = MAX_VIEW_REACHES * s.chain.total_length();
+        let v = s.view;
+        assert!(v.x_max - v.x_min <= widest * (1.0 + 1e-12) && v.y_max - v.y_min <= widest * (1.0 + 1e-12), "{v:?} vs {widest}");
+        assert_eq!(crate::share::SharedScene::from_query(&s.shared().to_query()).1, vec![]);
     }
 
     #[test]
