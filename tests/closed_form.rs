@@ -461,10 +461,16 @@ fn invalid_input_is_a_typed_error() {
     }
 }
 
-/// Extreme but valid chains are answered without running away or producing NaN.
+/// Extreme but valid chains (phalanges at the accepted 1 mm and 500 mm) are answered without
+/// running away or producing NaN; beyond them (10⁻²⁰⁰ mm, 10¹⁴⁰ mm) the chain is refused.
 #[wasm_bindgen_test(unsupported = test)]
 fn extreme_chains_are_answered() {
     for lengths in [vec![1e-200, 1e-200, 1e-200], vec![1e140, 2e140, 1e140], vec![1.0, 1e-9, 1e9]] {
+        let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
+        spec.lengths = lengths.clone();
+        assert!(matches!(spec.build(), Err(InputError::LinkLength { .. })), "{lengths:?}");
+    }
+    for lengths in [vec![1.0, 1.0, 1.0], vec![250.0, 500.0, 250.0], vec![1.0, 1.0, 500.0], vec![500.0, 1.0, 1.0]] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
         spec.lengths = lengths.clone();
         let chain = spec.build().expect("valid");
@@ -485,10 +491,11 @@ fn extreme_chains_are_answered() {
     }
 }
 
-/// The free finger with a tip angle and the thumb, with extreme but valid lengths.
+/// The free finger with a tip angle and the thumb, with extreme but valid lengths (1 mm and
+/// 500 mm phalanges).
 #[wasm_bindgen_test(unsupported = test)]
 fn extreme_two_link_chains_are_answered() {
-    for scale in [1e-200, 1e140] {
+    for scale in [1.0, 250.0] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
         spec.lengths = vec![2.0 * scale, scale, scale];
         let free = spec.build().expect("valid");

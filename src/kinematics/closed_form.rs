@@ -1244,7 +1244,7 @@ mod tests {
     use std::f64::consts::{FRAC_PI_2, PI};
 
     use super::*;
-    use crate::kinematics::{ChainSpec, Finger, SplitMix64};
+    use crate::kinematics::{ChainSpec, Finger, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, SplitMix64};
 
     /// Asserts that two closed forms of the same target agree: the same poses (within
     /// 10⁻⁹ rad) and the same reason, with radii and excesses within 10⁻⁹.
@@ -1331,21 +1331,19 @@ mod tests {
             assert!(profile.nodes().len() >= 16, "{finger:?}: {profile:?}");
             assert!(Chain::finger(finger, Model::Free).expect("valid").reach_profile().is_none());
         }
-        let mut spec = ChainSpec::finger(Finger::Index, Model::Coupled { ratio: 0.5 });
-        spec.limits = vec![
-            JointLimit { min: -FRAC_PI_2, max: FRAC_PI_2 },
-            JointLimit { min: -20.0, max: 20.0 },
-            JointLimit { min: -10.0, max: 10.0 },
-        ];
+        // A ratio of 100 over full-turn limits: θD = 100·θP sweeps ±2π while θP moves ±0.063
+        // rad, and g turns more often than the profile holds.
+        let mut spec = ChainSpec::finger(Finger::Index, Model::Coupled { ratio: MAX_COUPLING_RATIO });
+        let turn = JointLimit { min: -MAX_LIMIT_RAD, max: MAX_LIMIT_RAD };
+        spec.limits = vec![JointLimit { min: -FRAC_PI_2, max: FRAC_PI_2 }, turn, turn];
         let chain = spec.build().expect("valid");
         assert!(chain.reach_profile().is_none());
         // θP over ±10⁶ rad, where floating point cannot halve a cell down to the critical
-        // width: the split once ran forever there; now the build gives up quickly.
+        // width, once made the split run forever; such limits are refused since (±360°).
         let mut huge = spec.clone();
         huge.limits[1] = JointLimit { min: -1e6, max: 1e6 };
-        huge.limits[2] = JointLimit { min: -1e6, max: 1e6 };
-        assert!(huge.build().expect("valid").reach_profile().is_none());
-        let q = chain.joint_angles(&Variables::new(0.4, -13.0, 0.0));
+        assert!(huge.build().is_err());
+        let q = chain.joint_angles(&Variables::new(0.4, -0.05, 0.0));
         let form = chain.solve_closed(chain.tip(&q), None).expect("valid");
         assert!(form.solutions.iter().any(|s| joint_jump(&s.q, &q) < 1e-7), "{form:?}");
         for s in &form.solutions {
