@@ -61,10 +61,10 @@ pub struct ChainArgs {
     /// The joint model.
     #[arg(long, value_enum, default_value = "free")]
     pub model: ModelArg,
-    /// The ratio k of the coupled model θD = k·θP.
+    /// The ratio k of the coupled model θD = k·θP (from −100 to 100).
     #[arg(long, value_parser = number, allow_hyphen_values = true, default_value_t = REPORT_COUPLING)]
     pub coupling: f64,
-    /// Custom phalanx lengths in mm, proximal first, e.g. 40,22,16.
+    /// Custom phalanx lengths in mm (each 1 to 500), proximal first, e.g. 40,22,16.
     #[arg(long, value_parser = lengths, allow_hyphen_values = true)]
     pub lengths: Option<Lengths>,
     /// Print one JSON object instead of text.
