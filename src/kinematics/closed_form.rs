@@ -302,6 +302,19 @@ impl<'a> Collector<'a> {
         Self { chain, target, solutions: Vec::with_capacity(2), candidates: 0, least_broken: None }
     }
 
+    /// The poses of `offer_all(collector, only_fitting)`: first only the branches whose angles
+    /// can fit their limits; when they give no pose, every branch in order, so that the reason
+    /// names the least broken.
+    fn fitting_first(chain: &'a Chain, target: Point2<f64>, offer_all: impl Fn(&mut Self, bool)) -> Self {
+        let mut collector = Self::new(chain, target);
+        offer_all(&mut collector, true);
+        if collector.solutions.is_empty() {
+            collector = Self::new(chain, target);
+            offer_all(&mut collector, false);
+        }
+        collector
+    }
+
     /// Offers a geometric solution (ignoring limits) given by its raw joint angles.
     ///
     /// `turns[j]` says whether joint j may be moved by whole turns (±2π) to fit its limit:
@@ -1127,13 +1140,7 @@ impl Chain {
                 }
             }
         };
-        let mut collector = Collector::new(self, target);
-        offer_all(&mut collector, true);
-        if collector.solutions.is_empty() {
-            // No pose: offer every branch, in order, so that the reason names the least broken.
-            collector = Collector::new(self, target);
-            offer_all(&mut collector, false);
-        }
+        let collector = Collector::fitting_first(self, target, offer_all);
         collector.finish(otherwise)
     }
 
@@ -1163,13 +1170,7 @@ impl Chain {
                 }
             }
         };
-        let mut collector = Collector::new(self, target);
-        offer_all(&mut collector, true);
-        if collector.solutions.is_empty() {
-            // No pose: offer every branch, in order, so that the reason names the least broken.
-            collector = Collector::new(self, target);
-            offer_all(&mut collector, false);
-        }
+        let collector = Collector::fitting_first(self, target, offer_all);
         // The reach with the IP limit: r(θI)² = L1² + L2² + 2·L1·L2·cos θI over the limit;
         // the reason when there is no pose, and whether the distance is outside [r_min, r_max].
         let radial = || {
