@@ -52,7 +52,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                             dispatch(state, Action::SelectModel(kind));
                         }
                     >
-                        <option value="free">"free (3 DOF)"</option>
+                        <option value="free">{move || format!("free ({} DOF)", joint_count.get())}</option>
                         <option value="coupled" disabled=move || joint_count.get() == 2>
                             "coupled θD = k·θP"
                         </option>
