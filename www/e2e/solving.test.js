@@ -44,6 +44,11 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   // (−30, −85) from the report's start: 90.1 mm from M, beyond the reach (78 mm); the loop
   // swings on without ever repeating a pass, so only the cap would end it. The link sets this
   // exact target (a click would land within a pixel of it, where some targets cycle).
+  // The page's CPU at a third of its speed (Chromium's throttling): the run comes no nearer after
+  // 10⁶ passes and stops by itself, about 2 s of frames at full speed; slowed, the clicks
+  // below reliably land while it still runs.
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 3 });
   await page.goto(`${server.url}?iter=1000000000&target=-30,-85`);
   await page.waitForSelector('body[data-ready="true"]');
   const [tx, ty] = await numbersIn(page, 'target');
