@@ -12,7 +12,7 @@
 
 pub mod analysis;
 pub mod export;
-pub mod kinematics;
+pub use finger_ik_kinematics as kinematics;
 pub mod lessons;
 pub mod scene;
 pub mod share;

@@ -85,7 +85,7 @@ impl Finger {
     /// Average phalanx lengths in mm, proximal first.
     ///
     /// ```
-    /// use finger_ik::kinematics::Finger;
+    /// use finger_ik_kinematics::Finger;
     /// assert_eq!(Finger::Index.phalanx_lengths(), &[39.8, 22.4, 15.8]);
     /// assert_eq!(Finger::Thumb.phalanx_lengths(), &[31.6, 21.7]);
     /// ```
@@ -219,7 +219,7 @@ impl ChainSpec {
     /// Checks every rule and returns the chain.
     ///
     /// ```
-    /// use finger_ik::kinematics::{ChainSpec, Finger, Model, JointLimit};
+    /// use finger_ik_kinematics::{ChainSpec, Finger, Model, JointLimit};
     /// let mut spec = ChainSpec::finger(Finger::Index, Model::Free);
     /// spec.limits[1] = JointLimit { min: 0.0, max: -2.0 };
     /// let err = spec.build().unwrap_err();
@@ -318,7 +318,7 @@ impl Chain {
     /// A catalogue finger with its default limits.
     ///
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model};
+    /// use finger_ik_kinematics::{Chain, Finger, Model};
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// assert_eq!(index.dof(), 2);
     /// ```

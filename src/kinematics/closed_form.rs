@@ -861,7 +861,7 @@ impl Chain {
     /// The report's target (12, −18), coupled index finger: the pose its solver found is one
     /// of the exact solutions.
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model};
+    /// use finger_ik_kinematics::{Chain, Finger, Model};
     /// use nalgebra::Point2;
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// let exact = index.solve_closed(Point2::new(12.0, -18.0), None).unwrap();
@@ -1245,7 +1245,7 @@ mod tests {
     use std::f64::consts::{FRAC_PI_2, PI};
 
     use super::*;
-    use crate::kinematics::{ChainSpec, Finger, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, SplitMix64};
+    use crate::{ChainSpec, Finger, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, SplitMix64};
 
     /// Asserts that two closed forms of the same target agree: the same poses (within
     /// 10⁻⁹ rad) and the same reason, with radii and excesses within 10⁻⁹.

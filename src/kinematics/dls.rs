@@ -262,7 +262,7 @@ impl Chain {
     /// From the report's start (−π/6, 0), where its own solver is stuck on the straight-finger
     /// singularity for this target, and to a target 95 mm away:
     /// ```
-    /// use finger_ik::kinematics::{Chain, Diagnosis, DlsOptions, Finger, Model, Status, Variables};
+    /// use finger_ik_kinematics::{Chain, Diagnosis, DlsOptions, Finger, Model, Status, Variables};
     /// use nalgebra::Point2;
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// let start = Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0);

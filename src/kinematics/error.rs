@@ -1,6 +1,6 @@
 //! Typed errors for invalid input: each names the input, the rule it broke and a hint.
 //!
-//! Not converging is never an error (see [`crate::kinematics::solver`]); these are only for
+//! Not converging is never an error (see [`crate::solver`]); these are only for
 //! input that cannot be computed with at all: a NaN target, a negative length, a reversed limit.
 
 use std::fmt;

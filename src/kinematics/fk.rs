@@ -30,7 +30,7 @@ impl Chain {
     ///
     /// The report's run (1) ends, coupled index finger, at q = (−0.1439013, −2.03578803):
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model, Variables};
+    /// use finger_ik_kinematics::{Chain, Finger, Model, Variables};
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// let q = index.joint_angles(&Variables::new(-0.1439013, -2.03578803, 0.0));
     /// let tip = index.tip(&q);
@@ -52,7 +52,7 @@ impl Chain {
     ///
     /// The straight finger lies along the x-axis and reaches the sum of its lengths:
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model, JointAngles};
+    /// use finger_ik_kinematics::{Chain, Finger, Model, JointAngles};
     /// let index = Chain::finger(Finger::Index, Model::Free).unwrap();
     /// let pose = index.pose(&JointAngles::zeros());
     /// assert_eq!(pose.tip().x, 78.0);

@@ -14,7 +14,7 @@ impl Chain {
     ///
     /// At the straight finger every column is parallel, so J loses rank (a singular pose):
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model, Variables};
+    /// use finger_ik_kinematics::{Chain, Finger, Model, Variables};
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// let j = index.jacobian(&Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0));
     /// let det = j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)];

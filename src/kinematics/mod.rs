@@ -29,7 +29,8 @@ mod fk;
 mod jacobian;
 mod reach;
 mod rng;
-pub(crate) mod search;
+#[doc(hidden)]
+pub mod search;
 mod slide;
 mod solver;
 mod weakness;

@@ -73,7 +73,7 @@ impl Chain {
     /// 78 mm, and curling PIP fully with DIP at about −94° brings the tip to 18.76 mm from M:
     /// closer than the report's annulus bound 21.47.
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model};
+    /// use finger_ik_kinematics::{Chain, Finger, Model};
     /// let reach = Chain::finger(Finger::Index, Model::Free).unwrap().radial_reach();
     /// assert!((reach.r_max - 78.0).abs() < 1e-9);
     /// assert!((reach.r_min - 18.758).abs() < 1e-3);

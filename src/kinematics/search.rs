@@ -6,7 +6,7 @@ const MAX_STEPS: usize = 120;
 /// The minimum of a unimodal `f` on [a, b] by golden-section search, stopping when the bracket
 /// is narrower than `tol` (or after [`MAX_STEPS`] reductions): (argmin, min) at the bracket's
 /// midpoint.
-pub(crate) fn golden_section_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64, f64) {
+pub fn golden_section_min(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64, f64) {
     let r = 0.5 * (5f64.sqrt() - 1.0);
     let mut c = b - r * (b - a);
     let mut d = a + r * (b - a);

@@ -97,7 +97,7 @@ pub struct WaypointRun {
 /// The report's run: every solve converges onto the wall, yet its first Newton step lifts the
 /// tip almost 0.03 mm off it, three times the report's own tolerance.
 /// ```
-/// use finger_ik::kinematics::{Chain, Finger, Model, ReportOptions, Variables, slide_waypoints};
+/// use finger_ik_kinematics::{Chain, Finger, Model, ReportOptions, Variables, slide_waypoints};
 /// use nalgebra::Point2;
 /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
 /// let start = Variables::new(-0.1439013, -2.03578803, 0.0);
@@ -302,7 +302,7 @@ pub struct CartesianRun {
 ///
 /// The same targets as the report's, truly: every step's tip on the wall to rounding.
 /// ```
-/// use finger_ik::kinematics::{CartesianOptions, Chain, Finger, Model, Variables, slide_cartesian};
+/// use finger_ik_kinematics::{CartesianOptions, Chain, Finger, Model, Variables, slide_cartesian};
 /// use nalgebra::Point2;
 /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
 /// let start = Variables::new(-0.1439013, -2.03578803, 0.0);

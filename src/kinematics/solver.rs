@@ -190,7 +190,7 @@ impl Chain {
     ///
     /// Run (1) of the report, coupled index finger, from (−π/6, 0) to (12, −18):
     /// ```
-    /// use finger_ik::kinematics::{Chain, Finger, Model, ReportOptions, Status, Variables};
+    /// use finger_ik_kinematics::{Chain, Finger, Model, ReportOptions, Status, Variables};
     /// use nalgebra::Point2;
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// let start = Variables::new(-std::f64::consts::PI / 6.0, 0.0, 0.0);
