@@ -5,6 +5,7 @@
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
@@ -227,12 +228,6 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .map_err(err)?;
     }
 
-    if let Some(t) = scene.target.filter(|t| inside(*t)) {
-        chart
-            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
-            .map_err(err)?;
-    }
-
     // The palm behind the MCP joint: the metacarpal the proximal phalanx hinges on (a hint, not
     // part of the model: M is fixed).
     // Sized by the proximal phalanx (M to the next joint), so it does not change with the pose.
@@ -262,11 +257,30 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     chart
         .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled())))
         .map_err(err)?;
-    let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK);
+    // The target on top of the finger, so that a tip on it shows the cross over its dot.
+    if let Some(t) = scene.target.filter(|t| inside(*t)) {
+        chart
+            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
+            .map_err(err)?;
+    }
+    // Each label centred a little way out from its joint, away from the links; the tip's beyond
+    // the target it touches and the manipulability ellipse around it.
+    let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Center));
+    let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
+    let tip_index = scene.joints.len().saturating_sub(1);
     chart
-        .draw_series(scene.joints.iter().map(|j| (j, [j.at[0] + offset, j.at[1] + 1.5 * offset])).filter(|(_, at)| inside(*at)).map(
-            |(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone()),
-        ))
+        .draw_series(
+            scene
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| {
+                    let gap = 2.2 * offset + if i == tip_index { ellipse_reach } else { 0.0 };
+                    (j, [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]])
+                })
+                .filter(|(_, at)| inside(*at))
+                .map(|(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone())),
+        )
         .map_err(err)?;
 
     // The orientations of the distal phalanx with which the tip reaches the hovered point.
