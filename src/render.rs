@@ -48,6 +48,14 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     Layout { width: w, height: h, dpr }
 }
 
+/// The whole canvas as a plotters drawing area, cleared to white.
+fn blank_area(canvas: &HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, plotters::coord::Shift>, String> {
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    Ok(root)
+}
+
 /// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
 /// world ↔ pixel mapping used.
 pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
@@ -57,9 +65,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let px = |v: f64| (v * dpr).round() as u32;
     let err = |e: DrawingAreaErrorKind<_>| e.to_string();
 
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = blank_area(canvas)?;
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
     let mut chart = ChartBuilder::on(&root)
         .margin(layout.margin() as u32)
@@ -315,9 +321,7 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     let dpr = layout.dpr;
     let px = |v: f64| (v * dpr).round() as u32;
     let err = |e: DrawingAreaErrorKind<_>| e.to_string();
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
-    let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = blank_area(canvas)?;
     let font = ("sans-serif", 13.0 * dpr).into_font();
     if plot.points.is_empty() {
         // No solve (forward-kinematics mode): say so instead of drawing empty axes.
