@@ -10,7 +10,7 @@ use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 use crate::scene::{
-    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, label_decimals, tick_label,
+    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, iteration_tick_label, label_decimals, tick_label,
 };
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
@@ -219,17 +219,40 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         }
     }
 
+    // Where the joint labels go (drawn last, over the finger): centred a little way out from
+    // each joint, away from the links; the tip's beyond the target it touches and the
+    // manipulability ellipse around it.
+    let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
+    let tip_index = scene.joints.len().saturating_sub(1);
+    let label_at: Vec<[f64; 2]> = scene
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let gap = 2.2 * offset + if i == tip_index { ellipse_reach } else { 0.0 };
+            [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]]
+        })
+        .collect();
+
     // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
-    // Its label only where there is room (the Jacobian panel explains it on small screens too).
+    // Its label only where there is room (the Jacobian panel explains it on small screens too)
+    // and not where the tip's label is.
     if let Some(e) = &scene.ellipse {
         outlined(&mut chart, &e.outline(72), ELLIPSE, 0.10, 2.0)?;
         let [a, _] = e.semi_axes;
         let roomy = viewport.width / dpr > 480.0;
         let at = [e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset];
+        // The text's box (its anchor is the top-left corner), grown by the tip label's half size.
+        let clear_of_tip = label_at.last().is_none_or(|t| {
+            let inside_x = t[0] > at[0] - 1.2 * offset && t[0] < at[0] + 16.2 * offset;
+            let inside_y = t[1] > at[1] - 2.8 * offset && t[1] < at[1] + 1.2 * offset;
+            !(inside_x && inside_y)
+        });
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
             .draw_series(
-                (roomy && inside(at)).then(|| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
+                (roomy && clear_of_tip && inside(at))
+                    .then(|| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
             )
             .map_err(err)?;
     }
@@ -269,22 +292,15 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
             .map_err(err)?;
     }
-    // Each label centred a little way out from its joint, away from the links; the tip's beyond
-    // the target it touches and the manipulability ellipse around it.
+    // The joint labels, centred where `label_at` put them.
     let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Center));
-    let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
-    let tip_index = scene.joints.len().saturating_sub(1);
     chart
         .draw_series(
             scene
                 .joints
                 .iter()
-                .enumerate()
-                .map(|(i, j)| {
-                    let gap = 2.2 * offset + if i == tip_index { ellipse_reach } else { 0.0 };
-                    (j, [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]])
-                })
-                .filter(|(_, at)| inside(*at))
+                .zip(&label_at)
+                .filter(|(_, at)| inside(**at))
                 .map(|(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone())),
         )
         .map_err(err)?;
@@ -342,8 +358,8 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
         .configure_mesh()
         .x_desc("iteration")
         .y_desc("|error| (mm), log scale")
-        .x_labels(8)
-        .x_label_formatter(&|v| format!("{v:.0}"))
+        .x_labels(plot.iteration_labels())
+        .x_label_formatter(&|v| iteration_tick_label(*v))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .max_light_lines(2)
         .label_style(font.clone())

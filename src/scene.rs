@@ -509,6 +509,21 @@ impl ErrorPlot {
     }
 }
 
+impl ErrorPlot {
+    /// How many labels the iteration axis asks for: at most 8, and no more than there are whole
+    /// passes in its range, so that the ticks fall on whole passes (a short run of 2 passes got
+    /// ticks at 0, 0.5, 1, 1.5, 2, printed "0 0 1 2 2").
+    pub fn iteration_labels(&self) -> usize {
+        let passes = (self.x_range[1] - self.x_range[0]).round();
+        if passes.is_finite() && passes >= 1.0 { (passes as usize + 1).min(8) } else { 2 }
+    }
+}
+
+/// The label of an iteration-axis tick: the pass number, or nothing between whole passes.
+pub fn iteration_tick_label(value: f64) -> String {
+    if (value - value.round()).abs() < 1e-9 { format!("{value:.0}") } else { String::new() }
+}
+
 /// How many x-buckets a long error trace is reduced to for drawing (about one per pixel column).
 pub const ERROR_PLOT_BUCKETS: usize = 1000;
 
@@ -678,6 +693,26 @@ mod tests {
         let overlay = Scene::of_state(&state, true);
         assert!(!overlay.workspace.is_empty() && !overlay.touch.is_empty());
         assert!(Scene::of_state(&state, false).workspace.is_empty());
+    }
+
+    #[test]
+    fn the_iteration_axis_labels_whole_passes_only() {
+        let plot = |last: f64| ErrorPlot {
+            points: vec![],
+            clamped: 0,
+            shown: None,
+            tolerance: 0.01,
+            y_range: [1e-3, 1.0],
+            x_range: [0.0, last],
+        };
+        // A tick step of at least one pass: at most passes + 1 labels on [0, passes].
+        for (last, want) in [(1.0, 2), (2.0, 3), (5.0, 6), (7.0, 8), (9.0, 8), (10_000.0, 8)] {
+            assert_eq!(plot(last).iteration_labels(), want, "{last} passes");
+        }
+        assert_eq!(iteration_tick_label(2.0), "2");
+        assert_eq!(iteration_tick_label(10_000.0), "10000");
+        assert_eq!(iteration_tick_label(0.5), "");
+        assert_eq!(iteration_tick_label(1.5), "");
     }
 
     #[test]

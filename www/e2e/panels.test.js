@@ -112,6 +112,30 @@ test('the error plot draws its line and its marker moves with the scrubber', asy
   await context.close();
 });
 
+test('the iteration axis labels whole passes, each once (the thumb\'s 3-pass trace)', async () => {
+  const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 900 });
+  // Record the text each canvas draws from now on.
+  await page.evaluate(() => {
+    const fill = CanvasRenderingContext2D.prototype.fillText;
+    window.__drawn = [];
+    CanvasRenderingContext2D.prototype.fillText = function (text, ...rest) {
+      window.__drawn.push([this.canvas.dataset.testid, String(text)]);
+      return fill.call(this, text, ...rest);
+    };
+  });
+  await page.selectOption('[data-testid="finger-select"]', 'thumb');
+  await page.waitForFunction(() => document.querySelector('[data-testid="scrubber"]')?.max === '2');
+  await page.waitForFunction(() => window.__drawn.some(([id, t]) => id === 'error-plot' && t === 'iteration'));
+  const texts = await page.evaluate(() => window.__drawn.filter(([id]) => id === 'error-plot').map(([, t]) => t));
+  // Tick labels of the iteration axis: plain whole numbers (the log axis's read like 1e-2); the
+  // last drawing's start at its last "0". (Ticks every half pass printed 0 0 1 2 2.)
+  const ticks = texts.filter((t) => /^\d+$/.test(t));
+  const lastDraw = ticks.slice(ticks.lastIndexOf('0'));
+  assert.deepEqual(lastDraw, ['0', '1', '2'], `iteration ticks ${JSON.stringify(texts)}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('the singular warning shows at the straight start pose and not at the converged pose; det J is the FK derivative', async () => {
   const { page, problems, context } = await openPage(browser, server.url, { width: 1280, height: 900 });
   const warning = '[data-testid="singular-warning"]';
