@@ -222,6 +222,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // Where the joint labels go (drawn last, over the finger): centred a little way out from
     // each joint, away from the links; the tip's beyond the target it touches and the
     // manipulability ellipse around it.
+    // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
+    let mm_per_css_px = (view.x_max - view.x_min) / (viewport.width / dpr).max(1.0);
     let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
     let tip_index = scene.joints.len().saturating_sub(1);
     let label_at: Vec<[f64; 2]> = scene
@@ -229,7 +231,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         .iter()
         .enumerate()
         .map(|(i, j)| {
-            let gap = 2.2 * offset + if i == tip_index { ellipse_reach } else { 0.0 };
+            // 16 px from the joint's centre: clear of its 6 px dot for a 20 px letter.
+            let gap = 16.0 * mm_per_css_px + if i == tip_index { ellipse_reach } else { 0.0 };
             [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]]
         })
         .collect();
@@ -242,10 +245,12 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         let [a, _] = e.semi_axes;
         let roomy = viewport.width / dpr > 480.0;
         let at = [e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset];
-        // The text's box (its anchor is the top-left corner), grown by the tip label's half size.
+        // The text's box (its anchor is the top-left corner; about 150 × 14 px), grown by the tip
+        // label's half size (10 px).
         let clear_of_tip = label_at.last().is_none_or(|t| {
-            let inside_x = t[0] > at[0] - 1.2 * offset && t[0] < at[0] + 16.2 * offset;
-            let inside_y = t[1] > at[1] - 2.8 * offset && t[1] < at[1] + 1.2 * offset;
+            let (w, h, half) = (150.0 * mm_per_css_px, 14.0 * mm_per_css_px, 10.0 * mm_per_css_px);
+            let inside_x = t[0] > at[0] - half && t[0] < at[0] + w + half;
+            let inside_y = t[1] > at[1] - h - half && t[1] < at[1] + half;
             !(inside_x && inside_y)
         });
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
