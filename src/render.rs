@@ -64,6 +64,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let dpr = layout.dpr;
     let px = |v: f64| (v * dpr).round() as u32;
     let err = |e: DrawingAreaErrorKind<_>| e.to_string();
+    // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
+    let mm_per_css_px = (view.x_max - view.x_min) / (viewport.width / dpr).max(1.0);
 
     let root = blank_area(canvas)?;
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
@@ -176,7 +178,14 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         }
     }
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
-    let wall_label = [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)];
+    // The wall's label in the bottom-left corner of the object, away from the finger and the
+    // touch bar on the wall line; just under the line when the object shows only as a thin band.
+    let corner = [view.x_min + 10.0 * mm_per_css_px, view.y_min + 30.0 * mm_per_css_px];
+    let wall_label = if corner[1] < scene.wall_y - 6.0 * mm_per_css_px {
+        corner
+    } else {
+        [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)]
+    };
     if inside(wall_label) {
         chart
             .draw_series(std::iter::once(Text::new(
@@ -222,8 +231,6 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // Where the joint labels go (drawn last, over the finger): centred a little way out from
     // each joint, away from the links; the tip's beyond the target it touches and the
     // manipulability ellipse around it.
-    // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
-    let mm_per_css_px = (view.x_max - view.x_min) / (viewport.width / dpr).max(1.0);
     let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
     let tip_index = scene.joints.len().saturating_sub(1);
     let label_at: Vec<[f64; 2]> = scene
