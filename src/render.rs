@@ -245,26 +245,33 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         .collect();
 
     // The manipulability ellipse: where the tip goes for small joint changes, at the tip.
-    // Its label only where there is room (the Jacobian panel explains it on small screens too)
-    // and not where the tip's label is.
+    // Its label only where there is room (the Jacobian panel explains it on small screens too):
+    // below the ellipse, else below and to its left, else above it, wherever no joint's label is.
     if let Some(e) = &scene.ellipse {
         outlined(&mut chart, &e.outline(72), ELLIPSE, 0.10, 2.0)?;
-        let [a, _] = e.semi_axes;
+        // The text's size (about 135 × 14 px) and a joint label's half size (10 px), in mm.
+        let (w, h, half) = (135.0 * mm_per_css_px, 14.0 * mm_per_css_px, 10.0 * mm_per_css_px);
+        let reach = ellipse_reach;
+        let (cx, cy) = (e.centre[0], e.centre[1]);
+        // Top-left corners (the text's anchor).
+        let candidates = [
+            [cx - 6.0 * offset, cy - reach - 2.0 * offset],
+            [cx - reach - w, cy - reach - 2.0 * offset],
+            [cx - 6.0 * offset, cy + reach + 2.0 * offset + h],
+        ];
+        let clear_of_labels = |at: &[f64; 2]| {
+            label_at.iter().all(|t| {
+                let inside_x = t[0] > at[0] - half && t[0] < at[0] + w + half;
+                let inside_y = t[1] > at[1] - h - half && t[1] < at[1] + half;
+                !(inside_x && inside_y)
+            })
+        };
         let roomy = viewport.width / dpr > 480.0;
-        let at = [e.centre[0] - 6.0 * offset, e.centre[1] - a[0].hypot(a[1]) - 2.0 * offset];
-        // The text's box (its anchor is the top-left corner; about 150 × 14 px), grown by the tip
-        // label's half size (10 px).
-        let clear_of_tip = label_at.last().is_none_or(|t| {
-            let (w, h, half) = (150.0 * mm_per_css_px, 14.0 * mm_per_css_px, 10.0 * mm_per_css_px);
-            let inside_x = t[0] > at[0] - half && t[0] < at[0] + w + half;
-            let inside_y = t[1] > at[1] - h - half && t[1] < at[1] + half;
-            !(inside_x && inside_y)
-        });
+        let spot = candidates.into_iter().find(|at| inside(*at) && inside([at[0] + w, at[1] - h]) && clear_of_labels(at));
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
             .draw_series(
-                (roomy && clear_of_tip && inside(at))
-                    .then(|| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
+                spot.filter(|_| roomy).map(|at| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
             )
             .map_err(err)?;
     }
