@@ -258,6 +258,7 @@ impl SharedScene {
             }
             Err(problem) => {
                 notices.push(Notice {
+                    refused: true,
                     input: "scene file".into(),
                     message: format!(
                         "scene file: {problem} (a scene file is one JSON object like {{\"finger\":\"index\",\"tol\":0.01}}); \
@@ -272,6 +273,7 @@ impl SharedScene {
 
 fn too_long(what: &str, len: usize) -> Notice {
     Notice {
+        refused: true,
         input: what.into(),
         message: format!(
             "{what}: {len} bytes is more than the {MAX_SHARED_LEN} a scene can take (copy the link again from the page); \
@@ -290,6 +292,7 @@ fn quote(value: &str) -> String {
 /// Collects the notice for a bad field: `key "value": rule (hint); the default is used`.
 fn bad(notices: &mut Vec<Notice>, source: &str, key: &str, value: &str, rule: &str, hint: &str) {
     notices.push(Notice {
+        refused: true,
         input: format!("{source} field {key}"),
         message: format!("{key} {}: {rule} ({hint}); the default is used", quote(value)),
     });
@@ -327,6 +330,7 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
     for (key, value) in pairs {
         if seen.contains(&key) {
             notices.push(Notice {
+                refused: true,
                 input: format!("{source} field {}", quote(&key)),
                 message: format!("{} given again: each field is read once (the first value is kept)", quote(&key)),
             });
@@ -336,6 +340,7 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
         match KEYS.iter().find(|k| **k == key) {
             Some(&k) => values.push((k, value)),
             None => notices.push(Notice {
+                refused: true,
                 input: format!("{source} field {}", quote(&key)),
                 message: format!("{}: not a scene field (the fields are {}); it is ignored", quote(&key), KEYS.join(", ")),
             }),

@@ -145,13 +145,17 @@ pub enum Bound {
     Max,
 }
 
-/// Something the user should read: an input that was refused, with why.
+/// Something the user should read: an input that was refused, with why, or one that was taken
+/// and changed another setting with it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Notice {
     /// The control the input came from, e.g. "PIP min".
     pub input: String,
-    /// The message: the rule broken and a hint.
+    /// The message: the rule broken and a hint, or what else changed.
     pub message: String,
+    /// True when the input was refused and everything is as it was; false when it was taken
+    /// and the message says which other setting changed with it.
+    pub refused: bool,
 }
 
 /// Everything the user can change, as typed actions.
@@ -886,7 +890,7 @@ impl AppState {
     }
 
     fn refuse(&mut self, input: &str, message: String) {
-        self.notice = Some(Notice { input: input.to_string(), message });
+        self.notice = Some(Notice { input: input.to_string(), message, refused: true });
     }
 
     fn check_target(&self, target: [f64; 2]) -> Result<(), InputError> {
@@ -926,6 +930,7 @@ impl AppState {
                     self.notice = Some(Notice {
                         input: "solver".to_string(),
                         message: format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}; the robust solver is used instead"),
+                        refused: false,
                     });
                 }
                 // A shorter finger has a narrower widest view: the view shrinks into it (as a

@@ -525,14 +525,21 @@ mod native {
             broken_if(after.workspace.iter().flatten().flatten().any(|v| !v.is_finite()), || "non-finite workspace".into()),
             broken_if(after.solution.as_ref().is_some_and(|s| after.shown >= s.trace.len().max(1)), || "shown past the trace".into()),
             broken_if(!after.chain.within_limits(&after.chain.joint_angles(&after.pose), 1e-9), || "pose outside the limits".into()),
+            broken_if(after.solver == SolverChoice::Closed && !after.closed_form_applies(), || {
+                "the closed form is chosen for a chain it cannot solve (the free 3-joint finger)".into()
+            }),
         ];
         if let Some(n) = &after.notice {
             checks.push(Check::Rejected(format!("{}: {}", n.input, n.message), &[]));
-            let mut quiet = after.clone();
-            quiet.notice = None;
-            let mut was = before.clone();
-            was.notice = None;
-            checks.push(broken_if(quiet != was, || format!("refused ({}) but the state changed", n.message)));
+            // A refusal leaves everything as it was; a notice of a taken input says what else
+            // changed with it (the closed form giving way to the robust solver on the free finger).
+            if n.refused {
+                let mut quiet = after.clone();
+                quiet.notice = None;
+                let mut was = before.clone();
+                was.notice = None;
+                checks.push(broken_if(quiet != was, || format!("refused ({}) but the state changed", n.message)));
+            }
         }
         Check::All(checks)
     }

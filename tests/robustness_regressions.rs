@@ -275,3 +275,26 @@ fn phalanx_lengths_are_bounded_and_right_at_the_bounds() {
         assert!((area - exact).abs() / exact < 1e-3, "({a}, {b}, {c}): {area} vs {exact}");
     }
 }
+
+/// Bug (the nightly-size harness, 4000 cases): choosing the free finger while the closed form
+/// was the solver switched to the robust solver and said so in a notice, and the harness read
+/// every notice as a refusal that must leave the state as it was. The notice now says whether the
+/// input was refused: this one was taken (the model is free) and tells of the solver's change.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_model_change_that_moves_the_solver_is_a_taken_input_not_a_refusal() {
+    use finger_ik::state::{ModelKind, SolverChoice};
+    let mut s = AppState::default();
+    s.apply(Action::SelectSolver(SolverChoice::Closed));
+    assert_eq!(s.solver, SolverChoice::Closed, "the default scene is coupled: the closed form applies");
+    s.apply(Action::SelectModel(ModelKind::Free));
+    assert_eq!((s.model, s.solver), (ModelKind::Free, SolverChoice::Robust));
+    let notice = s.notice.clone().expect("the change is told");
+    assert!(!notice.refused && notice.input == "solver", "{notice:?}");
+    // Choosing the closed form on the free finger is refused, and nothing changes.
+    let before = s.clone();
+    s.apply(Action::SelectSolver(SolverChoice::Closed));
+    let refusal = s.notice.clone().expect("refused");
+    assert!(refusal.refused, "{refusal:?}");
+    s.notice = before.notice.clone();
+    assert_eq!(s, before);
+}

@@ -164,6 +164,7 @@ fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored
     input.set_value("");
     if file.size() > crate::share::MAX_SHARED_LEN as f64 {
         let notice = Notice {
+            refused: true,
             input: "scene file".into(),
             message: format!(
                 "scene file {:?}: {} bytes is more than a scene file can be ({} bytes); choose a file saved by \"scene (JSON)\"",
@@ -181,7 +182,7 @@ fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored
             Some(text) => SharedScene::from_json(&text),
             None => (
                 SharedScene::default(),
-                vec![Notice { input: "scene file".into(), message: "the browser could not read the file".into() }],
+                vec![Notice { input: "scene file".into(), message: "the browser could not read the file".into(), refused: true }],
             ),
         };
         dispatch(state, Action::LoadShared(scene));
