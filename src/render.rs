@@ -238,9 +238,12 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         .iter()
         .enumerate()
         .map(|(i, j)| {
-            // 16 px from the joint's centre: clear of its 6 px dot for a 20 px letter.
-            let gap = 16.0 * mm_per_css_px + if i == tip_index { ellipse_reach } else { 0.0 };
-            [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]]
+            // 16 px from the joint's centre: clear of its 6 px dot for a 20 px letter. The tip's
+            // also clear of the ellipse, unless that takes it out of view (zoomed in far).
+            let near = 16.0 * mm_per_css_px;
+            let at = |gap: f64| [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]];
+            let beyond = at(near + ellipse_reach);
+            if i == tip_index && inside(beyond) { beyond } else { at(near) }
         })
         .collect();
 
