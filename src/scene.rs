@@ -260,8 +260,9 @@ pub fn label_directions(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
                 return back.map_or(up, |b| [-b[0], -b[1]]);
             };
             let Some(back) = back else { return [-ahead[1], ahead[0]] };
+            // The outer bisector points away from the sum of the two link directions; when the
+            // links are in line (a zero sum), to the left of the link ahead.
             let sum = [back[0] + ahead[0], back[1] + ahead[1]];
-            // In line: to the left of the link ahead.
             unit(sum, [0.0, 0.0]).unwrap_or([-ahead[1], ahead[0]])
         })
         .collect()
@@ -507,9 +508,7 @@ impl ErrorPlot {
             x_range: [0.0, last.max(1.0)],
         }
     }
-}
 
-impl ErrorPlot {
     /// How many labels the iteration axis asks for: at most 8, and no more than there are whole
     /// passes in its range, so that the ticks fall on whole passes (a short run of 2 passes got
     /// ticks at 0, 0.5, 1, 1.5, 2, printed "0 0 1 2 2").
