@@ -460,6 +460,30 @@ const ROOT_ACCURACY: f64 = 1e-16;
 /// At most this many Newton or bisection steps per root (a guard; 2 are usual).
 const MAX_NEWTON_STEPS: usize = 200;
 
+/// The extremes of g = |w(θP)|² seen over the θP limit, and where: the inner and outer radii.
+#[derive(Debug, Clone, Copy)]
+struct GExtremes {
+    /// (g, θP) of the smallest g seen.
+    min: (f64, f64),
+    /// (g, θP) of the largest g seen.
+    max: (f64, f64),
+}
+
+impl GExtremes {
+    /// Nothing seen yet.
+    const NONE: GExtremes = GExtremes { min: (f64::INFINITY, 0.0), max: (f64::NEG_INFINITY, 0.0) };
+
+    /// Takes g at θP = `tp` into account.
+    fn note(&mut self, tp: f64, g: f64) {
+        if g < self.min.0 {
+            self.min = (g, tp);
+        }
+        if g > self.max.0 {
+            self.max = (g, tp);
+        }
+    }
+}
+
 impl SubChain {
     /// The sub-chain of a coupled chain with lengths `l`, and the unit (the longest phalanx).
     fn of(l: &[f64], k: f64) -> (SubChain, f64) {
@@ -527,6 +551,16 @@ impl SubChain {
     fn tip(&self, pose: &SubPose) -> Vector2<f64> {
         let [l1, l2, l3] = self.l;
         Vector2::new(l1 + l2 * pose.cos + l3 * pose.cos_distal, l2 * pose.sin + l3 * pose.sin_distal)
+    }
+
+    /// Which limit holds an extreme of g found at θP = `tp`: at an end of the θP interval
+    /// `tp_limit` where g still changes, the limit of that end, the PIP's own (`pip`) or the
+    /// DIP's divided by k (when that is narrower); `None` inside the interval or where g is flat.
+    fn extreme_held_by(&self, tp: f64, tp_limit: JointLimit, pip: JointLimit) -> Option<&'static str> {
+        let at_end = tp == tp_limit.min || tp == tp_limit.max;
+        let slope = self.dg(tp).abs() > 1e-9 * self.second_derivative_bound();
+        let pip_end = tp == pip.min || tp == pip.max;
+        (at_end && slope).then_some(if pip_end { "PIP" } else { "DIP" })
     }
 
     /// The bound on |g″| that makes the monotonicity test rigorous.
@@ -778,36 +812,19 @@ impl ReachProfile {
         }
         profile.node_count = u8::try_from(count).ok()?;
         profile.piece_count = u8::try_from(runs.len()).ok()?;
-        // The extremes of g over the θP limit, and where: the inner and outer radii.
-        let (mut g_min, mut g_max) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
-        let mut note = |tp: f64, g: f64| {
-            if g < g_min.0 {
-                g_min = (g, tp);
-            }
-            if g > g_max.0 {
-                g_max = (g, tp);
-            }
-        };
+        let mut extremes = GExtremes::NONE;
         for piece in profile.pieces() {
             let (a, b) = (profile.nodes[usize::from(piece.first)], profile.nodes[usize::from(piece.last)]);
-            note(a.tp, a.g);
+            extremes.note(a.tp, a.g);
             if piece.critical {
-                note(0.5 * (a.tp + b.tp), piece.mid_g);
+                extremes.note(0.5 * (a.tp + b.tp), piece.mid_g);
             }
-            note(b.tp, b.g);
+            extremes.note(b.tp, b.g);
         }
-        // An extreme at an end of the θP interval where g still changes is held by the limit
-        // of that end: the PIP's own, or the DIP's divided by k (when that is narrower).
         let pip = *chain.limits().get(1)?;
-        let bound = sub.second_derivative_bound();
-        let set_by = |tp: f64| {
-            let at_end = tp == tp_limit.min || tp == tp_limit.max;
-            let slope = sub.dg(tp).abs() > 1e-9 * bound;
-            let pip_end = tp == pip.min || tp == pip.max;
-            (at_end && slope).then_some(if pip_end { "PIP" } else { "DIP" })
-        };
-        profile.inner = (unit * g_min.0.max(0.0).sqrt(), set_by(g_min.1));
-        profile.outer = (unit * g_max.0.max(0.0).sqrt(), set_by(g_max.1));
+        let (g_min, g_max) = (extremes.min, extremes.max);
+        profile.inner = (unit * g_min.0.max(0.0).sqrt(), sub.extreme_held_by(g_min.1, tp_limit, pip));
+        profile.outer = (unit * g_max.0.max(0.0).sqrt(), sub.extreme_held_by(g_max.1, tp_limit, pip));
         Some(profile)
     }
 
@@ -998,16 +1015,7 @@ impl Chain {
         let tangency = 1e-13 * reach * reach;
         let f = |tp: f64| sub.g(tp) - r2;
         let mut roots: Vec<f64> = Vec::new();
-        // The extremes of g over the θP limit, and where: the inner and outer radii.
-        let (mut g_min, mut g_max) = ((f64::INFINITY, 0.0), (f64::NEG_INFINITY, 0.0));
-        let mut note = |tp: f64, g: f64| {
-            if g < g_min.0 {
-                g_min = (g, tp);
-            }
-            if g > g_max.0 {
-                g_max = (g, tp);
-            }
-        };
+        let mut extremes = GExtremes::NONE;
         // Each root lies in exactly one cell where the sign of g − |p|² changes (a zero
         // counts as positive); a tangency (no sign change) can only sit in a critical cell or
         // at an end of the θP limit, where it is accepted within rounding.
@@ -1019,14 +1027,14 @@ impl Chain {
             let gb = sub.g(b);
             previous_end = (b, gb);
             let (fa, fb) = (ga - r2, gb - r2);
-            note(a, ga);
-            note(b, gb);
+            extremes.note(a, ga);
+            extremes.note(b, gb);
             if (fa < 0.0) != (fb < 0.0) {
                 roots.push(bisect_bracket(f, a, b, fa, fb));
             } else if !monotone {
                 let m = 0.5 * (a + b);
                 let gm = sub.g(m);
-                note(m, gm);
+                extremes.note(m, gm);
                 if (gm - r2).abs() <= tangency {
                     roots.push(m);
                 }
@@ -1052,20 +1060,13 @@ impl Chain {
             let theta_m = if distance == 0.0 && w.x == 0.0 && w.y == 0.0 { 0.0 } else { direction - w.y.atan2(w.x) };
             collector.offer([theta_m, tp, k * tp], [true, false, false]);
         }
+        let (g_min, g_max) = (extremes.min, extremes.max);
         let (r_min, r_max) = (unit * g_min.0.max(0.0).sqrt(), unit * g_max.0.max(0.0).sqrt());
-        // An extreme at an end of the θP interval where g still changes is held by the limit
-        // of that end: the PIP's own, or the DIP's divided by k (when that is narrower).
         let pip = self.limits()[1];
-        let set_by = |tp: f64| {
-            let at_end = tp == tp_limit.min || tp == tp_limit.max;
-            let slope = sub.dg(tp).abs() > 1e-9 * sub.second_derivative_bound();
-            let pip_end = tp == pip.min || tp == pip.max;
-            (at_end && slope).then_some(if pip_end { "PIP" } else { "DIP" })
-        };
         let otherwise = if distance > r_max {
-            Unreachable::BeyondReach { distance, r_max, set_by: set_by(g_max.1) }
+            Unreachable::BeyondReach { distance, r_max, set_by: sub.extreme_held_by(g_max.1, tp_limit, pip) }
         } else {
-            Unreachable::InsideInnerRadius { distance, r_min, set_by: set_by(g_min.1) }
+            Unreachable::InsideInnerRadius { distance, r_min, set_by: sub.extreme_held_by(g_min.1, tp_limit, pip) }
         };
         collector.finish(|| otherwise)
     }
