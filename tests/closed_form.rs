@@ -5,7 +5,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use finger_ik::kinematics::{
     Chain, ChainSpec, ClosedForm, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Unreachable,
-    Variables,
+    Variables, random_reachable_target,
 };
 use nalgebra::Point2;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -51,11 +51,9 @@ fn coupled_recovers_random_generating_poses() {
     for finger in FINGERS {
         for ratio in [2.0 / 3.0, 0.5, 1.0] {
             let chain = chain(finger, Model::Coupled { ratio });
-            let lim = chain.variable_limits().to_vec();
             for _ in 0..300 {
-                let u = Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
+                let (u, target) = random_reachable_target(&chain, &mut rng);
                 let q = chain.joint_angles(&u);
-                let target = chain.tip(&q);
                 let form = closed(&chain, target, None);
                 check_solutions(&chain, target, None, &form);
                 assert!(contains_pose(&form, &q, 1e-7), "{finger:?} k={ratio}: {q:?} not among {:?}", form.solutions);
@@ -70,15 +68,10 @@ fn free_with_tip_angle_recovers_random_generating_poses() {
     let mut rng = SplitMix64::new(32);
     for finger in FINGERS {
         let chain = chain(finger, Model::Free);
-        let lim = chain.limits().to_vec();
         for _ in 0..500 {
-            let q = JointAngles::new(
-                rng.uniform(lim[0].min, lim[0].max),
-                rng.uniform(lim[1].min, lim[1].max),
-                rng.uniform(lim[2].min, lim[2].max),
-            );
+            // The free finger's variables are its joint angles.
+            let (q, target) = random_reachable_target(&chain, &mut rng);
             let phi = q.sum();
-            let target = chain.tip(&q);
             let form = closed(&chain, target, Some(phi));
             check_solutions(&chain, target, Some(phi), &form);
             assert!(contains_pose(&form, &q, 1e-7), "{finger:?}: {q:?} not among {:?}", form.solutions);
@@ -91,10 +84,8 @@ fn free_with_tip_angle_recovers_random_generating_poses() {
 fn thumb_recovers_random_generating_poses() {
     let mut rng = SplitMix64::new(33);
     let chain = chain(Finger::Thumb, Model::Free);
-    let lim = chain.limits().to_vec();
     for _ in 0..500 {
-        let q = JointAngles::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
-        let target = chain.tip(&q);
+        let (q, target) = random_reachable_target(&chain, &mut rng);
         let form = closed(&chain, target, None);
         check_solutions(&chain, target, None, &form);
         assert!(contains_pose(&form, &q, 1e-7), "{q:?} not among {:?}", form.solutions);
@@ -183,15 +174,12 @@ fn coupled_solution_count_matches_brute_force() {
             }
             let chain = spec.build().expect("valid limits");
             let reach = chain.total_length();
-            let lim = chain.variable_limits().to_vec();
             for case in 0..30 {
                 // Half the targets anywhere in a box around the finger, half reachable ones.
                 let target = if case % 2 == 0 {
                     Point2::new(rng.uniform(-reach, reach), rng.uniform(-reach, reach))
                 } else {
-                    let u =
-                        Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
-                    chain.tip(&chain.joint_angles(&u))
+                    random_reachable_target(&chain, &mut rng).1
                 };
                 let form = closed(&chain, target, None);
                 check_solutions(&chain, target, None, &form);
@@ -223,12 +211,8 @@ fn free_solution_count_matches_brute_force() {
         let (target, phi) = if case % 2 == 0 {
             (Point2::new(rng.uniform(-40.0, 78.0), rng.uniform(-78.0, 40.0)), rng.uniform(-PI, PI))
         } else {
-            let q = JointAngles::new(
-                rng.uniform(lim[0].min, lim[0].max),
-                rng.uniform(lim[1].min, lim[1].max),
-                rng.uniform(lim[2].min, lim[2].max),
-            );
-            (chain.tip(&q), q.sum() + rng.uniform(-0.3, 0.3))
+            let (q, tip) = random_reachable_target(&chain, &mut rng);
+            (tip, q.sum() + rng.uniform(-0.3, 0.3))
         };
         let form = closed(&chain, target, Some(phi));
         check_solutions(&chain, target, Some(phi), &form);
@@ -520,14 +504,12 @@ fn extreme_two_link_chains_are_answered() {
 #[wasm_bindgen_test(unsupported = test)]
 fn report_solver_converges_next_to_an_exact_solution() {
     let chain = chain(Finger::Index, Model::REPORT_COUPLED);
-    let lim = chain.variable_limits().to_vec();
     let mut rng = SplitMix64::new(36);
     let mut converged = 0;
     // A few hundred passes are plenty for the runs that converge at all.
     let options = finger_ik::kinematics::ReportOptions { max_iterations: 300, ..Default::default() };
     for _ in 0..200 {
-        let u = Variables::new(rng.uniform(lim[0].min, lim[0].max), rng.uniform(lim[1].min, lim[1].max), 0.0);
-        let target = chain.tip(&chain.joint_angles(&u));
+        let (_, target) = random_reachable_target(&chain, &mut rng);
         let run = chain.solve_report(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options).expect("valid");
         if run.status != finger_ik::kinematics::Status::Converged {
             continue;

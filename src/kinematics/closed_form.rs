@@ -1297,18 +1297,12 @@ mod tests {
                     let Ok(chain) = spec.build() else { continue };
                     let Some(profile) = chain.reach_profile() else { continue };
                     profiled += 1;
-                    let lim = chain.variable_limits().to_vec();
                     let reach = chain.total_length();
                     for case in 0..400 {
                         let target = if case % 2 == 0 {
                             Point2::new(rng.uniform(-reach, reach), rng.uniform(-reach, reach))
                         } else {
-                            let u = Variables::new(
-                                rng.uniform(lim[0].min, lim[0].max),
-                                rng.uniform(lim[1].min, lim[1].max),
-                                0.0,
-                            );
-                            chain.tip(&chain.joint_angles(&u))
+                            crate::random_reachable_target(&chain, &mut rng).1
                         };
                         let fast = chain.closed_coupled(target, ratio, profile);
                         let cells = chain.closed_coupled_by_cells(target, ratio);
