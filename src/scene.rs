@@ -96,6 +96,11 @@ impl ViewBox {
         out
     }
 
+    /// The middle of the box (mm).
+    pub fn centre(&self) -> [f64; 2] {
+        [(self.x_min + self.x_max) / 2.0, (self.y_min + self.y_max) / 2.0]
+    }
+
     /// The box scaled by 1/`factor` about `centre` (which therefore keeps its place on screen),
     /// the factor first limited so that the shorter side stays ≥ `min_side` and the longer
     /// side ≤ `max_side` (mm). A non-finite or non-positive factor leaves the box as it is.
@@ -122,7 +127,7 @@ impl ViewBox {
     pub fn fit_aspect(&self, width_px: f64, height_px: f64) -> ViewBox {
         let (w, h) = (self.x_max - self.x_min, self.y_max - self.y_min);
         let target = width_px / height_px;
-        let (cx, cy) = ((self.x_min + self.x_max) / 2.0, (self.y_min + self.y_max) / 2.0);
+        let [cx, cy] = self.centre();
         let (w, h) = if w / h < target { (h * target, h) } else { (w, w / target) };
         ViewBox { x_min: cx - w / 2.0, x_max: cx + w / 2.0, y_min: cy - h / 2.0, y_max: cy + h / 2.0 }
     }

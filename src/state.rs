@@ -936,8 +936,7 @@ impl AppState {
                 // A shorter finger has a narrower widest view: the view shrinks into it (as a
                 // link of this finger would be read) and its centre stays within it.
                 let v = self.view;
-                let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
-                self.view = v.zoomed(centre, 1.0, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+                self.view = v.zoomed(v.centre(), 1.0, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
                 self.pan_by([0.0, 0.0]);
                 self.analyse();
                 self.solve();
@@ -956,7 +955,7 @@ impl AppState {
     fn pan_by(&mut self, by: [f64; 2]) {
         let bound = self.view_centre_bound();
         let v = self.view;
-        let c = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+        let c = v.centre();
         let dx = (c[0] + by[0]).clamp(-bound, bound) - c[0];
         let dy = (c[1] + by[1]).clamp(-bound, bound) - c[1];
         self.view = ViewBox { x_min: v.x_min + dx, x_max: v.x_max + dx, y_min: v.y_min + dy, y_max: v.y_max + dy };

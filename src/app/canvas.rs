@@ -295,8 +295,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let on_key = move |ev: KeyboardEvent| {
         let step = if ev.shift_key() { 10.0 * NUDGE_MM } else { NUDGE_MM };
         let [x, y] = state.with_untracked(|s| s.target);
-        let v = state.with_untracked(|s| s.view);
-        let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+        let centre = state.with_untracked(|s| s.view.centre());
         let view_action = match ev.key().as_str() {
             "+" | "=" => Some(Action::ZoomAt { centre, factor: 2.0 }),
             "-" => Some(Action::ZoomAt { centre, factor: 0.5 }),

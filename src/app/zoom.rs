@@ -10,8 +10,7 @@ pub(crate) const ZOOM_STEP: f64 = 2.0;
 
 /// Zooms by `factor` about the centre of the view (the buttons and the + / − keys).
 pub(crate) fn zoom_about_centre(state: RwSignal<AppState>, factor: f64) {
-    let v = state.with_untracked(|s| s.view);
-    let centre = [(v.x_min + v.x_max) / 2.0, (v.y_min + v.y_max) / 2.0];
+    let centre = state.with_untracked(|s| s.view.centre());
     dispatch(state, Action::ZoomAt { centre, factor });
 }
 
