@@ -506,9 +506,7 @@ impl AppState {
                 // A zoom about a point far off (10³⁰⁸ mm) would overflow the box: the point is
                 // taken no farther than the widest view, and the view's centre kept in it.
                 let bound = self.view_centre_bound();
-                let centre = centre.map(|c| c.clamp(-bound, bound));
-                self.view = self.view.zoomed(centre, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
-                self.pan_by([0.0, 0.0]);
+                self.zoom_view(centre.map(|c| c.clamp(-bound, bound)), factor);
             }
             Action::Pan { by } => {
                 if !by.iter().all(|v| v.is_finite()) {
@@ -935,9 +933,7 @@ impl AppState {
                 }
                 // A shorter finger has a narrower widest view: the view shrinks into it (as a
                 // link of this finger would be read) and its centre stays within it.
-                let v = self.view;
-                self.view = v.zoomed(v.centre(), 1.0, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
-                self.pan_by([0.0, 0.0]);
+                self.zoom_view(self.view.centre(), 1.0);
                 self.analyse();
                 self.solve();
             }
@@ -948,6 +944,13 @@ impl AppState {
     /// How far from M the view's centre may go (mm): half the widest view of the finger.
     fn view_centre_bound(&self) -> f64 {
         0.5 * MAX_VIEW_REACHES * self.chain.total_length()
+    }
+
+    /// Zooms the view by `factor` about `about`, its sides kept between the narrowest view and
+    /// the finger's widest, and its centre within the widest view.
+    fn zoom_view(&mut self, about: [f64; 2], factor: f64) {
+        self.view = self.view.zoomed(about, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+        self.pan_by([0.0, 0.0]);
     }
 
     /// Moves the view by `by` mm, keeping its centre within the widest view of the finger, so
