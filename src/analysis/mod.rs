@@ -6,5 +6,6 @@
 pub mod claims;
 pub mod orientation;
 pub mod report;
+pub mod solid;
 pub mod wall;
 pub mod workspace;

@@ -151,6 +151,14 @@ impl Free {
                 prev = cur;
             }
         }
+        self.assemble(start, roots, |phi, slack| self.pose(tip, phi, slack))
+    }
+
+    /// The feasible φ-ranges from the sorted candidate ends `roots` (which include the window's
+    /// ends): each root and each gap between two roots is an atom, tested by `pose_at(φ, slack)`
+    /// (a root with slack, a gap at its middle without); feasible atoms merge into ranges, and
+    /// each range gets a witness pose at its middle.
+    fn assemble(&self, start: f64, mut roots: Vec<f64>, pose_at: impl Fn(f64, f64) -> Option<JointAngles>) -> Orientations {
         roots.sort_by(f64::total_cmp);
         roots.dedup_by(|a, b| (*a - *b).abs() < 1e-13);
         // Atoms in order: root 0, gap (0,1), root 1, …; feasible atoms merge into ranges.
@@ -163,7 +171,7 @@ impl Free {
             }
         };
         for (i, &r) in roots.iter().enumerate() {
-            if self.pose(tip, r, 1e-9).is_some() {
+            if pose_at(r, 1e-9).is_some() {
                 open.get_or_insert(r);
                 last_end = r;
             } else {
@@ -171,7 +179,7 @@ impl Free {
             }
             if let Some(&next) = roots.get(i + 1) {
                 let mid = 0.5 * (r + next);
-                if self.pose(tip, mid, 0.0).is_some() {
+                if pose_at(mid, 0.0).is_some() {
                     open.get_or_insert(r);
                     last_end = next;
                 } else {
@@ -190,24 +198,208 @@ impl Free {
                 }
             }
         }
-        let poses = ranges
-            .iter()
-            .filter_map(|r| {
-                let mid = 0.5 * (r[0] + r[1]);
-                self.pose(tip, mid, 0.0).or_else(|| self.pose(tip, mid, 1e-9))
-            })
-            .collect::<Vec<_>>();
-        if poses.len() != ranges.len() {
-            // Every range has a witness pose by construction; keep the answer consistent if not.
-            let keep: Vec<[f64; 2]> = ranges
-                .iter()
-                .copied()
-                .filter(|r| self.pose(tip, 0.5 * (r[0] + r[1]), 1e-9).is_some())
-                .collect();
-            return Orientations { poses: keep.iter().filter_map(|r| self.pose(tip, 0.5 * (r[0] + r[1]), 1e-9)).collect(), ranges: keep };
-        }
+        // Every range has a witness pose by construction; keep the answer consistent if not.
+        let witness = |r: &[f64; 2]| {
+            let mid = 0.5 * (r[0] + r[1]);
+            pose_at(mid, 0.0).or_else(|| pose_at(mid, 1e-9))
+        };
+        ranges.retain(|r| witness(r).is_some());
+        let poses = ranges.iter().filter_map(witness).collect();
         Orientations { ranges, poses }
     }
+
+    /// The pose with tip at `tip`, distal angle `phi`, every joint inside its limit (allowing
+    /// `slack` rad) and no joint inside the wall y < h (allowing `slack` mm): P = L1·e(θM) and
+    /// D = tip − L3·e(φ) on or above the wall line. The elbow branch with P higher comes first.
+    fn clean_pose(&self, tip: Point2<f64>, phi: f64, slack: f64, h: f64) -> Option<JointAngles> {
+        [1.0, -1.0]
+            .into_iter()
+            .filter_map(|s| self.clean_branch(tip, phi, slack, h, s))
+            .max_by(|a, b| a.x.sin().total_cmp(&b.x.sin()))
+    }
+
+    /// [`clean_pose`](Self::clean_pose) on elbow branch `s` (±1) only.
+    fn clean_branch(&self, tip: Point2<f64>, phi: f64, slack: f64, h: f64, s: f64) -> Option<JointAngles> {
+        let [l1, _, l3] = self.l;
+        if tip.y < h - slack || tip.y - l3 * phi.sin() < h - slack {
+            return None;
+        }
+        let q = self.branch_pose(tip, phi, slack, s)?;
+        (l1 * q.x.sin() >= h - slack).then_some(q)
+    }
+
+    /// The pose on elbow branch `s` with tip at `tip` and distal angle `phi`, inside the limits
+    /// (allowing `slack` rad), wall or not.
+    fn branch_pose(&self, tip: Point2<f64>, phi: f64, slack: f64, s: f64) -> Option<JointAngles> {
+        let (c, tm, tp, td) = self.branch(tip, phi, s);
+        if c.abs() > 1.0 + slack {
+            return None;
+        }
+        Some(JointAngles::new(
+            angle_into(tm, self.m.0, self.m.1, slack)?,
+            angle_into(tp, self.p.0, self.p.1, slack)?,
+            angle_into(td, self.d.0, self.d.1, slack)?,
+        ))
+    }
+
+    /// Whether some clean pose reaches `tip`: the first feasible atom of the clean φ-ranges.
+    fn clean_reachable(&self, tip: Point2<f64>, h: f64) -> bool {
+        if tip.y < h {
+            return false;
+        }
+        let mut roots = self.clean_roots(tip, h);
+        roots.sort_by(f64::total_cmp);
+        // The open gaps first: a clean tip usually has a whole range of φ.
+        roots.windows(2).any(|w| self.clean_pose(tip, 0.5 * (w[0] + w[1]), 0.0, h).is_some())
+            || roots.iter().any(|&r| self.clean_pose(tip, r, 1e-9, h).is_some())
+    }
+
+    /// Among the clean poses reaching `tip`, the one nearest `near` (largest joint difference):
+    /// each clean φ-range on each elbow branch sampled, the best sample refined by
+    /// golden-section search between its neighbours.
+    fn nearest_clean(&self, tip: Point2<f64>, h: f64, near: &JointAngles) -> Option<JointAngles> {
+        const SAMPLES: usize = 48;
+        let ranges = self.clean_orientations(tip, h).ranges;
+        let mut best: Option<(f64, JointAngles)> = None;
+        let mut consider = |q: JointAngles| {
+            let d = (q - near).amax();
+            if best.is_none_or(|(b, _)| d < b) {
+                best = Some((d, q));
+            }
+        };
+        for r in &ranges {
+            for s in [1.0, -1.0] {
+                let at = |phi: f64| {
+                    let slack = if phi == r[0] || phi == r[1] || r[1] - r[0] < 1e-9 { 1e-9 } else { 0.0 };
+                    self.clean_branch(tip, phi, slack, h, s)
+                };
+                let span = r[1] - r[0];
+                let n = if span < 1e-9 { 0 } else { SAMPLES };
+                let phis: Vec<f64> = (0..=n).map(|i| if i == n { r[1] } else { r[0] + span * i as f64 / n.max(1) as f64 }).collect();
+                let cost = |phi: f64| at(phi).map_or(f64::INFINITY, |q| (q - near).amax());
+                let Some((i, _)) = phis.iter().map(|&p| cost(p)).enumerate().filter(|(_, c)| c.is_finite()).min_by(|a, b| a.1.total_cmp(&b.1))
+                else {
+                    continue;
+                };
+                let (lo, hi) = (phis[i.saturating_sub(1)], phis[(i + 1).min(n)]);
+                let (phi, _) = crate::kinematics::search::golden_section_min(&cost, lo, hi, 1e-12);
+                for candidate in [phi, phis[i]] {
+                    if let Some(q) = at(candidate) {
+                        consider(q);
+                    }
+                }
+            }
+        }
+        best.map(|(_, q)| q)
+    }
+
+    /// Every pose inside the limits (either branch) with tip at `tip` and distal angle `phi`.
+    fn poses(&self, tip: Point2<f64>, phi: f64) -> Vec<JointAngles> {
+        [1.0, -1.0].into_iter().filter_map(|s| self.branch_pose(tip, phi, 1e-9, s)).collect()
+    }
+
+    /// Every φ at which one condition of [`clean_pose`](Self::clean_pose) changes, in closed
+    /// form. Each condition is a circle constraint a·cos ψ + b·sin ψ = c with ψ = φ + β:
+    /// - |D| = r, D = p − L3·e(φ): the two-link reach (r = L1 ± L2) and θP at a limit
+    ///   (r² = L1² + L2² + 2L1L2·cos θP);
+    /// - θM at m: P = L1·e(m) fixed, |p − P − L3·e(φ)| = L2 (m a limit, or where y_P = h);
+    /// - θD at d: θM + θP = φ − d, so P = p − L3·e(φ) − L2·e(φ − d) and |P| = L1;
+    /// - y_D = h: p.y − L3·sin φ = h.
+    fn clean_roots(&self, tip: Point2<f64>, h: f64) -> Vec<f64> {
+        let [l1, l2, l3] = self.l;
+        let start = self.window();
+        let mut roots = vec![start, start + TAU];
+        // a·cos ψ + b·sin ψ = c, ψ = φ + β: pushes the φ solutions into the window.
+        let mut circle = |a: f64, b: f64, c: f64, beta: f64| {
+            let r = a.hypot(b);
+            if r < 1e-300 || c.abs() > r * (1.0 + 1e-12) {
+                return;
+            }
+            let base = b.atan2(a);
+            let delta = (c / r).clamp(-1.0, 1.0).acos();
+            for psi in [base + delta, base - delta] {
+                roots.push(start + (psi - beta - start).rem_euclid(TAU));
+            }
+        };
+        // |q − ρ·e(φ + β)|² = K  ⇔  q·e(φ + β) = (|q|² + ρ² − K) / 2ρ.
+        let mut distance = |q: nalgebra::Vector2<f64>, rho: f64, beta: f64, k2: f64| {
+            if rho > 0.0 {
+                circle(q.x, q.y, (q.norm_squared() + rho * rho - k2) / (2.0 * rho), beta);
+            }
+        };
+        let p = tip.coords;
+        let mut reach = vec![(l1 + l2).powi(2), (l1 - l2).powi(2)];
+        for t in [self.p.0, self.p.1] {
+            reach.push(l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * t.cos());
+        }
+        for r2 in reach {
+            distance(p, l3, 0.0, r2);
+        }
+        let mut mcp = vec![self.m.0, self.m.1];
+        if (h / l1).abs() <= 1.0 {
+            let a = (h / l1).asin();
+            mcp.extend([a, PI - a]);
+        }
+        for m in mcp {
+            distance(p - l1 * e(m), l3, 0.0, l2 * l2);
+        }
+        for d in [self.d.0, self.d.1] {
+            // L3·e(φ) + L2·e(φ − d) = ρ·e(φ + β).
+            let v = nalgebra::Vector2::new(l3, 0.0) + l2 * e(-d);
+            distance(p, v.norm(), v.y.atan2(v.x), l1 * l1);
+        }
+        circle(0.0, l3, p.y - h, 0.0);
+        roots
+    }
+
+    fn clean_orientations(&self, tip: Point2<f64>, h: f64) -> Orientations {
+        let roots = self.clean_roots(tip, h);
+        self.assemble(self.window(), roots, |phi, slack| self.clean_pose(tip, phi, slack, h))
+    }
+}
+
+/// The distal-phalanx angles with which the tip reaches `p` by a *clean* pose: every joint
+/// inside its limit and none inside the wall y < `h` (P, D and the tip E on or above the wall
+/// line). Free model: exact, the ends of the ranges in closed form (see `Free::clean_roots`);
+/// coupled model and thumb: the finitely many poses of [`reachable_orientations`] that are clean.
+/// `h` is not checked here (see [`super::solid::check_wall_line`]).
+pub(crate) fn clean_orientations(chain: &Chain, p: Point2<f64>, h: f64) -> Result<Orientations, InputError> {
+    check_point(p)?;
+    if let Some(free) = Free::of(chain) {
+        return Ok(free.clean_orientations(p, h));
+    }
+    let all = reachable_orientations(chain, p)?;
+    let (ranges, poses) = all
+        .ranges
+        .into_iter()
+        .zip(all.poses)
+        .filter(|(_, q)| super::solid::is_clean(chain, q, h))
+        .unzip();
+    Ok(Orientations { ranges, poses })
+}
+
+/// Free model only: whether some clean pose reaches `p` (None for other models).
+pub(crate) fn free_clean_reachable(chain: &Chain, p: Point2<f64>, h: f64) -> Option<bool> {
+    Free::of(chain).map(|free| free.clean_reachable(p, h))
+}
+
+/// Free model only: the clean pose reaching `p` nearest `near` (outer None for other models).
+pub(crate) fn free_nearest_clean(chain: &Chain, p: Point2<f64>, h: f64, near: &JointAngles) -> Option<Option<JointAngles>> {
+    Free::of(chain).map(|free| free.nearest_clean(p, h, near))
+}
+
+/// Every pose inside the limits whose tip is at `p`, sampled: free model, `per_range` distal
+/// angles across each reachable φ-range, both elbow branches; otherwise the finitely many.
+pub(crate) fn sampled_poses(chain: &Chain, p: Point2<f64>, per_range: usize) -> Result<Vec<JointAngles>, InputError> {
+    let all = reachable_orientations(chain, p)?;
+    let Some(free) = Free::of(chain) else { return Ok(all.poses) };
+    let n = per_range.max(1);
+    Ok(all
+        .ranges
+        .iter()
+        .flat_map(|r| (0..=n).map(move |i| r[0] + (r[1] - r[0]) * i as f64 / n as f64))
+        .flat_map(|phi| free.poses(p, phi))
+        .collect())
 }
 
 /// The start of the φ window: the smallest joint-angle sum the limits allow.

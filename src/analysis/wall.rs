@@ -899,7 +899,7 @@ fn union(mut all: Vec<TouchInterval>) -> Vec<TouchInterval> {
 }
 
 /// The sub-intervals of [lo, hi] where f ≥ 0.
-fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, slope: f64) -> Vec<Interval> {
+pub(crate) fn sub_intervals(f: impl Fn(f64) -> f64, lo: f64, hi: f64, slope: f64) -> Vec<Interval> {
     let mut ends = roots(&f, lo, hi, 1.0, slope);
     ends.push(lo);
     ends.push(hi);

@@ -184,6 +184,10 @@ pub struct BoundaryArc {
     pub first: usize,
     /// Index of the last vertex in the loop.
     pub last: usize,
+    /// Index of the candidate curve this arc lies on, in the list the region was traced from
+    /// (a plane line, such as the wall, has no poses of its own: its `q_start`, `q_end` are
+    /// zeros unless the tracer's caller fills them in).
+    pub candidate: usize,
 }
 
 /// A closed boundary curve, as a polygon whose vertices lie on the exact curve.
@@ -744,11 +748,87 @@ struct Piece {
     t1: f64,
 }
 
+/// A candidate boundary curve: the image of a joint-space segment, or a straight line of the
+/// plane that is not such an image (the wall line, where the solid wall cuts the workspace).
+#[derive(Clone)]
+pub(crate) enum Candidate {
+    /// The tip along a straight segment of joint space.
+    Joint(JointSegment),
+    /// The tip along a curve of joint space, t ∈ [0, 1] ↦ (q(t), dq/dt) (where D slides along
+    /// the wall, the constraint ties θM to θP).
+    Path {
+        /// The pose and its derivative at t.
+        at: std::rc::Rc<dyn Fn(f64) -> (JointAngles, JointAngles)>,
+        /// What each joint does along the curve.
+        roles: [JointRole; 3],
+    },
+    /// The straight line from `from` to `to` in the plane (mm).
+    Line {
+        /// Start of the line (mm).
+        from: Point2<f64>,
+        /// End of the line (mm).
+        to: Point2<f64>,
+    },
+}
+
+impl Candidate {
+    /// The tip at parameter t ∈ [0, 1] and its velocity d tip / dt.
+    fn tip_velocity(&self, l: &[f64; 3], t: f64) -> (Point2<f64>, Vector2<f64>) {
+        match self {
+            Self::Joint(seg) => tip_and_velocity(l, &seg.at(t), &(seg.end - seg.start)),
+            Self::Path { at, .. } => {
+                let (q, dq) = at(t);
+                tip_and_velocity(l, &q, &dq)
+            }
+            Self::Line { from, to } => (from + (to - from) * t, to - from),
+        }
+    }
+
+    fn length_bound(&self, l: &[f64; 3]) -> f64 {
+        match self {
+            Self::Joint(seg) => length_bound(l, seg),
+            Self::Path { .. } => 1.25 * (0..=16).map(|i| self.tip_velocity(l, i as f64 / 16.0).1.norm()).fold(0.0, f64::max),
+            Self::Line { from, to } => (to - from).norm(),
+        }
+    }
+
+    fn joint(&self) -> Option<&JointSegment> {
+        match self {
+            Self::Joint(seg) => Some(seg),
+            Self::Path { .. } | Self::Line { .. } => None,
+        }
+    }
+
+    /// The joint angles at t (a line has none of its own: zeros, see [`BoundaryArc::candidate`]).
+    fn pose(&self, t: f64) -> JointAngles {
+        match self {
+            Self::Joint(seg) => seg.at(t),
+            Self::Path { at, .. } => at(t).0,
+            Self::Line { .. } => JointAngles::zeros(),
+        }
+    }
+
+    fn roles(&self) -> [JointRole; 3] {
+        match self {
+            Self::Joint(seg) => seg.roles,
+            Self::Path { roles, .. } => *roles,
+            Self::Line { .. } => [JointRole::Moving; 3],
+        }
+    }
+}
+
 /// Traces the boundary of the set `contains` among the images of `segments`.
 pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(Point2<f64>) -> bool) -> Region {
+    let candidates: Vec<Candidate> = segments.iter().cloned().map(Candidate::Joint).collect();
+    trace_candidates(l, &candidates, contains)
+}
+
+/// Traces the boundary of the set `contains` among the images of `segments` (joint-space
+/// segments and plane lines).
+pub(crate) fn trace_candidates(l: &[f64; 3], segments: &[Candidate], contains: &dyn Fn(Point2<f64>) -> bool) -> Region {
     // +1: the set lies on the curve's left only; −1: on its right only; 0: not a boundary point.
-    let classify = |seg: &JointSegment, t: f64| -> i8 {
-        let (p, v) = tip_and_velocity(l, &seg.at(t), &(seg.end - seg.start));
+    let classify = |seg: &Candidate, t: f64| -> i8 {
+        let (p, v) = seg.tip_velocity(l, t);
         let speed = v.norm();
         if speed < 1e-12 {
             return 0;
@@ -762,16 +842,11 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     };
     let mut pieces: Vec<Piece> = Vec::new();
     for (si, seg) in segments.iter().enumerate() {
-        let length = length_bound(l, seg);
+        let length = seg.length_bound(l);
         if length < 1e-9 {
             continue;
         }
         let n = sample_count(length, CLASSIFY_SPACING, 8);
-        // Uniform samples, plus samples just inside the segment's ends and on both sides of
-        // every point where another candidate segment ends on it (an arc about M touching its
-        // edge): short boundary stretches start and end at such points.
-        let dq = seg.end - seg.start;
-        let dq2 = dq.norm_squared();
         // Several offsets (mm along the curve): near a tangential touch the side test is fuzzy
         // within about √(2 × side step × radius) ≈ 2 µm, so the larger offsets land outside it.
         let deltas = [1e-5, 1e-3, 1e-2, 5e-2].map(|d| (d / length).min(0.5 / n as f64));
@@ -779,12 +854,19 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
         for delta in deltas {
             ts.extend([delta, 1.0 - delta]);
         }
-        for other in segments {
-            for q in [other.start, other.end] {
-                let te = (q - seg.start).dot(&dq) / dq2;
-                if te > 0.0 && te < 1.0 && (seg.at(te) - q).norm() < 1e-9 {
-                    for delta in deltas {
-                        ts.extend([te - delta, te + delta]);
+        // Uniform samples, plus samples just inside the segment's ends and on both sides of
+        // every point where another candidate segment ends on it (an arc about M touching its
+        // edge): short boundary stretches start and end at such points.
+        if let Candidate::Joint(seg) = seg {
+            let dq = seg.end - seg.start;
+            let dq2 = dq.norm_squared();
+            for other in segments.iter().filter_map(Candidate::joint) {
+                for q in [other.start, other.end] {
+                    let te = (q - seg.start).dot(&dq) / dq2;
+                    if te > 0.0 && te < 1.0 && (seg.at(te) - q).norm() < 1e-9 {
+                        for delta in deltas {
+                            ts.extend([te - delta, te + delta]);
+                        }
                     }
                 }
             }
@@ -829,11 +911,12 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     // segment, so a piece end close to one that lies on the piece's own joint line snaps to it.
     let ends: Vec<(JointAngles, Point2<f64>)> = segments
         .iter()
+        .filter_map(Candidate::joint)
         .flat_map(|s| [s.start, s.end])
         .map(|q| (q, tip_and_velocity(l, &q, &JointAngles::zeros()).0))
         .collect();
     for piece in &mut pieces {
-        let seg = &segments[piece.seg];
+        let Candidate::Joint(seg) = &segments[piece.seg] else { continue };
         let dq = seg.end - seg.start;
         let dq2 = dq.norm_squared();
         for t in [&mut piece.t0, &mut piece.t1] {
@@ -856,22 +939,21 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     // Each piece as vertices (set on the left) and its share of Green's theorem, ½∫(x dy − y dx),
     // by 3-point Gauss–Legendre on each step between vertices.
     let nodes = [(-(0.6f64).sqrt(), 5.0 / 9.0), (0.0, 8.0 / 9.0), ((0.6f64).sqrt(), 5.0 / 9.0)];
-    let lengths: Vec<f64> = segments.iter().map(|seg| length_bound(l, seg)).collect();
+    let lengths: Vec<f64> = segments.iter().map(|seg| seg.length_bound(l)).collect();
     let render = |si: usize, t0: f64, t1: f64| -> (Vec<Point2<f64>>, f64) {
         let seg = &segments[si];
-        let dq = seg.end - seg.start;
         let span = t1 - t0;
         let n = ((lengths[si] * span.abs() / VERTEX_SPACING).ceil() as usize).clamp(1, MAX_SAMPLES);
         let mut points = Vec::with_capacity(n + 1);
         let mut green = 0.0;
         for i in 0..=n {
             let t = t0 + span * i as f64 / n as f64;
-            points.push(tip_and_velocity(l, &seg.at(t), &dq).0);
+            points.push(seg.tip_velocity(l, t).0);
             if i < n {
                 let half = 0.5 * span / n as f64;
                 let mid = t + half;
                 for (x, weight) in nodes {
-                    let (p, v) = tip_and_velocity(l, &seg.at(mid + half * x), &dq);
+                    let (p, v) = seg.tip_velocity(l, mid + half * x);
                     green += 0.5 * weight * half * (p.x * v.y - p.y * v.x);
                 }
             }
@@ -885,7 +967,7 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
     let nearest_t = |si: usize, target: Point2<f64>| -> (f64, f64) {
         let seg = &segments[si];
         let n = ((lengths[si] / 0.02).ceil() as usize).clamp(50, MAX_SAMPLES);
-        let dist = |t: f64| (tip_and_velocity(l, &seg.at(t), &JointAngles::zeros()).0 - target).norm();
+        let dist = |t: f64| (seg.tip_velocity(l, t).0 - target).norm();
         let best = (0..=n).map(|i| i as f64 / n as f64).min_by(|a, b| dist(*a).total_cmp(&dist(*b))).unwrap_or(0.0);
         let (mut a, mut b) = ((best - 1.0 / n as f64).max(0.0), (best + 1.0 / n as f64).min(1.0));
         for _ in 0..80 {
@@ -930,11 +1012,12 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
             let first_index = points.len();
             points.extend_from_slice(pts);
             arcs.push(BoundaryArc {
-                roles: s.roles,
-                q_start: s.at(piece.t0),
-                q_end: s.at(piece.t1),
+                roles: s.roles(),
+                q_start: s.pose(piece.t0),
+                q_end: s.pose(piece.t1),
                 first: first_index,
                 last: points.len().saturating_sub(1),
+                candidate: piece.seg,
             });
             let end = points.last().copied().unwrap_or(start);
             let close = (start - end).norm();
@@ -956,11 +1039,12 @@ pub(crate) fn trace(l: &[f64; 3], segments: &[JointSegment], contains: &dyn Fn(P
                 let first_index = points.len();
                 points.extend_from_slice(&pts);
                 arcs.push(BoundaryArc {
-                    roles: s.roles,
-                    q_start: s.at(t0),
-                    q_end: s.at(t1),
+                    roles: s.roles(),
+                    q_start: s.pose(t0),
+                    q_end: s.pose(t1),
                     first: first_index,
                     last: points.len().saturating_sub(1),
+                    candidate: si,
                 });
                 let end = points.last().copied().unwrap_or(start);
                 let close = (start - end).norm();

@@ -209,6 +209,12 @@ pub enum InputError {
         /// The rejected value in mm.
         value: f64,
     },
+    /// The wall line y = h lies at or above the MCP joint M (h ≥ 0): M, fixed at the origin,
+    /// would be inside the object.
+    WallAboveBase {
+        /// The rejected height in mm.
+        value: f64,
+    },
     /// Too few or too many curves were asked for to draw the free model's wall-contact surface.
     ContactCurveCount {
         /// The rejected count.
@@ -391,6 +397,14 @@ impl fmt::Display for InputError {
                     f,
                     "wall height {value} mm: the wall line y = h needs a finite height in mm \
                      (the report's object is y ≤ -18)"
+                )
+            }
+            Self::WallAboveBase { value } => {
+                let value = num(*value);
+                write!(
+                    f,
+                    "wall line y = {value} mm: a solid wall must lie below the MCP joint M at y = 0 (h < 0 mm), \
+                     or M itself is inside the object (the report's wall is y = -18)"
                 )
             }
             Self::ContactCurveCount { value } => write!(
