@@ -7,7 +7,8 @@
 
 use nalgebra::Point2;
 
-use crate::analysis::wall::touch_intervals;
+use crate::analysis::solid::CleanWorkspace;
+use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::lessons::Lesson;
 use crate::scene::ViewBox;
@@ -303,6 +304,16 @@ pub struct AppState {
     pub workspace: Vec<Vec<[f64; 2]>>,
     /// Where the tip can touch the wall line: x-intervals (mm).
     pub touch: Vec<[f64; 2]>,
+    /// Where the tip can touch the wall line with no joint inside the wall: x-intervals (mm).
+    pub clean_touch: Vec<[f64; 2]>,
+    /// The wall is solid (on by default): targets stop on its surface and the robust solver and
+    /// the closed form return only clean poses (no joint inside the object).
+    pub solid_wall: bool,
+    /// Whether the canvas shows the clean workspace (where the tip goes with no joint inside).
+    pub show_clean: bool,
+    /// Where the tip can go with no joint inside the wall, for the current chain and wall (its
+    /// boundary is traced when first asked for).
+    pub clean: CleanWorkspace,
     /// A report solve too long for one frame, advanced by [`Action::Advance`].
     pub pending: Option<ReportRun>,
     /// The target was released while its solve was still pending: replay it once it ends.
@@ -352,6 +363,10 @@ impl Default for AppState {
             notice: None,
             workspace: Vec::new(),
             touch: Vec::new(),
+            clean_touch: Vec::new(),
+            solid_wall: true,
+            show_clean: true,
+            clean: CleanWorkspace::report(),
             view,
             pending: None,
             replay_when_solved: false,
@@ -783,6 +798,11 @@ impl AppState {
         self.workspace =
             ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
         self.touch = touch_intervals(&self.chain, self.wall_y).unwrap_or_default();
+        self.clean_touch = touch_intervals_without_penetration(&self.chain, self.wall_y).unwrap_or_default();
+        // The wall line was checked (finite, below M) before it was set.
+        if let Ok(clean) = CleanWorkspace::new(&self.chain, self.wall_y) {
+            self.clean = clean;
+        }
     }
 
     /// Number of iterations in the current trace (0 without a solve).

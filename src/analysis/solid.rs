@@ -28,7 +28,7 @@
 //! every other piece lies on its exact curve. Membership is exact: the clean φ-ranges in
 //! closed form (free model) or the clean poses of the closed form (coupled model, thumb).
 
-use std::cell::OnceCell;
+use std::sync::OnceLock;
 use std::f64::consts::PI;
 
 use nalgebra::{Point2, Vector2};
@@ -39,7 +39,7 @@ use super::workspace::{
     Candidate, JointRole, JointSegment, Oracle, Region, angle_into, candidate_segments, check_point, e, trace_candidates, turn,
 };
 use crate::kinematics::{
-    Chain, ChainSpec, DlsOptions, InputError, Iterate, JointAngles, JointLimit, Model, Solution, Status, Variables,
+    Chain, ChainSpec, DlsOptions, InputError, Iterate, JointAngles, JointLimit, Model, REPORT_WALL_Y, Solution, Status, Variables,
 };
 
 /// How far below the wall line a joint may be and still count as on it (mm): rounding only.
@@ -184,13 +184,13 @@ pub struct SolidOutcome {
 /// Where the tip can go with no joint inside the wall, for one chain and wall line.
 ///
 /// Membership and poses are computed on demand; the boundary is traced once, when first needed.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CleanWorkspace {
     chain: Chain,
     wall_y: f64,
     /// The ordinary workspace's membership test (reachable at all, wall or not).
     oracle: Oracle,
-    region: OnceCell<Region>,
+    region: OnceLock<Region>,
 }
 
 /// The clean workspace's extremes, read off its boundary (mm).
@@ -214,7 +214,13 @@ impl CleanWorkspace {
     /// The clean workspace of `chain` against the wall y = `h` (checked: finite, below M).
     pub fn new(chain: &Chain, h: f64) -> Result<CleanWorkspace, InputError> {
         check_wall_line(h)?;
-        Ok(CleanWorkspace { chain: chain.clone(), wall_y: h, oracle: Oracle::new(chain), region: OnceCell::new() })
+        Ok(CleanWorkspace { chain: chain.clone(), wall_y: h, oracle: Oracle::new(chain), region: OnceLock::new() })
+    }
+
+    /// The report's scene: the coupled index finger against the wall y = −18 mm.
+    pub fn report() -> CleanWorkspace {
+        let chain = Chain::report_index();
+        CleanWorkspace { oracle: Oracle::new(&chain), chain, wall_y: REPORT_WALL_Y, region: OnceLock::new() }
     }
 
     /// The wall height h (mm).
