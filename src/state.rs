@@ -242,6 +242,11 @@ pub enum Action {
     FitView,
     /// Show or hide the reachable workspace on the canvas.
     ShowWorkspace(bool),
+    /// Show or hide the clean workspace (where the tip goes with no joint inside the wall).
+    ShowClean(bool),
+    /// Make the wall solid (targets stop on it; the robust solver and the closed form return
+    /// clean poses) or not (everything as without it, penetrations flagged).
+    SetSolidWall(bool),
     /// Set up the scene of one of the report's experiments and open its card.
     OpenLesson(Lesson),
     /// Close the lesson card (the scene stays).
@@ -532,6 +537,8 @@ impl AppState {
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
             Action::Reset => *self = AppState { reduced_motion: self.reduced_motion, ..AppState::default() },
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
+            Action::ShowClean(shown) => self.show_clean = shown,
+            Action::SetSolidWall(solid) => self.solid_wall = solid,
             Action::OpenLesson(lesson) => lesson.open(self),
             Action::CloseLesson => self.lesson = None,
             Action::Unreadable(e) => {
