@@ -16,7 +16,15 @@ use crate::scene::{
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
 const WALL: RGBColor = RGBColor(120, 120, 120);
-const TOUCH: RGBColor = RGBColor(0, 158, 115);
+/// Where the tip touches the wall at all (a joint may be inside): a plum no other mark uses.
+/// The four solid-wall colours were chosen to stay at least ΔE 18 (CIELAB) from every other
+/// colour of the canvas for normal, protan, deutan and tritan vision (`www/e2e/wall-drawing.test.js`).
+pub const TOUCH: RGBColor = RGBColor(105, 0, 90);
+/// Where the tip touches the wall with no joint inside, and the clean workspace it bounds: a violet.
+pub const CLEAN: RGBColor = RGBColor(105, 0, 255);
+/// A joint inside the wall (its dot, ring and depth), and the stretch of the wall sequence's
+/// path where the finger must enter the object: the one warning colour, a crimson.
+pub const INSIDE: RGBColor = RGBColor(195, 0, 60);
 const TARGET: RGBColor = RGBColor(204, 121, 167);
 const PATH: RGBColor = RGBColor(230, 159, 0);
 const REACH: RGBColor = RGBColor(86, 180, 233);
@@ -54,6 +62,79 @@ fn blank_area(canvas: &HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, p
     let root = backend.into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     Ok(root)
+}
+
+/// A CSS colour of an RGB colour with an alpha.
+fn css(colour: RGBColor, alpha: f64) -> String {
+    format!("rgba({},{},{},{alpha})", colour.0, colour.1, colour.2)
+}
+
+/// The width (device px) of `text` in a sans-serif font of `size` px, measured by the canvas
+/// (`measureText`, called by name: plotters-canvas measures no text); about 0.5 em a character
+/// if the browser does not answer.
+fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64) -> f64 {
+    context.set_font(&format!("{size}px sans-serif"));
+    let measured = js_sys::Reflect::get(context, &"measureText".into())
+        .ok()
+        .and_then(|f| wasm_bindgen::JsCast::dyn_into::<js_sys::Function>(f).ok())
+        .and_then(|f| f.call1(context, &text.into()).ok())
+        .and_then(|m| js_sys::Reflect::get(&m, &"width".into()).ok())
+        .and_then(|w| w.as_f64());
+    measured.unwrap_or(0.5 * size * text.chars().count() as f64)
+}
+
+/// Draws a label with a white box behind it (so it reads on the wall's shading and over the
+/// overlays on a projector), the text's top-left corner at `at` (device px), `width` wide.
+fn boxed_text(context: &web_sys::CanvasRenderingContext2d, text: &str, at: [f64; 2], width: f64, size: f64, colour: RGBColor) {
+    let (h, pad) = (1.15 * size, 0.2 * size);
+    context.set_fill_style_str(&css(WHITE, 0.85));
+    context.fill_rect(at[0] - pad, at[1] - pad, width + 2.0 * pad, h + 2.0 * pad);
+    context.set_fill_style_str(&css(colour, 1.0));
+    context.set_font(&format!("{size}px sans-serif"));
+    context.set_text_baseline("top");
+    context.set_text_align("left");
+    let _ = context.fill_text(text, at[0], at[1] + 0.08 * size);
+}
+
+/// Free spots for labels on the plot: rectangles [left, top, width, height] and line segments
+/// already there (device px).
+struct Placer {
+    plot: [f64; 4],
+    taken: Vec<[f64; 4]>,
+    segments: Vec<[[f64; 2]; 2]>,
+}
+
+impl Placer {
+    fn new(viewport: &Viewport) -> Placer {
+        Placer { plot: [viewport.left, viewport.top, viewport.width, viewport.height], taken: Vec::new(), segments: Vec::new() }
+    }
+
+    fn take(&mut self, rect: [f64; 4]) {
+        if rect[2] > 0.0 && rect[3] > 0.0 {
+            self.taken.push(rect);
+        }
+    }
+
+    /// Whether `rect` (with a 4 px margin) lies in the plot and clear of everything taken.
+    fn free(&self, rect: &[f64; 4]) -> bool {
+        let [x, y, w, h] = *rect;
+        let [px, py, pw, ph] = self.plot;
+        if x < px + 2.0 || y < py + 2.0 || x + w > px + pw - 2.0 || y + h > py + ph - 2.0 {
+            return false;
+        }
+        let m = 4.0;
+        let grown = crate::scene::ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
+        let overlaps = |r: &[f64; 4]| r[0] < x + w + m && x - m < r[0] + r[2] && r[1] < y + h + m && y - m < r[1] + r[3];
+        !self.taken.iter().any(overlaps) && !self.segments.iter().any(|[a, b]| grown.clip_segment(*a, *b).is_some())
+    }
+
+    /// The first free candidate, else the first that lies in the plot, else None.
+    fn first_free(&self, candidates: &[[f64; 4]]) -> Option<[f64; 4]> {
+        candidates.iter().find(|r| self.free(r)).copied().or_else(|| {
+            let [px, py, pw, ph] = self.plot;
+            candidates.iter().find(|r| r[0] >= px && r[1] >= py && r[0] + r[2] <= px + pw && r[1] + r[3] <= py + ph).copied()
+        })
+    }
 }
 
 /// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
@@ -151,6 +232,47 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         outlined(&mut chart, boundary, REACH, 0.12, 1.5)?;
     }
 
+    // The clean workspace (overlay): hatched inside, a dashed outline. Drawn on the canvas itself
+    // as one path of all its loops, so that the holes (clockwise) stay open under a nonzero fill.
+    if !scene.clean.is_empty() {
+        let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
+        // Far-off vertices are cut to a box around the view: zoomed in, they would be millions of pixels away.
+        let around = crate::scene::ViewBox { x_min: view.x_min - w, x_max: view.x_max + w, y_min: view.y_min - h, y_max: view.y_max + h };
+        context.save();
+        context.begin_path();
+        for outline in &scene.clean {
+            let cut = around.clip_polygon(outline);
+            for (i, p) in cut.iter().enumerate() {
+                let [x, y] = viewport.to_pixel(*p);
+                if i == 0 { context.move_to(x, y) } else { context.line_to(x, y) }
+            }
+            context.close_path();
+        }
+        context.set_fill_style_str(&css(CLEAN, 0.06));
+        context.fill();
+        context.set_stroke_style_str(&css(CLEAN, 0.9));
+        context.set_line_width(2.0 * dpr);
+        let dash = js_sys::Array::of2(&(8.0 * dpr).into(), &(5.0 * dpr).into());
+        let _ = context.set_line_dash(&dash);
+        context.stroke();
+        let _ = context.set_line_dash(&js_sys::Array::new());
+        // The hatching: lines at 45° every 9 CSS px, clipped to the region.
+        context.clip();
+        context.begin_path();
+        let (x0, y0, side) = (viewport.left, viewport.top, viewport.width + viewport.height);
+        let gap = 9.0 * dpr;
+        let mut d = 0.0;
+        while d < side {
+            context.move_to(x0 + d, y0);
+            context.line_to(x0 + d - viewport.height, y0 + viewport.height);
+            d += gap;
+        }
+        context.set_stroke_style_str(&css(CLEAN, 0.32));
+        context.set_line_width(1.0 * dpr);
+        context.stroke();
+        context.restore();
+    }
+
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
     if scene.wall_y >= view.y_min {
         chart
@@ -165,15 +287,28 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
             .map_err(err)?;
     }
-    // Bracketed by end ticks, so the touchable part differs from the wall line by shape, not only colour.
-    let tick = 0.02 * (view.y_max - view.y_min);
+    // The two wall bars, each bracketed by end ticks (so they differ from the wall line by shape,
+    // not only colour) and labelled: where the tip touches the wall at all, a thinner plum bar
+    // just inside the object; where it touches with no joint inside, a thick violet bar on the line.
+    let below = |css_px: f64| scene.wall_y - css_px * mm_per_css_px;
+    let plain_y = below(9.0);
     for t in &scene.touch {
-        for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
-            chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(5.0)))).map_err(err)?;
+        for run in runs(&[[t[0], plain_y], [t[1], plain_y]]) {
+            chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(4.0)))).map_err(err)?;
         }
         for x in *t {
-            for run in runs(&[[x, scene.wall_y - tick], [x, scene.wall_y + tick]]) {
+            for run in runs(&[[x, below(-6.0)], [x, below(15.0)]]) {
                 chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(3.0)))).map_err(err)?;
+            }
+        }
+    }
+    for t in &scene.clean_touch {
+        for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
+            chart.draw_series(LineSeries::new(run, CLEAN.stroke_width(px(6.0)))).map_err(err)?;
+        }
+        for x in *t {
+            for run in runs(&[[x, below(-11.0)], [x, below(11.0)]]) {
+                chart.draw_series(LineSeries::new(run, CLEAN.stroke_width(px(3.0)))).map_err(err)?;
             }
         }
     }
@@ -196,12 +331,82 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .map_err(err)?;
     }
 
+    let small = 14.0 * dpr;
+    // The legend of the overlays (top left of the plot), so a student knows what each shading is.
+    let mut legend: Vec<(&str, u8)> = Vec::new();
+    if !scene.workspace.is_empty() {
+        legend.push(("reachable workspace (tip, any pose)", 0));
+    }
+    if !scene.clean.is_empty() {
+        legend.push(("clean workspace: no joint inside the wall", 1));
+    }
+    if scene.ghosts.iter().flatten().any(|j| j.depth.is_some()) {
+        legend.push(("earlier iteration: joint inside the wall", 2));
+    }
+    let row = 20.0 * dpr;
+    let (lx, ly) = (viewport.left + 8.0 * dpr, viewport.top + 8.0 * dpr);
+    let mut legend_box = [0.0; 4];
+    if !legend.is_empty() && viewport.width / dpr > 360.0 {
+        let width = legend.iter().map(|(t, _)| text_width(&context, t, small)).fold(0.0, f64::max) + 40.0 * dpr;
+        legend_box = [lx - 4.0 * dpr, ly - 4.0 * dpr, width, legend.len() as f64 * row + 6.0 * dpr];
+        context.set_fill_style_str(&css(WHITE, 0.85));
+        context.fill_rect(legend_box[0], legend_box[1], legend_box[2], legend_box[3]);
+        for (i, (text, kind)) in legend.iter().enumerate() {
+            let (sx, sy, sw, sh) = (lx, ly + i as f64 * row + 3.0 * dpr, 24.0 * dpr, 12.0 * dpr);
+            match kind {
+                0 => {
+                    context.set_fill_style_str(&css(REACH, 0.25));
+                    context.fill_rect(sx, sy, sw, sh);
+                    context.set_stroke_style_str(&css(REACH, 1.0));
+                    context.set_line_width(1.5 * dpr);
+                    context.stroke_rect(sx, sy, sw, sh);
+                }
+                1 => {
+                    context.set_fill_style_str(&css(CLEAN, 0.08));
+                    context.fill_rect(sx, sy, sw, sh);
+                    context.begin_path();
+                    for k in 0..4 {
+                        let x = sx + (k as f64 + 0.5) * sw / 4.0;
+                        context.move_to(x, sy + sh);
+                        context.line_to((x + sh).min(sx + sw), sy + sh - ((sx + sw) - x).min(sh));
+                    }
+                    context.set_stroke_style_str(&css(CLEAN, 0.6));
+                    context.set_line_width(1.0 * dpr);
+                    context.stroke();
+                    let _ = context.set_line_dash(&js_sys::Array::of2(&(5.0 * dpr).into(), &(3.0 * dpr).into()));
+                    context.set_stroke_style_str(&css(CLEAN, 0.9));
+                    context.set_line_width(2.0 * dpr);
+                    context.stroke_rect(sx, sy, sw, sh);
+                    let _ = context.set_line_dash(&js_sys::Array::new());
+                }
+                _ => {
+                    context.begin_path();
+                    let _ = context.arc(sx + sw / 2.0, sy + sh / 2.0, 5.0 * dpr, 0.0, std::f64::consts::TAU);
+                    context.set_stroke_style_str(&css(INSIDE, 0.75));
+                    context.set_line_width(2.0 * dpr);
+                    context.stroke();
+                }
+            }
+            context.set_fill_style_str(&css(RGBColor(40, 40, 40), 1.0));
+            context.set_font(&format!("{small}px sans-serif"));
+            context.set_text_baseline("middle");
+            context.set_text_align("left");
+            let _ = context.fill_text(text, sx + sw + 8.0 * dpr, sy + sh / 2.0);
+        }
+    }
+
     // Ghost poses of earlier iterations, as in the report's figures 9–14.
+    // A ghost's joint inside the wall gets a lighter mark than the pose shown: a crimson ring.
     for ghost in &scene.ghosts {
-        for run in runs(ghost) {
+        let points: Vec<[f64; 2]> = ghost.iter().map(|j| j.at).collect();
+        for run in runs(&points) {
             chart.draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
         }
     }
+    let ghost_inside: Vec<[f64; 2]> = scene.ghosts.iter().flatten().filter(|j| j.depth.is_some()).map(|j| j.at).collect();
+    chart
+        .draw_series(ghost_inside.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(5.0), INSIDE.mix(0.75).stroke_width(px(2.0)))))
+        .map_err(err)?;
 
     // The tip path of the iterations, numbered as in the report's figure 15.
     // Long runs (10 000 passes) would cost a segment, a dot and a label each (stroking thousands
@@ -305,8 +510,20 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             chart.draw_series(LineSeries::new(run, colour.stroke_width(px(7.0)))).map_err(err)?;
         }
     }
+    // Joints as black dots; a joint inside the wall as a larger crimson dot in a crimson ring.
     chart
-        .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(6.0), BLACK.filled())))
+        .draw_series(
+            scene
+                .joints
+                .iter()
+                .filter(|j| inside(j.at))
+                .map(|j| Circle::new((j.at[0], j.at[1]), px(if j.depth.is_some() { 8.0 } else { 6.0 }), if j.depth.is_some() { INSIDE.filled() } else { BLACK.filled() })),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(
+            scene.joints.iter().filter(|j| j.depth.is_some() && inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(13.0), INSIDE.stroke_width(px(2.5)))),
+        )
         .map_err(err)?;
     // The target on top of the finger, so that a tip on it shows the cross over its dot.
     if let Some(t) = scene.target.filter(|t| inside(*t)) {
@@ -314,7 +531,9 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
             .map_err(err)?;
     }
-    // The joint labels, centred where `label_at` put them.
+    // The joint labels, centred where `label_at` put them. A joint inside the wall says so in
+    // crimson on a white box, "D 6.1 mm inside", its letter where the plain label would be and
+    // the rest running on away from the joint.
     let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Center));
     chart
         .draw_series(
@@ -322,10 +541,93 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
                 .joints
                 .iter()
                 .zip(&label_at)
-                .filter(|(_, at)| inside(**at))
+                .filter(|(j, at)| j.depth.is_none() && inside(**at))
                 .map(|(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone())),
         )
         .map_err(err)?;
+
+    // The stretch of the wall sequence's path where the finger must enter the object: a dashed
+    // crimson bracket just above the wall line, over the tip's path along it.
+    let below = |css_px: f64| scene.wall_y - css_px * mm_per_css_px;
+    let bracket_y = below(-8.0);
+    for m in &scene.must_enter {
+        for run in runs(&[[m[0], bracket_y], [m[1], bracket_y]]) {
+            chart.draw_series(DashedLineSeries::new(run, px(7.0), px(3.0), INSIDE.stroke_width(px(5.0)))).map_err(err)?;
+        }
+        for x in *m {
+            for run in runs(&[[x, scene.wall_y], [x, below(-15.0)]]) {
+                chart.draw_series(LineSeries::new(run, INSIDE.stroke_width(px(3.0)))).map_err(err)?;
+            }
+        }
+    }
+
+    // The solid wall's labels, on white boxes over everything, each in a free spot: clear of the
+    // finger's links, the joint labels, the target, the legend, the wall's label and each other.
+    let mut placer = Placer::new(&viewport);
+    let pixel = |p: [f64; 2]| viewport.to_pixel(p);
+    for pair in scene.joints.windows(2) {
+        placer.segments.push([pixel(pair[0].at), pixel(pair[1].at)]);
+    }
+    for (j, at) in scene.joints.iter().zip(&label_at) {
+        if j.depth.is_none() {
+            let [x, y] = pixel(*at);
+            placer.take([x - 10.0 * dpr, y - 10.0 * dpr, 20.0 * dpr, 20.0 * dpr]);
+        }
+    }
+    if let Some(t) = scene.target {
+        let [x, y] = pixel(t);
+        placer.take([x - 10.0 * dpr, y - 10.0 * dpr, 20.0 * dpr, 20.0 * dpr]);
+    }
+    placer.take(legend_box);
+    if inside(wall_label) {
+        let [x, y] = pixel(wall_label);
+        let text = format!("wall O: y ≤ {} mm", scene.wall_y).replace('-', "−");
+        placer.take([x, y, text_width(&context, &text, 15.0 * dpr), 17.0 * dpr]);
+    }
+    // A joint inside the wall says so in crimson, "D 6.1 mm inside": its letter where the plain
+    // label would be and the rest running on away from the joint.
+    let size = 18.0 * dpr;
+    for (j, at) in scene.joints.iter().zip(&label_at) {
+        let Some(text) = j.inside_label() else { continue };
+        let (w, letter) = (text_width(&context, &text, size), 0.6 * size);
+        let [cx, cy] = pixel(*at);
+        let left = cx - letter / 2.0 - (w - letter) * (0.5 - 0.5 * j.outward[0]);
+        let spot = [left.clamp(viewport.left + 2.0, (viewport.left + viewport.width - w - 2.0).max(viewport.left)), cy - 0.55 * size];
+        if view.contains(viewport.to_world([spot[0] + w / 2.0, cy])) {
+            boxed_text(&context, &text, spot, w, size, INSIDE);
+            placer.take([spot[0], spot[1], w, 1.15 * size]);
+        }
+    }
+    // The bars' and the bracket's labels: beside their mark's ends or along it, above the line
+    // (the clean bar, the bracket) or under the plain bar.
+    let line_px = pixel([0.0, scene.wall_y])[1];
+    let line_shown = line_px > viewport.top && line_px < viewport.top + viewport.height;
+    let visible = |t: &[f64; 2]| -> Option<[f64; 2]> {
+        let (a, b) = (pixel([t[0], scene.wall_y])[0].max(viewport.left), pixel([t[1], scene.wall_y])[0].min(viewport.left + viewport.width));
+        (a < b && line_shown).then_some([a, b])
+    };
+    let h = 1.15 * small;
+    let above = [line_px - 8.0 * dpr - h, line_px - 34.0 * dpr - h, line_px - 60.0 * dpr - h];
+    let under = [line_px + 17.0 * dpr, line_px + 43.0 * dpr, line_px + 69.0 * dpr];
+    // (text, the mark's visible span in px, the rows to try, colour, whether left of the mark first)
+    type Mark<'a> = (&'a str, Option<[f64; 2]>, [f64; 3], RGBColor, bool);
+    let marks: [Mark; 3] = [
+        ("finger must enter the object", scene.must_enter.iter().find_map(visible), above, INSIDE, true),
+        ("touches with no joint inside", scene.clean_touch.iter().rev().find_map(visible), above, CLEAN, false),
+        ("tip touches the wall", scene.touch.iter().rev().find_map(visible), under, TOUCH, false),
+    ];
+    for (text, span, rows, colour, left_first) in marks {
+        let Some([a, b]) = span else { continue };
+        let w = text_width(&context, text, small);
+        let gap = 10.0 * dpr;
+        let mut xs = if left_first { vec![a - gap - w, b + gap] } else { vec![b + gap, a - gap - w] };
+        xs.extend([b - gap - w, a + gap, 0.5 * (a + b - w)]);
+        let candidates: Vec<[f64; 4]> = rows.iter().flat_map(|&y| xs.iter().map(move |&x| [x, y, w, h])).collect();
+        if let Some(spot) = placer.first_free(&candidates) {
+            boxed_text(&context, text, [spot[0], spot[1]], w, small, colour);
+            placer.take(spot);
+        }
+    }
 
     // The orientations of the distal phalanx with which the tip reaches the hovered point.
     if let Some(fan) = &scene.fan {

@@ -6,6 +6,8 @@
 use nalgebra::{Point2, Vector2};
 
 use crate::analysis::orientation::reachable_orientations;
+use crate::analysis::solid::penetrations;
+use crate::analysis::workspace::Region;
 use crate::kinematics::{Chain, JointAngles, Solution, Variables, joint_names};
 use crate::state::AppState;
 
@@ -143,6 +145,130 @@ pub struct Joint {
     /// The unit direction its label goes in, away from the phalanges that meet here (see
     /// [`label_directions`]), so that no label sits on a link, on the tip's target or on the palm.
     pub outward: [f64; 2],
+    /// How far the joint lies inside the wall (mm below the wall line), when it does: the
+    /// canvas draws it in the warning colour with this depth beside it.
+    pub depth: Option<f64>,
+}
+
+impl Joint {
+    /// The canvas's warning beside a joint inside the wall, e.g. "D 6.1 mm inside"; None when
+    /// the joint is not inside.
+    pub fn inside_label(&self) -> Option<String> {
+        self.depth.map(|d| format!("{} {} mm inside", self.label, depth_text(d, 1)))
+    }
+}
+
+/// A depth (mm) with `decimals` decimals, but never rounded down to zero: a joint a few
+/// microns inside reads "0.004", not "0.0" (at most 4 significant figures of a tiny depth).
+pub fn depth_text(depth: f64, decimals: usize) -> String {
+    let unit = 10f64.powi(-(decimals as i32));
+    if depth >= 0.5 * unit || depth.is_nan() || depth <= 0.0 {
+        format!("{depth:.decimals$}")
+    } else {
+        // Enough decimals for two significant figures, at most 12.
+        let d = ((-depth.log10()).ceil() as usize + 1).clamp(decimals, 12);
+        format!("{depth:.d$}")
+    }
+}
+
+/// One joint of a pose inside the wall: its label and depth (mm), for the readout and the
+/// description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inside {
+    /// "P", "D" or "E" (the thumb: "I" or "E").
+    pub joint: &'static str,
+    /// Depth below the wall line (mm, > 0).
+    pub depth: f64,
+}
+
+/// The joints of the pose the state shows that lie inside the wall, palm first.
+pub fn inside_wall(state: &AppState) -> Vec<Inside> {
+    let q = state.chain.joint_angles(&state.pose);
+    penetrations(&state.chain, &q, state.wall_y).into_iter().map(|p| Inside { joint: p.joint, depth: p.depth }).collect()
+}
+
+/// The `inside-wall` readout: each joint of the shown pose inside the wall with its depth,
+/// e.g. "D 6.094 mm"; empty when the pose is clean.
+pub fn inside_wall_readout(state: &AppState) -> String {
+    inside_wall(state).iter().map(|i| format!("{} {} mm", i.joint, depth_text(i.depth, 3))).collect::<Vec<_>>().join(", ")
+}
+
+/// What the canvas shows of the solid wall, in words for screen readers (appended to the
+/// state's scene description): the joints of the shown pose inside the wall ("D is 6.1 mm
+/// inside the wall"), the clean touch intervals, the clean workspace overlay and, for the wall
+/// sequence, the stretch of its path where the finger must enter the object.
+pub fn solid_wall_description(state: &AppState) -> String {
+    let inside = inside_wall(state);
+    let mut out = String::new();
+    if inside.is_empty() {
+        out.push_str("No joint is inside the wall.");
+    } else {
+        let parts: Vec<String> =
+            inside.iter().map(|i| format!("{} is {} mm inside the wall", i.joint, depth_text(i.depth, 1))).collect();
+        out.push_str(&format!("Warning: {}.", join_words(&parts)));
+    }
+    let spans = |intervals: &[[f64; 2]]| {
+        join_words(&intervals.iter().map(|t| format!("x = {:.1} to {:.1} mm", t[0], t[1]).replace('-', "−")).collect::<Vec<_>>())
+    };
+    if state.clean_touch.is_empty() {
+        out.push_str(" With no joint inside the wall the tip cannot touch it.");
+    } else {
+        out.push_str(&format!(" With no joint inside the wall the tip can touch it for {}.", spans(&state.clean_touch)));
+    }
+    if state.show_clean {
+        out.push_str(" The clean workspace, where the tip can go with no joint inside the wall, is shown hatched.");
+    }
+    let must_enter = must_enter_of_state(state);
+    if !must_enter.is_empty() {
+        out.push_str(&format!(" On the wall sequence's path the finger must enter the object for {}.", spans(&must_enter)));
+    }
+    out
+}
+
+/// "a", "a and b", "a, b and c".
+fn join_words(parts: &[String]) -> String {
+    match parts {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+/// The parts of the x-interval `path` not covered by any of `covered` (sorted or not).
+pub fn uncovered(path: [f64; 2], covered: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let (lo, hi) = (path[0].min(path[1]), path[0].max(path[1]));
+    let mut cover: Vec<[f64; 2]> = covered.iter().filter(|c| c[1] > lo && c[0] < hi).copied().collect();
+    cover.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let mut out = Vec::new();
+    let mut at = lo;
+    for c in cover {
+        if c[0] > at {
+            out.push([at, c[0].min(hi)]);
+        }
+        at = at.max(c[1]);
+        if at >= hi {
+            break;
+        }
+    }
+    if at < hi {
+        out.push([at, hi]);
+    }
+    out.retain(|r| r[1] - r[0] > 1e-9);
+    out
+}
+
+/// The wall sequence's path along the wall line, when the state shows one: from the x of its
+/// first tip (the report's pose for (12, −18)) to its final target (x = 18).
+pub fn sequence_path(state: &AppState) -> Option<[f64; 2]> {
+    state.sequence?;
+    let first = state.solution.as_ref()?.trace.first()?.tip;
+    Some([first.x.min(state.target[0]), first.x.max(state.target[0])])
+}
+
+/// Where the shown wall sequence's path on the wall lies outside the clean touch intervals:
+/// where the finger must enter the object to put the tip there (empty without a sequence).
+pub fn must_enter_of_state(state: &AppState) -> Vec<[f64; 2]> {
+    sequence_path(state).map_or_else(Vec::new, |path| uncovered(path, &state.clean_touch))
 }
 
 /// Everything the canvas shows.
@@ -150,8 +276,9 @@ pub struct Joint {
 pub struct Scene {
     /// The finger, palm (M) first, tip (E) last.
     pub joints: Vec<Joint>,
-    /// Earlier iterations' poses (joint positions, palm first), drawn faded.
-    pub ghosts: Vec<Vec<[f64; 2]>>,
+    /// Earlier iterations' poses (joints palm first, each with its depth inside the wall, if
+    /// any), drawn faded.
+    pub ghosts: Vec<Vec<Joint>>,
     /// The wall edge y = h; the object is y ≤ h (mm).
     pub wall_y: f64,
     /// The IK target, if any (mm).
@@ -160,8 +287,16 @@ pub struct Scene {
     pub tip_path: Vec<[f64; 2]>,
     /// The reachable workspace's boundary loops, when the overlay is on (mm).
     pub workspace: Vec<Vec<[f64; 2]>>,
-    /// The x-intervals of the wall line the tip can touch (mm).
+    /// The x-intervals of the wall line the tip can touch, whatever the other joints do (mm).
     pub touch: Vec<[f64; 2]>,
+    /// The x-intervals of the wall line the tip can touch with no joint inside the wall (mm).
+    pub clean_touch: Vec<[f64; 2]>,
+    /// The clean workspace's boundary loops, when its overlay is on (mm; outer loops
+    /// counter-clockwise, holes clockwise, so a nonzero fill leaves the holes open).
+    pub clean: Vec<Vec<[f64; 2]>>,
+    /// The stretches of the wall sequence's path on the wall outside `clean_touch`: where the
+    /// finger must enter the object (x-intervals, mm; empty without a sequence).
+    pub must_enter: Vec<[f64; 2]>,
     /// The region of the plane shown.
     pub view: ViewBox,
     /// The manipulability ellipse at the tip, when the state asks for it.
@@ -235,12 +370,23 @@ pub fn tick_label(value: f64, decimals: usize) -> String {
 /// How many earlier poses are drawn as ghosts at most (the report's figures 9–14 show six).
 pub const MAX_GHOSTS: usize = 8;
 
-fn labelled(chain: &Chain, q: &JointAngles) -> Vec<Joint> {
+/// The joints of pose `q`, labelled, each with its depth inside the wall y = `wall_y` (the
+/// core's [`penetrations`], so the canvas flags exactly what the solid wall counts as inside).
+fn labelled(chain: &Chain, q: &JointAngles, wall_y: f64) -> Vec<Joint> {
     let labels: &[&str] = if chain.joint_count() == 2 { &["M", "I", "E"] } else { &["M", "P", "D", "E"] };
     debug_assert_eq!(joint_names(chain.joint_count()).len() + 1, labels.len());
     let points: Vec<[f64; 2]> = chain.pose(q).points.iter().map(|p| [p.x, p.y]).collect();
     let outward = label_directions(&points);
-    points.iter().zip(labels).zip(outward).map(|((&at, &label), outward)| Joint { label, at, outward }).collect()
+    let inside = penetrations(chain, q, wall_y);
+    points
+        .iter()
+        .zip(labels)
+        .zip(outward)
+        .map(|((&at, &label), outward)| {
+            let depth = inside.iter().find(|p| p.joint == label).map(|p| p.depth);
+            Joint { label, at, outward, depth }
+        })
+        .collect()
 }
 
 /// Unit vector from `from` towards `to`; `None` when they coincide.
@@ -295,26 +441,37 @@ impl Scene {
         let earlier = &trace[..trace.len().saturating_sub(1)];
         let ghosts = earlier[earlier.len().saturating_sub(MAX_GHOSTS)..]
             .iter()
-            .map(|it| labelled(chain, &it.q).into_iter().map(|j| j.at).collect())
+            .map(|it| labelled(chain, &it.q, wall_y))
             .collect();
         // Show the whole reach of the finger around M, and the wall below it.
         let view = ViewBox::fit_reach(chain);
         Scene {
-            joints: labelled(chain, q),
+            joints: labelled(chain, q, wall_y),
             ghosts,
             wall_y,
             target,
             tip_path,
             workspace: Vec::new(),
             touch: Vec::new(),
+            clean_touch: Vec::new(),
+            clean: Vec::new(),
+            must_enter: Vec::new(),
             view,
             ellipse: None,
             fan: None,
         }
     }
 
-    /// The scene of an application state (the workspace overlay when `overlay` is set).
+    /// The scene of an application state (the workspace overlay when `overlay` is set; the
+    /// clean workspace when the state shows it, traced now if it was not yet).
     pub fn of_state(state: &AppState, overlay: bool) -> Scene {
+        let clean = state.show_clean.then(|| state.clean.region());
+        Scene::of_state_with_clean(state, overlay, clean)
+    }
+
+    /// Like [`of_state`](Self::of_state), with the clean workspace's region given (or None,
+    /// not drawn): the page traces it off the drawing path, so a limit change never waits for it.
+    pub fn of_state_with_clean(state: &AppState, overlay: bool, clean: Option<&Region>) -> Scene {
         let q = state.chain.joint_angles(&state.pose);
         let mut scene = Scene::at_iteration(
             &state.chain,
@@ -328,6 +485,11 @@ impl Scene {
             scene.workspace.clone_from(&state.workspace);
         }
         scene.touch.clone_from(&state.touch);
+        scene.clean_touch.clone_from(&state.clean_touch);
+        if let Some(region) = clean.filter(|_| state.show_clean) {
+            scene.clean = region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
+        }
+        scene.must_enter = must_enter_of_state(state);
         scene.ellipse = Some(Ellipse::at(&state.chain, &state.pose, ELLIPSE_SCALE_RAD));
         scene.view = state.view;
         scene
@@ -693,10 +855,162 @@ mod tests {
         assert_eq!(scene.ghosts.len(), 3, "the poses before the one shown");
         assert_eq!(scene.ghosts[0].len(), 4, "M, P, D, E");
         let tip0 = solution.trace[0].tip;
-        assert_eq!(scene.ghosts[0][3], [tip0.x, tip0.y]);
+        assert_eq!(scene.ghosts[0][3].at, [tip0.x, tip0.y]);
         let overlay = Scene::of_state(&state, true);
         assert!(!overlay.workspace.is_empty() && !overlay.touch.is_empty());
         assert!(Scene::of_state(&state, false).workspace.is_empty());
+    }
+
+    /// The joints of a pose by forward kinematics written out here (not the crate's): M, then
+    /// each joint after the links along their absolute angles.
+    fn joints_by_hand(lengths: &[f64], q: &[f64]) -> Vec<[f64; 2]> {
+        let (mut phi, mut p) = (0.0, [0.0, 0.0]);
+        let mut out = vec![p];
+        for (l, a) in lengths.iter().zip(q) {
+            phi += a;
+            p = [p[0] + l * phi.cos(), p[1] + l * phi.sin()];
+            out.push(p);
+        }
+        out
+    }
+
+    /// Checks every joint's flag against the hand-computed pose: a depth h − y exactly when y < h.
+    fn assert_flags(joints: &[Joint], lengths: &[f64], q: &[f64], h: f64, what: &str) {
+        let by_hand = joints_by_hand(lengths, q);
+        assert_eq!(joints.len(), by_hand.len());
+        for (j, p) in joints.iter().zip(&by_hand) {
+            match j.depth {
+                Some(d) => {
+                    assert!(p[1] < h, "{what}: {} at y = {} is flagged but not inside", j.label, p[1]);
+                    assert!((d - (h - p[1])).abs() < 1e-9, "{what}: {} depth {d} vs {}", j.label, h - p[1]);
+                }
+                None => assert!(p[1] >= h - 1e-9, "{what}: {} at y = {} is inside but not flagged", j.label, p[1]),
+            }
+        }
+    }
+
+    /// The report's run (1) ends with D about 6 mm inside the wall y = −18: the scene flags D
+    /// (and no other joint) with its depth h − y_D, y_D = L1 sin θM + L2 sin(θM + θP), and
+    /// every ghost's joints likewise; a pose held above the wall has no flag at all.
+    #[test]
+    fn a_joint_inside_the_wall_is_flagged_with_its_depth_and_a_clean_pose_has_none() {
+        let state = AppState::default();
+        let solution = state.solution.as_ref().expect("solved");
+        let last = solution.trace.last().expect("a trace");
+        let lengths = state.chain.lengths();
+        let (tm, tp) = (last.q[0], last.q[1]);
+        let h = state.wall_y;
+        let y_d = lengths[0] * tm.sin() + lengths[1] * (tm + tp).sin();
+        assert!((h - y_d - 6.1).abs() < 0.1, "the report's D is about 6 mm inside: {}", h - y_d);
+        let scene = Scene::of_state(&state, false);
+        let flagged: Vec<(&str, f64)> = scene.joints.iter().filter_map(|j| j.depth.map(|d| (j.label, d))).collect();
+        assert_eq!(flagged.len(), 1, "{flagged:?}");
+        assert_eq!(flagged[0].0, "D");
+        assert!((flagged[0].1 - (h - y_d)).abs() < 1e-9, "{} vs {}", flagged[0].1, h - y_d);
+        assert_eq!(scene.joints[2].inside_label().as_deref(), Some("D 6.1 mm inside"));
+        assert_eq!(scene.joints[1].inside_label(), None);
+        assert_flags(&scene.joints, lengths, last.q.as_slice(), h, "pose shown");
+        // The ghosts: every earlier iteration, flagged joint by joint.
+        assert_eq!(scene.ghosts.len(), solution.trace.len() - 1);
+        for (i, (ghost, it)) in scene.ghosts.iter().zip(&solution.trace).enumerate() {
+            assert_flags(ghost, lengths, it.q.as_slice(), h, &format!("ghost {i}"));
+        }
+        assert!(scene.ghosts.iter().flatten().any(|j| j.depth.is_some()), "some earlier iterate is inside too");
+        // Stepping back to iteration 0 (the straight finger at −30°): the shown pose is the start's.
+        let mut start = state.clone();
+        start.apply(crate::state::Action::ShowIteration(0));
+        let scene0 = Scene::of_state(&start, false);
+        assert_flags(&scene0.joints, lengths, solution.trace[0].q.as_slice(), h, "iteration 0");
+        // A pose held above the wall, on every finger: nothing is flagged.
+        for finger in Finger::ALL {
+            let chain = crate::kinematics::Chain::finger(finger, Model::Free).expect("catalogue");
+            let q = crate::kinematics::JointAngles::new(0.2, -0.3, -0.2);
+            let clean = Scene::new(&chain, &q, -18.0, None, None);
+            assert!(clean.joints.iter().all(|j| j.depth.is_none() && j.inside_label().is_none()), "{finger:?}");
+        }
+        // The readout and the words for screen readers say the same.
+        assert_eq!(inside_wall_readout(&state), format!("D {:.3} mm", h - y_d));
+        assert!(solid_wall_description(&state).starts_with("Warning: D is 6.1 mm inside the wall."), "{}", solid_wall_description(&state));
+        let mut lifted = state.clone();
+        lifted.apply(crate::state::Action::SetTarget([40.0, 10.0]));
+        if inside_wall(&lifted).is_empty() {
+            assert_eq!(inside_wall_readout(&lifted), "");
+            assert!(solid_wall_description(&lifted).starts_with("No joint is inside the wall."));
+        }
+    }
+
+    /// The wall bar is two bars: where the tip touches the wall at all (coupled index:
+    /// [7.81, 75.89]) and where it touches with no joint inside ([17.68, 75.89], the lesson's).
+    #[test]
+    fn the_two_wall_bars_carry_the_plain_and_the_clean_touch_intervals() {
+        let state = AppState::default();
+        let scene = Scene::of_state(&state, false);
+        assert_eq!(scene.touch, state.touch);
+        assert_eq!(scene.clean_touch, state.clean_touch);
+        let near = |got: &[[f64; 2]], want: [f64; 2]| got.len() == 1 && (got[0][0] - want[0]).abs() < 0.01 && (got[0][1] - want[1]).abs() < 0.01;
+        assert!(near(&scene.touch, [7.81, 75.89]), "{:?}", scene.touch);
+        assert!(near(&scene.clean_touch, [17.68, 75.89]), "{:?}", scene.clean_touch);
+        assert!(solid_wall_description(&state).contains("With no joint inside the wall the tip can touch it for x = 17.7 to 75.9 mm."));
+    }
+
+    /// The clean workspace overlay: the traced region's loops, all on or above the wall line,
+    /// drawn only when the state shows it.
+    #[test]
+    fn the_clean_overlay_is_the_clean_region_above_the_wall() {
+        let mut state = AppState::default();
+        let scene = Scene::of_state(&state, false);
+        let region = state.clean.region();
+        assert_eq!(scene.clean.len(), region.loops.len());
+        assert!(!scene.clean.is_empty());
+        for (drawn, traced) in scene.clean.iter().zip(&region.loops) {
+            assert_eq!(drawn.len(), traced.points.len());
+            assert!(drawn.iter().all(|p| p[1] >= state.wall_y - 1e-6), "a clean tip is never inside the wall");
+        }
+        // Its lowest points are the clean touch interval on the wall line.
+        let on_wall: Vec<f64> = scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y).abs() < 1e-6).map(|p| p[0]).collect();
+        let (lo, hi) = on_wall.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(*x), h.max(*x)));
+        assert!((lo - state.clean_touch[0][0]).abs() < 0.3 && (hi - state.clean_touch[0][1]).abs() < 0.3, "{lo} {hi}");
+        state.apply(crate::state::Action::ShowClean(false));
+        assert!(Scene::of_state(&state, false).clean.is_empty());
+        assert!(Scene::of_state_with_clean(&AppState::default(), false, None).clean.is_empty());
+    }
+
+    /// The wall sequence's path 12 → 18 on y = −18: the clean touch starts at x ≈ 17.68, so the
+    /// finger must enter the object from the start of the path to there.
+    #[test]
+    fn the_wall_sequence_marks_where_the_finger_must_enter_the_object() {
+        let mut state = AppState::default();
+        assert!(Scene::of_state(&state, false).must_enter.is_empty(), "no sequence, no mark");
+        for mode in [crate::state::WallMode::Cartesian, crate::state::WallMode::Waypoints] {
+            state.apply(crate::state::Action::RunWallSequence(mode));
+            let scene = Scene::of_state(&state, false);
+            let start = state.solution.as_ref().and_then(|s| s.trace.first()).map(|it| it.tip.x).expect("a trace");
+            assert!((start - 12.0).abs() < 0.01);
+            assert_eq!(scene.must_enter.len(), 1, "{:?}", scene.must_enter);
+            assert_eq!(scene.must_enter[0][0], start);
+            assert_eq!(scene.must_enter[0][1], state.clean_touch[0][0]);
+            assert!((scene.must_enter[0][1] - 17.68).abs() < 0.01);
+            assert!(solid_wall_description(&state).contains("the finger must enter the object for x = 12.0 to 17.7 mm"));
+        }
+    }
+
+    #[test]
+    fn uncovered_is_the_path_minus_the_intervals() {
+        assert_eq!(uncovered([12.0, 18.0], &[[17.5, 75.0]]), vec![[12.0, 17.5]]);
+        assert_eq!(uncovered([18.0, 12.0], &[[17.5, 75.0]]), vec![[12.0, 17.5]]);
+        assert_eq!(uncovered([12.0, 18.0], &[]), vec![[12.0, 18.0]]);
+        assert_eq!(uncovered([12.0, 18.0], &[[0.0, 100.0]]), Vec::<[f64; 2]>::new());
+        assert_eq!(uncovered([0.0, 10.0], &[[6.0, 7.0], [2.0, 3.0], [2.5, 4.0]]), vec![[0.0, 2.0], [4.0, 6.0], [7.0, 10.0]]);
+        assert_eq!(uncovered([0.0, 10.0], &[[-5.0, 1.0], [9.0, 20.0]]), vec![[1.0, 9.0]]);
+    }
+
+    #[test]
+    fn depths_are_never_rounded_to_zero() {
+        assert_eq!(depth_text(6.094, 1), "6.1");
+        assert_eq!(depth_text(0.04, 1), "0.040");
+        assert_eq!(depth_text(0.004_2, 1), "0.0042");
+        assert_eq!(depth_text(6.0944, 3), "6.094");
+        assert_eq!(depth_text(0.000_2, 3), "0.00020");
     }
 
     #[test]

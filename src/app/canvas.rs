@@ -10,9 +10,10 @@ use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
 use super::zoom::ZoomButtons;
+use crate::analysis::workspace::Region;
 use crate::kinematics::Chain;
 use crate::render;
-use crate::scene::{Fan, Layout, Scene, Viewport};
+use crate::scene::{Fan, Layout, Scene, Viewport, solid_wall_description};
 use crate::state::{Action, AppState};
 
 /// How close to the wall line (CSS px) a press snaps the target onto it.
@@ -25,6 +26,12 @@ const LONG_PRESS: Duration = Duration::from_millis(500);
 const LONG_PRESS_SLOP_PX: f64 = 6.0;
 /// The hovered point must move this far (CSS px) before the fan is computed again.
 const HOVER_STEP_PX: f64 = 1.0;
+/// A clean workspace whose last trace took longer than this (ms) is traced after the changes
+/// stop, not in the frame: a limit slider dragged on the free finger (a trace of ~0.1 s) would
+/// otherwise stall every step of the drag.
+const CLEAN_TRACE_INLINE_MS: f64 = 12.0;
+/// How long after the last change of the chain or the wall a slow clean trace starts (ms).
+const CLEAN_TRACE_DELAY: Duration = Duration::from_millis(150);
 
 /// What the pointers on the canvas are doing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,9 +77,51 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     // page, which would cost every drag move a few milliseconds.
     let layout = StoredValue::new(None::<Layout>);
 
+    // The clean workspace's boundary, traced off the drawing path: the chain and wall line it was
+    // traced for, and the region. A cheap trace (the coupled finger, ~2 ms) is done in the frame
+    // that needs it; one that took longer than CLEAN_TRACE_INLINE_MS is deferred until the
+    // changes stop, and the overlay is left out until it is ready.
+    let clean_traced = StoredValue::new(None::<(Chain, f64, Region)>);
+    let clean_cost_ms = StoredValue::new(0.0_f64);
+    let clean_booked = StoredValue::new(None::<TimeoutHandle>);
+    let (clean_ready, set_clean_ready) = signal(0_u32);
+    let trace_clean = move || {
+        let start = js_sys::Date::now();
+        let traced = state.with_untracked(|s| (s.clean.chain().clone(), s.clean.wall_y(), s.clean.region().clone()));
+        clean_cost_ms.set_value(js_sys::Date::now() - start);
+        clean_traced.set_value(Some(traced));
+    };
+
     Effect::new(move |_| {
         resized.track();
-        let mut scene = state.with(|s| Scene::of_state(s, s.show_workspace));
+        clean_ready.track();
+        let fresh = |s: &AppState| {
+            clean_traced.with_value(|c| c.as_ref().is_some_and(|(chain, h, _)| chain == s.clean.chain() && *h == s.clean.wall_y()))
+        };
+        if state.with(|s| s.show_clean && !fresh(s)) {
+            if let Some(handle) = clean_booked.get_value() {
+                handle.clear();
+                clean_booked.set_value(None);
+            }
+            if clean_cost_ms.get_value() <= CLEAN_TRACE_INLINE_MS {
+                trace_clean();
+            } else if let Ok(handle) = set_timeout_with_handle(
+                move || {
+                    clean_booked.set_value(None);
+                    trace_clean();
+                    set_clean_ready.update(|n| *n = n.wrapping_add(1));
+                },
+                CLEAN_TRACE_DELAY,
+            ) {
+                clean_booked.set_value(Some(handle));
+            }
+        }
+        let mut scene = state.with(|s| {
+            clean_traced.with_value(|c| {
+                let region = c.as_ref().filter(|_| fresh(s)).map(|(_, _, r)| r);
+                Scene::of_state_with_clean(s, s.show_workspace, region)
+            })
+        });
         // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
         scene.fan = fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
@@ -335,7 +384,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 on:keydown=on_key
             ></canvas>
             <p id="canvas-description" class="visually-hidden" data-testid="canvas-description">
-                {move || state.with(AppState::scene_description)}
+                {move || state.with(|s| format!("{} {}", s.scene_description(), solid_wall_description(s)))}
             </p>
             <ZoomButtons state/>
             <label class="toggle">

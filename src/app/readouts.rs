@@ -1,8 +1,10 @@
-//! What the solver did, in words and numbers: status line, tip, joint angles, residual.
+//! What the solver did, in words and numbers: status line, tip, joint angles, residual, and the
+//! joints of the pose shown that are inside the wall.
 
 use leptos::prelude::*;
 
 use crate::kinematics::angle_symbols;
+use crate::scene::inside_wall_readout;
 use crate::state::AppState;
 
 #[component]
@@ -68,6 +70,9 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
                     })
                 }}
             </dd>
+            <dt>"inside the wall"</dt>
+            // Empty when the pose is clean (the style sheet then shows "no joint").
+            <dd class="inside-wall" data-testid="inside-wall">{move || state.with(inside_wall_readout)}</dd>
             <dt>"distance to target"</dt>
             <dd data-testid="residual">
                 {move || {
