@@ -587,15 +587,27 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // A joint inside the wall says so in crimson, "D 6.1 mm inside": its letter where the plain
     // label would be and the rest running on away from the joint.
     let size = 18.0 * dpr;
-    for (j, at) in scene.joints.iter().zip(&label_at) {
+    for j in &scene.joints {
         let Some(text) = j.inside_label() else { continue };
-        let (w, letter) = (text_width(&context, &text, size), 0.6 * size);
-        let [cx, cy] = pixel(*at);
-        let left = cx - letter / 2.0 - (w - letter) * (0.5 - 0.5 * j.outward[0]);
-        let spot = [left.clamp(viewport.left + 2.0, (viewport.left + viewport.width - w - 2.0).max(viewport.left)), cy - 0.55 * size];
-        if view.contains(viewport.to_world([spot[0] + w / 2.0, cy])) {
-            boxed_text(&context, &text, spot, w, size, INSIDE);
-            placer.take([spot[0], spot[1], w, 1.15 * size]);
+        let (w, h, letter) = (text_width(&context, &text, size), 1.15 * size, 0.6 * size);
+        let [jx, jy] = pixel(j.at);
+        // First along the label's own direction, 30 px out (clear of the joint's 13 px ring), the
+        // letter nearest the joint; then below, right of, left of and above the joint.
+        let (ox, oy) = (j.outward[0], -j.outward[1]);
+        let (cx, cy) = (jx + 30.0 * dpr * ox, jy + 30.0 * dpr * oy);
+        let r = 18.0 * dpr;
+        let candidates = [
+            [cx - letter / 2.0 - (w - letter) * (0.5 - 0.5 * ox), cy - h / 2.0, w, h],
+            [jx - w / 2.0, jy + r, w, h],
+            [jx + r, jy - h / 2.0, w, h],
+            [jx - r - w, jy - h / 2.0, w, h],
+            [jx - w / 2.0, jy - r - h, w, h],
+        ];
+        if view.contains(j.at)
+            && let Some(spot) = placer.first_free(&candidates)
+        {
+            boxed_text(&context, &text, [spot[0], spot[1]], w, size, INSIDE);
+            placer.take(spot);
         }
     }
     // The bars' and the bracket's labels: beside their mark's ends or along it, above the line

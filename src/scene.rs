@@ -970,6 +970,13 @@ mod tests {
         let on_wall: Vec<f64> = scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y).abs() < 1e-6).map(|p| p[0]).collect();
         let (lo, hi) = on_wall.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(*x), h.max(*x)));
         assert!((lo - state.clean_touch[0][0]).abs() < 0.3 && (hi - state.clean_touch[0][1]).abs() < 0.3, "{lo} {hi}");
+        // The points www/e2e/wall-drawing.test.js samples: one in the clean workspace, one the
+        // tip reaches only inside the wall. (Above the wall, the coupled index reaches only a
+        // sliver with a joint inside, around (14, −16).)
+        let at = |x: f64, y: f64| nalgebra::Point2::new(x, y);
+        assert!(state.clean.contains(at(65.0, 10.0)));
+        assert!(state.clean.reachable(at(20.0, -50.0)) && !state.clean.contains(at(20.0, -50.0)));
+        assert!(state.clean.reachable(at(14.0, -16.0)) && !state.clean.contains(at(14.0, -16.0)));
         state.apply(crate::state::Action::ShowClean(false));
         assert!(Scene::of_state(&state, false).clean.is_empty());
         assert!(Scene::of_state_with_clean(&AppState::default(), false, None).clean.is_empty());
