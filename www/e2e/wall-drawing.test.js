@@ -127,12 +127,24 @@ test('the ghosts mark their joints inside the wall, and stepping back shows the 
   assert.ok(Math.hypot(start[3][0] - tips[0][0], start[3][1] - tips[0][1]) < 1e-6, `start tip ${start[3]} vs ${tips[0]}`);
   const D0 = start[2];
   assert.ok(D0[1] < H - 10, `D at iteration 0 is ${H - D0[1]} mm inside`);
-  // Shown: the last iteration; the ghost of iteration 0 has a crimson ring round its D.
+  // Shown: the last iteration; the ghost of iteration 0 has a crimson ring round its P (1.9 mm
+  // in) and its E (21 mm in): crimson pixels 3 to 7 CSS px from the joint. (Its D lies under
+  // the shown D's label.)
   const crimson = ([r, g, b]) => r > 150 && g < 80 && b > 30 && b < 130;
-  const ring = (await windowAt(page, D0, 8)).filter(crimson).length;
-  assert.ok(ring >= 12, `crimson pixels round the ghost's D: ${ring}`);
-  // Far from any joint: none.
-  assert.equal((await windowAt(page, [D0[0], D0[1] - 12], 8)).filter(crimson).length, 0);
+  const ringAround = async (p) => {
+    const r = 8;
+    const px = await windowAt(page, p, r);
+    return px.filter((c, i) => {
+      const d = Math.hypot((i % (2 * r + 1)) - r, Math.floor(i / (2 * r + 1)) - r);
+      return d >= 3 && d <= 7 && crimson(c);
+    }).length;
+  };
+  for (const [name, p] of [['P', start[1]], ['E', start[3]]]) {
+    const n = await ringAround(p);
+    assert.ok(n >= 12, `crimson pixels round the ghost's ${name}: ${n}`);
+  }
+  // Round the ghost's M (outside the wall): none.
+  assert.equal(await ringAround([0, 0]), 0);
   // Step back to iteration 0: it is the pose shown, its D a crimson dot; its P (1.9 mm in) too.
   await lab.setInput('scrubber', 0);
   await page.waitForFunction(() => document.querySelector('[data-testid="iteration"]').textContent.startsWith('iteration 0 '));
