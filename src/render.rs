@@ -73,6 +73,10 @@ fn css(colour: RGBColor, alpha: f64) -> String {
 /// (`measureText`, called by name: plotters-canvas measures no text); about 0.5 em a character
 /// if the browser does not answer.
 fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64) -> f64 {
+    let key = (text.to_string(), size.to_bits());
+    if let Some(w) = WIDTHS.with(|m| m.borrow().get(&key).copied()) {
+        return w;
+    }
     context.set_font(&format!("{size}px sans-serif"));
     let measured = js_sys::Reflect::get(context, &"measureText".into())
         .ok()
@@ -80,7 +84,9 @@ fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64
         .and_then(|f| f.call1(context, &text.into()).ok())
         .and_then(|m| js_sys::Reflect::get(&m, &"width".into()).ok())
         .and_then(|w| w.as_f64());
-    measured.unwrap_or(0.5 * size * text.chars().count() as f64)
+    let width = measured.unwrap_or(0.5 * size * text.chars().count() as f64);
+    WIDTHS.with(|m| m.borrow_mut().insert(key, width));
+    width
 }
 
 /// Draws a label with a white box behind it (so it reads on the wall's shading and over the
@@ -137,9 +143,118 @@ impl Placer {
     }
 }
 
-/// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
-/// world ↔ pixel mapping used.
-pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
+/// The legend's lines, by kind: 0 the reachable workspace, 1 the clean workspace, 2 a ghost's
+/// joint inside the wall.
+const LEGEND: [&str; 3] =
+    ["reachable workspace (tip, any pose)", "clean workspace: no joint inside the wall", "earlier iteration: joint inside the wall"];
+
+/// What the static layer was drawn for.
+#[derive(PartialEq)]
+struct StaticKey {
+    workspace: Vec<Vec<[f64; 2]>>,
+    clean: Vec<Vec<[f64; 2]>>,
+    touch: Vec<[f64; 2]>,
+    clean_touch: Vec<[f64; 2]>,
+    wall_y: f64,
+    legend: Vec<u8>,
+    viewport: Viewport,
+    size: (f64, f64),
+}
+
+impl StaticKey {
+    fn of(scene: &Scene, legend: &[u8], viewport: &Viewport, layout: Layout) -> StaticKey {
+        StaticKey {
+            workspace: scene.workspace.clone(),
+            clean: scene.clean.clone(),
+            touch: scene.touch.clone(),
+            clean_touch: scene.clean_touch.clone(),
+            wall_y: scene.wall_y,
+            legend: legend.to_vec(),
+            viewport: *viewport,
+            size: (layout.width, layout.height),
+        }
+    }
+
+    fn fits(&self, scene: &Scene, legend: &[u8], viewport: &Viewport, layout: Layout) -> bool {
+        self.size == (layout.width, layout.height)
+            && self.viewport == *viewport
+            && self.wall_y == scene.wall_y
+            && self.legend == legend
+            && self.touch == scene.touch
+            && self.clean_touch == scene.clean_touch
+            && self.workspace == scene.workspace
+            && self.clean == scene.clean
+    }
+}
+
+/// What a drag of the target leaves as it is (see [`paint_static`]), drawn once per view,
+/// overlays and wall on a canvas of its own, which each frame copies whole: the grid and its
+/// labels, the two workspaces (the clean one's clip and dashed outline), the bars and the
+/// legend cost each redraw of a drag about 2 ms when drawn afresh.
+struct StaticLayer {
+    key: StaticKey,
+    canvas: HtmlCanvasElement,
+    legend_box: [f64; 4],
+}
+
+thread_local! {
+    static LAYER: std::cell::RefCell<Option<StaticLayer>> = const { std::cell::RefCell::new(None) };
+    /// Text widths measured so far, by text and font size (device px).
+    static WIDTHS: std::cell::RefCell<std::collections::HashMap<(String, u64), f64>> = std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
+/// Copies the static layer onto `context` (the whole canvas), redrawing it first if the scene's
+/// static parts or the view changed; returns the legend's box (device px; zero without one).
+fn draw_static(
+    context: &web_sys::CanvasRenderingContext2d,
+    scene: &Scene,
+    legend: &[u8],
+    viewport: &Viewport,
+    layout: Layout,
+) -> Result<[f64; 4], String> {
+    LAYER.with(|cell| {
+        let mut layer = cell.borrow_mut();
+        if !layer.as_ref().is_some_and(|l| l.key.fits(scene, legend, viewport, layout)) {
+            let canvas = match layer.take() {
+                Some(old) => old.canvas,
+                None => web_sys::window()
+                    .and_then(|w| w.document())
+                    .and_then(|d| d.create_element("canvas").ok())
+                    .and_then(|e| wasm_bindgen::JsCast::dyn_into::<HtmlCanvasElement>(e).ok())
+                    .ok_or("no canvas for the static layer")?,
+            };
+            // Named, so that tests recording the canvas's text find this one too.
+            let _ = canvas.set_attribute("data-layer", "static");
+            canvas.set_width(layout.width as u32);
+            canvas.set_height(layout.height as u32);
+            let legend_box = paint_static(&canvas, scene, legend, layout)?;
+            *layer = Some(StaticLayer { key: StaticKey::of(scene, legend, viewport, layout), canvas, legend_box });
+        }
+        let Some(l) = layer.as_ref() else { return Ok([0.0; 4]) };
+        context.set_global_composite_operation("copy").map_err(|_| "copying the static layer failed".to_string())?;
+        let copied = context.draw_image_with_html_canvas_element(&l.canvas, 0.0, 0.0);
+        let _ = context.set_global_composite_operation("source-over");
+        copied.map_err(|_| "copying the static layer failed".to_string())?;
+        Ok(l.legend_box)
+    })
+}
+
+/// Where the wall's label goes (its top-left corner, mm): the bottom-left corner of the object,
+/// away from the finger and the bars on the wall line; just under the line when the object
+/// shows only as a thin band.
+fn wall_label_at(scene: &Scene, view: &crate::scene::ViewBox, mm_per_css_px: f64) -> [f64; 2] {
+    let corner = [view.x_min + 10.0 * mm_per_css_px, view.y_min + 30.0 * mm_per_css_px];
+    if corner[1] < scene.wall_y - 6.0 * mm_per_css_px {
+        corner
+    } else {
+        [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)]
+    }
+}
+
+/// Draws what a drag of the target leaves as it is onto `target` (the whole canvas): the axes
+/// and grid, the reachable and the clean workspace, the wall with its bars and label, and the
+/// legend; returns the legend's box (device px; zero without one).
+fn paint_static(target: &HtmlCanvasElement, scene: &Scene, legend: &[u8], layout: Layout) -> Result<[f64; 4], String> {
     let viewport = layout.viewport(&scene.view);
     let view = viewport.view;
     let dpr = layout.dpr;
@@ -148,7 +263,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
     let mm_per_css_px = (view.x_max - view.x_min) / (viewport.width / dpr).max(1.0);
 
-    let root = blank_area(canvas)?;
+    let root = blank_area(target)?;
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
     let mut chart = ChartBuilder::on(&root)
         .margin(layout.margin() as u32)
@@ -184,12 +299,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         .map_err(err)?;
 
     // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
-    let context = canvas
-        .get_context("2d")
-        .ok()
-        .flatten()
-        .and_then(|c| wasm_bindgen::JsCast::dyn_into::<web_sys::CanvasRenderingContext2d>(c).ok())
-        .ok_or("no 2D canvas context")?;
+    let context = context_of(target)?;
     context.save();
     context.begin_path();
     context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
@@ -230,47 +340,6 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // The reachable workspace of the tip (overlay).
     for boundary in &scene.workspace {
         outlined(&mut chart, boundary, REACH, 0.12, 1.5)?;
-    }
-
-    // The clean workspace (overlay): hatched inside, a dashed outline. Drawn on the canvas itself
-    // as one path of all its loops, so that the holes (clockwise) stay open under a nonzero fill.
-    if !scene.clean.is_empty() {
-        let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
-        // Far-off vertices are cut to a box around the view: zoomed in, they would be millions of pixels away.
-        let around = crate::scene::ViewBox { x_min: view.x_min - w, x_max: view.x_max + w, y_min: view.y_min - h, y_max: view.y_max + h };
-        context.save();
-        context.begin_path();
-        for outline in &scene.clean {
-            let cut = around.clip_polygon(outline);
-            for (i, p) in cut.iter().enumerate() {
-                let [x, y] = viewport.to_pixel(*p);
-                if i == 0 { context.move_to(x, y) } else { context.line_to(x, y) }
-            }
-            context.close_path();
-        }
-        context.set_fill_style_str(&css(CLEAN, 0.06));
-        context.fill();
-        context.set_stroke_style_str(&css(CLEAN, 0.9));
-        context.set_line_width(2.0 * dpr);
-        let dash = js_sys::Array::of2(&(8.0 * dpr).into(), &(5.0 * dpr).into());
-        let _ = context.set_line_dash(&dash);
-        context.stroke();
-        let _ = context.set_line_dash(&js_sys::Array::new());
-        // The hatching: lines at 45° every 9 CSS px, clipped to the region.
-        context.clip();
-        context.begin_path();
-        let (x0, y0, side) = (viewport.left, viewport.top, viewport.width + viewport.height);
-        let gap = 9.0 * dpr;
-        let mut d = 0.0;
-        while d < side {
-            context.move_to(x0 + d, y0);
-            context.line_to(x0 + d - viewport.height, y0 + viewport.height);
-            d += gap;
-        }
-        context.set_stroke_style_str(&css(CLEAN, 0.32));
-        context.set_line_width(1.0 * dpr);
-        context.stroke();
-        context.restore();
     }
 
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
@@ -315,12 +384,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
     // The wall's label in the bottom-left corner of the object, away from the finger and the
     // touch bar on the wall line; just under the line when the object shows only as a thin band.
-    let corner = [view.x_min + 10.0 * mm_per_css_px, view.y_min + 30.0 * mm_per_css_px];
-    let wall_label = if corner[1] < scene.wall_y - 6.0 * mm_per_css_px {
-        corner
-    } else {
-        [view.x_min + 0.02 * (view.x_max - view.x_min), scene.wall_y - 0.05 * (view.y_max - view.y_min)]
-    };
+    let wall_label = wall_label_at(scene, &view, mm_per_css_px);
     if inside(wall_label) {
         chart
             .draw_series(std::iter::once(Text::new(
@@ -331,69 +395,216 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             .map_err(err)?;
     }
 
-    let small = 14.0 * dpr;
-    // The legend of the overlays (top left of the plot), so a student knows what each shading is.
-    let mut legend: Vec<(&str, u8)> = Vec::new();
-    if !scene.workspace.is_empty() {
-        legend.push(("reachable workspace (tip, any pose)", 0));
-    }
+    // The clean workspace (overlay) and the legend of the overlays.
     if !scene.clean.is_empty() {
-        legend.push(("clean workspace: no joint inside the wall", 1));
+        paint_clean(&context, &scene.clean, &viewport, dpr);
     }
-    if scene.ghosts.iter().flatten().any(|j| j.depth.is_some()) {
-        legend.push(("earlier iteration: joint inside the wall", 2));
+    let legend_box = paint_legend(&context, legend, &viewport, dpr);
+    root.present().map_err(err)?;
+    context.restore();
+    Ok(legend_box)
+}
+
+/// The legend's lines of kinds `legend` (see [`LEGEND`]) in the plot's top-left corner, each
+/// with its swatch; returns its box (device px; zero when empty).
+fn paint_legend(context: &web_sys::CanvasRenderingContext2d, legend: &[u8], viewport: &Viewport, dpr: f64) -> [f64; 4] {
+    if legend.is_empty() {
+        return [0.0; 4];
     }
+    let small = 14.0 * dpr;
     let row = 20.0 * dpr;
     let (lx, ly) = (viewport.left + 8.0 * dpr, viewport.top + 8.0 * dpr);
-    let mut legend_box = [0.0; 4];
-    if !legend.is_empty() && viewport.width / dpr > 360.0 {
-        let width = legend.iter().map(|(t, _)| text_width(&context, t, small)).fold(0.0, f64::max) + 40.0 * dpr;
-        legend_box = [lx - 4.0 * dpr, ly - 4.0 * dpr, width, legend.len() as f64 * row + 6.0 * dpr];
-        context.set_fill_style_str(&css(WHITE, 0.85));
-        context.fill_rect(legend_box[0], legend_box[1], legend_box[2], legend_box[3]);
-        for (i, (text, kind)) in legend.iter().enumerate() {
-            let (sx, sy, sw, sh) = (lx, ly + i as f64 * row + 3.0 * dpr, 24.0 * dpr, 12.0 * dpr);
-            match kind {
-                0 => {
-                    context.set_fill_style_str(&css(REACH, 0.25));
-                    context.fill_rect(sx, sy, sw, sh);
-                    context.set_stroke_style_str(&css(REACH, 1.0));
-                    context.set_line_width(1.5 * dpr);
-                    context.stroke_rect(sx, sy, sw, sh);
+    let text = |kind: u8| LEGEND[usize::from(kind).min(LEGEND.len() - 1)];
+    let width = legend.iter().map(|&k| text_width(context, text(k), small)).fold(0.0, f64::max) + 40.0 * dpr;
+    let legend_box = [lx - 4.0 * dpr, ly - 4.0 * dpr, width, legend.len() as f64 * row + 6.0 * dpr];
+    context.set_fill_style_str(&css(WHITE, 0.85));
+    context.fill_rect(legend_box[0], legend_box[1], legend_box[2], legend_box[3]);
+    for (i, &kind) in legend.iter().enumerate() {
+        let (sx, sy, sw, sh) = (lx, ly + i as f64 * row + 3.0 * dpr, 24.0 * dpr, 12.0 * dpr);
+        match kind {
+            0 => {
+                context.set_fill_style_str(&css(REACH, 0.25));
+                context.fill_rect(sx, sy, sw, sh);
+                context.set_stroke_style_str(&css(REACH, 1.0));
+                context.set_line_width(1.5 * dpr);
+                context.stroke_rect(sx, sy, sw, sh);
+            }
+            1 => {
+                context.set_fill_style_str(&css(CLEAN, 0.08));
+                context.fill_rect(sx, sy, sw, sh);
+                context.begin_path();
+                for k in 0..4 {
+                    let x = sx + (k as f64 + 0.5) * sw / 4.0;
+                    context.move_to(x, sy + sh);
+                    context.line_to((x + sh).min(sx + sw), sy + sh - ((sx + sw) - x).min(sh));
                 }
-                1 => {
-                    context.set_fill_style_str(&css(CLEAN, 0.08));
-                    context.fill_rect(sx, sy, sw, sh);
-                    context.begin_path();
-                    for k in 0..4 {
-                        let x = sx + (k as f64 + 0.5) * sw / 4.0;
-                        context.move_to(x, sy + sh);
-                        context.line_to((x + sh).min(sx + sw), sy + sh - ((sx + sw) - x).min(sh));
-                    }
-                    context.set_stroke_style_str(&css(CLEAN, 0.6));
-                    context.set_line_width(1.0 * dpr);
-                    context.stroke();
-                    let _ = context.set_line_dash(&js_sys::Array::of2(&(5.0 * dpr).into(), &(3.0 * dpr).into()));
-                    context.set_stroke_style_str(&css(CLEAN, 0.9));
-                    context.set_line_width(2.0 * dpr);
-                    context.stroke_rect(sx, sy, sw, sh);
-                    let _ = context.set_line_dash(&js_sys::Array::new());
-                }
-                _ => {
-                    context.begin_path();
-                    let _ = context.arc(sx + sw / 2.0, sy + sh / 2.0, 5.0 * dpr, 0.0, std::f64::consts::TAU);
-                    context.set_stroke_style_str(&css(INSIDE, 0.75));
-                    context.set_line_width(2.0 * dpr);
-                    context.stroke();
+                context.set_stroke_style_str(&css(CLEAN, 0.6));
+                context.set_line_width(dpr);
+                context.stroke();
+                let _ = context.set_line_dash(&js_sys::Array::of2(&(5.0 * dpr).into(), &(3.0 * dpr).into()));
+                context.set_stroke_style_str(&css(CLEAN, 0.9));
+                context.set_line_width(2.0 * dpr);
+                context.stroke_rect(sx, sy, sw, sh);
+                let _ = context.set_line_dash(&js_sys::Array::new());
+            }
+            _ => {
+                context.begin_path();
+                let _ = context.arc(sx + sw / 2.0, sy + sh / 2.0, 5.0 * dpr, 0.0, std::f64::consts::TAU);
+                context.set_stroke_style_str(&css(INSIDE, 0.75));
+                context.set_line_width(2.0 * dpr);
+                context.stroke();
+            }
+        }
+        context.set_fill_style_str(&css(RGBColor(40, 40, 40), 1.0));
+        context.set_font(&format!("{small}px sans-serif"));
+        context.set_text_baseline("middle");
+        context.set_text_align("left");
+        let _ = context.fill_text(text(kind), sx + sw + 8.0 * dpr, sy + sh / 2.0);
+    }
+    legend_box
+}
+
+/// The 2D context of a canvas.
+fn context_of(canvas: &HtmlCanvasElement) -> Result<web_sys::CanvasRenderingContext2d, String> {
+    canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| wasm_bindgen::JsCast::dyn_into::<web_sys::CanvasRenderingContext2d>(c).ok())
+        .ok_or_else(|| "no 2D canvas context".to_string())
+}
+
+/// The clean workspace: hatched inside, a dashed outline, on the plot rectangle of `viewport`.
+/// One path of all its loops, so that the holes (clockwise) stay open under a nonzero fill.
+fn paint_clean(context: &web_sys::CanvasRenderingContext2d, loops: &[Vec<[f64; 2]>], viewport: &Viewport, dpr: f64) -> Option<[f64; 4]> {
+    let view = viewport.view;
+    let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
+    // Far-off vertices are cut to a box around the view: zoomed in, they would be millions of pixels away.
+    let around = crate::scene::ViewBox { x_min: view.x_min - w, x_max: view.x_max + w, y_min: view.y_min - h, y_max: view.y_max + h };
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
+    context.begin_path();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for outline in loops {
+        let cut = around.clip_polygon(outline);
+        for (i, p) in cut.iter().enumerate() {
+            let [x, y] = viewport.to_pixel(*p);
+            (lo, hi) = ([lo[0].min(x), lo[1].min(y)], [hi[0].max(x), hi[1].max(y)]);
+            if i == 0 { context.move_to(x, y) } else { context.line_to(x, y) }
+        }
+        context.close_path();
+    }
+    context.set_fill_style_str(&css(CLEAN, 0.06));
+    context.fill();
+    context.set_stroke_style_str(&css(CLEAN, 0.9));
+    context.set_line_width(2.0 * dpr);
+    let dash = js_sys::Array::of2(&(8.0 * dpr).into(), &(5.0 * dpr).into());
+    let _ = context.set_line_dash(&dash);
+    context.stroke();
+    let _ = context.set_line_dash(&js_sys::Array::new());
+    // The hatching: lines at 45° every 9 CSS px, clipped to the region.
+    context.clip();
+    context.begin_path();
+    let (x0, y0, side) = (viewport.left, viewport.top, viewport.width + viewport.height);
+    let gap = 9.0 * dpr;
+    let mut d = 0.0;
+    while d < side {
+        context.move_to(x0 + d, y0);
+        context.line_to(x0 + d - viewport.height, y0 + viewport.height);
+        d += gap;
+    }
+    context.set_stroke_style_str(&css(CLEAN, 0.32));
+    context.set_line_width(dpr);
+    context.stroke();
+    context.restore();
+    // The drawn part: the region's box with its outline's width, cut to the plot.
+    let m = 2.0 * dpr;
+    let (x0, y0) = ((lo[0] - m).max(viewport.left), (lo[1] - m).max(viewport.top));
+    let (x1, y1) = ((hi[0] + m).min(viewport.left + viewport.width), (hi[1] + m).min(viewport.top + viewport.height));
+    (x1 > x0 && y1 > y0).then_some([x0, y0, x1 - x0, y1 - y0])
+}
+
+/// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
+/// world ↔ pixel mapping used.
+pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
+    let viewport = layout.viewport(&scene.view);
+    let view = viewport.view;
+    let dpr = layout.dpr;
+    let px = |v: f64| (v * dpr).round() as u32;
+    let err = |e: DrawingAreaErrorKind<_>| e.to_string();
+    // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
+    let mm_per_css_px = (view.x_max - view.x_min) / (viewport.width / dpr).max(1.0);
+
+    // The legend of the overlays (top left of the plot), so a student knows what each shading is.
+    let mut legend: Vec<u8> = Vec::new();
+    if !scene.workspace.is_empty() {
+        legend.push(0);
+    }
+    if !scene.clean.is_empty() {
+        legend.push(1);
+    }
+    if scene.ghosts.iter().flatten().any(|j| j.depth.is_some()) {
+        legend.push(2);
+    }
+    if viewport.width / dpr <= 360.0 {
+        legend.clear();
+    }
+    // What a drag leaves as it is comes from the static layer, copied whole (white included);
+    // the chart here only maps millimetres to pixels for the rest.
+    let context = context_of(canvas)?;
+    let legend_box = draw_static(&context, scene, &legend, &viewport, layout)?;
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
+    let root = backend.into_drawing_area();
+    let mut chart = ChartBuilder::on(&root)
+        .margin(layout.margin() as u32)
+        .margin_right(layout.margin_right() as u32)
+        .x_label_area_size(layout.x_label_area() as u32)
+        .y_label_area_size(layout.y_label_area() as u32)
+        .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
+        .map_err(err)?;
+
+    // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
+
+    // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
+    // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
+    let runs = |pts: &[[f64; 2]]| -> Vec<Vec<(f64, f64)>> {
+        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+        for w in pts.windows(2) {
+            if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
+                match out.last_mut() {
+                    Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
+                    _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
                 }
             }
-            context.set_fill_style_str(&css(RGBColor(40, 40, 40), 1.0));
-            context.set_font(&format!("{small}px sans-serif"));
-            context.set_text_baseline("middle");
-            context.set_text_align("left");
-            let _ = context.fill_text(text, sx + sw + 8.0 * dpr, sy + sh / 2.0);
         }
-    }
+        out
+    };
+    let inside = |p: [f64; 2]| view.contains(p);
+
+    // A closed outline in mm: its translucent fill and its edge, both cut to the view.
+    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| -> Result<(), String> {
+        let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
+        if pts.len() >= 3 {
+            chart.draw_series(std::iter::once(Polygon::new(pts, colour.mix(fill).filled()))).map_err(err)?;
+        }
+        let mut closed = outline.to_vec();
+        if let Some(&first) = closed.first() {
+            closed.push(first);
+        }
+        for run in runs(&closed) {
+            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(width)))).map_err(err)?;
+        }
+        Ok(())
+    };
+    // Where the static layer put the wall's label (the labels below keep clear of it).
+    let wall_label = wall_label_at(scene, &view, mm_per_css_px);
+    let small = 14.0 * dpr;
 
     // Ghost poses of earlier iterations, as in the report's figures 9–14.
     // A ghost's joint inside the wall gets a lighter mark than the pose shown: a crimson ring.

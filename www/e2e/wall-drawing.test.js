@@ -63,7 +63,8 @@ async function recordText(page) {
     const fill = CanvasRenderingContext2D.prototype.fillText;
     window.__texts = [];
     CanvasRenderingContext2D.prototype.fillText = function (text, ...rest) {
-      if (this.canvas.dataset.testid === 'canvas') {
+      // The finger canvas and its static layer (the grid, overlays, wall and legend, drawn off-screen).
+      if (this.canvas.dataset.testid === 'canvas' || this.canvas.dataset.layer === 'static') {
         const s = String(this.fillStyle);
         const rgb = s.startsWith('#') ? [1, 3, 5].map((i) => parseInt(s.slice(i, i + 2), 16)) : (s.match(/[\d.]+/g) ?? []).slice(0, 3).map(Number);
         window.__texts.push({ text: String(text), rgb });
@@ -72,11 +73,13 @@ async function recordText(page) {
     };
   });
 }
-/** Forces a redraw (a resize) and returns the texts the canvas drew in it. */
+/** Forces a full redraw (a resize by a pixel, so the static layer is drawn again too) and returns
+ * the texts the canvas drew in it. */
 async function redrawnTexts(page) {
   await page.evaluate(() => { window.__texts = []; });
   const frame = await page.getAttribute('[data-testid="canvas"]', 'data-frame');
-  await page.evaluate(() => window.dispatchEvent(new Event('resize')));
+  const { width, height } = page.viewportSize();
+  await page.setViewportSize({ width: width % 2 === 0 ? width - 1 : width + 1, height });
   await page.waitForFunction((f) => document.querySelector('[data-testid="canvas"]').dataset.frame !== f, frame);
   return page.evaluate(() => window.__texts);
 }
