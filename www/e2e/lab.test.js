@@ -15,9 +15,11 @@ function workspacePixels(page) {
   return page.$eval('[data-testid="canvas"]', (canvas) => {
     const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
     let n = 0;
-    // 12 % of (86, 180, 233) over white: about (234, 245, 252).
+    // 12 % of (86, 180, 233) over white: about (234, 245, 252); where the clean workspace lies
+    // over it, 6 % of its violet (105, 0, 255) on top: about (226, 230, 252).
+    const near = (i, [r, g, b]) => Math.abs(data[i] - r) <= 4 && Math.abs(data[i + 1] - g) <= 4 && Math.abs(data[i + 2] - b) <= 4;
     for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - 234) <= 4 && Math.abs(data[i + 1] - 245) <= 4 && Math.abs(data[i + 2] - 252) <= 4) n++;
+      if (near(i, [234, 245, 252]) || near(i, [226, 230, 252])) n++;
     }
     return n;
   });

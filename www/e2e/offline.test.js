@@ -69,10 +69,11 @@ async function mainChecks(page) {
   assert.equal(await page.isVisible('[data-testid="boot-hint"]'), false, 'the start-up hint has gone');
   assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
-  // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke.
-  for (const colour of [[0, 114, 178], [213, 94, 0], [0, 158, 115]]) {
+  // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke. (The
+  // distal phalanx is the shortest, and the wall bar is no longer green: 100 px, not 200.)
+  for (const [colour, least] of [[[0, 114, 178], 200], [[213, 94, 0], 200], [[0, 158, 115], 100]]) {
     const n = await countColour(page, colour);
-    assert.ok(n > 200, `colour ${colour} covers ${n} pixels`);
+    assert.ok(n > least, `colour ${colour} covers ${n} pixels`);
   }
   const digest = await canvasDigest(page);
   const lab = new Lab(page);

@@ -17,6 +17,10 @@ const waitForViewportChange = (page, old) => page.waitForFunction(
   (old) => document.querySelector('[data-testid="canvas"]').dataset.viewport !== old, old, { timeout: 5000 });
 
 // Pixels of the fan's colour (Okabe–Ito-free purple 117, 63, 176: the fan's point and label).
+// A few anti-aliased pixels where the violet clean-touch bar meets a warm mark (the ellipse, the
+// intermediate phalanx) blend to the same purple: no fan is fewer than NO_FAN of them (a fan
+// draws more than 60).
+const NO_FAN = 10;
 const fanPixels = (page) => page.$eval('[data-testid="canvas"]', (canvas) => {
   const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
   let n = 0;
@@ -144,22 +148,17 @@ const hasFan = (want) => {
   const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
   let n = 0;
   for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) n += 1;
-  return want ? n > 20 : n === 0;
+  return want ? n > 20 : n < 10; // NO_FAN: a function passed to the page cannot see the constant
 };
 
 test('hovering a reachable point draws the orientation fan; outside the workspace nothing', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
   // The free model: the fan is a range of directions.
   await page.selectOption('[data-testid="model-select"]', 'free');
-  assert.equal(await fanPixels(page), 0, 'no fan before hovering');
+  assert.ok(await fanPixels(page) < NO_FAN, 'no fan before hovering');
   const inside = await pagePoint(page, [40, -30]);
   await page.mouse.move(inside.x, inside.y);
-  await page.waitForFunction(() => {
-    const c = document.querySelector('[data-testid="canvas"]');
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) return true;
-    return false;
-  }, null, { timeout: 5000 });
+  await page.waitForFunction(hasFan, true, { timeout: 5000 });
   assert.ok(await fanPixels(page) > 60, 'the fan point and its φ label');
   await screenshot(page, 'view-fan');
   // The fan belongs to the chain: switching to the coupled model drops it; hovering again draws
@@ -172,13 +171,8 @@ test('hovering a reachable point draws the orientation fan; outside the workspac
   // (−70, 70) is 99 mm from M, beyond the index finger's 86 mm reach.
   const outside = await pagePoint(page, [-70, 70]);
   await page.mouse.move(outside.x, outside.y, { steps: 3 });
-  await page.waitForFunction(() => {
-    const c = document.querySelector('[data-testid="canvas"]');
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) return false;
-    return true;
-  }, null, { timeout: 5000 });
-  assert.equal(await fanPixels(page), 0);
+  await page.waitForFunction(hasFan, false, { timeout: 5000 });
+  assert.ok(await fanPixels(page) < NO_FAN);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -230,7 +224,7 @@ test('touch: a two-finger pinch zooms about its midpoint; a 500 ms press shows t
   const p = await pagePoint(page, [40, -30]);
   await touch('touchStart', [p]);
   await page.waitForTimeout(250);
-  assert.equal(await fanPixels(page), 0, 'not yet at 250 ms');
+  assert.ok(await fanPixels(page) < NO_FAN, 'not yet at 250 ms');
   await page.waitForTimeout(500);
   assert.ok(await fanPixels(page) > 60, 'the fan after 500 ms');
   await touch('touchEnd', []);
