@@ -261,7 +261,19 @@ impl Free {
         const SAMPLES: usize = 48;
         let ranges = self.clean_orientations(tip, h).ranges;
         let mut best: Option<(f64, JointAngles)> = None;
+        let [l1, l2, l3] = self.l;
+        // The pose itself, not only its construction, keeps every joint out of the wall (a
+        // range end solved with slack can land a few 1e-8 mm inside it).
+        let clean = |q: &JointAngles| {
+            let yp = l1 * q.x.sin();
+            let yd = yp + l2 * (q.x + q.y).sin();
+            let ye = yd + l3 * (q.x + q.y + q.z).sin();
+            [yp, yd, ye].iter().all(|&y| y >= h - 1e-9)
+        };
         let mut consider = |q: JointAngles| {
+            if !clean(&q) {
+                return;
+            }
             let d = (q - near).amax();
             if best.is_none_or(|(b, _)| d < b) {
                 best = Some((d, q));

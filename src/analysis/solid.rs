@@ -317,28 +317,66 @@ impl CleanWorkspace {
         if let Some(q) = self.nearest_pose(p, near) {
             return Some((self.chain.tip(&q), q));
         }
-        let mut best: Option<(f64, Point2<f64>, Vector2<f64>)> = None;
-        for lp in &self.region().loops {
+        // The nearest point of the boundary polygon: (distance, loop, segment, parameter).
+        let mut best: Option<(f64, usize, usize, f64)> = None;
+        for (li, lp) in self.region().loops.iter().enumerate() {
             let n = lp.points.len();
             for i in 0..n {
                 let (a, b) = (lp.points[i], lp.points[(i + 1) % n]);
                 let ab = b - a;
                 let len2 = ab.norm_squared();
                 let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
-                let foot = a + ab * t;
-                let d = (foot - p).norm();
-                if best.is_none_or(|(bd, _, _)| d < bd) {
-                    // The set lies on the left of every boundary piece.
-                    let inward = if len2 > 0.0 { Vector2::new(-ab.y, ab.x) / len2.sqrt() } else { Vector2::zeros() };
-                    best = Some((d, foot, inward));
+                let d = (a + ab * t - p).norm();
+                if best.is_none_or(|(bd, ..)| d < bd) {
+                    best = Some((d, li, i, t));
                 }
             }
         }
-        let (_, foot, inward) = best?;
+        let (_, li, i, t) = best?;
+        let lp = &self.region().loops[li];
+        let n = lp.points.len();
+        let (a, b) = (lp.points[i], lp.points[(i + 1) % n]);
+        let foot = a + (b - a) * t;
+        let up = Vector2::new(0.0, 1.0);
+        // The boundary itself is exact only to rounding, so the foot is moved into the set:
+        // inward (the set lies on the left of the boundary), inward and up (at a corner on the
+        // wall line "inward" can run along it), and along the boundary towards its neighbours
+        // (into a cusp, where two boundary curves meet tangentially and inward overshoots).
+        let inward = {
+            let ab = b - a;
+            if ab.norm() > 0.0 { Vector2::new(-ab.y, ab.x) / ab.norm() } else { up }
+        };
+        let try_at = |at: Point2<f64>| {
+            self.nearest_pose(at, near).filter(|q| is_clean(&self.chain, q, self.wall_y)).map(|q| (self.chain.tip(&q), q))
+        };
         for step in [0.0, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3] {
-            let at = foot + inward * step;
-            if let Some(q) = self.nearest_pose(at, near) {
-                return Some((self.chain.tip(&q), q));
+            for at in [foot + inward * step, foot + (inward + up) * step] {
+                if let Some(found) = try_at(at) {
+                    return Some(found);
+                }
+            }
+        }
+        for along in [1e-4, 1e-3, 3e-3, 6e-3] {
+            for dir in [1usize, n - 1] {
+                // Walk `along` mm from the foot around the loop, then a hair inward.
+                let (mut at, mut j, mut left) = (foot, if dir == 1 { (i + 1) % n } else { i }, along);
+                while left > 0.0 {
+                    let next = lp.points[j];
+                    let d = (next - at).norm();
+                    if d >= left {
+                        at += (next - at) * (left / d);
+                        left = 0.0;
+                    } else {
+                        at = next;
+                        left -= d;
+                        j = (j + dir) % n;
+                    }
+                }
+                for hair in [0.0, 1e-9, 1e-7] {
+                    if let Some(found) = try_at(at + (inward + up) * hair) {
+                        return Some(found);
+                    }
+                }
             }
         }
         None

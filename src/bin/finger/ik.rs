@@ -6,9 +6,11 @@
 use std::time::Instant;
 
 use clap::{ArgGroup, Args, ValueEnum};
+use finger_ik::analysis::solid::{CleanWorkspace, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid};
 use finger_ik::kinematics::{
-    Chain, ClosedForm, DlsOptions, InputError, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, ReportOptions,
-    Solution, SplitMix64, Status, Unreachable, Variables, joint_jump, random_reachable_target, report_weakness,
+    Chain, ClosedForm, DlsOptions, InputError, JointAngles, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
+    REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, Unreachable, Variables, joint_jump, random_reachable_target,
+    report_weakness,
 };
 use nalgebra::Point2;
 use serde_json::{Value, json};
@@ -36,18 +38,20 @@ impl SolverArg {
         }
     }
 
-    fn solve(self, chain: &Chain, start: &Variables, target: Point2<f64>, args: &IkArgs) -> Result<Solution, String> {
+    /// The solution, and with the wall solid the wall's verdict on it.
+    fn solve(self, chain: &Chain, start: &Variables, target: Point2<f64>, args: &IkArgs) -> Result<(Solution, Option<SolidOutcome>), String> {
+        if let (Self::Dls, Some(clean)) = (self, args.clean.get()) {
+            let (solution, outcome) = solve_dls_solid(clean, start, target, &args.dls_options()).map_err(|e| e.to_string())?;
+            return Ok((solution, Some(outcome)));
+        }
         match self {
             Self::Report => {
                 chain.solve_report(start, target, &ReportOptions { tolerance: args.tol, max_iterations: args.max_iter })
             }
-            Self::Dls => chain.solve_dls(
-                start,
-                target,
-                &DlsOptions { tolerance: args.tol, max_iterations: args.max_iter, record_trace: args.trace, ..DlsOptions::default() },
-            ),
+            Self::Dls => chain.solve_dls(start, target, &args.dls_options()),
             Self::Closed => return Err("--solver closed solves one --target at a time (it has no iterations to batch)".into()),
         }
+        .map(|s| (s, None))
         .map_err(|e: InputError| e.to_string())
     }
 }
@@ -62,7 +66,10 @@ Examples:
                                                                batch: t.json is [[x,y],...]; success count, median time
   finger ik --solver report --model coupled --random-targets 1000 --seed 1
                                                                the report's weakness: its solver from (-pi/6, 0) on 1000
-                                                               reachable targets, counted by diagnosis")]
+                                                               reachable targets, counted by diagnosis
+  finger ik --model coupled --solver dls --solid-wall --target=12,-18 --json
+                                                               the solid wall: \"blocked_by_wall\" (D would be inside it),
+                                                               \"nearest\" the nearest clean reachable point")]
 pub struct IkArgs {
     #[command(flatten)]
     pub chain: ChainArgs,
@@ -97,10 +104,44 @@ pub struct IkArgs {
     /// Closed solver, free 3-joint model: the distal phalanx angle φ = θM+θP+θD (e.g. -90deg).
     #[arg(long = "tip-angle", value_parser = angle, allow_hyphen_values = true)]
     pub tip_angle: Option<f64>,
+    /// The wall line y = h in mm, below M (h < 0). Every outcome lists the joints of its pose
+    /// inside the wall ("inside_wall").
+    #[arg(long = "wall-y", value_parser = number, allow_hyphen_values = true, default_value_t = REPORT_WALL_Y)]
+    pub wall_y: f64,
+    /// The wall is solid (--solver dls or closed): only clean poses, no joint inside the wall.
+    /// Status "converged" (a clean pose within --tol), "blocked_by_wall" (reachable only with a
+    /// joint inside the wall), "target_inside_wall" or "out_of_reach"; every other status comes
+    /// with "nearest", the nearest clean reachable tip, and "q", its pose.
+    #[arg(long = "solid-wall")]
+    pub solid_wall: bool,
+    /// The clean workspace, when the wall is solid (set by `run`).
+    #[arg(skip)]
+    pub clean: std::cell::OnceCell<CleanWorkspace>,
+}
+
+impl IkArgs {
+    fn dls_options(&self) -> DlsOptions {
+        DlsOptions { tolerance: self.tol, max_iterations: self.max_iter, record_trace: self.trace, ..DlsOptions::default() }
+    }
 }
 
 pub fn run(args: &IkArgs) -> Output {
     let chain = args.chain.build()?;
+    check_wall_line(args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
+    if args.solid_wall {
+        if args.solver == SolverArg::Report {
+            return Err("--solid-wall: the report's solver is the report's algorithm, which ignores the wall \
+                        (its penetrations are listed in \"inside_wall\"); use --solver dls or --solver closed"
+                .into());
+        }
+        if args.random_targets.is_some() {
+            return Err("--solid-wall: not with --random-targets (the report's weakness has no wall); \
+                        use --targets-file for a batch"
+                .into());
+        }
+        let clean = CleanWorkspace::new(&chain, args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
+        let _ = args.clean.set(clean);
+    }
     let start = match &args.start {
         Some(Angles(values)) => chain.variables_from(values, "--start").map_err(|e| e.to_string())?,
         None => REPORT_START,
@@ -122,11 +163,11 @@ pub fn run(args: &IkArgs) -> Output {
     if args.solver == SolverArg::Closed {
         return closed(args, &chain, &start, target);
     }
-    let solution = args.solver.solve(&chain, &start, target, args)?;
+    let (solution, solid) = args.solver.solve(&chain, &start, target, args)?;
     let mut out = args.chain.describe(&chain);
     out.insert("solver".into(), json!(args.solver.name()));
     out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
-    for (k, v) in outcome(&chain, target, &solution) {
+    for (k, v) in outcome(args, &chain, target, &solution, solid.as_ref()) {
         out.insert(k, v);
     }
     out.insert("repeats_from".into(), json!(solution.repeats_from));
@@ -136,11 +177,55 @@ pub fn run(args: &IkArgs) -> Output {
         .map(|it| json!({"q": joints(&chain, &it.q), "tip": xy(it.tip), "error": [it.error.x, it.error.y]}))
         .collect();
     out.insert("trace".into(), Value::Array(trace));
-    Ok((Value::Object(out), ik_table(&chain, &solution)))
+    let mut text = ik_table(&chain, &solution);
+    text += &wall_text(&chain, &solution.q, args.wall_y, solid.as_ref());
+    Ok((Value::Object(out), text))
 }
 
-/// The per-target fields: target, status, iterations, q, tip, residual, diagnosis, nearest.
-fn outcome(chain: &Chain, target: Point2<f64>, s: &Solution) -> serde_json::Map<String, Value> {
+/// What the wall makes of the returned pose, in words: the solid wall's verdict, and the joints
+/// inside the wall.
+fn wall_text(chain: &Chain, q: &JointAngles, h: f64, solid: Option<&SolidOutcome>) -> String {
+    let mut text = String::new();
+    if let Some(o) = solid {
+        let nearest = o.nearest.map_or("none: the finger has no clean pose".to_string(), |p| format!("({:.4}, {:.4}) mm", p.x, p.y));
+        text += &match o.verdict {
+            WallVerdict::Clean => format!("\nsolid wall y = {h} mm: clean, no joint inside the wall"),
+            WallVerdict::BlockedByWall { joint, depth } => format!(
+                "\nsolid wall y = {h} mm: blocked by the wall: every pose reaching the target puts {joint} inside \
+                 the object (at least {depth:.4} mm deep); nearest clean reachable point {nearest}"
+            ),
+            WallVerdict::TargetInsideWall => {
+                format!("\nsolid wall y = {h} mm: the target is inside the wall; nearest clean reachable point {nearest}")
+            }
+            WallVerdict::OutOfReach => format!("\nsolid wall y = {h} mm: out of reach; nearest clean reachable point {nearest}"),
+        };
+    }
+    for p in penetrations(chain, q, h) {
+        text += &format!("\n{} is {:.4} mm inside the wall y = {h} mm", p.joint, p.depth);
+    }
+    text
+}
+
+/// The joints of `q` inside the wall y = h: `[{"joint": "D", "depth_mm": 6.1}, …]`.
+fn inside_wall(chain: &Chain, q: &JointAngles, h: f64) -> Value {
+    Value::Array(penetrations(chain, q, h).iter().map(|p| json!({"joint": p.joint, "depth_mm": p.depth})).collect())
+}
+
+/// The solid wall's fields: status, and for every other status the nearest clean point (the
+/// tip of "q") and, when blocked, the joint that blocks it.
+fn solid_fields(m: &mut serde_json::Map<String, Value>, outcome: &SolidOutcome) {
+    m.insert("status".into(), json!(outcome.verdict.name()));
+    if outcome.verdict != WallVerdict::Clean {
+        m.insert("nearest".into(), outcome.nearest.map_or(Value::Null, xy));
+    }
+    if let WallVerdict::BlockedByWall { joint, depth } = outcome.verdict {
+        m.insert("blocked_by".into(), json!({"joint": joint, "depth_mm": depth}));
+    }
+}
+
+/// The per-target fields: target, status, iterations, q, tip, residual, diagnosis, nearest,
+/// inside_wall (and with the wall solid, its verdict).
+fn outcome(args: &IkArgs, chain: &Chain, target: Point2<f64>, s: &Solution, solid: Option<&SolidOutcome>) -> serde_json::Map<String, Value> {
     let mut m = serde_json::Map::new();
     m.insert("target".into(), xy(target));
     m.insert("status".into(), json!(s.status.name()));
@@ -152,6 +237,10 @@ fn outcome(chain: &Chain, target: Point2<f64>, s: &Solution) -> serde_json::Map<
     m.insert("diagnosis".into(), diagnosis.unwrap_or(Value::Null));
     if s.status == Status::OutOfReach {
         m.insert("nearest".into(), xy(s.tip));
+    }
+    m.insert("inside_wall".into(), inside_wall(chain, &s.q, args.wall_y));
+    if let Some(solid) = solid {
+        solid_fields(&mut m, solid);
     }
     m
 }
@@ -204,16 +293,16 @@ fn batch(args: &IkArgs, chain: &Chain, start: &Variables, targets: &[Point2<f64>
     let mut text = String::new();
     for &t in targets {
         let clock = Instant::now();
-        let s = args.solver.solve(chain, start, t, args)?;
+        let (s, solid) = args.solver.solve(chain, start, t, args)?;
         times.push(clock.elapsed().as_secs_f64() * 1e6);
         if s.status == Status::Converged {
             converged += 1;
         }
         text += &format!(
-            "({:8.3}, {:8.3}): {:<15} {:>6} it, tip ({:8.3}, {:8.3}), residual {:.4} mm",
+            "({:8.3}, {:8.3}): {:<18} {:>6} it, tip ({:8.3}, {:8.3}), residual {:.4} mm",
             t.x,
             t.y,
-            s.status.name(),
+            solid.as_ref().map_or(s.status.name(), |o| o.verdict.name()),
             s.iterations,
             s.tip.x,
             s.tip.y,
@@ -223,7 +312,7 @@ fn batch(args: &IkArgs, chain: &Chain, start: &Variables, targets: &[Point2<f64>
             text += &format!(" — {d}");
         }
         text += "\n";
-        let mut o = outcome(chain, t, &s);
+        let mut o = outcome(args, chain, t, &s, solid.as_ref());
         o.insert("time_us".into(), json!(times.last()));
         results.push(Value::Object(o));
     }
@@ -289,7 +378,7 @@ fn weakness(args: &IkArgs, chain: &Chain, start: &Variables, n: usize) -> Output
         let mut converged = 0;
         for _ in 0..n {
             let (_, target) = random_reachable_target(chain, &mut rng);
-            let s = args.solver.solve(chain, start, target, args)?;
+            let (s, _) = args.solver.solve(chain, start, target, args)?;
             if s.status == Status::Converged {
                 converged += 1;
             } else {
@@ -392,8 +481,66 @@ pub fn reason_json(reason: &Unreachable) -> Value {
     r
 }
 
+/// `--solver closed --solid-wall`: the clean pose nearest the start pose (the free model needs
+/// no tip angle: among all clean poses; with one, among the clean ones at that tip angle), or
+/// the wall's verdict with the nearest clean point. "solutions" lists every exact solution with
+/// its "inside_wall".
+fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Variables, target: Point2<f64>) -> Output {
+    let start_q = chain.joint_angles(start);
+    let h = args.wall_y;
+    let mut outcome = clean.solve(target, &start_q).map_err(|e| e.to_string())?;
+    let mut solutions = Vec::new();
+    if chain.model() != finger_ik::kinematics::Model::Free || chain.joint_count() == 2 || args.tip_angle.is_some() {
+        let form = chain.solve_closed(target, args.tip_angle).map_err(|e| format!("--tip-angle: {e}"))?;
+        if args.tip_angle.is_some() && outcome.verdict == WallVerdict::Clean {
+            // At the chosen tip angle: the clean solution nearest the start, if there is one.
+            match form.solutions.iter().filter(|s| penetrations(chain, &s.q, h).is_empty()).min_by(|a, b| {
+                joint_jump(&a.q, &start_q).total_cmp(&joint_jump(&b.q, &start_q))
+            }) {
+                Some(s) => (outcome.q, outcome.tip) = (s.q, s.tip),
+                None => outcome.verdict = WallVerdict::BlockedByWall { joint: deepest_of(chain, &form, h), depth: 0.0 },
+            }
+        }
+        solutions = form.solutions.iter().map(|s| json!({"q": joints(chain, &s.q), "tip": xy(s.tip), "tip_angle": s.tip_angle, "inside_wall": inside_wall(chain, &s.q, h)})).collect();
+    }
+    let mut out = args.chain.describe(chain);
+    out.insert("solver".into(), json!("closed"));
+    out.insert("target".into(), xy(target));
+    out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
+    out.insert("wall_y".into(), json!(h));
+    if let Some(phi) = args.tip_angle {
+        out.insert("tip_angle".into(), json!(phi));
+    }
+    out.insert("q".into(), joints(chain, &outcome.q));
+    out.insert("tip".into(), xy(outcome.tip));
+    out.insert("residual".into(), json!((target - outcome.tip).norm()));
+    solid_fields(&mut out, &outcome);
+    out.insert("inside_wall".into(), inside_wall(chain, &outcome.q, h));
+    out.insert("solutions".into(), Value::Array(solutions));
+    let names = finger_ik::kinematics::angle_symbols(chain.joint_count());
+    let mut text = format!("closed form, solid wall y = {h} mm, target ({:.4}, {:.4}) mm: {}\n", target.x, target.y, outcome.verdict.name());
+    for (n, a) in names.iter().zip(outcome.q.iter()) {
+        text += &format!(" {n} = {a:+.8} rad ({:+8.3}°)", a.to_degrees());
+    }
+    text += &format!(", tip ({:.6}, {:.6}) mm", outcome.tip.x, outcome.tip.y);
+    text += &wall_text(chain, &outcome.q, h, Some(&outcome));
+    Ok((Value::Object(out), text))
+}
+
+/// The deepest joint inside the wall over the poses of `form` that are least inside it.
+fn deepest_of(chain: &Chain, form: &ClosedForm, h: f64) -> &'static str {
+    form.solutions
+        .iter()
+        .filter_map(|s| penetrations(chain, &s.q, h).into_iter().max_by(|a, b| a.depth.total_cmp(&b.depth)))
+        .min_by(|a, b| a.depth.total_cmp(&b.depth))
+        .map_or("E", |p| p.joint)
+}
+
 /// `--solver closed`: every exact solution; "q" is the one nearest the start pose.
 fn closed(args: &IkArgs, chain: &Chain, start: &Variables, target: Point2<f64>) -> Output {
+    if let Some(clean) = args.clean.get() {
+        return closed_solid(args, clean, chain, start, target);
+    }
     let form: ClosedForm = chain.solve_closed(target, args.tip_angle).map_err(|e| match e {
         finger_ik::kinematics::InputError::TipAngleRequired => {
             format!("--tip-angle is required with --solver closed and --model free: {e}")
@@ -414,10 +561,14 @@ fn closed(args: &IkArgs, chain: &Chain, start: &Variables, target: Point2<f64>) 
     out.insert("q".into(), best.map_or(Value::Null, |s| joints(chain, &s.q)));
     out.insert("tip".into(), best.map_or(Value::Null, |s| xy(s.tip)));
     out.insert("residual".into(), best.map_or(Value::Null, |s| json!(s.residual)));
+    out.insert("inside_wall".into(), best.map_or(json!([]), |s| inside_wall(chain, &s.q, args.wall_y)));
     let solutions = form
         .solutions
         .iter()
-        .map(|s| json!({"q": joints(chain, &s.q), "tip": xy(s.tip), "tip_angle": s.tip_angle, "residual": s.residual}))
+        .map(|s| {
+            json!({"q": joints(chain, &s.q), "tip": xy(s.tip), "tip_angle": s.tip_angle, "residual": s.residual,
+                   "inside_wall": inside_wall(chain, &s.q, args.wall_y)})
+        })
         .collect();
     out.insert("solutions".into(), Value::Array(solutions));
     if let Some(reason) = &form.reason {

@@ -1,6 +1,8 @@
 //! `finger slide`: the fingertip along the wall, by the report's waypoints or truly.
 
 use clap::{Args, ValueEnum};
+use finger_ik::analysis::solid::CleanWorkspace;
+use finger_ik::analysis::wall::touch_intervals_without_penetration;
 use finger_ik::kinematics::{
     CartesianOptions, CartesianRun, Chain, Departure, Model, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, REPORT_WALL_Y,
     ReportOptions, SlideFailure, Variables, WaypointRun, slide_cartesian, slide_waypoints,
@@ -54,6 +56,92 @@ pub struct SlideArgs {
     /// Waypoints mode: the report solver's iteration cap.
     #[arg(long = "max-iter", default_value_t = REPORT_MAX_ITERATIONS)]
     pub max_iter: u64,
+    /// The wall is solid: also report where along the path no clean pose (no joint inside the
+    /// wall) puts the tip ("no_clean_pose": the stretches, in mm along the path and as points).
+    #[arg(long = "solid-wall")]
+    pub solid_wall: bool,
+}
+
+/// The stretches of the path through `points` where no clean pose reaches the tip: each as
+/// (distance along the path from, to) in mm, with its end points. Membership is exact; each
+/// stretch's ends are found by bisection to 10⁻⁹ mm between samples 0.01 mm apart.
+fn unclean_stretches(clean: &CleanWorkspace, points: &[Point2<f64>]) -> Vec<(f64, f64, Point2<f64>, Point2<f64>)> {
+    let mut out = Vec::new();
+    let mut open: Option<(f64, Point2<f64>)> = None;
+    let mut along = 0.0;
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let length = (b - a).norm();
+        let n = ((length / 0.01).ceil() as usize).max(1);
+        let at = |t: f64| a + (b - a) * t;
+        let edge = |mut inside: f64, mut outside: f64, want_clean: bool| {
+            for _ in 0..60 {
+                let mid = 0.5 * (inside + outside);
+                if clean.contains(at(mid)) == want_clean { inside = mid } else { outside = mid }
+            }
+            inside
+        };
+        let mut prev: Option<(f64, bool)> = None;
+        for i in 0..=n {
+            let t = i as f64 / n as f64;
+            let ok = clean.contains(at(t));
+            match (prev, ok, open) {
+                (None, false, None) => open = Some((along, a)),
+                (Some((tp, true)), false, None) => {
+                    let t0 = edge(t, tp, false);
+                    open = Some((along + t0 * length, at(t0)));
+                }
+                (Some((tp, false)), true, Some((s, sp))) => {
+                    let t1 = edge(tp, t, false);
+                    out.push((s, along + t1 * length, sp, at(t1)));
+                    open = None;
+                }
+                _ => {}
+            }
+            prev = Some((t, ok));
+        }
+        along += length;
+    }
+    if let (Some((s, sp)), Some(&last)) = (open, points.last()) {
+        out.push((s, along, sp, last));
+    }
+    out
+}
+
+fn solid_report(chain: &Chain, args: &SlideArgs, path: &[Point2<f64>], out: &mut serde_json::Map<String, Value>) -> Result<String, String> {
+    let clean = CleanWorkspace::new(chain, args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
+    let stretches = unclean_stretches(&clean, path);
+    let clean_touch = touch_intervals_without_penetration(chain, args.wall_y).map_err(|e| e.to_string())?;
+    out.insert(
+        "no_clean_pose".into(),
+        Value::Array(
+            stretches
+                .iter()
+                .map(|(s0, s1, p0, p1)| json!({"from_mm": s0, "to_mm": s1, "from": xy(*p0), "to": xy(*p1), "length_mm": s1 - s0}))
+                .collect(),
+        ),
+    );
+    out.insert("clean_touch".into(), json!(clean_touch));
+    let total: f64 = path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+    let missing: f64 = stretches.iter().map(|s| s.1 - s.0).sum();
+    let mut text = format!(
+        "\nsolid wall y = {} mm: the tip touches the wall with no joint inside it only on {}\n",
+        args.wall_y,
+        if clean_touch.is_empty() {
+            "no part of it".to_string()
+        } else {
+            clean_touch.iter().map(|i| format!("x ∈ [{:.4}, {:.4}] mm", i[0], i[1])).collect::<Vec<_>>().join(", ")
+        }
+    );
+    if stretches.is_empty() {
+        text += "every point of the path has a clean pose";
+    } else {
+        text += &format!("{missing:.4} of {total:.4} mm of the path have no clean pose (the finger must enter the object):");
+        for (s0, s1, p0, p1) in &stretches {
+            text += &format!("\n  from ({:.4}, {:.4}) to ({:.4}, {:.4}) mm ({s0:.4}–{s1:.4} mm along the path)", p0.x, p0.y, p1.x, p1.y);
+        }
+    }
+    Ok(text)
 }
 
 pub fn run(args: &SlideArgs) -> Output {
@@ -71,13 +159,20 @@ pub fn run(args: &SlideArgs) -> Output {
     out.insert("wall_y".into(), json!(args.wall_y));
     out.insert("start".into(), json!(start.as_slice()[..chain.dof()]));
     out.insert("targets".into(), Value::Array(targets.iter().map(|t| xy(*t)).collect()));
+    // The path the tip is asked to follow: from the start's tip through the targets.
+    let mut path = vec![chain.tip(&chain.joint_angles(&start))];
+    path.extend(targets.iter().copied());
+    let solid = |out: &mut serde_json::Map<String, Value>| {
+        if args.solid_wall { solid_report(&chain, args, &path, out) } else { Ok(String::new()) }
+    };
     match args.mode {
         ModeArg::Waypoints => {
             let options = ReportOptions { tolerance: args.tol, max_iterations: args.max_iter };
             let run = slide_waypoints(&chain, &start, &targets, args.wall_y, &options).map_err(|e| e.to_string())?;
             out.insert("mode".into(), json!("waypoints"));
             waypoints_json(&chain, &run, &mut out);
-            Ok((Value::Object(out), waypoints_text(&chain, &run)))
+            let wall = solid(&mut out)?;
+            Ok((Value::Object(out), waypoints_text(&chain, &run) + &wall))
         }
         ModeArg::Cartesian => {
             let mut options = CartesianOptions::with_step(args.wall_y, args.step);
@@ -89,7 +184,8 @@ pub fn run(args: &SlideArgs) -> Output {
             out.insert("step".into(), json!(options.step));
             out.insert("max_jump_allowed".into(), json!(options.max_joint_jump));
             cartesian_json(&chain, &run, &mut out);
-            Ok((Value::Object(out), cartesian_text(&chain, &run, &options)))
+            let wall = solid(&mut out)?;
+            Ok((Value::Object(out), cartesian_text(&chain, &run, &options) + &wall))
         }
     }
 }

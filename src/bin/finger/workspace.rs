@@ -4,6 +4,7 @@ use std::time::Instant;
 
 use clap::Args;
 use finger_ik::analysis::orientation::region_with_tip_angle;
+use finger_ik::analysis::solid::CleanWorkspace;
 use finger_ik::analysis::workspace::{Extreme, Workspace, describe_roles};
 use finger_ik::kinematics::{Chain, angle_symbols};
 use serde_json::{Value, json};
@@ -18,7 +19,15 @@ pub struct WorkspaceArgs {
     /// (radians or with a deg suffix, e.g. -90deg: the distal phalanx pointing straight down).
     #[arg(long = "tip-angle", value_parser = angle, allow_hyphen_values = true)]
     pub tip_angle: Option<f64>,
+    /// Also the clean workspace: where the tip goes with no joint inside the solid wall y = h
+    /// ("clean_area_mm2", "clean_extremes", "clean_loops").
+    #[arg(long = "solid-wall")]
+    pub solid_wall: bool,
+    /// The wall line y = h in mm, below M (h < 0), for --solid-wall.
+    #[arg(long = "wall-y", value_parser = crate::common::number, allow_hyphen_values = true, default_value_t = finger_ik::kinematics::REPORT_WALL_Y)]
+    pub wall_y: f64,
 }
+
 
 fn angle(text: &str) -> Result<f64, String> {
     finger_ik::syntax::parse_angle(text, "--tip-angle").map_err(|e| e.to_string())
@@ -97,6 +106,47 @@ pub fn run(args: &WorkspaceArgs) -> Output {
                 q.y,
                 describe_roles(&a.roles, chain.joint_count())
             );
+        }
+    }
+    if args.solid_wall {
+        let clean = CleanWorkspace::new(&chain, args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
+        let started = Instant::now();
+        let area = clean.area();
+        let elapsed = started.elapsed().as_secs_f64() * 1e3;
+        out.insert("wall_y".into(), json!(args.wall_y));
+        out.insert("clean_area_mm2".into(), json!(area));
+        out.insert("clean_elapsed_ms".into(), json!(elapsed));
+        out.insert("clean_closure_gap".into(), json!(clean.region().closure_gap));
+        let loops: Vec<Value> = clean
+            .region()
+            .loops
+            .iter()
+            .map(|l| json!({"hole": l.hole, "points": l.points.iter().map(|p| xy(*p)).collect::<Vec<_>>()}))
+            .collect();
+        out.insert("clean_loops".into(), Value::Array(loops));
+        match clean.extremes() {
+            Some(x) => {
+                out.insert(
+                    "clean_extremes".into(),
+                    json!({"x_min": x.x_min, "x_max": x.x_max, "y_min": x.y_min, "y_max": x.y_max, "r_min": x.r_min, "r_max": x.r_max}),
+                );
+                text += &format!(
+                    "clean workspace (no joint inside the wall y = {} mm): area {area:.3} mm² ({:.1} % of the reachable), \
+                     x ∈ [{:.4}, {:.4}] mm, y ∈ [{:.4}, {:.4}] mm, r ∈ [{:.4}, {:.4}] mm\n",
+                    args.wall_y,
+                    100.0 * area / ws.area(),
+                    x.x_min,
+                    x.x_max,
+                    x.y_min,
+                    x.y_max,
+                    x.r_min,
+                    x.r_max
+                );
+            }
+            None => {
+                out.insert("clean_extremes".into(), Value::Null);
+                text += &format!("clean workspace (no joint inside the wall y = {} mm): empty\n", args.wall_y);
+            }
         }
     }
     if let Some(phi) = args.tip_angle {
