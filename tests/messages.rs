@@ -205,3 +205,25 @@ fn robustness_messages() {
          the default scene is used"
     );
 }
+
+/// The solid wall's refusals: a wall line at or above M, or not finite.
+#[wasm_bindgen_test(unsupported = test)]
+fn solid_wall_messages() {
+    use finger_ik::analysis::solid::{CleanWorkspace, check_wall_line};
+    let message = |h: f64| check_wall_line(h).expect_err("refused").to_string();
+    assert_eq!(
+        message(0.0),
+        "wall line y = 0 mm: a solid wall must lie below the MCP joint M at y = 0 (h < 0 mm), or M itself is inside the object \
+         (the report's wall is y = -18)"
+    );
+    assert_eq!(
+        message(12.5),
+        "wall line y = 12.5 mm: a solid wall must lie below the MCP joint M at y = 0 (h < 0 mm), or M itself is inside the \
+         object (the report's wall is y = -18)"
+    );
+    assert_eq!(
+        message(f64::NAN),
+        "wall height NaN mm: the wall line y = h needs a finite height in mm (the report's object is y ≤ -18)"
+    );
+    assert!(CleanWorkspace::new(&Chain::report_index(), 3.0).is_err());
+}

@@ -342,7 +342,12 @@ fn blocked_inside_and_unreachable_targets_go_to_the_brute_force_nearest_clean_po
         let clean = CleanWorkspace::new(&chain, H).unwrap();
         let mut cases: Vec<(Point2<f64>, &str)> = Vec::new();
         let (mut blocked, mut inside) = (0, 0);
-        while blocked < 1 || inside < 1 {
+        // The thumb has no blocked targets: its IP joint can be inside the wall only with the
+        // tip there too (IP flexes at most 80°, extends at most 10°), so the search is bounded.
+        for _ in 0..5000 {
+            if blocked == 1 && inside == 1 {
+                break;
+            }
             let q = random_pose(&chain, &mut rng);
             let tip = *points(&chain, &q).last().unwrap();
             if tip.y < H && inside < 1 {
@@ -353,6 +358,7 @@ fn blocked_inside_and_unreachable_targets_go_to_the_brute_force_nearest_clean_po
                 blocked += 1;
             }
         }
+        assert_eq!((blocked, inside), (usize::from(chain.joint_count() == 3), 1), "{name}");
         cases.push((Point2::new(chain.total_length() + 5.0, 3.0), "out_of_reach"));
         for (target, verdict) in cases {
             let near = chain.joint_angles(&chain.limit_centre());

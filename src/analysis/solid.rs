@@ -238,6 +238,10 @@ impl CleanWorkspace {
         if !(p.x.is_finite() && p.y >= self.wall_y && p.y.is_finite()) {
             return false;
         }
+        // Not reachable at all: no clean pose either (the ordinary test is the cheaper one).
+        if !self.oracle.contains(p) {
+            return false;
+        }
         match free_clean_reachable(&self.chain, p, self.wall_y) {
             Some(reachable) => reachable,
             None => self

@@ -4,7 +4,8 @@
 //! on the seeded workload of 1000 reachable targets per finger and model
 //! ([`reachable_targets`], seed 1), with the success rate, the mean iterations and the median
 //! and p99 time per solve; the report's own IK runs; forward kinematics, the Jacobian and the
-//! exact workspace per finger and model.
+//! exact workspace per finger and model; the robust solver with the wall solid against without,
+//! and the clean workspace's trace.
 //!
 //! A solve's time is taken per target: the same target is solved `REPEATS` times in a row
 //! under one clock reading and the time divided by `REPEATS` (a solve over 20 µs, the report's
@@ -21,12 +22,14 @@
 //!   solver on exactly those targets (used by `.ci/bench-compare`);
 //! - `--profile SOLVER MODEL`: run one solver once over the index finger's workload, untimed
 //!   (for `valgrind --tool=callgrind`);
-//! - `--filter NAME`: run only the criterion benchmarks whose name contains NAME.
+//! - `--filter NAME`: run only the criterion benchmarks whose name contains NAME;
+//! - `--solid-only`: print only the solid-wall table.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::Criterion;
+use finger_ik::analysis::solid::{CleanWorkspace, solve_dls_solid};
 use finger_ik::analysis::workspace::Workspace;
 use finger_ik::kinematics::{
     Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets,
@@ -179,6 +182,64 @@ fn report_runs_table() {
     println!();
 }
 
+/// The solid wall's cost: the robust solver with and without the wall solid, on the workload's
+/// targets that a clean pose reaches (the same job: a clean answer on the target) and on all of
+/// them (the rest are blocked, inside the wall or out of reach, and end at the nearest clean
+/// point); and the clean workspace's trace, once per chain (the page does it on each change of
+/// finger, limits or wall).
+fn solid_wall_table() {
+    let h = finger_ik::kinematics::REPORT_WALL_Y;
+    println!("## the solid wall (y = {h} mm): robust solver with and without it, and the clean workspace");
+    println!();
+    println!("| chain | targets | robust median µs | solid median µs | ratio | solid p99 µs | clean workspace ms |");
+    println!("|---|---|---|---|---|---|---|");
+    for (name, chain) in workload_chains() {
+        let targets = reachable_targets(&chain, TARGETS, SEED);
+        let Ok(clean) = CleanWorkspace::new(&chain, h) else { continue };
+        let mut trace: Vec<f64> = (0..3)
+            .map(|_| {
+                let fresh = CleanWorkspace::new(&chain, h).expect("the wall line is valid");
+                let t = Instant::now();
+                black_box(fresh.region());
+                t.elapsed().as_secs_f64() * 1e3
+            })
+            .collect();
+        let (trace_ms, _) = median_p99(&mut trace);
+        black_box(clean.region());
+        let clean_targets: Vec<(Variables, Point2<f64>)> = targets.iter().copied().filter(|(_, t)| clean.contains(*t)).collect();
+        let dls = DlsOptions::default();
+        for (label, set) in [("clean-reachable", &clean_targets), ("all", &targets)] {
+            let time = |solid: bool| {
+                let mut best = vec![f64::INFINITY; set.len()];
+                for _ in 0..PASSES {
+                    for (slot, (_, target)) in best.iter_mut().zip(set.iter()) {
+                        let t = per_run(|| {
+                            if solid {
+                                drop(black_box(solve_dls_solid(&clean, &REPORT_START, black_box(*target), &dls)));
+                            } else {
+                                drop(black_box(chain.solve_dls(&REPORT_START, black_box(*target), &dls)));
+                            }
+                        });
+                        *slot = slot.min(t);
+                    }
+                }
+                median_p99(&mut best)
+            };
+            let (plain, _) = time(false);
+            let (solid, solid_p99) = time(true);
+            println!(
+                "| {name} | {label} ({}) | {} | {} | {:.2} | {} | {trace_ms:.2} |",
+                set.len(),
+                us(plain),
+                us(solid),
+                solid / plain,
+                us(solid_p99)
+            );
+        }
+    }
+    println!();
+}
+
 /// FK, Jacobian and the exact workspace per finger and model.
 fn kinematics_table() {
     println!("## forward kinematics, Jacobian and the exact workspace");
@@ -309,12 +370,17 @@ fn main() {
         println!("solvers bench: not benchmarking (run `cargo bench --bench solvers`)");
         return;
     }
+    if args.iter().any(|a| a == "--solid-only") {
+        solid_wall_table();
+        return;
+    }
     let json = solver_table();
     if let Some(path) = args.iter().position(|a| a == "--json").and_then(|i| args.get(i + 1)) {
         std::fs::write(path, json).expect("the JSON file is writable");
     }
     report_runs_table();
     kinematics_table();
+    solid_wall_table();
     if args.iter().any(|a| a == "--table-only") {
         return;
     }
