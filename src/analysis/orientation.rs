@@ -258,7 +258,7 @@ impl Free {
     /// each clean φ-range on each elbow branch sampled, the best sample refined by
     /// golden-section search between its neighbours.
     fn nearest_clean(&self, tip: Point2<f64>, h: f64, near: &JointAngles) -> Option<JointAngles> {
-        const SAMPLES: usize = 48;
+        const SAMPLES: usize = 24;
         let ranges = self.clean_orientations(tip, h).ranges;
         let mut best: Option<(f64, JointAngles)> = None;
         let [l1, l2, l3] = self.l;
@@ -403,8 +403,10 @@ pub(crate) fn free_nearest_clean(chain: &Chain, p: Point2<f64>, h: f64, near: &J
 /// Every pose inside the limits whose tip is at `p`, sampled: free model, `per_range` distal
 /// angles across each reachable φ-range, both elbow branches; otherwise the finitely many.
 pub(crate) fn sampled_poses(chain: &Chain, p: Point2<f64>, per_range: usize) -> Result<Vec<JointAngles>, InputError> {
-    let all = reachable_orientations(chain, p)?;
-    let Some(free) = Free::of(chain) else { return Ok(all.poses) };
+    check_point(p)?;
+    let Some(free) = Free::of(chain) else { return Ok(reachable_orientations(chain, p)?.poses) };
+    // With the wall at −∞ every pose is clean: the closed-form ranges of all reaching poses.
+    let all = free.clean_orientations(p, f64::NEG_INFINITY);
     let n = per_range.max(1);
     Ok(all
         .ranges

@@ -977,8 +977,20 @@ pub(crate) fn trace_candidates(l: &[f64; 3], segments: &[Candidate], contains: &
         let t = 0.5 * (a + b);
         (t, dist(t))
     };
+    // Each curve sampled every half millimetre (at most): a curve can pass within BRIDGE of a
+    // point only if one of its samples lies within half a millimetre (plus BRIDGE) of it, so
+    // the fine search below runs only on the few curves near a gap.
+    let coarse: Vec<Vec<Point2<f64>>> = segments
+        .iter()
+        .zip(&lengths)
+        .map(|(seg, &length)| {
+            let n = ((length / 0.5).ceil() as usize).clamp(1, MAX_SAMPLES);
+            (0..=n).map(|i| seg.tip_velocity(l, i as f64 / n as f64).0).collect()
+        })
+        .collect();
+    let passes_near = |si: usize, p: Point2<f64>| coarse[si].iter().any(|c| (c - p).norm() <= 0.26 + BRIDGE);
     let bridge = |from: Point2<f64>, to: Point2<f64>| -> Option<(usize, f64, f64)> {
-        (0..segments.len()).filter(|&si| lengths[si] > 1e-9).find_map(|si| {
+        (0..segments.len()).filter(|&si| lengths[si] > 1e-9 && passes_near(si, from) && passes_near(si, to)).find_map(|si| {
             let (t0, d0) = nearest_t(si, from);
             if d0 > BRIDGE {
                 return None;
