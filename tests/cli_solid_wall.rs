@@ -3,6 +3,8 @@
 //! `finger workspace --solid-wall` and `finger slide --solid-wall` (native only). Expected
 //! values come from forward kinematics written out here.
 #![cfg(not(target_arch = "wasm32"))]
+// A test that unwraps fails loudly, which is what a test should do.
+#![allow(clippy::unwrap_used)]
 
 use std::process::Command;
 

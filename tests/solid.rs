@@ -6,6 +6,8 @@
 // Native and optimised only: the brute-force searches take minutes unoptimised. `.ci/test`
 // runs this file with `cargo test --release --test solid`.
 #![cfg(all(not(target_arch = "wasm32"), not(debug_assertions)))]
+// A test that unwraps fails loudly, which is what a test should do.
+#![allow(clippy::unwrap_used)]
 
 use std::f64::consts::{PI, TAU};
 

@@ -572,7 +572,8 @@ fn distal_swings(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f
 fn wall_curve(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f64, f64), roles: [JointRole; 3]) -> Vec<Candidate> {
     let mut out = Vec::new();
     let span = pip.1 - pip.0;
-    if !(span > 0.0) {
+    // Also refuses a NaN span.
+    if span.is_nan() || span <= 0.0 {
         return out;
     }
     let n = ((span / WALL_CURVE_STEP).ceil() as usize).clamp(1, 4000);

@@ -116,7 +116,7 @@ pub struct IkArgs {
     pub solid_wall: bool,
     /// The clean workspace, when the wall is solid (set by `run`).
     #[arg(skip)]
-    pub clean: std::cell::OnceCell<CleanWorkspace>,
+    pub clean: std::cell::OnceCell<Box<CleanWorkspace>>,
 }
 
 impl IkArgs {
@@ -140,7 +140,7 @@ pub fn run(args: &IkArgs) -> Output {
                 .into());
         }
         let clean = CleanWorkspace::new(&chain, args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
-        let _ = args.clean.set(clean);
+        let _ = args.clean.set(Box::new(clean));
     }
     let start = match &args.start {
         Some(Angles(values)) => chain.variables_from(values, "--start").map_err(|e| e.to_string())?,
