@@ -184,13 +184,21 @@ pub struct SolidOutcome {
 /// Where the tip can go with no joint inside the wall, for one chain and wall line.
 ///
 /// Membership and poses are computed on demand; the boundary is traced once, when first needed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct CleanWorkspace {
     chain: Chain,
     wall_y: f64,
     /// The ordinary workspace's membership test (reachable at all, wall or not).
     oracle: Oracle,
     region: OnceLock<Region>,
+}
+
+/// Two clean workspaces are equal when their chain and wall are: everything else follows from
+/// them (whether the boundary has been traced yet does not count).
+impl PartialEq for CleanWorkspace {
+    fn eq(&self, other: &Self) -> bool {
+        self.chain == other.chain && self.wall_y == other.wall_y
+    }
 }
 
 /// The clean workspace's extremes, read off its boundary (mm).
