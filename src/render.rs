@@ -73,8 +73,8 @@ fn css(colour: RGBColor, alpha: f64) -> String {
 /// (`measureText`, called by name: plotters-canvas measures no text); about 0.5 em a character
 /// if the browser does not answer.
 fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64) -> f64 {
-    let key = (text.to_string(), size.to_bits());
-    if let Some(w) = WIDTHS.with(|m| m.borrow().get(&key).copied()) {
+    let bits = size.to_bits();
+    if let Some(w) = WIDTHS.with(|m| m.borrow().iter().find(|(t, b, _)| *b == bits && t == text).map(|e| e.2)) {
         return w;
     }
     context.set_font(&format!("{size}px sans-serif"));
@@ -85,7 +85,7 @@ fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64
         .and_then(|m| js_sys::Reflect::get(&m, &"width".into()).ok())
         .and_then(|w| w.as_f64());
     let width = measured.unwrap_or(0.5 * size * text.chars().count() as f64);
-    WIDTHS.with(|m| m.borrow_mut().insert(key, width));
+    WIDTHS.with(|m| m.borrow_mut().push((text.to_string(), bits, width)));
     width
 }
 
@@ -200,7 +200,7 @@ struct StaticLayer {
 thread_local! {
     static LAYER: std::cell::RefCell<Option<StaticLayer>> = const { std::cell::RefCell::new(None) };
     /// Text widths measured so far, by text and font size (device px).
-    static WIDTHS: std::cell::RefCell<std::collections::HashMap<(String, u64), f64>> = std::cell::RefCell::new(std::collections::HashMap::new());
+    static WIDTHS: std::cell::RefCell<Vec<(String, u64, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 /// Copies the static layer onto `context` (the whole canvas), redrawing it first if the scene's

@@ -238,7 +238,14 @@ fn join_words(parts: &[String]) -> String {
 pub fn uncovered(path: [f64; 2], covered: &[[f64; 2]]) -> Vec<[f64; 2]> {
     let (lo, hi) = (path[0].min(path[1]), path[0].max(path[1]));
     let mut cover: Vec<[f64; 2]> = covered.iter().filter(|c| c[1] > lo && c[0] < hi).copied().collect();
-    cover.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    // By left end: an insertion sort (a handful of intervals; the page's wasm keeps no sort for it).
+    for i in 1..cover.len() {
+        let mut j = i;
+        while j > 0 && cover[j - 1][0] > cover[j][0] {
+            cover.swap(j - 1, j);
+            j -= 1;
+        }
+    }
     let mut out = Vec::new();
     let mut at = lo;
     for c in cover {
