@@ -8,7 +8,8 @@
 use std::fmt::Write as _;
 
 use crate::kinematics::{Iterate, Solution, joint_names};
-use crate::state::AppState;
+use crate::analysis::solid::penetrations;
+use crate::state::{AppState, inside_wall_json};
 
 /// The pass number of trace entry `index`: entries after a [`crate::kinematics::TraceGap`] come
 /// that many passes later.
@@ -54,20 +55,24 @@ pub fn trace_csv(state: &AppState) -> Option<String> {
     Some(out)
 }
 
-/// The trace as JSON: the finger, model, target and outcome, then one object per recorded
-/// pass, `{"pass": n, "q_rad": […], "tip_mm": [x, y], "error_mm": [x, y]}`. `None` when nothing
-/// is solved.
+/// The trace as JSON: the finger, model, target, wall and outcome, then one object per recorded
+/// pass, `{"pass": n, "q_rad": […], "tip_mm": [x, y], "error_mm": [x, y], "inside_wall": […]}`,
+/// where `inside_wall` lists the joints of that pose below the wall line as the CLI does,
+/// `{"joint": "D", "depth_mm": 6.1}`, empty when clean. `None` when nothing is solved.
 pub fn trace_json(state: &AppState) -> Option<String> {
     let (solution, joints) = rows(state)?;
     let mut out = String::new();
     let _ = write!(
         out,
-        "{{\"finger\":\"{}\",\"model\":\"{}\",\"joints\":[{}],\"target_mm\":[{},{}],\"status\":\"{}\",\"iterations\":{},\"passes_left_out\":{},\"trace\":[",
+        "{{\"finger\":\"{}\",\"model\":\"{}\",\"joints\":[{}],\"target_mm\":[{},{}],\"wall_y_mm\":{},\"solid_wall\":{},\"wall_verdict\":{},\"status\":\"{}\",\"iterations\":{},\"passes_left_out\":{},\"trace\":[",
         state.finger.name(),
         state.chain.model().name(),
         joint_names(joints).iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(","),
         state.target[0],
         state.target[1],
+        state.wall_y,
+        state.solid_wall,
+        state.solid_outcome.as_ref().map_or_else(|| "null".to_string(), |o| format!("\"{}\"", o.verdict.name())),
         solution.status.name(),
         solution.iterations,
         solution.trace_gap.map_or(0, |g| g.passes),
@@ -79,13 +84,14 @@ pub fn trace_json(state: &AppState) -> Option<String> {
         let q: Vec<String> = angles(it, joints).map(|a| a.to_string()).collect();
         let _ = write!(
             out,
-            "{{\"pass\":{},\"q_rad\":[{}],\"tip_mm\":[{},{}],\"error_mm\":[{},{}]}}",
+            "{{\"pass\":{},\"q_rad\":[{}],\"tip_mm\":[{},{}],\"error_mm\":[{},{}],\"inside_wall\":{}}}",
             pass_of(solution, i),
             q.join(","),
             it.tip.x,
             it.tip.y,
             it.error.x,
-            it.error.y
+            it.error.y,
+            inside_wall_json(&penetrations(&state.chain, &it.q, state.wall_y))
         );
     }
     out.push_str("]}");
@@ -139,6 +145,7 @@ mod tests {
         assert_eq!(trace[0]["q_rad"].as_array().map(Vec::len), Some(2));
         // A long run keeps its first 10 000 and last 1 000 passes: numbered as computed.
         let mut long = AppState::default();
+        long.apply(Action::SetSolidWall(false));
         long.apply(Action::SetMaxIterations(25_000));
         long.apply(Action::SetTarget([-30.0, -85.0]));
         while long.pending.is_some() {

@@ -4,7 +4,7 @@
 //! Pure (no DOM): compiled natively and for wasm, so both codecs are tested natively. A
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
-//! the iteration shown and the view. [`AppState::shared`] takes it from a state, and
+//! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`). [`AppState::shared`] takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
 //!
@@ -21,6 +21,7 @@ use std::fmt::Write as _;
 
 use crate::kinematics::{ChainSpec, Finger, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START,
     REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, joint_names};
+use crate::analysis::solid::check_wall_line;
 use crate::scene::ViewBox;
 use crate::state::{AppState, MAX_VIEW_REACHES, MIN_VIEW_MM, ModelKind, Notice, SolverChoice, StartPose, WallMode};
 use crate::syntax::{parse_list, parse_number};
@@ -44,6 +45,9 @@ pub struct SharedScene {
     pub limits: Vec<JointLimit>,
     /// The wall line y = h (mm).
     pub wall_y: f64,
+    /// Whether the wall is solid (targets stop on it, the robust solver and the closed form
+    /// keep every joint out of the object).
+    pub solid_wall: bool,
     /// The IK target (mm).
     pub target: [f64; 2],
     /// The solver.
@@ -82,6 +86,7 @@ fn defaults() -> SharedScene {
         coupling: REPORT_COUPLING,
         limits: finger.default_limits(),
         wall_y: REPORT_WALL_Y,
+        solid_wall: true,
         target: [12.0, REPORT_WALL_Y],
         solver: SolverChoice::Report,
         options: ReportOptions { tolerance: REPORT_TOLERANCE, max_iterations: REPORT_MAX_ITERATIONS },
@@ -108,6 +113,7 @@ impl AppState {
             coupling: self.coupling,
             limits: self.limits.clone(),
             wall_y: self.wall_y,
+            solid_wall: self.solid_wall,
             target: self.target,
             solver: self.solver,
             options: self.options,
@@ -136,8 +142,9 @@ fn start_name(s: StartPose) -> &'static str {
 }
 
 /// The keys of a link and of a scene file, in the order they are written.
-const KEYS: [&str; 15] =
-    ["finger", "model", "k", "lim", "wall", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq", "shown", "view"];
+const KEYS: [&str; 16] = [
+    "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq", "shown", "view",
+];
 
 /// Joins numbers with commas in shortest round-trip form.
 fn numbers(values: &[f64]) -> String {
@@ -162,6 +169,7 @@ impl SharedScene {
             ("k", Some(numbers(&[self.coupling]))),
             ("lim", Some(numbers(&limits))),
             ("wall", Some(numbers(&[self.wall_y]))),
+            ("solid", Some(if self.solid_wall { "1" } else { "0" }.to_string())),
             ("target", Some(numbers(&self.target))),
             ("solver", Some(self.solver.name().to_string())),
             ("tol", Some(numbers(&[self.options.tolerance]))),
@@ -202,6 +210,7 @@ impl SharedScene {
                 (_, None) if key == "fk" => out.push_str("false"),
                 (_, None) => out.push_str("null"),
                 ("fk", Some(_)) => out.push_str("true"),
+                ("solid", Some(flag)) => out.push_str(if flag == "1" { "true" } else { "false" }),
                 ("finger" | "model" | "solver" | "start" | "seq", Some(text)) => json_string(&text, &mut out),
                 ("lim" | "target" | "pose" | "view", Some(text)) => {
                     let _ = write!(out, "[{text}]");
@@ -406,7 +415,17 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
     if let Some(v) = get("wall")
         && let Some(h) = number(notices, source, "wall", v, "the report's wall is -18")
     {
-        scene.wall_y = h;
+        match check_wall_line(h) {
+            Ok(()) => scene.wall_y = h,
+            Err(e) => bad(notices, source, "wall", v, &e.to_string(), "a height below 0 mm, e.g. -18"),
+        }
+    }
+    if let Some(v) = get("solid") {
+        match v {
+            "1" | "true" => scene.solid_wall = true,
+            "0" | "false" => scene.solid_wall = false,
+            _ => bad(notices, source, "solid", v, "is not a yes or no", "1 for a solid wall, 0 to let the finger pass through it"),
+        }
     }
     if let Some(v) = get("target")
         && let Some(t) = list(notices, source, "target", v, 2, "x,y in mm, e.g. 12,-18")

@@ -7,7 +7,7 @@
 
 use nalgebra::Point2;
 
-use crate::analysis::solid::CleanWorkspace;
+use crate::analysis::solid::{CleanWorkspace, Penetration, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::lessons::Lesson;
@@ -159,6 +159,79 @@ pub struct Notice {
     pub refused: bool,
 }
 
+/// A solver that does better than the report's on the current target, offered in the status
+/// line with a one-click re-solve ([`Action::ResolveWith`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rescue {
+    /// The solver offered (the first of `reaching`, or the robust solver when the solid wall
+    /// blocks every solver).
+    pub solver: SolverChoice,
+    /// Every solver that was run on the target and reached it (cleanly, with the solid wall on),
+    /// the robust solver first.
+    pub reaching: Vec<SolverChoice>,
+    /// Why it is offered: the report's solver did not converge (else it converged with a
+    /// joint inside the wall, and a clean pose exists).
+    pub report_failed: bool,
+    /// With the solid wall on, the joint that every pose reaching the target puts inside the
+    /// wall, when no clean pose reaches it (the offered solver then stops at the nearest clean point).
+    pub blocked_by: Option<&'static str>,
+}
+
+/// A depth or distance in mm for the status line: one decimal from 0.1 mm, else two
+/// significant digits (a converged tip may be a few micrometres inside the wall).
+pub fn mm(d: f64) -> String {
+    if d >= 0.1 { format!("{d:.1} mm") } else { format!("{d:.1e} mm") }
+}
+
+/// The joints inside the wall in words, e.g. "D is 6.1 mm inside the wall" or
+/// "P is 21.8 mm, D 44.2 mm and E 60.0 mm inside the wall"; None when clean.
+pub fn penetration_words(inside: &[Penetration]) -> Option<String> {
+    let (first, rest) = inside.split_first()?;
+    let mut out = format!("{} is {}", first.joint, mm(first.depth));
+    for (i, p) in rest.iter().enumerate() {
+        out.push_str(if i + 1 == rest.len() { " and " } else { ", " });
+        out.push_str(&format!("{} {}", p.joint, mm(p.depth)));
+    }
+    out.push_str(" inside the wall");
+    Some(out)
+}
+
+/// The path x = `from` → `to` along the wall line against where the tip touches it cleanly
+/// (`clean` x-intervals, mm): what of the path can be done with no joint inside the object.
+pub fn clean_path_words(clean: &[[f64; 2]], from: f64, to: f64, wall_y: f64) -> String {
+    let (a, b) = (from.min(to), from.max(to));
+    let length = b - a;
+    let mut clean_length = 0.0;
+    let mut dirty: Vec<[f64; 2]> = Vec::new();
+    let mut x = a;
+    for t in clean.iter().filter(|t| t[1] > a && t[0] < b) {
+        let (lo, hi) = (t[0].max(a), t[1].min(b));
+        if lo > x {
+            dirty.push([x, lo]);
+        }
+        clean_length += hi - lo;
+        x = x.max(hi);
+    }
+    if x < b {
+        dirty.push([x, b]);
+    }
+    let spans = |v: &[[f64; 2]]| v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ");
+    let touch = if clean.is_empty() {
+        format!("the tip cannot touch y = {wall_y} mm with every joint out of the object")
+    } else {
+        format!("cleanly, the tip touches y = {wall_y} mm only for {}", spans(clean))
+    };
+    let dirty_length = length - clean_length;
+    if dirty.is_empty() {
+        format!("{touch}: the whole path x = {a:.2} → {b:.2} mm can be done cleanly")
+    } else {
+        format!(
+            "{touch}, so {dirty_length:.2} of the path's {length:.2} mm ({}) is impossible without a joint inside the object",
+            spans(&dirty)
+        )
+    }
+}
+
 /// Everything the user can change, as typed actions.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
@@ -247,6 +320,10 @@ pub enum Action {
     /// Make the wall solid (targets stop on it; the robust solver and the closed form return
     /// clean poses) or not (everything as without it, penetrations flagged).
     SetSolidWall(bool),
+    /// Solve the current target again with this solver, from the pose the last solve started
+    /// from, keeping the scene (target, limits, finger): the one-click re-solve the status line
+    /// offers when the report's solver fails on a reachable target ([`AppState::rescue`]).
+    ResolveWith(SolverChoice),
     /// Set up the scene of one of the report's experiments and open its card.
     OpenLesson(Lesson),
     /// Close the lesson card (the scene stays).
@@ -319,6 +396,12 @@ pub struct AppState {
     /// Where the tip can go with no joint inside the wall, for the current chain and wall (its
     /// boundary is traced when first asked for).
     pub clean: CleanWorkspace,
+    /// The solid wall's verdict on the last solve by the robust solver or the closed form with
+    /// the solid wall on (None otherwise).
+    pub solid_outcome: Option<SolidOutcome>,
+    /// The report's solver failed on a reachable target (or, with the solid wall on, reached it
+    /// with a joint inside the wall where a clean pose exists): the solver that does better.
+    pub rescue: Option<Rescue>,
     /// A report solve too long for one frame, advanced by [`Action::Advance`].
     pub pending: Option<ReportRun>,
     /// The target was released while its solve was still pending: replay it once it ends.
@@ -372,6 +455,8 @@ impl Default for AppState {
             solid_wall: true,
             show_clean: true,
             clean: CleanWorkspace::report(),
+            solid_outcome: None,
+            rescue: None,
             view,
             pending: None,
             replay_when_solved: false,
@@ -442,12 +527,15 @@ impl AppState {
                 self.shown = 0;
                 self.pending = None;
                 self.headline = None;
+                self.solid_outcome = None;
+                self.rescue = None;
             }
             Action::SetTarget(target) => {
                 if let Err(e) = self.check_target(target) {
                     return self.refuse("target", e.to_string());
                 }
-                self.target = target;
+                // The solid wall: a target moved into the object stops on its surface.
+                self.target = if self.solid_wall { [target[0], target[1].max(self.wall_y)] } else { target };
                 self.solve();
             }
             Action::SnapTargetToWall(x) => self.apply(Action::SetTarget([x, self.wall_y])),
@@ -481,6 +569,7 @@ impl AppState {
             Action::ReleaseTarget => {
                 self.dragging = false;
                 self.replay_when_solved = self.pending.is_some();
+                self.update_rescue();
                 self.replay();
             }
             Action::Play => {
@@ -538,7 +627,25 @@ impl AppState {
             Action::Reset => *self = AppState { reduced_motion: self.reduced_motion, ..AppState::default() },
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
             Action::ShowClean(shown) => self.show_clean = shown,
-            Action::SetSolidWall(solid) => self.solid_wall = solid,
+            Action::SetSolidWall(solid) => {
+                self.solid_wall = solid;
+                // The scene's solve again, from where it started (a wall sequence and a posed
+                // finger do not depend on the setting).
+                if self.sequence.is_none() && !self.is_posed() {
+                    self.pose = self.solved_from;
+                    self.solve();
+                }
+            }
+            Action::ResolveWith(solver) => {
+                if solver == SolverChoice::Closed && !self.closed_form_applies() {
+                    return self.refuse("solver", CLOSED_NEEDS_TIP_ANGLE.to_string());
+                }
+                self.solver = solver;
+                if !self.is_posed() {
+                    self.pose = self.solved_from;
+                }
+                self.solve();
+            }
             Action::OpenLesson(lesson) => lesson.open(self),
             Action::CloseLesson => self.lesson = None,
             Action::Unreadable(e) => {
@@ -551,6 +658,7 @@ impl AppState {
                         Some(solution) => {
                             self.pending = None;
                             self.adopt(solution);
+                            self.update_rescue();
                             if std::mem::take(&mut self.replay_when_solved) {
                                 self.replay();
                             }
@@ -575,6 +683,7 @@ impl AppState {
                                 why.push_str(&format!(" (trace: the first {} and last {} passes)", grouped(g.after as u64 + 1), grouped(tail as u64)));
                             }
                             self.adopt(solution);
+                            self.update_rescue();
                             why
                         }
                         None => String::new(),
@@ -617,9 +726,7 @@ impl AppState {
             if !scene.coupling.is_finite() {
                 return Err(InputError::CouplingRatio { value: scene.coupling });
             }
-            if !scene.wall_y.is_finite() {
-                return Err(InputError::WallHeight { value: scene.wall_y });
-            }
+            check_wall_line(scene.wall_y)?;
             self.check_target(scene.target)?;
             scene.options.validate()?;
             chain.variables_from(&scene.pose[..chain.dof()], "shared pose")?;
@@ -649,6 +756,7 @@ impl AppState {
         self.options = scene.options;
         self.start = scene.start;
         self.solver = scene.solver;
+        self.solid_wall = scene.solid_wall;
         self.playing = false;
         self.dragging = false;
         self.analyse();
@@ -662,6 +770,8 @@ impl AppState {
             self.pending = None;
             self.headline = None;
             self.sequence = None;
+            self.solid_outcome = None;
+            self.rescue = None;
         } else {
             self.pose = pose;
             self.solve();
@@ -685,13 +795,32 @@ impl AppState {
     }
 
     /// The tips of the current trace as JSON, for tests and for reading:
-    /// `{"length": n, "tips": [[x, y], …]}` with n the trace length and at most
-    /// [`TRACE_JSON_MAX`] tips (mm), the first ones.
+    /// `{"length": n, "tips": [[x, y], …], "inside_wall": [[{"joint": "D", "depth_mm": 6.1}, …], …],
+    /// "wall_y_mm": h, "solid_wall": true, "verdict": "blocked_by_wall" | … | null,
+    /// "nearest_mm": [x, y] | null}` with n the trace length, at most [`TRACE_JSON_MAX`] tips (mm),
+    /// the first ones, and for each the joints of its pose inside the wall (empty when clean);
+    /// the verdict and the nearest clean point are the solid wall's, when it judged the solve.
     pub fn trace_json(&self) -> String {
         let trace = self.solution.as_ref().map_or(&[][..], |s| &s.trace[..]);
         let tips: Vec<String> =
             trace.iter().take(TRACE_JSON_MAX).map(|it| format!("[{},{}]", it.tip.x, it.tip.y)).collect();
-        format!("{{\"length\":{},\"tips\":[{}]}}", trace.len(), tips.join(","))
+        let inside: Vec<String> =
+            trace.iter().take(TRACE_JSON_MAX).map(|it| inside_wall_json(&penetrations(&self.chain, &it.q, self.wall_y))).collect();
+        let (verdict, nearest) = match &self.solid_outcome {
+            Some(o) => (
+                format!("\"{}\"", o.verdict.name()),
+                o.nearest.map_or_else(|| "null".to_string(), |p| format!("[{},{}]", p.x, p.y)),
+            ),
+            None => ("null".to_string(), "null".to_string()),
+        };
+        format!(
+            "{{\"length\":{},\"tips\":[{}],\"inside_wall\":[{}],\"wall_y_mm\":{},\"solid_wall\":{},\"verdict\":{verdict},\"nearest_mm\":{nearest}}}",
+            trace.len(),
+            tips.join(","),
+            inside.join(","),
+            self.wall_y,
+            self.solid_wall
+        )
     }
 
     /// The report's wall sequence from its pose for (12, −18) over x = 13 … 18 on y = −18,
@@ -708,6 +837,8 @@ impl AppState {
         self.pending = None;
         self.playing = false;
         self.headline = None;
+        self.solid_outcome = None;
+        self.rescue = None;
         self.target = [18.0, REPORT_WALL_Y];
         let targets: Vec<Point2<f64>> = (13..=18).map(|x| Point2::new(f64::from(x), REPORT_WALL_Y)).collect();
         let (trace, status, headline) = match mode {
@@ -753,6 +884,25 @@ impl AppState {
                 }
             }
         };
+        // The solid object along the way: what of the path a clean pose can do at all, and how
+        // deep the run's poses go.
+        let from = trace.first().map_or(12.0, |it| it.tip.x);
+        let mut deepest: Vec<Penetration> = Vec::new();
+        for it in &trace {
+            for p in penetrations(&self.chain, &it.q, self.wall_y) {
+                match deepest.iter_mut().find(|d| d.joint == p.joint) {
+                    Some(d) => d.depth = d.depth.max(p.depth),
+                    None => deepest.push(p),
+                }
+            }
+        }
+        let order = |j: &str| ["P", "D", "E"].iter().position(|k| *k == j);
+        deepest.sort_by_key(|p| order(p.joint));
+        let inside = penetration_words(&deepest).map_or_else(
+            || "; no joint enters the wall along the run".to_string(),
+            |w| format!("; along the run {}", w.replacen(" is ", " reaches ", 1)),
+        );
+        let headline = format!("{headline}. {}{inside}", capitalised(&clean_path_words(&self.clean_touch, from, 18.0, self.wall_y)));
         match solution_of_trace(trace, status) {
             Some(solution) => {
                 self.adopt(solution);
@@ -764,8 +914,13 @@ impl AppState {
         }
     }
 
-    /// The closed form for `target`: the exact pose nearest the current one, or why none.
+    /// The closed form for `target`: the exact pose nearest the current one, or why none. With
+    /// the solid wall on, only the clean poses count: the one nearest the current pose, or else
+    /// the solid wall's verdict and the nearest clean reachable point.
     fn solve_closed_form(&mut self, target: Point2<f64>) {
+        if self.solid_wall {
+            return self.solve_closed_solid(target);
+        }
         match self.chain.solve_closed(target, None) {
             Ok(closed) => {
                 let here = self.chain.joint_angles(&self.pose);
@@ -796,6 +951,167 @@ impl AppState {
                 self.headline = Some(format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}"));
             }
             Err(e) => self.refuse("solve", e.to_string()),
+        }
+    }
+
+    /// The closed form with the solid wall: the clean exact pose nearest the current one.
+    fn solve_closed_solid(&mut self, target: Point2<f64>) {
+        let here = self.chain.joint_angles(&self.pose);
+        let outcome = match self.clean.solve(target, &here) {
+            Ok(outcome) => outcome,
+            Err(e) => return self.refuse("solve", e.to_string()),
+        };
+        let variables = crate::analysis::solid::variables_of(&self.chain, &outcome.q);
+        let it = Iterate { variables, q: outcome.q, tip: outcome.tip, error: target - outcome.tip };
+        let status = if outcome.verdict == WallVerdict::Clean { Status::Converged } else { Status::OutOfReach };
+        if let Some(solution) = solution_of_trace(vec![it], status) {
+            self.adopt(solution);
+        }
+        self.headline = Some(match self.verdict_words(&outcome) {
+            Some(words) => format!("closed form: {words}"),
+            None => {
+                let (clean, count) = self.chain.solve_closed(target, None).map_or((1, 1), |c| {
+                    (c.solutions.iter().filter(|x| crate::analysis::solid::is_clean(&self.chain, &x.q, self.wall_y)).count(), c.solutions.len())
+                });
+                format!(
+                    "closed form: the clean pose nearest the current one ({clean} of the {count} exact {} inside the limits keep every joint out of the wall), tip {:.1e} mm from the target",
+                    if count == 1 { "pose" } else { "poses" },
+                    (target - outcome.tip).norm()
+                )
+            }
+        });
+        self.solid_outcome = Some(outcome);
+    }
+
+    /// The solid wall's verdict in words, None when a clean pose reaches the target.
+    fn verdict_words(&self, outcome: &SolidOutcome) -> Option<String> {
+        let [x, y] = self.target;
+        let at = format!("({x:.2}, {y:.2}) mm");
+        let nearest = match outcome.nearest {
+            Some(p) => {
+                let away = (p.x - x).hypot(p.y - y);
+                format!("the tip is at the nearest clean reachable point ({:.2}, {:.2}) mm, {away:.2} mm away", p.x, p.y)
+            }
+            None => "no pose of this finger keeps every joint out of the wall, so the finger stays where it was".to_string(),
+        };
+        Some(match outcome.verdict {
+            WallVerdict::Clean => return None,
+            WallVerdict::BlockedByWall { joint, depth } => {
+                let deep = if depth > 0.0 { format!(" (at least {} deep)", mm(depth)) } else { String::new() };
+                format!("blocked by the wall: every pose that reaches {at} puts {joint} inside the object{deep}; {nearest}")
+            }
+            WallVerdict::TargetInsideWall => {
+                format!("the target {at} is inside the object (below the wall line y = {} mm); {nearest}", self.wall_y)
+            }
+            WallVerdict::OutOfReach => format!("unreachable — no pose within the joint limits reaches {at}; {nearest}"),
+        })
+    }
+
+    /// The joints of the pose shown that are inside the wall, palm first (empty when clean).
+    pub fn inside_wall(&self) -> Vec<Penetration> {
+        penetrations(&self.chain, &self.chain.joint_angles(&self.pose), self.wall_y)
+    }
+
+    /// Whether the scene is forward kinematics only (nothing solved, nothing pending).
+    pub fn is_posed(&self) -> bool {
+        self.solution.is_none() && self.pending.is_none() && self.headline.is_none()
+    }
+
+    /// The robust solver's options: the report's tolerance and cap, the trace recorded or not.
+    fn dls_options(&self, record_trace: bool) -> DlsOptions {
+        DlsOptions {
+            tolerance: self.options.tolerance,
+            max_iterations: self.options.max_iterations,
+            record_trace,
+            ..DlsOptions::default()
+        }
+    }
+
+    /// Where the last solve started (clamped into the limits).
+    fn last_start(&self) -> Variables {
+        let start = match self.start {
+            StartPose::Current => self.solved_from,
+            StartPose::ReportGuess => REPORT_START,
+        };
+        self.chain.clamp(&start)
+    }
+
+    /// Finds [`Rescue`] for the shown report solve (not while dragging: the release does it).
+    fn update_rescue(&mut self) {
+        self.rescue = if self.dragging { None } else { self.find_rescue() };
+    }
+
+    /// The report's solver ended without converging on a reachable target, or (solid wall on)
+    /// converged with a joint inside the wall where a clean pose exists: runs the robust solver
+    /// and, where it applies, the closed form on the same target from the same start, and says
+    /// which reach it.
+    fn find_rescue(&self) -> Option<Rescue> {
+        if self.solver != SolverChoice::Report || self.pending.is_some() || self.sequence.is_some() {
+            return None;
+        }
+        let solution = self.solution.as_ref()?;
+        let target = Point2::new(self.target[0], self.target[1]);
+        if !self.clean.reachable(target) {
+            return None;
+        }
+        let report_failed = solution.status != Status::Converged;
+        if !report_failed && !(self.solid_wall && !penetrations(&self.chain, &solution.q, self.wall_y).is_empty() && self.clean.contains(target)) {
+            return None;
+        }
+        let start = self.last_start();
+        let options = self.dls_options(false);
+        let here = self.chain.joint_angles(&self.solved_from);
+        let mut reaching = Vec::new();
+        let mut blocked_by = None;
+        if self.solid_wall {
+            match solve_dls_solid(&self.clean, &start, target, &options) {
+                Ok((_, outcome)) if outcome.verdict == WallVerdict::Clean => reaching.push(SolverChoice::Robust),
+                Ok((_, SolidOutcome { verdict: WallVerdict::BlockedByWall { joint, .. }, .. })) => blocked_by = Some(joint),
+                _ => {}
+            }
+            if self.closed_form_applies() && self.clean.solve(target, &here).is_ok_and(|o| o.verdict == WallVerdict::Clean) {
+                reaching.push(SolverChoice::Closed);
+            }
+        } else {
+            if self.chain.solve_dls(&start, target, &options).is_ok_and(|s| s.status == Status::Converged) {
+                reaching.push(SolverChoice::Robust);
+            }
+            if self.closed_form_applies() && self.chain.solve_closed(target, None).is_ok_and(|c| !c.solutions.is_empty()) {
+                reaching.push(SolverChoice::Closed);
+            }
+        }
+        match reaching.first() {
+            Some(&solver) => Some(Rescue { solver, reaching, report_failed, blocked_by: None }),
+            // The solid wall blocks every pose: the robust solver shows the nearest clean point.
+            None if report_failed && blocked_by.is_some() => {
+                Some(Rescue { solver: SolverChoice::Robust, reaching, report_failed, blocked_by })
+            }
+            None => None,
+        }
+    }
+
+    /// The rescue in words, for the status line.
+    fn rescue_words(&self, r: &Rescue) -> String {
+        let name = |s: SolverChoice| match s {
+            SolverChoice::Report => "the report's solver",
+            SolverChoice::Robust => "the robust solver",
+            SolverChoice::Closed => "the closed form",
+        };
+        let also = match r.reaching.get(1) {
+            Some(&other) => format!(", and so does {}", name(other)),
+            None => String::new(),
+        };
+        if let Some(joint) = r.blocked_by {
+            return format!(
+                "the target is reachable, but only with {joint} inside the wall: with the wall solid, {} stops at the nearest clean point (turn the solid wall off to reach the target)",
+                name(r.solver)
+            );
+        }
+        let cleanly = if self.solid_wall { " with no joint inside the wall" } else { "" };
+        if r.report_failed {
+            format!("the target is reachable: {} reaches it{cleanly}{also}", name(r.solver))
+        } else {
+            format!("{} reaches the target{cleanly}{also}", name(r.solver))
         }
     }
 
@@ -832,13 +1148,37 @@ impl AppState {
         if self.dragging { DRAG_PASSES_PER_FRAME } else { PASSES_PER_FRAME }
     }
 
-    /// What happened, in words: the status line under the canvas.
+    /// What happened, in words: the status line under the canvas. It ends by naming every
+    /// joint of the pose shown that is inside the wall, and with the solver that does better
+    /// when the report's solver fails on a reachable target ([`AppState::rescue`]).
     pub fn status_line(&self) -> String {
+        let mut line = self.solve_status();
+        if let Some(words) = penetration_words(&self.inside_wall()) {
+            line.push_str("; ");
+            line.push_str(&words);
+            if self.solid_wall && self.solver == SolverChoice::Report && self.sequence.is_none() && !self.is_posed() {
+                line.push_str(" (the report's solver ignores the solid wall)");
+            }
+        }
+        if let Some(rescue) = &self.rescue {
+            line.push_str(" — ");
+            line.push_str(&self.rescue_words(rescue));
+        }
+        line
+    }
+
+    /// The status line's account of the solve (or of the sliders' pose).
+    fn solve_status(&self) -> String {
         if let Some(run) = &self.pending {
             return format!("solving… {} of {} passes", grouped(run.passes()), grouped(run.options().max_iterations));
         }
         if let Some(headline) = &self.headline {
             return headline.clone();
+        }
+        if self.solver == SolverChoice::Robust
+            && let Some(words) = self.solid_outcome.as_ref().and_then(|o| self.verdict_words(o))
+        {
+            return words;
         }
         let Some(s) = &self.solution else {
             return "forward kinematics: move the joint sliders, or drag the target to solve".into();
@@ -1004,6 +1344,8 @@ impl AppState {
         self.replay_when_solved = false;
         self.headline = None;
         self.sequence = None;
+        self.solid_outcome = None;
+        self.rescue = None;
         let result = match self.solver {
             SolverChoice::Report => match ReportRun::new(&self.chain, &start, target, &self.options) {
                 Ok(mut run) => match run.advance(self.passes_per_frame()) {
@@ -1026,23 +1368,35 @@ impl AppState {
                 self.playing = false;
                 return self.solve_closed_form(target);
             }
-            SolverChoice::Robust => self.chain.solve_dls(
-                &start,
-                target,
-                &DlsOptions {
-                    tolerance: self.options.tolerance,
-                    max_iterations: self.options.max_iterations,
-                    record_trace: true,
-                    ..DlsOptions::default()
-                },
-            ),
+            SolverChoice::Robust if self.solid_wall => {
+                solve_dls_solid(&self.clean, &start, target, &self.dls_options(true)).map(|(solution, outcome)| {
+                    self.solid_outcome = Some(outcome);
+                    solution
+                })
+            }
+            SolverChoice::Robust => self.chain.solve_dls(&start, target, &self.dls_options(true)),
         };
         self.playing = false;
         match result {
-            Ok(solution) => self.adopt(solution),
+            Ok(solution) => {
+                self.adopt(solution);
+                self.update_rescue();
+            }
             Err(e) => self.refuse("solve", e.to_string()),
         }
     }
+}
+
+/// Joints inside the wall as JSON, as the CLI writes them: `[{"joint":"D","depth_mm":6.1}, …]`.
+pub fn inside_wall_json(inside: &[Penetration]) -> String {
+    let items: Vec<String> = inside.iter().map(|p| format!("{{\"joint\":\"{}\",\"depth_mm\":{}}}", p.joint, p.depth)).collect();
+    format!("[{}]", items.join(","))
+}
+
+/// `text` with its first letter in capitals.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 /// Why the closed form is not offered for the free 3-joint finger.
@@ -1070,6 +1424,14 @@ fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
 mod tests {
     use super::*;
     use crate::kinematics::Status;
+
+    /// The default scene with the solid wall off: the lab as it was before the wall was solid
+    /// (targets below the wall line, poses through it, every one flagged).
+    fn solid_off() -> AppState {
+        let mut s = AppState::default();
+        s.apply(Action::SetSolidWall(false));
+        s
+    }
 
     #[test]
     fn the_default_scene_is_the_reports_run_1() {
@@ -1162,6 +1524,8 @@ mod tests {
         s.apply(Action::SelectSolver(SolverChoice::Robust));
         assert!(s.status_line().starts_with("converged"), "{}", s.status_line());
         s.apply(Action::SetTarget([95.0, 0.0]));
+        assert!(s.status_line().starts_with("unreachable — no pose within the joint limits reaches (95.00, 0.00) mm"), "{}", s.status_line());
+        s.apply(Action::SetSolidWall(false));
         assert!(s.status_line().starts_with("unreachable — nearest reachable point shown"), "{}", s.status_line());
     }
 
@@ -1204,7 +1568,7 @@ mod tests {
     /// run to (90, −30) used before falls into a short cycle, now detected at once); with a
     /// cap of 10⁹ it becomes a pending run that the frames advance and Cancel stops.
     fn a_long_run() -> AppState {
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::SetMaxIterations(1_000_000_000));
         s.apply(Action::SetTarget([-30.0, -85.0]));
         s
@@ -1216,9 +1580,9 @@ mod tests {
         let run = s.pending.clone().expect("too long for one frame");
         assert_eq!(run.passes(), PASSES_PER_FRAME);
         assert!(s.solution.is_none());
-        assert_eq!(s.status_line(), "solving… 10 000 of 1 000 000 000 passes");
+        assert!(s.status_line().starts_with("solving… 10 000 of 1 000 000 000 passes"), "{}", s.status_line());
         s.apply(Action::Advance { passes: 2_500 });
-        assert_eq!(s.status_line(), "solving… 12 500 of 1 000 000 000 passes");
+        assert!(s.status_line().starts_with("solving… 12 500 of 1 000 000 000 passes"), "{}", s.status_line());
         // The pose shown is the run's latest iterate, the same as a plain solve capped there.
         let capped = s.chain.solve_report(&REPORT_START, Point2::new(-30.0, -85.0), &ReportOptions { max_iterations: 12_500, ..s.options });
         assert_eq!(Some(s.pose), capped.map(|c| c.variables).ok());
@@ -1228,7 +1592,7 @@ mod tests {
         assert!(line.starts_with("cancelled after 12 500 of 1 000 000 000 passes — "), "{line}");
         let solution = s.solution.clone().expect("the run so far is kept");
         assert_eq!((solution.iterations, solution.trace.len()), (12_500, 11_000));
-        assert!(line.ends_with("(trace: the first 10 000 and last 1 000 passes)"), "{line}");
+        assert!(line.contains("(trace: the first 10 000 and last 1 000 passes)"), "{line}");
         assert_eq!(s.pose, solution.variables);
         assert_eq!(s.shown, solution.trace.len() - 1);
         // A new solve replaces the headline.
@@ -1238,7 +1602,7 @@ mod tests {
 
     #[test]
     fn a_pending_run_ends_on_its_own_and_a_new_target_replaces_it() {
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::SetMaxIterations(25_000));
         s.apply(Action::SetTarget([-30.0, -85.0]));
         assert!(s.pending.is_some());
@@ -1262,7 +1626,7 @@ mod tests {
 
     #[test]
     fn the_scene_description_reads_the_pose_target_and_status() {
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::SetTarget([20.0, -30.0]));
         s.apply(Action::ShowIteration(1));
         let text = s.scene_description();
@@ -1289,7 +1653,7 @@ mod tests {
     #[test]
     fn reduced_motion_shows_the_final_iteration_instead_of_replaying() {
         // A drag release: with motion the replay starts at iteration 0; reduced, the last one stays.
-        let mut moving = AppState::default();
+        let mut moving = solid_off();
         moving.apply(Action::DragTarget([20.0, -30.0]));
         let last = moving.trace_len() - 1;
         assert!(last > 1, "the solve takes several iterations");
@@ -1309,7 +1673,7 @@ mod tests {
         assert_eq!((still.shown, still.playing), (last, false));
 
         // A long solve finished after the release: no replay either.
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::SetReducedMotion(true));
         s.apply(Action::DragTarget([-30.0, -85.0]));
         s.apply(Action::ReleaseTarget);
@@ -1317,7 +1681,7 @@ mod tests {
         s.apply(Action::Advance { passes: s.passes_per_frame() });
         assert!(s.pending.is_none());
         assert_eq!((s.shown, s.playing), (s.trace_len() - 1, false));
-        let mut whole = AppState::default();
+        let mut whole = solid_off();
         whole.apply(Action::SetTarget([-30.0, -85.0]));
         assert_eq!(s.solution, whole.solution, "the same run as in one go");
 
@@ -1337,16 +1701,16 @@ mod tests {
     fn a_failing_solve_while_dragging_is_spread_over_frames_and_replays_after_release() {
         // (−30, −85) is out of reach and the report's solver never repeats a pass there: it runs
         // to its cap of 10 000 passes.
-        let mut whole = AppState::default();
+        let mut whole = solid_off();
         whole.apply(Action::SetTarget([-30.0, -85.0]));
         let expected = whole.solution.clone().expect("one frame is enough when not dragging");
         assert_eq!(expected.iterations, REPORT_MAX_ITERATIONS);
 
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::DragTarget([-30.0, -85.0]));
         assert_eq!(s.passes_per_frame(), DRAG_PASSES_PER_FRAME);
         assert_eq!(s.pending.as_ref().map(ReportRun::passes), Some(DRAG_PASSES_PER_FRAME));
-        assert_eq!(s.status_line(), "solving… 1 000 of 10 000 passes");
+        assert!(s.status_line().starts_with("solving… 1 000 of 10 000 passes"), "{}", s.status_line());
         s.apply(Action::ReleaseTarget);
         assert_eq!(s.passes_per_frame(), PASSES_PER_FRAME);
         assert!(!s.playing, "nothing to replay yet");
@@ -1429,7 +1793,7 @@ mod tests {
 
     #[test]
     fn the_closed_form_gives_an_exact_pose_or_the_reason() {
-        let mut s = AppState::default();
+        let mut s = solid_off();
         s.apply(Action::SelectSolver(SolverChoice::Closed));
         let solution = s.solution.clone().expect("exact");
         assert_eq!(solution.trace.len(), 1);

@@ -30,6 +30,7 @@ fn the_default_scene_reads_back_exactly_from_its_link_and_file() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_bad_field_falls_back_alone_and_says_why() {
     let mut state = AppState::default();
+    state.apply(Action::SetSolidWall(false));
     state.apply(Action::SelectFinger(Finger::Ring));
     state.apply(Action::SetTarget([30.0, -25.0]));
     state.apply(Action::ShowIteration(1));
@@ -37,10 +38,13 @@ fn a_bad_field_falls_back_alone_and_says_why() {
     assert_eq!(good.shown, Some(1));
     let query = good.to_query();
     // One bad value per field: only that field takes its default.
-    let cases: [(&str, &str); 12] = [
+    let cases: [(&str, &str); 15] = [
         ("k", "NaN"),
         ("lim", "1,0,-2,0,-2,0"),
         ("wall", "1e999"),
+        ("wall", "5"),
+        ("wall", "0"),
+        ("solid", "maybe"),
         ("target", "12"),
         ("solver", "<script>alert(1)</script>"),
         ("tol", "-1"),
@@ -67,6 +71,7 @@ fn a_bad_field_falls_back_alone_and_says_why() {
             "k" => expected.coupling = defaults.coupling,
             "lim" => expected.limits = Finger::Ring.default_limits(),
             "wall" => expected.wall_y = defaults.wall_y,
+            "solid" => expected.solid_wall = defaults.solid_wall,
             "target" => expected.target = defaults.target,
             "solver" => expected.solver = defaults.solver,
             "tol" => expected.options.tolerance = defaults.options.tolerance,
@@ -83,6 +88,59 @@ fn a_bad_field_falls_back_alone_and_says_why() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
+fn the_solid_wall_setting_travels_in_the_link_and_the_file() {
+    let mut state = AppState::default();
+    assert!(state.shared().to_query().contains("&solid=1&"), "on by default, and written");
+    state.apply(Action::SetSolidWall(false));
+    state.apply(Action::SetTarget([29.0, -49.0]));
+    let scene = state.shared();
+    assert!(!scene.solid_wall);
+    let query = scene.to_query();
+    assert!(query.contains("&solid=0&"), "{query}");
+    let json = scene.to_json();
+    assert!(json.contains("\"solid\":false"), "{json}");
+    assert_eq!(SharedScene::from_query(&query), (scene.clone(), vec![]));
+    assert_eq!(SharedScene::from_json(&json), (scene.clone(), vec![]));
+    // A fresh page given the link: the wall is not solid and the target stays inside the object.
+    let mut page = AppState::default();
+    page.apply(Action::LoadShared(SharedScene::from_query(&query).0));
+    assert_eq!((page.solid_wall, page.target, page.notice.clone()), (false, [29.0, -49.0], None));
+    // An old link without the field: the default, a solid wall.
+    let (old, notices) = SharedScene::from_query("finger=ring");
+    assert!(old.solid_wall && notices.is_empty());
+    // A scene file may say it with JSON booleans.
+    let (file, notices) = SharedScene::from_json(r#"{"finger":"ring","solid":false}"#);
+    assert!(!file.solid_wall && notices.is_empty(), "{notices:?}");
+}
+
+/// A wall line at or above M, or not finite: a message that names the input, the rule and a
+/// hint, and every other field of the scene kept.
+#[wasm_bindgen_test(unsupported = test)]
+fn a_wall_line_above_m_is_refused_with_the_rule_and_the_scene_kept() {
+    let (scene, notices) = SharedScene::from_query("finger=little&wall=3&target=20,-10&solid=0");
+    assert_eq!((scene.finger, scene.target, scene.solid_wall, scene.wall_y), (Finger::Little, [20.0, -10.0], false, -18.0));
+    assert_eq!(notices.len(), 1, "{notices:?}");
+    let n = &notices[0];
+    assert_eq!(n.input, "link field wall");
+    well_formed(&n.message, "wall");
+    assert!(n.message.contains("must lie below the MCP joint M at y = 0 (h < 0 mm)"), "{}", n.message);
+    assert!(n.message.contains("e.g. -18"), "{}", n.message);
+    let (scene, notices) = SharedScene::from_json(r#"{"finger":"middle","wall":0,"tol":0.5}"#);
+    assert_eq!((scene.finger, scene.options.tolerance, scene.wall_y), (Finger::Middle, 0.5, -18.0));
+    assert_eq!(notices.len(), 1, "{notices:?}");
+    assert!(notices[0].input == "scene file field wall" && notices[0].message.starts_with("wall \"0\": wall line y = 0 mm"), "{notices:?}");
+    // Loading a scene whose wall slipped past the reader is refused as a whole; nothing is lost.
+    let mut state = AppState::default();
+    let before = state.clone();
+    let mut bad = state.shared();
+    bad.wall_y = 2.0;
+    state.apply(Action::LoadShared(bad));
+    let notice = state.notice.clone().expect("refused");
+    assert!(notice.message.contains("wall line y = 2 mm"), "{}", notice.message);
+    assert_eq!(AppState { notice: None, ..state }, before);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
 fn hostile_links_are_plain_data() {
     // Percent-encoding is read; an unknown key is ignored with a notice; a repeated key keeps its first value.
     let (scene, notices) = SharedScene::from_query("finger=%6Diddle&target=1%2C2&%3Cb%3E=1&finger=thumb");
@@ -91,11 +149,12 @@ fn hostile_links_are_plain_data() {
     assert!(notices[0].message.starts_with("\"<b>\": not a scene field (the fields are finger, model,"), "{}", notices[0].message);
     assert!(notices[1].message.starts_with("\"finger\" given again"), "{}", notices[1].message);
     // Huge numbers, NaN, infinities, broken escapes and control characters.
+    // (A wall line at 1e308 mm would hold M inside the object: refused, with the rule.)
     let (scene, notices) = SharedScene::from_query("wall=1e308&k=inf&tol=%ZZ&target=1e300,-1e300&shown=99999999999999999999999");
-    assert_eq!(scene.wall_y, 1e308);
+    assert_eq!(scene.wall_y, -18.0);
     assert_eq!(scene.target, [1e300, -1e300]);
-    assert_eq!(notices.len(), 3, "{notices:?}");
-    for (n, key) in notices.iter().zip(["k", "tol", "shown"]) {
+    assert_eq!(notices.len(), 4, "{notices:?}");
+    for (n, key) in notices.iter().zip(["k", "wall", "tol", "shown"]) {
         well_formed(&n.message, key);
     }
     // A 10 MB link is not read at all; the notice stays short.
@@ -185,6 +244,8 @@ mod round_trip {
             (-50.0..50.0f64, -50.0..50.0f64).prop_map(|(x, y)| Action::Pan { by: [x, y] }),
             prop_oneof![Just(WallMode::Waypoints), Just(WallMode::Cartesian)].prop_map(Action::RunWallSequence),
             (1u64..20_000).prop_map(|passes| Action::Advance { passes }),
+            any::<bool>().prop_map(Action::SetSolidWall),
+            prop::sample::select(vec![SolverChoice::Robust, SolverChoice::Closed]).prop_map(Action::ResolveWith),
         ]
     }
 
