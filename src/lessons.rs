@@ -6,9 +6,16 @@
 //! how it sets up the scene ([`Lesson::open`]: a list of ordinary [`Action`]s, applied through
 //! the same validation as the user's own).
 
+use nalgebra::Point2;
+
 use crate::analysis::claims::Claim;
+use crate::analysis::solid::{CleanWorkspace, WallVerdict, penetrations};
+use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
-use crate::state::{Action, AppState, ModelKind, StartPose, WallMode};
+use crate::kinematics::{Chain, REPORT_START, REPORT_WALL_Y, ReportOptions, slide_waypoints};
+use crate::state::{
+    Action, AppState, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along, penetration_words,
+};
 
 /// One experiment of the report.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -95,7 +102,7 @@ impl Lesson {
                  entry drops every sin θD term: the entry is simply cos(θM + θP + θD)."
             }
             Self::WallCases => {
-                "The green stretch of the wall line is where the tip can touch it with no joint inside the wall. \
+                "The wall line is marked where the tip can touch it, and where it can touch it with no joint inside the wall. \
                  The report derives its intervals from one joint's limit at a time (cos θP or cos θD ∈ [−1/2, 1]); \
                  with every joint limit, no pose reaches the x < 0 part of case (b), and the near part of case (c) \
                  starts farther out."
@@ -127,6 +134,62 @@ impl Lesson {
                  the wall and overshoots. The view is zoomed onto the largest departure; the Cartesian mode (true \
                  sliding) stays on the wall."
             }
+        }
+    }
+
+    /// What the solid object O = {y ≤ −18 mm} makes of the experiment, computed here from the
+    /// core (the report's scene): where the tip touches the wall cleanly, which joints the
+    /// report's poses put inside the object, and how deep. None for the lessons it does not touch.
+    pub fn wall_note(self) -> Option<String> {
+        let chain = Chain::report_index();
+        let h = REPORT_WALL_Y;
+        let spans = |v: &[[f64; 2]]| v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ");
+        match self {
+            Self::WallCases => {
+                let touch = touch_intervals(&chain, h).ok()?;
+                let clean = touch_intervals_without_penetration(&chain, h).ok()?;
+                Some(format!(
+                    "Computed here: the tip touches y = {h} mm for {}, but with no joint inside the object only for {}; \
+                     between the two, the tip is on the wall only with D below it.",
+                    spans(&touch),
+                    spans(&clean)
+                ))
+            }
+            Self::RunOne => {
+                let target = Point2::new(12.0, h);
+                let run = chain.solve_report(&REPORT_START, target, &ReportOptions::default()).ok()?;
+                let inside = penetration_words(&penetrations(&chain, &run.q, h))?;
+                let clean = touch_intervals_without_penetration(&chain, h).ok()?;
+                let outcome = CleanWorkspace::report().solve(target, &run.q).ok()?;
+                let blocked = match (outcome.verdict, outcome.nearest) {
+                    (WallVerdict::BlockedByWall { joint, depth }, Some(p)) => format!(
+                        " Every pose that reaches (12, {h}) puts {joint} inside (at least {depth:.1} mm deep): with the solid wall, \
+                         the robust solver stops at the nearest clean point ({:.2}, {:.2}) mm.",
+                        p.x, p.y
+                    ),
+                    _ => String::new(),
+                };
+                Some(format!(
+                    "Computed here: the report's pose for (12, {h}) is not a real touch: {inside} (the object is y ≤ {h} mm; \
+                     the report's solver knows nothing of it). Cleanly the tip touches the wall only for {}.{blocked}",
+                    spans(&clean)
+                ))
+            }
+            Self::WallSequence => {
+                let targets: Vec<Point2<f64>> = (13..=18).map(|x| Point2::new(f64::from(x), h)).collect();
+                let run = slide_waypoints(&chain, &WALL_SEQUENCE_START, &targets, h, &ReportOptions::default()).ok()?;
+                let qs = run.steps.iter().flat_map(|s| s.solution.trace.iter().map(|it| &it.q));
+                let deepest = deepest_along(&chain, qs, h);
+                let inside = penetration_words(&deepest)
+                    .map_or_else(|| "no joint enters it".to_string(), |w| w.replacen(" is ", " reaches ", 1));
+                let from = run.steps.first().and_then(|s| s.solution.trace.first()).map_or(12.0, |it| it.tip.x);
+                let clean = touch_intervals_without_penetration(&chain, h).ok()?;
+                let path = clean_path_words(&clean, from, 18.0, h);
+                Some(format!(
+                    "Computed here: {path}. The report's waypoint run goes through the object: {inside} along the way."
+                ))
+            }
+            _ => None,
         }
     }
 
@@ -218,6 +281,29 @@ mod tests {
             assert_eq!(Lesson::from_name(lesson.name()), Some(lesson));
             let sentences = lesson.explanation().matches(". ").count() + 1;
             assert!((2..=3).contains(&sentences), "{lesson:?}: {sentences} sentences");
+        }
+    }
+
+    /// The cards of run (1) and of the wall sequence explain the penetrations with numbers
+    /// computed by the core; checked here against the report's own pose for (12, −18),
+    /// (θM, θP) = (−0.1439013, −2.03578803), by eq. (1) written out.
+    #[test]
+    fn the_wall_notes_explain_the_penetrations_with_computed_numbers() {
+        let (m, p) = (-0.1439013_f64, -2.03578803_f64);
+        let d_y = 39.8 * m.sin() + 22.4 * (m + p).sin();
+        let depth = -18.0 - d_y;
+        assert!((depth - 6.1).abs() < 0.05, "{depth}");
+        let run_one = Lesson::RunOne.wall_note().expect("a note");
+        assert!(run_one.contains(&format!("D is {depth:.1} mm inside the wall")), "{run_one}");
+        assert!(run_one.contains("Every pose that reaches (12, -18) puts D inside"), "{run_one}");
+        let sequence = Lesson::WallSequence.wall_note().expect("a note");
+        assert!(sequence.contains("cleanly, the tip touches y = -18 mm only for x = 17.6") || sequence.contains("only for x = 17.7"), "{sequence}");
+        assert!(sequence.contains("is impossible without a joint inside the object"), "{sequence}");
+        assert!(sequence.contains(&format!("D reaches {depth:.1} mm inside the wall")), "{sequence}");
+        let cases = Lesson::WallCases.wall_note().expect("a note");
+        assert!(cases.contains("for x = 7.81 to 75.89 mm, but with no joint inside the object only for x = 17.6"), "{cases}");
+        for lesson in [Lesson::ForwardKinematics, Lesson::Reachability, Lesson::CoupledModel, Lesson::RunTwo] {
+            assert_eq!(lesson.wall_note(), None, "{lesson:?}");
         }
     }
 

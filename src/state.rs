@@ -232,6 +232,22 @@ pub fn clean_path_words(clean: &[[f64; 2]], from: f64, to: f64, wall_y: f64) -> 
     }
 }
 
+/// For each joint that enters the wall in any of the poses `qs`, its largest depth (mm), palm first.
+pub fn deepest_along<'a>(chain: &Chain, qs: impl Iterator<Item = &'a crate::kinematics::JointAngles>, wall_y: f64) -> Vec<Penetration> {
+    let mut deepest: Vec<Penetration> = Vec::new();
+    for q in qs {
+        for p in penetrations(chain, q, wall_y) {
+            match deepest.iter_mut().find(|d| d.joint == p.joint) {
+                Some(d) => d.depth = d.depth.max(p.depth),
+                None => deepest.push(p),
+            }
+        }
+    }
+    let order = |j: &str| ["P", "D", "I", "E"].iter().position(|k| *k == j);
+    deepest.sort_by_key(|p| order(p.joint));
+    deepest
+}
+
 /// Everything the user can change, as typed actions.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
@@ -887,17 +903,7 @@ impl AppState {
         // The solid object along the way: what of the path a clean pose can do at all, and how
         // deep the run's poses go.
         let from = trace.first().map_or(12.0, |it| it.tip.x);
-        let mut deepest: Vec<Penetration> = Vec::new();
-        for it in &trace {
-            for p in penetrations(&self.chain, &it.q, self.wall_y) {
-                match deepest.iter_mut().find(|d| d.joint == p.joint) {
-                    Some(d) => d.depth = d.depth.max(p.depth),
-                    None => deepest.push(p),
-                }
-            }
-        }
-        let order = |j: &str| ["P", "D", "E"].iter().position(|k| *k == j);
-        deepest.sort_by_key(|p| order(p.joint));
+        let deepest = deepest_along(&self.chain, trace.iter().map(|it| &it.q), self.wall_y);
         let inside = penetration_words(&deepest).map_or_else(
             || "; no joint enters the wall along the run".to_string(),
             |w| format!("; along the run {}", w.replacen(" is ", " reaches ", 1)),
@@ -1055,7 +1061,9 @@ impl AppState {
             return None;
         }
         let report_failed = solution.status != Status::Converged;
-        if !report_failed && !(self.solid_wall && !penetrations(&self.chain, &solution.q, self.wall_y).is_empty() && self.clean.contains(target)) {
+        let enters_needlessly =
+            self.solid_wall && !penetrations(&self.chain, &solution.q, self.wall_y).is_empty() && self.clean.contains(target);
+        if !(report_failed || enters_needlessly) {
             return None;
         }
         let start = self.last_start();
@@ -1838,6 +1846,278 @@ mod tests {
         assert_eq!(json["length"], 6);
         assert_eq!(json["tips"][5][0].as_f64(), Some(trace[5].tip.x));
         assert_eq!(json["tips"][5][1].as_f64(), Some(trace[5].tip.y));
+    }
+
+    /// The report's index finger (39.8, 22.4, 15.8 mm) by eq. (1), written out here: P, D and E
+    /// for joint angles (θM, θP, θD).
+    fn index_points(q: [f64; 3]) -> [[f64; 2]; 3] {
+        let (l1, l2, l3) = (39.8, 22.4, 15.8);
+        let (a, b, c) = (q[0], q[0] + q[1], q[0] + q[1] + q[2]);
+        let p = [l1 * a.cos(), l1 * a.sin()];
+        let d = [p[0] + l2 * b.cos(), p[1] + l2 * b.sin()];
+        [p, d, [d[0] + l3 * c.cos(), d[1] + l3 * c.sin()]]
+    }
+
+    /// P, D and E of the pose shown, by [`index_points`] (coupled: θD = 2/3 θP).
+    fn shown_points(s: &AppState) -> [[f64; 2]; 3] {
+        index_points([s.pose.x, s.pose.y, 2.0 / 3.0 * s.pose.y])
+    }
+
+    fn is_clean_here(points: &[[f64; 2]; 3]) -> bool {
+        points.iter().all(|p| p[1] >= REPORT_WALL_Y - 1e-9)
+    }
+
+    #[test]
+    fn a_target_moved_into_the_object_stops_on_its_surface_unless_the_wall_is_off() {
+        let mut s = AppState::default();
+        assert!(s.solid_wall, "on by default");
+        s.apply(Action::DragTarget([29.0, -49.0]));
+        assert_eq!(s.target, [29.0, REPORT_WALL_Y], "stopped on the wall line");
+        // Dragging on inside the object slides it along the wall; lifting it off is a plain drag.
+        s.apply(Action::DragTarget([35.0, -60.0]));
+        assert_eq!(s.target, [35.0, REPORT_WALL_Y]);
+        s.apply(Action::DragTarget([35.0, -10.0]));
+        assert_eq!(s.target, [35.0, -10.0]);
+        s.apply(Action::ReleaseTarget);
+        // The arrow keys too: a nudge down from the wall stays on it.
+        s.apply(Action::SnapTargetToWall(40.0));
+        s.apply(Action::SetTarget([40.0, REPORT_WALL_Y - 0.5]));
+        assert_eq!(s.target, [40.0, REPORT_WALL_Y]);
+        // The robust solver puts the tip there, on the wall line, with no joint in the object.
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        let points = shown_points(&s);
+        assert!((points[2][0] - 40.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && is_clean_here(&points), "{points:?}");
+        // Off: as before, the target goes into the object.
+        s.apply(Action::SetSolidWall(false));
+        s.apply(Action::DragTarget([29.0, -49.0]));
+        assert_eq!(s.target, [29.0, -49.0]);
+    }
+
+    #[test]
+    fn the_robust_solver_and_the_closed_form_return_clean_poses_with_the_wall_solid() {
+        for solver in [SolverChoice::Robust, SolverChoice::Closed] {
+            let mut s = AppState::default();
+            s.apply(Action::SelectSolver(solver));
+            // Targets that clean poses reach (eq. (1) here), and one on the wall line.
+            let mut targets = vec![[40.0, -18.0]];
+            for (m, p) in [(0.1, -0.3), (0.3, -0.9), (0.4, -1.2), (0.9, -2.0)] {
+                let points = index_points([m, p, 2.0 / 3.0 * p]);
+                assert!(is_clean_here(&points));
+                targets.push(points[2]);
+            }
+            for target in targets {
+                s.apply(Action::SetTarget(target));
+                let points = shown_points(&s);
+                let e = points[2];
+                assert!((e[0] - target[0]).hypot(e[1] - target[1]) < REPORT_TOLERANCE, "{solver:?} {target:?}: tip {e:?}");
+                assert!(is_clean_here(&points), "{solver:?} {target:?}: {points:?}");
+                assert!(s.inside_wall().is_empty());
+                assert!(!s.status_line().contains("inside the wall"), "{}", s.status_line());
+            }
+        }
+    }
+
+    #[test]
+    fn the_closed_form_with_the_solid_wall_moves_continuously_along_a_drag() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        s.apply(Action::SetTarget([30.0, -5.0]));
+        let mut last = s.pose;
+        for i in 1..=40 {
+            s.apply(Action::DragTarget([30.0 + 0.5 * f64::from(i), -5.0 - 0.3 * f64::from(i)]));
+            assert!(is_clean_here(&shown_points(&s)), "step {i}");
+            let jump = (s.pose - last).amax();
+            assert!(jump < 0.05, "step {i}: the pose jumped by {jump} rad");
+            last = s.pose;
+        }
+    }
+
+    /// The clean tip nearest `target` by brute force: the coupled index finger's limit box on a
+    /// grid, every pose with P, D and E on or above the wall line.
+    fn brute_nearest_clean(target: [f64; 2]) -> (f64, [f64; 2]) {
+        let n = 1200;
+        let (m0, m1) = (-std::f64::consts::FRAC_PI_3, std::f64::consts::FRAC_PI_3);
+        let (p0, p1) = (-2.0 * std::f64::consts::FRAC_PI_3, 0.0);
+        let mut best = (f64::INFINITY, [0.0, 0.0]);
+        for i in 0..=n {
+            let m = m0 + (m1 - m0) * f64::from(i) / f64::from(n);
+            for j in 0..=n {
+                let p = p0 + (p1 - p0) * f64::from(j) / f64::from(n);
+                let points = index_points([m, p, 2.0 / 3.0 * p]);
+                if is_clean_here(&points) {
+                    let e = points[2];
+                    let d = (e[0] - target[0]).hypot(e[1] - target[1]);
+                    if d < best.0 {
+                        best = (d, e);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn a_target_every_pose_of_which_enters_the_wall_is_blocked_and_the_tip_goes_to_the_nearest_clean_point() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        s.apply(Action::SetTarget([12.0, -18.0]));
+        let line = s.status_line();
+        assert!(line.starts_with("blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside the object"), "{line}");
+        let points = shown_points(&s);
+        assert!(is_clean_here(&points), "{points:?}");
+        let (best, at) = brute_nearest_clean([12.0, -18.0]);
+        let e = points[2];
+        let d = (e[0] - 12.0).hypot(e[1] + 18.0);
+        // No clean tip is nearer than the one shown; the grid's spacing (≈ 0.1 mm at the tip) bounds the gap.
+        assert!(d <= best + 1e-6 && d > best - 0.15, "shown {e:?} at {d} mm; brute force {at:?} at {best} mm");
+        assert!(line.contains(&format!("nearest clean reachable point ({:.2}, {:.2}) mm, {d:.2} mm away", e[0], e[1])), "{line}");
+        // The closed form says the same.
+        s.apply(Action::SelectSolver(SolverChoice::Closed));
+        let line = s.status_line();
+        assert!(line.starts_with("closed form: blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside"), "{line}");
+        assert!(is_clean_here(&shown_points(&s)));
+        // Out of reach and inside the object: said so, and the nearest clean point given.
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        s.apply(Action::SetTarget([95.0, 0.0]));
+        assert!(s.status_line().starts_with("unreachable — no pose within the joint limits reaches (95.00, 0.00) mm; the tip is at the nearest clean reachable point"));
+        s.apply(Action::SetSolidWall(false));
+        s.apply(Action::SetTarget([29.0, -49.0]));
+        s.apply(Action::SetSolidWall(true));
+        assert_eq!(s.target, [29.0, -49.0], "the setting keeps the target; the solve says where it is");
+        let line = s.status_line();
+        assert!(line.starts_with("the target (29.00, -49.00) mm is inside the object (below the wall line y = -18 mm); the tip is at the nearest clean reachable point"), "{line}");
+        assert!(is_clean_here(&shown_points(&s)));
+    }
+
+    #[test]
+    fn the_status_line_says_which_joints_are_inside_the_wall_for_any_pose_shown() {
+        // Forward kinematics: the finger straight down at θM = −60°.
+        let mut s = AppState::default();
+        s.apply(Action::SetJointAngle { joint: 0, value: -std::f64::consts::FRAC_PI_3 });
+        s.apply(Action::SetJointAngle { joint: 1, value: 0.0 });
+        let [p, d, e] = index_points([-std::f64::consts::FRAC_PI_3, 0.0, 0.0]);
+        let expected = format!("P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall", -18.0 - p[1], -18.0 - d[1], -18.0 - e[1]);
+        assert!(s.status_line().ends_with(&expected), "{} vs {expected}", s.status_line());
+        assert!(s.scene_description().contains(&expected), "the screen reader's description too");
+        // Run (1): the report's pose puts D inside, and the status says the report's solver ignores the wall.
+        let s = AppState::default();
+        let [_, d, e] = shown_points(&s);
+        assert!(e[1] > -18.0 && d[1] < -18.0, "{d:?} {e:?}");
+        let expected = format!("; D is {:.1} mm inside the wall (the report's solver ignores the solid wall)", -18.0 - d[1]);
+        assert!(s.status_line().ends_with(&expected), "{}", s.status_line());
+        // Every iteration of a replay: the one shown, here the report's start pose (−30°, 0).
+        let mut s = AppState::default();
+        s.apply(Action::ShowIteration(0));
+        let [p, d, e] = index_points([-std::f64::consts::FRAC_PI_6, 0.0, 0.0]);
+        let expected = format!("P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall", -18.0 - p[1], -18.0 - d[1], -18.0 - e[1]);
+        assert!(s.status_line().contains(&expected), "{} vs {expected}", s.status_line());
+    }
+
+    #[test]
+    fn a_failure_of_the_reports_solver_on_a_reachable_target_offers_the_solver_that_reaches_it() {
+        for solid in [true, false] {
+            let mut s = AppState::default();
+            s.apply(Action::SetSolidWall(solid));
+            // From the straight finger the report's solver is stuck at θP = 0 for this target.
+            s.apply(Action::SetTarget([50.0, -10.0]));
+            let line = s.status_line();
+            assert!(line.contains("stuck: singular pose"), "{line}");
+            let cleanly = if solid { " with no joint inside the wall" } else { "" };
+            assert!(line.ends_with(&format!("the target is reachable: the robust solver reaches it{cleanly}, and so does the closed form")), "{line}");
+            let rescue = s.rescue.clone().expect("offered");
+            assert_eq!((rescue.solver, rescue.reaching.clone()), (SolverChoice::Robust, vec![SolverChoice::Robust, SolverChoice::Closed]));
+            let (limits, target, finger) = (s.limits.clone(), s.target, s.finger);
+            s.apply(Action::ResolveWith(rescue.solver));
+            assert_eq!((s.solver, s.limits.clone(), s.target, s.finger), (SolverChoice::Robust, limits, target, finger), "the scene is kept");
+            let points = shown_points(&s);
+            assert!((points[2][0] - 50.0).hypot(points[2][1] + 10.0) < REPORT_TOLERANCE, "{points:?}");
+            assert!(s.status_line().starts_with("converged"), "{}", s.status_line());
+            assert!(s.rescue.is_none(), "nothing more to offer");
+        }
+        // The closed form is offered where the robust solver cannot help, and never for an
+        // unreachable target.
+        let mut s = AppState::default();
+        s.apply(Action::SetTarget([95.0, 0.0]));
+        assert_eq!(s.solution.as_ref().map(|x| x.status == Status::Converged), Some(false));
+        assert!(s.rescue.is_none() && !s.status_line().contains("reachable:"), "{}", s.status_line());
+        // While dragging nothing is searched; the release finds it.
+        let mut s = AppState::default();
+        s.apply(Action::DragTarget([50.0, -10.0]));
+        assert!(s.rescue.is_none());
+        s.apply(Action::ReleaseTarget);
+        assert!(s.rescue.is_some());
+    }
+
+    #[test]
+    fn turning_the_solid_wall_off_and_on_solves_the_scene_again_from_where_it_started() {
+        let mut s = AppState::default();
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        let on = s.clone();
+        assert!(s.status_line().starts_with("blocked by the wall"));
+        s.apply(Action::SetSolidWall(false));
+        let points = shown_points(&s);
+        assert!((points[2][0] - 12.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && !is_clean_here(&points), "{points:?}");
+        assert!(s.status_line().starts_with("converged") && s.status_line().contains("D is"), "{}", s.status_line());
+        s.apply(Action::SetSolidWall(true));
+        assert_eq!((&s.solution, s.pose, s.status_line()), (&on.solution, on.pose, on.status_line()));
+        // A posed finger stays as it is.
+        s.apply(Action::SetJointAngle { joint: 0, value: -0.2 });
+        let posed = s.clone();
+        s.apply(Action::SetSolidWall(false));
+        assert_eq!((s.pose, s.solution.clone()), (posed.pose, None));
+    }
+
+    #[test]
+    #[cfg(not(target_arch = "wasm32"))] // serde_json is a native-only dependency
+    fn the_trace_json_lists_the_joints_inside_the_wall_for_each_entry() {
+        let s = AppState::default();
+        let json: serde_json::Value = serde_json::from_str(&s.trace_json()).expect("valid JSON");
+        let trace = &s.solution.as_ref().expect("solved").trace;
+        let inside = json["inside_wall"].as_array().expect("a list");
+        assert_eq!(inside.len(), trace.len());
+        for (entry, it) in inside.iter().zip(trace) {
+            let [p, d, e] = index_points([it.q.x, it.q.y, it.q.z]);
+            let expected: Vec<(&str, f64)> =
+                [("P", p), ("D", d), ("E", e)].into_iter().filter(|(_, at)| at[1] < -18.0 - 1e-9).map(|(j, at)| (j, -18.0 - at[1])).collect();
+            let got: Vec<(&str, f64)> = entry
+                .as_array()
+                .expect("a list")
+                .iter()
+                .map(|x| (x["joint"].as_str().unwrap_or("?"), x["depth_mm"].as_f64().unwrap_or(f64::NAN)))
+                .collect();
+            assert_eq!(got.len(), expected.len(), "{got:?} vs {expected:?}");
+            for (g, x) in got.iter().zip(&expected) {
+                assert!(g.0 == x.0 && (g.1 - x.1).abs() < 1e-9, "{got:?} vs {expected:?}");
+            }
+        }
+        assert_eq!(inside[0].as_array().map(Vec::len), Some(3), "the report's start pose (−30°, 0) has P, D and E inside");
+        assert_eq!(inside[5][0]["joint"], "D", "run (1)'s pose has D inside");
+        assert_eq!((json["solid_wall"].as_bool(), json["verdict"].is_null()), (Some(true), true));
+        let mut s = AppState::default();
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        let json: serde_json::Value = serde_json::from_str(&s.trace_json()).expect("valid JSON");
+        assert_eq!(json["verdict"], "blocked_by_wall");
+        assert!(json["inside_wall"].as_array().and_then(|v| v.last()).and_then(|v| v.as_array()).is_some_and(Vec::is_empty));
+    }
+
+    #[test]
+    fn the_wall_sequence_says_how_much_of_its_path_a_clean_pose_can_do() {
+        let mut s = AppState::default();
+        s.apply(Action::RunWallSequence(WallMode::Waypoints));
+        let start = s.clean_touch.first().map(|t| t[0]).expect("the tip touches the wall cleanly somewhere");
+        assert!(start > 17.0 && start < 18.0, "{start}");
+        let from = s.solution.as_ref().and_then(|x| x.trace.first()).map(|it| it.tip.x).expect("a trace");
+        let line = s.status_line();
+        let expected = format!(
+            "Cleanly, the tip touches y = -18 mm only for x = {start:.2} to {:.2} mm, so {:.2} of the path's {:.2} mm (x = {from:.2} to {start:.2} mm) is impossible without a joint inside the object",
+            s.clean_touch[0][1],
+            start - from,
+            18.0 - from
+        );
+        assert!(line.contains(&expected), "{line}\n{expected}");
+        // And how deep the run goes, from its poses (eq. (1) written out here).
+        let deepest_d = s.solution.as_ref().expect("a trace").trace.iter().map(|it| -18.0 - index_points([it.q.x, it.q.y, it.q.z])[1][1]).fold(f64::MIN, f64::max);
+        assert!(line.contains(&format!("along the run D reaches {deepest_d:.1} mm inside the wall")), "{line}");
     }
 
     /// The pixel of a world point on a typical canvas for a state's view.

@@ -17,6 +17,8 @@ use crate::state::{Action, AppState};
 
 /// How close to the wall line (CSS px) a press snaps the target onto it.
 const WALL_SNAP_PX: f64 = 8.0;
+/// How close to the target (CSS px) a press picks it up (then it moves with the pointer).
+const TARGET_GRAB_PX: f64 = 12.0;
 /// Arrow-key nudge of the target (mm); with Shift ten times as much.
 const NUDGE_MM: f64 = 0.5;
 /// A touch held this long without moving shows the orientation fan.
@@ -31,8 +33,10 @@ const HOVER_STEP_PX: f64 = 1.0;
 enum Gesture {
     /// Nothing pressed (the mouse may hover).
     Idle,
-    /// Dragging the target; `on_wall` when it started on the wall line (then it slides along it).
-    Drag { on_wall: bool, from: [f64; 2] },
+    /// Dragging the target: it goes where the pointer goes, `offset` (mm) away from it (the
+    /// target picked up where it was, or put on the wall line by the press); a solid wall keeps
+    /// it out of the object, so below the wall line it slides along it.
+    Drag { offset: [f64; 2], from: [f64; 2] },
     /// Shift+drag, the middle button or a lone finger left after a pinch: moving the view.
     Pan { last: [f64; 2] },
     /// Two fingers: zoom by the change of their distance, pan by the move of their midpoint.
@@ -126,10 +130,22 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         let wall_y = state.with_untracked(|s| s.wall_y);
         (vp.to_pixel([p[0], wall_y])[1] / dpr - css[1]).abs() <= WALL_SNAP_PX
     };
-    // A drag that started on the wall line slides along it; either way it is a drag (the panels
-    // and the live status line wait for the release).
-    let drag_to = move |on_wall: bool, p: [f64; 2]| {
-        Action::DragTarget(if on_wall { [p[0], state.with_untracked(|s| s.wall_y)] } else { p })
+    // Whether a position in CSS px is on the target.
+    let on_target = move |css: [f64; 2]| -> bool {
+        let (Some(vp), Some(dpr)) = (viewport.get_value(), dpr()) else { return false };
+        let at = vp.to_pixel(state.with_untracked(|s| s.target));
+        distance([at[0] / dpr, at[1] / dpr], css) <= TARGET_GRAB_PX
+    };
+    // Where a press puts the target: a press on the target picks it up where it is, one on the
+    // wall line puts it there (at the pointer's x), anywhere else under the pointer.
+    let pressed_target = move |css: [f64; 2], p: [f64; 2]| -> [f64; 2] {
+        if on_target(css) {
+            state.with_untracked(|s| s.target)
+        } else if on_wall_line(css, p) {
+            [p[0], state.with_untracked(|s| s.wall_y)]
+        } else {
+            p
+        }
     };
     let cancel_long_press = move || {
         if let Some(handle) = long_press.get_value() {
@@ -201,9 +217,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             return;
         }
         if let Some(p) = world_of(css) {
-            let on_wall = on_wall_line(css, p);
-            gesture.set_value(Gesture::Drag { on_wall, from: css });
-            dispatch(state, drag_to(on_wall, p));
+            let target = pressed_target(css, p);
+            gesture.set_value(Gesture::Drag { offset: [target[0] - p[0], target[1] - p[1]], from: css });
+            // A drag (the panels and the live status line wait for the release).
+            dispatch(state, Action::DragTarget(target));
             if ev.pointer_type() != "mouse"
                 && let Ok(handle) = set_timeout_with_handle(
                     move || {
@@ -230,12 +247,12 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                     hover(css);
                 }
             }
-            Gesture::Drag { on_wall, from } => {
+            Gesture::Drag { offset, from } => {
                 if distance(from, css) > LONG_PRESS_SLOP_PX {
                     cancel_long_press();
                 }
                 if let Some(p) = world_of(css) {
-                    dispatch(state, drag_to(on_wall, p));
+                    dispatch(state, Action::DragTarget([p[0] + offset[0], p[1] + offset[1]]));
                 }
             }
             Gesture::Pan { last } => {
@@ -346,6 +363,15 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                     on:change=move |ev| dispatch(state, Action::ShowWorkspace(event_target_checked(&ev)))
                 />
                 " show the reachable workspace"
+            </label>
+            <label class="toggle">
+                <input
+                    type="checkbox"
+                    data-testid="show-clean"
+                    prop:checked=move || state.with(|s| s.show_clean)
+                    on:change=move |ev| dispatch(state, Action::ShowClean(event_target_checked(&ev)))
+                />
+                " show the clean workspace (no joint inside the wall)"
             </label>
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>

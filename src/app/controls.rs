@@ -147,6 +147,20 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                 }}
             </fieldset>
             <fieldset>
+                <legend>"Wall"</legend>
+                <label class="toggle solid-wall">
+                    <input
+                        type="checkbox"
+                        data-testid="solid-wall"
+                        prop:checked=move || state.with(|s| s.solid_wall)
+                        on:change=move |ev| dispatch(state, Action::SetSolidWall(event_target_checked(&ev)))
+                    />
+                    <span>
+                        "solid wall: the target stops on its surface; the robust solver and the closed form keep every joint out of the object"
+                    </span>
+                </label>
+            </fieldset>
+            <fieldset>
                 <legend>"Solver"</legend>
                 <label>
                     "solver "

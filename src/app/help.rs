@@ -26,8 +26,8 @@ const CANVAS_KEYS: [(&str, &str); 2] = [
 
 /// The pointer and touch gestures on the canvas.
 const GESTURES: [(&str, &str); 5] = [
-    ("drag the target", "solve for each new target; the iterations replay on release"),
-    ("click the wall line", "put the target on the wall; a drag from it slides along the wall"),
+    ("drag the target", "solve for each new target; the iterations replay on release. A solid wall stops the target on the wall line: drag on into the object and it slides along the wall"),
+    ("click the wall line", "put the target exactly on the wall"),
     ("wheel or pinch", "zoom about the pointer"),
     ("Shift+drag, middle button or two fingers", "pan the view"),
     ("hover or long-press", "the directions of the distal phalanx with which the tip reaches that point"),

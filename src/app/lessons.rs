@@ -64,6 +64,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                     </button>
                 </div>
                 <p class="lesson-text">{lesson.explanation()}</p>
+                {lesson.wall_note().map(|note| view! { <p class="lesson-text" data-testid="lesson-wall-note">{note}</p> })}
                 <p class="error">{error}</p>
                 <ol class="claims">
                     {rows

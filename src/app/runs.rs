@@ -1,10 +1,11 @@
-//! Runs beyond a single drag: the Cancel button of a long solve, the report's wall sequence
+//! Runs beyond a single drag: the Cancel button of a long solve, the one-click re-solve with
+//! the solver that reaches a target the report's solver failed on, the report's wall sequence
 //! as a one-click run, and the trace's tips as JSON for readers and tests.
 
 use leptos::prelude::*;
 
 use super::dispatch;
-use crate::state::{Action, AppState, WallMode};
+use crate::state::{Action, AppState, SolverChoice, WallMode};
 
 #[component]
 pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
@@ -12,8 +13,21 @@ pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
     let mode = RwSignal::new(WallMode::Waypoints);
     // The JSON is rebuilt only when the trace changes, not on every animation tick.
     let trace_key = Memo::new(move |_| {
-        state.with(|s| s.solution.as_ref().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits())))
+        state.with(|s| {
+            let trace = s.solution.as_ref().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits()));
+            (trace, s.solid_wall, s.wall_y.to_bits(), s.solid_outcome.as_ref().map(|o| o.verdict.name()))
+        })
     });
+    // The solver the status line offers after the report's solver failed on a reachable target.
+    let rescue = Memo::new(move |_| state.with(|s| s.rescue.as_ref().map(|r| r.solver)));
+    let rescue_label = move || {
+        let name = match rescue.get() {
+            Some(SolverChoice::Closed) => "the closed form",
+            Some(SolverChoice::Report) => "the report's solver",
+            _ => "the robust solver",
+        };
+        format!("↻ re-solve with {name}")
+    };
     let trace_json = move || {
         let _changed = trace_key.get();
         state.with_untracked(|s| s.trace_json())
@@ -23,6 +37,19 @@ pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
             <Show when=move || solving.get()>
                 <button data-testid="cancel" aria-label="cancel the solve" on:click=move |_| dispatch(state, Action::Cancel)>
                     "✕ cancel"
+                </button>
+            </Show>
+            <Show when=move || rescue.get().is_some()>
+                <button
+                    data-testid="resolve-with"
+                    aria-label=rescue_label
+                    on:click=move |_| {
+                        if let Some(solver) = rescue.get_untracked() {
+                            dispatch(state, Action::ResolveWith(solver));
+                        }
+                    }
+                >
+                    {rescue_label}
                 </button>
             </Show>
             <label>
