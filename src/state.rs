@@ -998,7 +998,10 @@ impl AppState {
                 let away = (p.x - x).hypot(p.y - y);
                 format!("the tip is at the nearest clean reachable point ({:.2}, {:.2}) mm, {away:.2} mm away", p.x, p.y)
             }
-            None => "no pose of this finger keeps every joint out of the wall, so the finger stays where it was".to_string(),
+            None if self.clean.region().loops.is_empty() => {
+                "no pose of this finger keeps every joint out of the wall, so the finger stays where it was".to_string()
+            }
+            None => "no nearest clean reachable point was found, so the finger stays where it was".to_string(),
         };
         Some(match outcome.verdict {
             WallVerdict::Clean => return None,
@@ -1072,13 +1075,16 @@ impl AppState {
         let mut reaching = Vec::new();
         let mut blocked_by = None;
         if self.solid_wall {
-            match solve_dls_solid(&self.clean, &start, target, &options) {
-                Ok((_, outcome)) if outcome.verdict == WallVerdict::Clean => reaching.push(SolverChoice::Robust),
-                Ok((_, SolidOutcome { verdict: WallVerdict::BlockedByWall { joint, .. }, .. })) => blocked_by = Some(joint),
-                _ => {}
-            }
-            if self.closed_form_applies() && self.clean.solve(target, &here).is_ok_and(|o| o.verdict == WallVerdict::Clean) {
-                reaching.push(SolverChoice::Closed);
+            // With the wall solid both solvers end on the clean pose CleanWorkspace::solve finds
+            // (solve_dls_solid steps to it when its run does not end clean), so each reaches the
+            // target exactly when a clean pose does.
+            if self.clean.contains(target) {
+                reaching.push(SolverChoice::Robust);
+                if self.closed_form_applies() {
+                    reaching.push(SolverChoice::Closed);
+                }
+            } else if let Ok(SolidOutcome { verdict: WallVerdict::BlockedByWall { joint, .. }, .. }) = self.clean.solve(target, &here) {
+                blocked_by = Some(joint);
             }
         } else {
             if self.chain.solve_dls(&start, target, &options).is_ok_and(|s| s.status == Status::Converged) {
@@ -1160,19 +1166,30 @@ impl AppState {
     /// joint of the pose shown that is inside the wall, and with the solver that does better
     /// when the report's solver fails on a reachable target ([`AppState::rescue`]).
     pub fn status_line(&self) -> String {
+        self.status_with(&self.pose)
+    }
+
+    /// The status line, with the joints inside the wall of `pose`.
+    fn status_with(&self, pose: &Variables) -> String {
         let mut line = self.solve_status();
-        if let Some(words) = penetration_words(&self.inside_wall()) {
+        // (With the wall solid, a report solve's penetrations are the report's algorithm's: the
+        // wall checkbox says that only the robust solver and the closed form keep out of it.)
+        if let Some(words) = penetration_words(&penetrations(&self.chain, &self.chain.joint_angles(pose), self.wall_y)) {
             line.push_str("; ");
             line.push_str(&words);
-            if self.solid_wall && self.solver == SolverChoice::Report && self.sequence.is_none() && !self.is_posed() {
-                line.push_str(" (the report's solver ignores the solid wall)");
-            }
         }
         if let Some(rescue) = &self.rescue {
             line.push_str(" — ");
             line.push_str(&self.rescue_words(rescue));
         }
         line
+    }
+
+    /// What screen readers hear once a solve has settled: the status line, with the joints
+    /// inside the wall of the solve's final pose rather than of the iteration shown, so that a
+    /// replay does not change it at every step.
+    pub fn announcement(&self) -> String {
+        self.status_with(self.solution.as_ref().map_or(&self.pose, |s| &s.variables))
     }
 
     /// The status line's account of the solve (or of the sliders' pose).
@@ -2003,7 +2020,7 @@ mod tests {
         let s = AppState::default();
         let [_, d, e] = shown_points(&s);
         assert!(e[1] > -18.0 && d[1] < -18.0, "{d:?} {e:?}");
-        let expected = format!("; D is {:.1} mm inside the wall (the report's solver ignores the solid wall)", -18.0 - d[1]);
+        let expected = format!("; D is {:.1} mm inside the wall", -18.0 - d[1]);
         assert!(s.status_line().ends_with(&expected), "{}", s.status_line());
         // Every iteration of a replay: the one shown, here the report's start pose (−30°, 0).
         let mut s = AppState::default();

@@ -364,14 +364,14 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 />
                 " show the reachable workspace"
             </label>
-            <label class="toggle">
+            <label class="toggle" title="where the tip can go with no joint inside the wall" style:margin-left="16px">
                 <input
                     type="checkbox"
                     data-testid="show-clean"
                     prop:checked=move || state.with(|s| s.show_clean)
                     on:change=move |ev| dispatch(state, Action::ShowClean(event_target_checked(&ev)))
                 />
-                " show the clean workspace (no joint inside the wall)"
+                " show the clean workspace"
             </label>
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>

@@ -91,13 +91,14 @@ fn App() -> impl IntoView {
     view! {
         <main data-testid="app">
             <header>
+                // One row on a projector (the status line under the canvas needs the height).
                 <div class="title-row">
                     <h1>"Finger IK"</h1>
+                    <p class="subtitle">
+                        "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
+                    </p>
                     <help::Help open=help_open/>
                 </div>
-                <p class="subtitle">
-                    "Drag the target (or click the wall to put it on the wall line) and watch the solver move the finger, iteration by iteration."
-                </p>
             </header>
             <div class="lab">
                 <section class="stage">

@@ -26,6 +26,9 @@ function workspacePixels(page) {
 test('dragging the target solves as it moves and the tip follows', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
   const lab = new Lab(page);
+  // Into the object, where the report's solver converges from its start: the solid wall, which
+  // would stop the target on the wall line (see solid.test.js), is turned off.
+  await page.uncheck('[data-testid="solid-wall"]');
   await lab.drag([20, 0], [40, -30], { hold: true });
   // While dragging, the converged pose is shown at once.
   const [tx, ty] = await lab.target();
@@ -41,7 +44,7 @@ test('dragging the target solves as it moves and the tip follows', async () => {
   await context.close();
 });
 
-test('a click on the wall line puts the target exactly on it; a drag from there slides along it', async () => {
+test('a click on the wall line puts the target exactly on it; a drag from there into the object slides along it (the solid wall)', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
   const lab = new Lab(page);
   await lab.clickAt([30, -18.3]);
@@ -63,8 +66,13 @@ test('arrow keys nudge the focused target, Shift by ten times as much', async ()
   await page.focus('[data-testid="canvas"]');
   await page.keyboard.press('ArrowRight');
   assert.deepEqual(await lab.target(), [12.5, -18]);
+  await page.keyboard.press('Shift+ArrowUp');
+  assert.deepEqual(await lab.target(), [12.5, -13]);
+  // Down again, and once more: the solid wall stops the target on the wall line.
   await page.keyboard.press('Shift+ArrowDown');
-  assert.deepEqual(await lab.target(), [12.5, -23]);
+  assert.deepEqual(await lab.target(), [12.5, -18]);
+  await page.keyboard.press('Shift+ArrowDown');
+  assert.deepEqual(await lab.target(), [12.5, -18]);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -122,7 +130,8 @@ test('the robust solver reaches what the report cannot, and says why the report 
   const [tx, ty] = await lab.target();
   assert.ok(Math.hypot(x - tx, y - ty) < 0.01 + 0.0015, `tip (${x}, ${y}) within 0.01 mm of (${tx}, ${ty})`);
   await lab.clickAt([90, 0]);
-  assert.match(await lab.status(), /^unreachable — nearest reachable point shown/);
+  // With the solid wall the nearest point is the nearest clean one: here the same, the straight finger's tip.
+  assert.match(await lab.status(), /^unreachable — no pose within the joint limits reaches \(\S+, \S+\) mm; the tip is at the nearest clean reachable point/);
   await lab.showLast();
   // The nearest reachable point of a target beyond the reach (inside the MCP range) is the
   // straight finger's tip, 78 mm from M in the target's direction.

@@ -67,7 +67,8 @@ async function policyOf(page) {
  */
 async function mainChecks(page) {
   assert.equal(await page.isVisible('[data-testid="boot-hint"]'), false, 'the start-up hint has gone');
-  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
+  // Run (1)'s pose has D inside the object, and the status says so.
+  assert.equal(await page.textContent('[data-testid="status"]'), "converged after 5 iterations (tip 0.0054 mm from the target); D is 6.1 mm inside the wall");
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
   // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke.
   for (const colour of [[0, 114, 178], [213, 94, 0], [0, 158, 115]]) {
@@ -76,6 +77,9 @@ async function mainChecks(page) {
   }
   const digest = await canvasDigest(page);
   const lab = new Lab(page);
+  // Into the object, where the report's solver converges from its start: the solid wall, which
+  // would stop the target on the wall line (see solid.test.js), is turned off.
+  await page.uncheck('[data-testid="solid-wall"]');
   await lab.drag([20, 0], [40, -30], { hold: true });
   const [tx, ty] = await lab.target();
   assert.ok(close(tx, 40, 0.5) && close(ty, -30, 0.5), `target ${tx}, ${ty}`);
@@ -179,7 +183,8 @@ test('the single file also starts where Uint8Array.fromBase64 is missing (it dec
   await page.goto(fileUrl);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   assert.equal(await page.evaluate(() => typeof Uint8Array.fromBase64), 'undefined');
-  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
+  // Run (1)'s pose has D inside the object, and the status says so.
+  assert.equal(await page.textContent('[data-testid="status"]'), "converged after 5 iterations (tip 0.0054 mm from the target); D is 6.1 mm inside the wall");
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -10,7 +10,8 @@ after(async () => { await browser?.close(); await server?.close(); });
 
 test('the page shows run (1): converged after 5 iterations at the report\'s tip', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
-  assert.equal(await page.textContent('[data-testid="status"]'), 'converged after 5 iterations (tip 0.0054 mm from the target)');
+  // Run (1)'s pose has D inside the object, and the status says so.
+  assert.equal(await page.textContent('[data-testid="status"]'), "converged after 5 iterations (tip 0.0054 mm from the target); D is 6.1 mm inside the wall");
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
   await screenshot(page, 'page-1280x800');
   assert.deepEqual(problems, []);

@@ -53,7 +53,8 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   await page.waitForSelector('body[data-ready="true"]');
   const [tx, ty] = await numbersIn(page, 'target');
   assert.deepEqual([tx, ty], [-30, -85]);
-  assert.match(await status(page), /^solving… [\d ]+ of 1 000 000 000 passes$/);
+  // (The link's target lies inside the object: the status also names the joints of the pose shown there.)
+  assert.match(await status(page), /^solving… [\d ]+ of 1 000 000 000 passes(; .* inside the wall.*)?$/);
   const first = passesIn(await status(page));
   await page.waitForFunction((n) => {
     const m = document.querySelector('[data-testid="status"]').textContent.match(/([\d ]+) of 1 000 000 000/);
@@ -109,6 +110,8 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
 
 test('dragging to an unreachable target spreads its 10 000 passes over frames, then replays them', async () => {
   const { page, problems } = await openPage(browser, server.url);
+  // The target goes below the wall line: the solid wall, which would stop it there, is turned off.
+  await page.uncheck('[data-testid="solid-wall"]');
   // Near (−20, −84), 86 mm from M and out of reach, most targets make the report's solver swing
   // on to its cap without ever repeating a pass (others fall into a cycle, which ends the run at
   // once). The pointer lands on whole pixels: find, by clicks, a pixel whose target runs all
@@ -125,6 +128,7 @@ test('dragging to an unreachable target spreads its 10 000 passes over frames, t
   // The same pixel of the canvas after the reset (the button may have scrolled the page).
   const origin = await pagePoint(page, [0, 0]);
   await page.click('[data-testid="reset-scene"]');
+  await page.uncheck('[data-testid="solid-wall"]');
   const from = await pagePoint(page, [40, 10]);
   const shift = await pagePoint(page, [0, 0]);
   to = { x: to.x + shift.x - origin.x, y: to.y + shift.y - origin.y };
@@ -133,7 +137,7 @@ test('dragging to an unreachable target spreads its 10 000 passes over frames, t
   await page.mouse.move(to.x, to.y, { steps: 4 });
   // While the pointer is held, a frame computes at most 1 000 passes: the status counts them.
   const seen = await status(page);
-  assert.match(seen, /^(solving… [\d ]+ of 10 000 passes|not found after 10 000 iterations.*)$/, seen);
+  assert.match(seen, /^(solving… [\d ]+ of 10 000 passes|not found after 10 000 iterations).*$/, seen);
   await page.waitForFunction(() => document.querySelector('[data-testid="status"]').textContent.startsWith('not found after 10 000 iterations'),
     null, { timeout: 10000 });
   await page.mouse.up();
@@ -194,6 +198,8 @@ test('the wall sequence by Cartesian sliding stays on the wall', async () => {
 
 test('the closed form: the exact tip, or the reason there is none; not offered for the free finger', async () => {
   const { page, problems, context } = await openPage(browser, server.url);
+  // Every exact pose, wall or not: the solid wall (which keeps only the clean ones) is turned off.
+  await page.uncheck('[data-testid="solid-wall"]');
   await page.selectOption('[data-testid="solver-select"]', 'closed');
   assert.match(await status(page), /^closed form: the exact pose nearest the current one/);
   assert.equal((await traceOf(page)).length, 1);
@@ -225,7 +231,7 @@ test('at phone size the runs row fits and the status line reads the sliding run'
   const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
   await page.selectOption('[data-testid="wall-sequence-mode"]', 'cartesian');
   await page.click('[data-testid="wall-sequence"]');
-  assert.match(await status(page), /^wall sequence, cartesian \(true sliding\): 62 steps of at most 0.1 mm; stays within \S+ mm of the wall$/);
+  assert.match(await status(page), /^wall sequence, cartesian \(true sliding\): 62 steps of at most 0.1 mm; stays within \S+ mm of the wall\. Cleanly, the tip touches y = -18 mm only for x = 17\.68 to 75\.89 mm, so 5\.69 of the path's 6\.00 mm \(x = 12\.00 to 17\.68 mm\) is impossible without a joint inside the object; along the run D reaches \S+ mm inside the wall/);
   for (const id of ['wall-sequence-mode', 'wall-sequence']) {
     const box = await page.$eval(`[data-testid="${id}"]`, (el) => { const r = el.getBoundingClientRect(); return [r.left, r.right]; });
     assert.ok(box[0] >= 0 && box[1] <= 390, `${id} at ${box}`);
