@@ -43,12 +43,15 @@ fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
     assert!(huge.trace.len() < 10_000, "found after {} passes", huge.trace.len());
     assert_eq!((huge.status, huge.iterations), (Status::IterationLimit, 1_000_000_000));
     // The page says so.
+    // (The target lies inside the object: the solid wall, which would stop it on the wall line, is off.)
     let mut state = AppState::default();
+    state.apply(Action::SetSolidWall(false));
     state.apply(Action::SetMaxIterations(1_000_000_000));
     state.apply(Action::SetTarget([90.0, -30.0]));
     assert!(state.pending.is_none(), "the cycle ends the run in its first frame");
+    // The status ends with the joints inside the wall, after the cycle.
     let line = state.status_line();
-    assert!(line.ends_with(&format!("(the passes go round a cycle of {period} from iteration {from})")), "{line}");
+    assert!(line.contains(&format!("(the passes go round a cycle of {period} from iteration {from}); ")), "{line}");
     for cap in [20_011, 20_012, 20_013] {
         let options = ReportOptions { tolerance: 0.01, max_iterations: cap };
         let run = chain.solve_report(&REPORT_START, target, &options).expect("valid input");
