@@ -84,6 +84,7 @@ fn ik_report_solver_output_is_unchanged() {
         "coupling",
         "diagnosis",
         "finger",
+        "inside_wall",
         "iterations",
         "lengths",
         "model",
