@@ -364,7 +364,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 />
                 " show the reachable workspace"
             </label>
-            <label class="toggle" title="where the tip can go with no joint inside the wall" style:margin-left="16px">
+            <label class="toggle" title="where the tip can go with no joint inside the wall">
                 <input
                     type="checkbox"
                     data-testid="show-clean"
