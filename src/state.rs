@@ -1064,8 +1064,10 @@ impl AppState {
             return None;
         }
         let report_failed = solution.status != Status::Converged;
-        let enters_needlessly =
-            self.solid_wall && !penetrations(&self.chain, &solution.q, self.wall_y).is_empty() && self.clean.contains(target);
+        // (A tip within the tolerance under the wall line is as good as on it: nothing to mend.)
+        let enters_needlessly = self.solid_wall
+            && penetrations(&self.chain, &solution.q, self.wall_y).iter().any(|p| p.depth > self.options.tolerance)
+            && self.clean.contains(target);
         if !(report_failed || enters_needlessly) {
             return None;
         }
