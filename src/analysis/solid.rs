@@ -184,13 +184,21 @@ pub struct SolidOutcome {
 /// Where the tip can go with no joint inside the wall, for one chain and wall line.
 ///
 /// Membership and poses are computed on demand; the boundary is traced once, when first needed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct CleanWorkspace {
     chain: Chain,
     wall_y: f64,
     /// The ordinary workspace's membership test (reachable at all, wall or not).
     oracle: Oracle,
     region: OnceLock<Region>,
+}
+
+/// Two clean workspaces are equal when their chain and wall are: everything else follows from
+/// them (whether the boundary has been traced yet does not count).
+impl PartialEq for CleanWorkspace {
+    fn eq(&self, other: &Self) -> bool {
+        self.chain == other.chain && self.wall_y == other.wall_y
+    }
 }
 
 /// The clean workspace's extremes, read off its boundary (mm).
@@ -572,7 +580,8 @@ fn distal_swings(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f
 fn wall_curve(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f64, f64), roles: [JointRole; 3]) -> Vec<Candidate> {
     let mut out = Vec::new();
     let span = pip.1 - pip.0;
-    if !(span > 0.0) {
+    // Also refuses a NaN span.
+    if span.is_nan() || span <= 0.0 {
         return out;
     }
     let n = ((span / WALL_CURVE_STEP).ceil() as usize).clamp(1, 4000);
