@@ -26,6 +26,7 @@ use crate::state::{Action, AppState};
 #[wasm_bindgen(start)]
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
+        PANICKED.store(true, std::sync::atomic::Ordering::Relaxed);
         console_error_panic_hook::hook(info);
         announce_panic(&info.to_string());
     }));
@@ -33,6 +34,10 @@ pub fn start() {
     let _ = window_event_listener_untyped("finger-ik-debug-panic", |_| panic!("debug panic requested by the page"));
     leptos::mount::mount_to_body(App);
 }
+
+/// Set once the module has panicked: from then on nothing more is saved (a save booked just
+/// before would otherwise write the broken scene back after "reset scene" cleared it).
+pub(crate) static PANICKED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// Tells the page (www/main.js) that the module has stopped, with the panic's message, so it
 /// shows its error banner with "reload" and "reset scene" buttons.

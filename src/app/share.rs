@@ -68,6 +68,9 @@ pub fn keep_in_step(state: RwSignal<AppState>) {
         }
         if let Ok(handle) = set_timeout_with_handle(
             move || {
+                if super::PANICKED.load(std::sync::atomic::Ordering::Relaxed) {
+                    return;
+                }
                 if let Some(s) = storage() {
                     let _ = s.set_item(SCENE_KEY, &text);
                 }
