@@ -26,6 +26,7 @@ use crate::state::{Action, AppState};
 #[wasm_bindgen(start)]
 pub fn start() {
     std::panic::set_hook(Box::new(|info| {
+        PANICKED.store(true, std::sync::atomic::Ordering::Relaxed);
         console_error_panic_hook::hook(info);
         announce_panic(&info.to_string());
     }));
@@ -33,6 +34,10 @@ pub fn start() {
     let _ = window_event_listener_untyped("finger-ik-debug-panic", |_| panic!("debug panic requested by the page"));
     leptos::mount::mount_to_body(App);
 }
+
+/// Set once the module has panicked: from then on nothing more is saved (a save booked just
+/// before would otherwise write the broken scene back after "reset scene" cleared it).
+pub(crate) static PANICKED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// Tells the page (www/main.js) that the module has stopped, with the panic's message, so it
 /// shows its error banner with "reload" and "reset scene" buttons.
@@ -91,13 +96,14 @@ fn App() -> impl IntoView {
     view! {
         <main data-testid="app">
             <header>
+                // One row on a projector (the status line under the canvas needs the height).
                 <div class="title-row">
                     <h1>"Finger IK"</h1>
+                    <p class="subtitle">
+                        "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
+                    </p>
                     <help::Help open=help_open/>
                 </div>
-                <p class="subtitle">
-                    "Drag the target (or click the wall to put it on the wall line) and watch the solver move the finger, iteration by iteration."
-                </p>
             </header>
             <div class="lab">
                 <section class="stage">
