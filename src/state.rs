@@ -1168,15 +1168,18 @@ impl AppState {
     /// joint of the pose shown that is inside the wall, and with the solver that does better
     /// when the report's solver fails on a reachable target ([`AppState::rescue`]).
     pub fn status_line(&self) -> String {
-        self.status_with(&self.pose)
+        self.status_with(Some(&self.pose))
     }
 
-    /// The status line, with the joints inside the wall of `pose`.
-    fn status_with(&self, pose: &Variables) -> String {
+    /// The status line, with the joints inside the wall of `pose` (None: without them, for
+    /// the canvas description, whose own sentence names them).
+    fn status_with(&self, pose: Option<&Variables>) -> String {
         let mut line = self.solve_status();
         // (With the wall solid, a report solve's penetrations are the report's algorithm's: the
         // wall checkbox says that only the robust solver and the closed form keep out of it.)
-        if let Some(words) = penetration_words(&penetrations(&self.chain, &self.chain.joint_angles(pose), self.wall_y)) {
+        if let Some(words) =
+            pose.and_then(|pose| penetration_words(&penetrations(&self.chain, &self.chain.joint_angles(pose), self.wall_y)))
+        {
             line.push_str("; ");
             line.push_str(&words);
         }
@@ -1191,7 +1194,7 @@ impl AppState {
     /// inside the wall of the solve's final pose rather than of the iteration shown, so that a
     /// replay does not change it at every step.
     pub fn announcement(&self) -> String {
-        self.status_with(self.solution.as_ref().map_or(&self.pose, |s| &s.variables))
+        self.status_with(Some(self.solution.as_ref().map_or(&self.pose, |s| &s.variables)))
     }
 
     /// The status line's account of the solve (or of the sliders' pose).
@@ -1266,7 +1269,7 @@ impl AppState {
             tip.x,
             tip.y,
             self.wall_y,
-            self.status_line()
+            self.status_with(None)
         )
     }
 
@@ -1664,7 +1667,7 @@ mod tests {
             format!("Tip at x = {:.3} mm, y = {:.3} mm", tip.x, tip.y),
             "target at x = 20.000 mm, y = -30.000 mm".to_string(),
             format!("iteration 1 of {}", s.trace_len() - 1),
-            format!("Status: {}.", s.status_line()),
+            format!("Status: {}.", s.status_with(None)),
         ] {
             assert!(text.contains(&part), "{part:?} missing from {text:?}");
         }
@@ -2017,7 +2020,13 @@ mod tests {
         let [p, d, e] = index_points([-std::f64::consts::FRAC_PI_3, 0.0, 0.0]);
         let expected = format!("P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall", -18.0 - p[1], -18.0 - d[1], -18.0 - e[1]);
         assert!(s.status_line().ends_with(&expected), "{} vs {expected}", s.status_line());
-        assert!(s.scene_description().contains(&expected), "the screen reader's description too");
+        // The screen reader's description (the state's, then the canvas's wall sentence) names
+        // each joint once, with its depth.
+        let described = format!("{} {}", s.scene_description(), crate::scene::solid_wall_description(&s));
+        for (joint, y) in [("P", p[1]), ("D", d[1]), ("E", e[1])] {
+            let phrase = format!("{joint} is {:.1} mm inside the wall", -18.0 - y);
+            assert_eq!(described.matches(&phrase).count(), 1, "{phrase:?} in {described:?}");
+        }
         // Run (1): the report's pose puts D inside, and the status says the report's solver ignores the wall.
         let s = AppState::default();
         let [_, d, e] = shown_points(&s);

@@ -449,3 +449,22 @@ fn the_report_finger_touches_the_wall_cleanly_only_from_x_17_68() {
     let nearest = out.nearest.unwrap();
     assert!((nearest.y - H).abs() < 1e-3 || nearest.y > H, "{nearest:?}");
 }
+/// A nearest clean point at a corner on the wall line (the free index finger with its MCP
+/// limit at −30°: the clean touch starts at x = 13.7005, right at a corner of the boundary):
+/// found, clean, and as near as the brute force's.
+#[test]
+fn a_nearest_clean_point_at_a_corner_on_the_wall_is_found() {
+    use finger_ik::kinematics::{ChainSpec, JointLimit};
+    let mut spec = finger_ik::kinematics::ChainSpec::finger(Finger::Index, Model::Free);
+    spec.limits[0] = JointLimit { min: -30f64.to_radians(), max: PI / 3.0 };
+    let chain = ChainSpec::build(&spec).unwrap();
+    let clean = CleanWorkspace::new(&chain, H).unwrap();
+    let target = Point2::new(12.0, H);
+    let out = clean.solve(target, &chain.joint_angles(&finger_ik::kinematics::REPORT_START)).unwrap();
+    assert!(matches!(out.verdict, WallVerdict::BlockedByWall { joint: "D", .. }), "{:?}", out.verdict);
+    let nearest = out.nearest.expect("a clean point exists");
+    assert!(clean_here(&chain, &out.q, H) && within_limits(&chain, &out.q));
+    let ours = (nearest - target).norm();
+    let brute = brute_nearest(&chain, target, H);
+    assert!((ours - brute).abs() <= 0.01, "ours {ours} mm, brute force {brute} mm");
+}

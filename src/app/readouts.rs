@@ -10,14 +10,16 @@ use crate::state::AppState;
 #[component]
 pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
     let tip = move || state.with(|s| s.chain.tip(&s.chain.joint_angles(&s.pose)));
-    // What screen readers hear: the status line once a solve has settled. It holds still while
-    // the target is dragged and says only "solving…" while a long solve counts its passes, so a
-    // drag or a replay does not flood the reader (the iteration counter is not live either).
+    // What screen readers hear: the status line of the solve's final pose, once it has settled
+    // (the visible line names the joints inside the wall for each replayed iteration). It holds
+    // still while the target is dragged and says only "solving…" while a long solve counts its
+    // passes, so a drag or a replay does not flood the reader (the iteration counter is not live
+    // either).
     let announced = Memo::new(move |previous: Option<&String>| {
         state.with(|s| match previous {
             Some(p) if s.dragging => p.clone(),
             _ if s.pending.is_some() => "solving…".to_string(),
-            _ => s.status_line(),
+            _ => s.announcement(),
         })
     });
     view! {
