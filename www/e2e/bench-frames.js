@@ -9,7 +9,9 @@
 //     ≤ 8 ms target is about;
 //   - the total: the event's timestamp → the redraw finished.
 // Prints median and p95 of each, and as a control the input delay of a blank page. Also the time from navigation to the first drawn frame.
-// Run after `bash .ci/build`:  node www/e2e/bench-frames.js   (NO_OVERLAY=1 hides the workspace)
+// Run after `bash .ci/build`:  node www/e2e/bench-frames.js   (NO_OVERLAY=1 hides the workspace;
+// SOLVER=robust or SOLVER=closed drags with that solver instead of the report's; the solid wall
+// is on, as by default, unless SOLID=0)
 import { serveDist, launch, pagePoint } from './harness.js';
 
 const STEPS = 200;
@@ -40,6 +42,9 @@ try {
     }).observe(canvas, { attributes: true, attributeFilter: ['data-frame'] });
   });
   if (process.env.NO_OVERLAY) await page.click('[data-testid="workspace-toggle"]');
+  if (process.env.SOLVER) await page.selectOption('[data-testid="solver-select"]', process.env.SOLVER);
+  if (process.env.SOLID === '0') await page.uncheck('[data-testid="solid-wall"]');
+  console.log(`solver ${process.env.SOLVER ?? 'report'}, solid wall ${process.env.SOLID === '0' ? 'off' : 'on'}`);
   // Drag from above the wall on a circle through the workspace, one move per frame.
   const start = await pagePoint(page, [40, 10]);
   await page.mouse.move(start.x, start.y);
