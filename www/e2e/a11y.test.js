@@ -270,14 +270,23 @@ test('the live status speaks settled results only; the canvas description follow
   await page.waitForFunction(() => window.__liveChanges.length > 0);
   const heard = await changes();
   assert.equal(heard.length, 1, `announced ${JSON.stringify(heard)}`);
+  // What is heard is the settled result: the final pose's status line, which the visible line
+  // shows once the replay (which names each replayed pose's joints inside the wall) has ended.
+  await page.waitForFunction(() => {
+    const m = /iteration (\d+) of (\d+)/.exec(document.querySelector('[data-testid="iteration"]').textContent);
+    return m !== null && m[1] === m[2];
+  });
   assert.equal(heard[0], await lab.status());
+  assert.deepEqual(await changes(), heard, 'the replay itself said nothing more');
 
   // The description of the canvas: linked by aria-describedby, with the readouts' numbers.
   const described = await page.$eval('[data-testid="canvas"]', (c) => document.getElementById(c.getAttribute('aria-describedby'))?.textContent);
   const [tx, ty] = await lab.tip();
   const [gx, gy] = await lab.target();
   for (const part of ['index finger, coupled model', `Tip at x = ${tx.toFixed(3)} mm, y = ${ty.toFixed(3)} mm`,
-    `target at x = ${gx.toFixed(3)} mm, y = ${gy.toFixed(3)} mm`, `Status: ${await lab.status()}.`, 'the tip can touch it for x = ']) {
+    `target at x = ${gx.toFixed(3)} mm, y = ${gy.toFixed(3)} mm`,
+    // The status without its "; D is … inside the wall": the description's wall sentence says that.
+    `Status: ${(await lab.status()).replace(/; [^;]*? inside the wall/, '')}.`, 'the tip can touch it for x = ']) {
     assert.ok(described.includes(part), `${part} not in ${described}`);
   }
   await lab.select('finger-select', 'thumb');
