@@ -307,34 +307,10 @@ fn paint_static(target: &HtmlCanvasElement, scene: &Scene, legend: &[u8], layout
 
     // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
     // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
-    let runs = |pts: &[[f64; 2]]| -> Vec<Vec<(f64, f64)>> {
-        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
-        for w in pts.windows(2) {
-            if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
-                match out.last_mut() {
-                    Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
-                    _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
-                }
-            }
-        }
-        out
-    };
+    let runs = |pts: &[[f64; 2]]| clipped_runs(&view, pts);
     let inside = |p: [f64; 2]| view.contains(p);
-
-    // A closed outline in mm: its translucent fill and its edge, both cut to the view.
-    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| -> Result<(), String> {
-        let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
-        if pts.len() >= 3 {
-            chart.draw_series(std::iter::once(Polygon::new(pts, colour.mix(fill).filled()))).map_err(err)?;
-        }
-        let mut closed = outline.to_vec();
-        if let Some(&first) = closed.first() {
-            closed.push(first);
-        }
-        for run in runs(&closed) {
-            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(width)))).map_err(err)?;
-        }
-        Ok(())
+    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| {
+        draw_outlined(chart, &view, outline, colour.mix(fill), colour.stroke_width(px(width)))
     };
 
     // The reachable workspace of the tip (overlay).
@@ -465,6 +441,43 @@ fn paint_legend(context: &web_sys::CanvasRenderingContext2d, legend: &[u8], view
 }
 
 /// The 2D context of a canvas.
+/// The parts of the polyline `pts` (mm) inside `view`, as runs of plot points: plotters pins
+/// points outside the plot onto its edge, so lines are cut to the view first.
+fn clipped_runs(view: &crate::scene::ViewBox, pts: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    for w in pts.windows(2) {
+        if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
+            match out.last_mut() {
+                Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
+                _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
+            }
+        }
+    }
+    out
+}
+
+/// A closed outline in mm: its translucent `fill` and its `edge`, both cut to the view.
+fn draw_outlined(
+    chart: &mut Chart,
+    view: &crate::scene::ViewBox,
+    outline: &[[f64; 2]],
+    fill: RGBAColor,
+    edge: ShapeStyle,
+) -> Result<(), String> {
+    let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
+    if pts.len() >= 3 {
+        chart.draw_series(std::iter::once(Polygon::new(pts, fill.filled()))).map_err(|e| e.to_string())?;
+    }
+    let mut closed = outline.to_vec();
+    if let Some(&first) = closed.first() {
+        closed.push(first);
+    }
+    for run in clipped_runs(view, &closed) {
+        chart.draw_series(LineSeries::new(run, edge)).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
 fn context_of(canvas: &HtmlCanvasElement) -> Result<web_sys::CanvasRenderingContext2d, String> {
     canvas
         .get_context("2d")
@@ -573,34 +586,10 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
 
     // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
     // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
-    let runs = |pts: &[[f64; 2]]| -> Vec<Vec<(f64, f64)>> {
-        let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
-        for w in pts.windows(2) {
-            if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
-                match out.last_mut() {
-                    Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
-                    _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
-                }
-            }
-        }
-        out
-    };
+    let runs = |pts: &[[f64; 2]]| clipped_runs(&view, pts);
     let inside = |p: [f64; 2]| view.contains(p);
-
-    // A closed outline in mm: its translucent fill and its edge, both cut to the view.
-    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| -> Result<(), String> {
-        let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
-        if pts.len() >= 3 {
-            chart.draw_series(std::iter::once(Polygon::new(pts, colour.mix(fill).filled()))).map_err(err)?;
-        }
-        let mut closed = outline.to_vec();
-        if let Some(&first) = closed.first() {
-            closed.push(first);
-        }
-        for run in runs(&closed) {
-            chart.draw_series(LineSeries::new(run, colour.stroke_width(px(width)))).map_err(err)?;
-        }
-        Ok(())
+    let outlined = |chart: &mut Chart, outline: &[[f64; 2]], colour: RGBColor, fill: f64, width: f64| {
+        draw_outlined(chart, &view, outline, colour.mix(fill), colour.stroke_width(px(width)))
     };
     // Where the static layer put the wall's label (the labels below keep clear of it).
     let wall_label = wall_label_at(scene, &view, mm_per_css_px);
