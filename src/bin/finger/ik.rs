@@ -498,7 +498,10 @@ fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Va
                 joint_jump(&a.q, &start_q).total_cmp(&joint_jump(&b.q, &start_q))
             }) {
                 Some(s) => (outcome.q, outcome.tip) = (s.q, s.tip),
-                None => outcome.verdict = WallVerdict::BlockedByWall { joint: deepest_of(chain, &form, h), depth: 0.0 },
+                None => {
+                    let (joint, depth) = least_entering(chain, &form, h);
+                    outcome.verdict = WallVerdict::BlockedByWall { joint, depth };
+                }
             }
         }
         solutions = form.solutions.iter().map(|s| json!({"q": joints(chain, &s.q), "tip": xy(s.tip), "tip_angle": s.tip_angle, "inside_wall": inside_wall(chain, &s.q, h)})).collect();
@@ -527,13 +530,13 @@ fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Va
     Ok((Value::Object(out), text))
 }
 
-/// The deepest joint inside the wall over the poses of `form` that are least inside it.
-fn deepest_of(chain: &Chain, form: &ClosedForm, h: f64) -> &'static str {
+/// Of the poses of `form`, the one that enters the wall least: its deepest joint and depth (mm).
+fn least_entering(chain: &Chain, form: &ClosedForm, h: f64) -> (&'static str, f64) {
     form.solutions
         .iter()
         .filter_map(|s| penetrations(chain, &s.q, h).into_iter().max_by(|a, b| a.depth.total_cmp(&b.depth)))
         .min_by(|a, b| a.depth.total_cmp(&b.depth))
-        .map_or("E", |p| p.joint)
+        .map_or(("E", 0.0), |p| (p.joint, p.depth))
 }
 
 /// `--solver closed`: every exact solution; "q" is the one nearest the start pose.
