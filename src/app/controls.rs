@@ -130,8 +130,11 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                         step="0.1"
                                         aria-label=format!("joint angle {symbol}")
                                         data-testid=format!("angle-{j}")
-                                        min=move || limit().min.to_degrees()
-                                        max=move || limit().max.to_degrees()
+                                        // On the slider's 0.1° grid: a range input's steps count from its min, so
+                                        // an unrounded −119.99999999999999 would put 0° (the report's straight
+                                        // pose) off the grid. The state clamps to the exact limit.
+                                        min=move || format!("{:.1}", limit().min.to_degrees())
+                                        max=move || format!("{:.1}", limit().max.to_degrees())
                                         prop:value=move || format!("{:.1}", value())
                                         on:input=move |ev| {
                                             if let Some(d) = number(&event_target_value(&ev)) {

@@ -38,6 +38,7 @@ function readLab() {
     status: text('status'), iteration: text('iteration'), target: text('target'), residual: text('residual'),
     angles: text('angles'), anglesRad: [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1])),
     tip: [Number(text('tip-x')), Number(text('tip-y'))], rows, matrix,
+    inside: text('inside-wall'), warning: text('singular-warning'),
     det: text('jacobian-det'), manipulability: text('jacobian-manipulability'), singular: text('jacobian-singular-values'),
     frame: Number(canvas.dataset.frame), viewport: canvas.dataset.viewport.split(',').map(Number),
     trace: JSON.parse(text('trace-json')), notice: text('notice'), playing: text('play').includes('pause'),
@@ -144,7 +145,19 @@ for (const name of engineNames()) {
       const [r1, r2, ratio] = numbers(s.singular);
       assert.ok(near(r1, s1, 5e-4) && near(r2, s2, 5e-4) && near(ratio, s2 / s1, 5e-4), `σ ${s.singular} vs ${s1}, ${s2}`);
       assert.ok(near(numbers(s.manipulability)[0], s1 * s2, 5e-4 + 1e-9 * s1 * s2), `w ${s.manipulability} vs ${s1 * s2}`);
+      assert.equal(s.warning, '', 'σ₂/σ₁ = 0.23: not near singular');
+      // The inside-wall readout: each joint below the wall line y = −18 mm, with its depth (3 decimals).
+      const below = joints(q, L).slice(1).map((p, i) => ['P', 'D', 'E'][i] + ' ' + (-18 - p[1]).toFixed(3) + ' mm').filter((_, i) => joints(q, L)[i + 1][1] < -18);
+      assert.equal(s.inside, below.join(', '), 'the joints inside the wall');
       await assertDrawn(q, L, [], before);
+      // The straight finger is singular: σ₂ = 0, w = 0, and the page warns.
+      for (const j of [0, 1, 2]) await set(`angle-${j}`, 0);
+      const straight = await until((r) => r.anglesRad.every((a) => a === 0), 'the straight finger');
+      // J = [[0, 0, 0], [MP + PD + DE, PD + DE, DE]]: σ₁ is that row's length, σ₂ = 0.
+      const sigma1 = Math.hypot(L[0] + L[1] + L[2], L[1] + L[2], L[2]);
+      assert.deepEqual(numbers(straight.singular), [Number(sigma1.toFixed(3)), 0, 0]);
+      assert.match(straight.warning, /near a singular pose/);
+      assert.equal(numbers(straight.manipulability)[0], 0);
       noProblems();
     });
 
