@@ -224,6 +224,13 @@ class Tab {
     await this.d.type(String(text));
   }
 
+  /** tab.problems once what the page's own listeners collected is read in (WebKit collects in
+   * the page and reads at each eval, waitFor and goto: await this after input with no eval). */
+  async problemsNow() {
+    await this.#run(evalExpression(() => null), 'tab.problemsNow');
+    return this.problems;
+  }
+
   /** A PNG of the viewport. */
   async screenshot(path) {
     await mkdir(dirname(path), { recursive: true });
@@ -233,7 +240,7 @@ class Tab {
   async close() {
     if (this.closed) return;
     this.closed = true;
-    try { await this.#run(evalExpression(() => null), 'tab.close'); } catch { /* the page is gone */ }
+    try { await this.problemsNow(); } catch { /* the page is gone */ }
     await this.d.close();
   }
 
@@ -461,6 +468,11 @@ async function startWebKit() {
         await driver.manage().window().setRect({ x: 0, y: 0, width, height });
         const [w, h] = await driver.executeScript('return [innerWidth, innerHeight]');
         if (w !== width || h !== height) await driver.manage().window().setRect({ width: 2 * width - w, height: 2 * height - h });
+        const [w2, h2] = await driver.executeScript('return [innerWidth, innerHeight]');
+        if (w2 !== width || h2 !== height) {
+          // MiniBrowser's toolbar keeps its window from getting narrower than a ~447 px viewport.
+          throw new Error(`webkit: asked for a ${width}×${height} viewport, MiniBrowser gives ${w2}×${h2}`);
+        }
       } catch (e) {
         await driver?.quit().catch(() => {});
         await endGroup(server.pid);
@@ -516,8 +528,10 @@ async function startWebKit() {
     /**
      * WebKit only: the console errors of loading `url`, seen by running MiniBrowser directly for
      * `ms` ms with its console written to stdout (under WebDriver the console reaches no one).
+     * A fixed window: what a page logs after it goes unseen (MiniBrowser itself takes 1–3 s to
+     * start here). --private would be cleaner, but with it nothing reaches stdout.
      */
-    async consoleErrors(url, { ms = 5000 } = {}) {
+    async consoleErrors(url, { ms = 6000 } = {}) {
       const home = await mkdtemp(join(tmpdir(), 'finger-ik-minibrowser-'));
       const b = spawnGroup(MINIBROWSER, ['--enable-write-console-messages-to-stdout=true', url], {
         stdio: ['ignore', 'pipe', 'pipe'],

@@ -106,6 +106,10 @@ for (const name of names) {
       while (!wanted.every((w) => w.test(all())) && Date.now() < until) await tab.eval(() => new Promise((r) => setTimeout(r, 50)));
       console.log(`# ${name} problems seen: ${JSON.stringify(tab.problems)}`);
       for (const w of wanted) assert.match(all(), w);
+      if (engine.consoleErrors) {
+        const seen = await engine.consoleErrors('data:text/html,<script>console.error("deliberate load error")</script>', { ms: 4000 });
+        assert.match(seen.join('\n'), /CONSOLE ERROR deliberate load error/, "MiniBrowser's console reaches consoleErrors");
+      }
     });
 
     test(`${name}: the served page and the single file from file:// load with no problems`, async () => {
@@ -117,10 +121,11 @@ for (const name of names) {
         await fresh(tab, url);
         assert.match(await text(tab, 'status'), /^converged after 5 iterations/, what);
         assert.match(await tab.eval(() => location.protocol), what === 'file' ? /^file:$/ : /^http:$/);
+        assert.deepEqual(await tab.eval(() => [innerWidth, innerHeight]), [1280, 800], 'the viewport asked for');
         const frames = await tab.waitFor(() => Number(document.querySelector('[data-testid="canvas"]').dataset.frame) > 0 && document.querySelector('[data-testid="canvas"]').dataset.frame);
         assert.ok(Number(frames) > 0, `${what}: frames drawn ${frames}`);
         await shot(tab, what);
-        assert.deepEqual(tab.problems, [], what);
+        assert.deepEqual(await tab.problemsNow(), [], what);
       }
       if (consoles) assert.deepEqual(await consoles, [[], []], "MiniBrowser's console, served and file://");
     });
