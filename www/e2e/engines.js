@@ -4,6 +4,7 @@
 // Every process an engine starts is ended by its PID (its process group) on close(), when the
 // test process exits, and on SIGINT/SIGTERM. See shared/TOOLCHAIN.md, "Firefox and WebKit".
 import { spawn } from 'node:child_process';
+import { rmSync } from 'node:fs';
 import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -29,6 +30,8 @@ const READY = 30000;
 
 /** Process groups (= the PIDs of the leaders this module spawned detached) still to be ended. */
 const groups = new Set();
+/** Temporary folders still to be removed. */
+const folders = new Set();
 const alive = (pgid) => { try { process.kill(-pgid, 0); return true; } catch { return false; } };
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
@@ -48,7 +51,10 @@ let hooked = false;
 function hookExit() {
   if (hooked) return;
   hooked = true;
-  const killAll = () => { for (const g of groups) try { process.kill(-g, 'SIGKILL'); } catch { /* gone */ } };
+  const killAll = () => {
+    for (const g of groups) try { process.kill(-g, 'SIGKILL'); } catch { /* gone */ }
+    for (const f of folders) rmSync(f, { recursive: true, force: true });
+  };
   process.on('exit', killAll);
   for (const [signal, code] of [['SIGINT', 130], ['SIGTERM', 143]]) {
     process.once(signal, () => { killAll(); process.exit(code); });
@@ -101,15 +107,18 @@ const source = (fn) => {
 /** A short name of `fn` for messages: its name, or the start of its source. */
 const nameOf = (fn) => fn.name || source(fn).replace(/\s+/g, ' ').slice(0, 160);
 
+/** `arg` as a JavaScript literal (JSON, or undefined). */
+const literal = (arg) => (arg === undefined ? 'undefined' : JSON.stringify(arg));
+
 /** The expression that runs fn(arg) and gives { v: result, p: problems collected since } as JSON. */
 const evalExpression = (fn, arg) => `(async () => {
-  const v = await (${source(fn)})(${JSON.stringify(arg ?? null)});
+  const v = await (${source(fn)})(${literal(arg)});
   return JSON.stringify({ v, p: (window.__engineProblems || []).splice(0) });
 })()`;
 
 /** The expression that polls fn(arg) for up to `ms` ms: { v } when truthy, else { e: last error }. */
 const pollExpression = (fn, arg, ms) => `(async () => {
-  const fn = (${source(fn)}); const arg = ${JSON.stringify(arg ?? null)};
+  const fn = (${source(fn)}); const arg = ${literal(arg)};
   const end = performance.now() + ${ms}; let e = null;
   for (;;) {
     try { const v = await fn(arg); e = null; if (v) return JSON.stringify({ v, p: (window.__engineProblems || []).splice(0) }); }
@@ -160,8 +169,8 @@ class Tab {
 
   /** Navigates to `url` and waits (≤ 30 s) for body[data-ready="true"] of the new document. */
   async goto(url) {
-    // A mark on the old window: a navigation that returns early (seen in WebKit) must not let
-    // the old document's data-ready pass for the new one's.
+    // A mark on the old window: should a driver return before the new document exists, the old
+    // document's data-ready must not pass for the new one's.
     try { await this.d.evaluate('(async () => { window.__engineLeft = true; })()'); } catch { /* no page yet */ }
     await this.d.navigate(url);
     await this.waitFor(() => !window.__engineLeft && document.readyState !== 'loading', null, { timeout: READY });
@@ -526,23 +535,32 @@ async function startWebKit() {
       });
     },
     /**
-     * WebKit only: the console errors of loading `url`, seen by running MiniBrowser directly for
-     * `ms` ms with its console written to stdout (under WebDriver the console reaches no one).
-     * A fixed window: what a page logs after it goes unseen (MiniBrowser itself takes 1–3 s to
-     * start here). --private would be cleaner, but with it nothing reaches stdout.
+     * WebKit only: the console errors of loading `url`, seen by running MiniBrowser directly with
+     * its console written to stdout (under WebDriver the console reaches no one), for `ms` ms or
+     * until a line matches `until`. Best effort: a fixed window from MiniBrowser's start, which
+     * takes 1–4 s here on a busy machine; what a page logs after it goes unseen. (--private would
+     * be cleaner, but with it nothing reaches stdout.)
      */
-    async consoleErrors(url, { ms = 6000 } = {}) {
+    async consoleErrors(url, { ms = 8000, until = null } = {}) {
       const home = await mkdtemp(join(tmpdir(), 'finger-ik-minibrowser-'));
+      folders.add(home);
       const b = spawnGroup(MINIBROWSER, ['--enable-write-console-messages-to-stdout=true', url], {
         stdio: ['ignore', 'pipe', 'pipe'],
         env: { ...process.env, DISPLAY: xvfb.display, HOME: home, XDG_DATA_HOME: join(home, 'data'), XDG_CACHE_HOME: join(home, 'cache'), XDG_CONFIG_HOME: join(home, 'config') },
       });
       let out = '';
-      b.stdout.on('data', (d) => { out += d; });
-      b.stderr.on('data', (d) => { out += d; });
-      await sleep(ms);
+      await new Promise((ok) => {
+        const timer = setTimeout(ok, ms);
+        const seen = (d) => {
+          out += d;
+          if (until && until.test(out)) { clearTimeout(timer); ok(); }
+        };
+        b.stdout.on('data', seen);
+        b.stderr.on('data', seen);
+      });
       await endGroup(b.pid);
       await rm(home, { recursive: true, force: true });
+      folders.delete(home);
       return out.split('\n').filter((l) => /CONSOLE .*ERROR/.test(l));
     },
     async close() {

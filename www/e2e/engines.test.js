@@ -107,7 +107,7 @@ for (const name of names) {
       console.log(`# ${name} problems seen: ${JSON.stringify(tab.problems)}`);
       for (const w of wanted) assert.match(all(), w);
       if (engine.consoleErrors) {
-        const seen = await engine.consoleErrors('data:text/html,<script>console.error("deliberate load error")</script>', { ms: 4000 });
+        const seen = await engine.consoleErrors('data:text/html,<script>console.error("deliberate load error")</script>', { ms: 20000, until: /deliberate load error/ });
         assert.match(seen.join('\n'), /CONSOLE ERROR deliberate load error/, "MiniBrowser's console reaches consoleErrors");
       }
     });
@@ -150,6 +150,16 @@ for (const name of names) {
       assert.ok(Number(status.match(/after (\d+) iterations/)[1]) > 5, status);
       // The page's shortcuts act outside inputs only.
       await tab.eval(() => document.activeElement?.blur());
+      await tab.eval(() => {
+        window.__keys = [];
+        addEventListener('keydown', (e) => window.__keys.push(`${e.shiftKey ? 'Shift+' : ''}${e.key}`), true);
+      });
+      const zoomed = await width();
+      await tab.key('+');
+      await tab.key('Shift+ArrowUp');
+      await tab.key('Escape');
+      assert.deepEqual(await tab.eval(() => window.__keys.filter((k) => !/(^|\+)Shift$/.test(k))), ['+', 'Shift+ArrowUp', 'Escape']);
+      assert.ok(await width() < zoomed * 0.95, 'the + key zooms in');
       await tab.key('Home');
       await tab.waitFor(() => /^iteration 0 of/.test(document.querySelector('[data-testid="iteration"]').textContent));
       await tab.key('ArrowRight');
@@ -186,12 +196,14 @@ for (const name of names) {
   });
 }
 
-test('the link scenes hash alike in every engine (Chromium always among them)', async () => {
-  if (!names.includes('chromium')) {
-    const chromium = await startEngine('chromium');
-    try { await recordScenes(await chromium.open(null), server); } finally { await chromium.close(); }
-  }
+test('the link scenes hash alike in every engine (at least two, Chromium always among them)', async () => {
+  // Chromium is the reference; with ENGINES=chromium alone, Firefox is the second.
   const engines = [...new Set(['chromium', ...names])];
+  if (engines.length < 2) engines.push('firefox');
+  for (const extra of engines.filter((e) => !names.includes(e))) {
+    const engine = await startEngine(extra);
+    try { await recordScenes(await engine.open(null), server); } finally { await engine.close(); }
+  }
   const differ = [];
   for (const [scene, byEngine] of traces) {
     for (const e of engines) assert.ok(byEngine.has(e), `${scene}: no trace from ${e} (its scene test failed)`);
