@@ -5,6 +5,7 @@ import { readFile, mkdir } from 'node:fs/promises';
 import { extname, join, normalize, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { checkPoseDrawn, LENGTHS } from './geometry.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const distDir = join(here, '..', '..', 'dist');
@@ -81,16 +82,61 @@ export async function screenshot(page, name) {
   await page.screenshot({ path: join(screenshotDir, `${name}.png`), fullPage: true });
 }
 
-/** Counts canvas pixels of an exact RGB colour (within ±8 per channel). */
-export async function countColour(page, [r, g, b]) {
-  return page.$eval('[data-testid="canvas"]', (canvas, [r, g, b]) => {
-    const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
-    let n = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i] - r) <= 8 && Math.abs(data[i + 1] - g) <= 8 && Math.abs(data[i + 2] - b) <= 8) n++;
+/** The joint angles (rad) of every row the iteration table renders, from each angle cell's title
+ * ("-0.143901 rad"), by pass: { 0: [θM, θP, θD], … }. */
+export async function tablePoses(page) {
+  const rows = await page.$$eval('[data-testid^="iteration-row-"]', (trs) => trs.map((tr) => [
+    Number(tr.dataset.testid.split('-').pop()),
+    [...tr.querySelectorAll('td[title]')].map((td) => Number(td.title.match(/^(-?\d+\.\d{6}) rad$/)?.[1] ?? NaN)),
+  ]));
+  return Object.fromEntries(rows);
+}
+
+// Run (1) of the report (its section on the coupled index finger, θD = 2/3 θP): from
+// (θM, θP) = (−π/6, 0) to the target (12, −18), "the final joint variables are:
+// [-0.1439013 -2.03578803]" after 5 iterations.
+const [RUN1_M, RUN1_P] = [-0.1439013, -2.03578803];
+export const REPORT_RUN1 = { start: [-Math.PI / 6, 0, 0], end: [RUN1_M, RUN1_P, (2 / 3) * RUN1_P], last: 5 };
+
+/**
+ * Checks that the page shows run (1) as the report has it and draws its final pose: the table's
+ * last row holds the report's final joint variables (to the table's 6 decimals and the report's
+ * 7–8), its first row the report's start, and the canvas draws the report's final pose and none
+ * of the other iterations' poses (geometry.js, forward kinematics written in the test). Returns
+ * the failures in words: empty when all is right.
+ */
+export async function run1Failures(page) {
+  const rows = await tablePoses(page);
+  const failures = [];
+  const { start, end, last } = REPORT_RUN1;
+  const passes = Object.keys(rows).map(Number).sort((a, b) => a - b);
+  if (passes.join() !== [0, 1, 2, 3, 4, 5].join()) failures.push(`table rows ${passes}, not passes 0 … ${last}`);
+  for (const [pass, want] of [[0, start], [last, end]]) {
+    const got = rows[pass] ?? [];
+    if (got.length !== 3 || got.some((v, i) => !(Math.abs(v - want[i]) <= 5e-7 + 5e-8))) {
+      failures.push(`row ${pass}: ${got} rad, the report's ${want.map((v) => v.toFixed(8))}`);
     }
-    return n;
-  }, [r, g, b]);
+  }
+  const others = passes.filter((n) => n !== last).map((n) => rows[n]);
+  failures.push(...await checkPoseDrawn((f, a) => page.evaluate(f, a), end, LENGTHS.index, others));
+  return failures;
+}
+
+/**
+ * Waits, on the page's own clock, until anything the page booked before now with a delay of up
+ * to `ms` has had its chance, and `frames` animation frames have been drawn after that: a page
+ * timer of `ms` booked now fires after every timer booked earlier with a delay ≤ `ms` (timers
+ * fire in deadline order), and each frame after it runs the page's own frame callbacks. For
+ * "nothing happens" checks: a slow machine makes this wait longer, never too short.
+ */
+export function pageHadItsChance(page, { ms = 0, frames = 2 } = {}) {
+  return page.evaluate(([ms, frames]) => new Promise((done) => {
+    setTimeout(() => {
+      let n = 0;
+      const frame = () => { n += 1; if (n >= frames) done(); else requestAnimationFrame(frame); };
+      requestAnimationFrame(frame);
+    }, ms);
+  }), [ms, frames]);
 }
 
 /** The page coordinates (CSS px) of a point in mm on the chain canvas, from its data-viewport. */

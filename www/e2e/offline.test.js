@@ -9,7 +9,7 @@ import { mkdtemp, readFile, rm, symlink } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { serveDist, launch, openPage, screenshot, distDir, Lab, countColour } from './harness.js';
+import { serveDist, launch, openPage, screenshot, distDir, Lab, run1Failures } from './harness.js';
 
 const singleFile = join(distDir, 'finger-ik.html');
 const fileUrl = pathToFileURL(singleFile).href;
@@ -47,9 +47,13 @@ function canvasDigest(page) {
   });
 }
 
-/** Waits until the browser has asked for the favicon and the network has been idle for 500 ms. */
+/** Waits until the browser has asked for the favicon (the last of the page's files: it comes
+ * after the load) and the network has been idle for 500 ms. */
 async function settle(page, requests) {
-  for (let t = 0; t < 50 && !requests.some((u) => u.endsWith('/favicon.svg')); t++) await page.waitForTimeout(100);
+  const favicon = (u) => u.endsWith('/favicon.svg');
+  // Listen first, then look at what was already asked for: no request slips between the two.
+  const asked = page.waitForRequest((r) => favicon(r.url()), { timeout: 10000 });
+  if (requests.some(favicon)) asked.catch(() => {}); else await asked;
   await page.waitForLoadState('networkidle');
 }
 
@@ -61,8 +65,8 @@ async function policyOf(page) {
 }
 
 /**
- * The main checks, on any page: run (1) converged at the report's tip, the three phalanges drawn
- * in their colours, and a drag that solves as it moves with the tip readout on the target.
+ * The main checks, on any page: run (1) converged at the report's tip, its final pose drawn where
+ * forward kinematics puts it, and a drag that solves as it moves with the tip readout on the target.
  * Returns the canvas digest of the first drawing.
  */
 async function mainChecks(page) {
@@ -70,12 +74,9 @@ async function mainChecks(page) {
   // Run (1)'s pose has D inside the object, and the status says so.
   assert.equal(await page.textContent('[data-testid="status"]'), "converged after 5 iterations (tip 0.0054 mm from the target); D is 6.1 mm inside the wall");
   assert.equal(await page.textContent('[data-testid="tip"]'), 'x = 11.995 mm, y = -17.998 mm');
-  // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke. (The
-  // distal phalanx is the shortest, and the wall bar is no longer green: 100 px, not 200.)
-  for (const [colour, least] of [[[0, 114, 178], 200], [[213, 94, 0], 200], [[0, 158, 115], 100]]) {
-    const n = await countColour(page, colour);
-    assert.ok(n > least, `colour ${colour} covers ${n} pixels`);
-  }
+  // The canvas draws the report's final pose of run (1), each phalanx in its colour where forward
+  // kinematics puts it, and not the other iterations' poses.
+  assert.deepEqual(await run1Failures(page), []);
   const digest = await canvasDigest(page);
   const lab = new Lab(page);
   // Into the object, where the report's solver converges from its start: the solid wall, which
@@ -162,8 +163,12 @@ test('the single file opened from disk (file://) works offline and requests noth
   assert.equal(await page.evaluate(() => `${location.protocol} ${origin}`), 'file: null');
   await screenshot(page, 'offline-file-loaded');
   const fromDisk = await mainChecks(page);
-  await page.waitForTimeout(500);
+  // Loaded, used (the drag above) and idle: whatever the page loads has been asked for by now.
+  await page.waitForLoadState('load');
+  await page.waitForLoadState('networkidle');
   assert.deepEqual(requests, [fileUrl]);
+  // The browser's own record of subresources agrees: none (the favicon is a data: URL).
+  assert.deepEqual(await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name)), []);
   await screenshot(page, 'offline-file');
   // It draws pixel for pixel what the served page draws.
   const served = await openPage(browser, root.url);
@@ -195,15 +200,15 @@ test('dist/index.html opened from disk cannot start and says to open the single 
   assert.equal(await page.isVisible('[data-testid="boot-hint"]'), false, 'hidden once the lab has drawn');
   assert.deepEqual(problems, []);
   const disk = await context.newPage();
-  const errors = [];
-  disk.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  // Chromium refuses the module script from the null origin (CORS), as ../shared/TOOLCHAIN.md
+  // says: once it has said so, the module, the only code that could start the lab, never will.
+  const refused = disk.waitForEvent('console', { predicate: (m) => m.type() === 'error' && /main\.js' from origin 'null' has been blocked by CORS policy/.test(m.text()), timeout: 10000 });
   await disk.goto(pathToFileURL(join(distDir, 'index.html')).href);
-  await disk.waitForTimeout(1000);
+  await refused;
+  await disk.waitForLoadState('load');
   assert.equal(await disk.evaluate(() => document.body.dataset.ready), undefined);
   assert.match(await disk.textContent('[data-testid="boot-hint"]'), /use finger-ik\.html, the single-file version/);
   assert.ok(await disk.isVisible('[data-testid="boot-hint"]'));
-  // Chromium refuses the module script from the null origin (CORS), as ../shared/TOOLCHAIN.md says.
-  assert.ok(errors.some((e) => /main\.js' from origin 'null' has been blocked by CORS policy/.test(e)), errors.join('\n'));
   await context.close();
 });
 
@@ -237,16 +242,22 @@ test('the single file references no URL but data: ones, and its CSP hashes are t
 });
 
 /** Injects an inline event handler and an inline script, then fetches another origin (which a
- * route would answer, CORS allowed, if the request were ever made). Returns what happened. */
-async function attack(page, context) {
+ * route would answer, CORS allowed, if the request were ever made). Returns what happened, once
+ * it has all happened: the image's error event has fired (after its inline handler, registered
+ * first, has run or been refused) and the page has seen `violations` CSP violations. */
+async function attack(page, context, violations) {
   let routed = 0;
   await context.route('http://elsewhere.test/**', (route) => {
     routed++;
     return route.fulfill({ status: 200, body: 'reachable', headers: { 'access-control-allow-origin': '*' } });
   });
-  const result = await page.evaluate(async () => {
+  const result = await page.evaluate(async (expected) => {
     window.__pwned = 0;
+    const seen = [];
+    document.addEventListener('securitypolicyviolation', (e) => seen.push(e.effectiveDirective));
     document.body.insertAdjacentHTML('beforeend', '<img alt="" src="data:," onerror="window.__pwned++">');
+    const img = document.body.lastElementChild;
+    const failed = new Promise((ok) => img.addEventListener('error', ok, { once: true }));
     const script = document.createElement('script');
     script.textContent = 'window.__pwned++';
     document.body.append(script);
@@ -256,16 +267,18 @@ async function attack(page, context) {
     } catch (error) {
       fetched = error.name;
     }
-    await new Promise((ok) => setTimeout(ok, 300));
-    return { pwned: window.__pwned, fetched };
-  });
+    await failed;
+    while (seen.length < expected) await new Promise((ok) => requestAnimationFrame(ok));
+    return { pwned: window.__pwned, fetched, seen: seen.sort() };
+  }, violations);
   return { ...result, routed };
 }
 
 for (const [where, url] of [['the served page', () => root.url], ['the single file', () => fileUrl]]) {
   test(`${where}: the CSP blocks an injected inline handler and script, and a fetch to another origin`, async () => {
     const { page, problems, context } = await openPage(browser, url());
-    const { pwned, fetched, routed } = await attack(page, context);
+    const { pwned, fetched, routed, seen } = await attack(page, context, 3);
+    assert.deepEqual(seen, ['connect-src', 'script-src-attr', 'script-src-elem'], 'the page saw the three refusals');
     assert.equal(pwned, 0, 'no injected code ran');
     assert.equal(fetched, 'TypeError', 'the fetch was refused');
     assert.equal(routed, 0, 'the foreign request never left the page');
@@ -291,7 +304,7 @@ for (const [where, url] of [['the served page', () => root.url], ['the single fi
     const bare = await open.newPage();
     await bare.goto(url());
     await bare.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
-    assert.deepEqual(await attack(bare, open), { pwned: 2, fetched: 'reachable', routed: 1 });
+    assert.deepEqual(await attack(bare, open, 0), { pwned: 2, fetched: 'reachable', routed: 1, seen: [] });
     await open.close();
   });
 }
@@ -305,7 +318,9 @@ test('the CSP reports no violation while the lab is used: drag, click, keys, pla
     await page.focus('[data-testid="canvas"]');
     await page.keyboard.press('ArrowLeft');
     await lab.click('play');
-    await page.waitForTimeout(600);
+    // Play replays the iterations: the counter moves on by itself.
+    const [at] = (await lab.iteration()).match(/\d+/).map(Number);
+    await page.waitForFunction((n) => Number(document.querySelector('[data-testid="iteration"]').textContent.match(/\d+/)[0]) > n, at, { timeout: 10000 });
     await lab.showLast();
     assert.match(await lab.status(), /^converged/);
     const fonts = await page.evaluate(() => document.fonts.size);
@@ -325,8 +340,10 @@ test('styles: the page uses no style attribute, which the CSP would refuse; CSSO
       a.setAttribute('style', 'color: rgb(1, 2, 3)');
       const b = document.createElement('p');
       b.style.setProperty('color', 'rgb(4, 5, 6)');
+      // The refusal of the attribute is reported as an event: wait for it.
+      const refused = new Promise((ok) => document.addEventListener('securitypolicyviolation', ok, { once: true }));
       document.body.append(a, b);
-      await new Promise((ok) => setTimeout(ok, 200));
+      await refused;
       return [getComputedStyle(a).color, getComputedStyle(b).color];
     });
     assert.equal(cssom, 'rgb(4, 5, 6)', 'a CSSOM style applies');

@@ -1,7 +1,7 @@
 // The page loads the wasm, solves the report's run (1) and draws the index finger with plotters.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, countColour } from './harness.js';
+import { serveDist, launch, openPage, screenshot, run1Failures } from './harness.js';
 
 let server;
 let browser;
@@ -18,16 +18,17 @@ test('the page shows run (1): converged after 5 iterations at the report\'s tip'
   await context.close();
 });
 
-test('plotters drew the three phalanges in their colours, sharp at devicePixelRatio 2', async () => {
-  const { page, problems, context } = await openPage(browser, server.url, { deviceScaleFactor: 2 });
-  const size = await page.$eval('[data-testid="canvas"]', (c) => [c.width, c.height, c.clientWidth]);
-  assert.equal(size[0], 2 * size[2], 'canvas backing store is twice its CSS width');
-  // Proximal blue, intermediate vermilion, distal green (Okabe–Ito): each a thick stroke.
-  for (const colour of [[0, 114, 178], [213, 94, 0], [0, 158, 115]]) {
-    const n = await countColour(page, colour);
-    assert.ok(n > 500, `colour ${colour} covers ${n} pixels`);
+test('plotters draws run (1)\'s final pose, not its other iterations, at devicePixelRatio 1 and 2 (backing store doubled)', async () => {
+  for (const deviceScaleFactor of [1, 2]) {
+    const { page, problems, context } = await openPage(browser, server.url, { deviceScaleFactor });
+    const size = await page.$eval('[data-testid="canvas"]', (c) => [c.width, c.height, c.clientWidth, c.clientHeight]);
+    assert.deepEqual(size.slice(0, 2), [deviceScaleFactor * size[2], deviceScaleFactor * size[3]], `dpr ${deviceScaleFactor}: backing store × ${deviceScaleFactor}`);
+    // Each phalanx of the report's final pose in its colour (proximal blue, intermediate
+    // vermilion, distal green, Okabe–Ito) where forward kinematics puts it; the other
+    // iterations' phalanges are not drawn in those colours.
+    assert.deepEqual(await run1Failures(page), [], `dpr ${deviceScaleFactor}`);
+    await screenshot(page, deviceScaleFactor === 2 ? 'page-dpr2' : 'page-dpr1');
+    assert.deepEqual(problems, []);
+    await context.close();
   }
-  await screenshot(page, 'page-dpr2');
-  assert.deepEqual(problems, []);
-  await context.close();
 });
