@@ -11,6 +11,27 @@ let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
+const INDEX = [39.8, 22.4, 15.8];
+const LIMIT = -2 * Math.PI / 3; // θP and θD of the free finger: [−2π/3, 0]
+
+/** The distance of the tip from M: it depends on θP and θD only (θM turns the whole finger). */
+const radius = (p, d) => Math.hypot(INDEX[0] + INDEX[1] * Math.cos(p) + INDEX[2] * Math.cos(p + d), INDEX[1] * Math.sin(p) + INDEX[2] * Math.sin(p + d));
+
+/** The least of f over [a, b]: a scan of 300 steps, then golden-section search about the best. */
+function least(f, a, b) {
+  const n = 300;
+  let [best, low] = [a, f(a)];
+  for (let i = 1; i <= n; i++) { const x = a + ((b - a) * i) / n; const v = f(x); if (v < low) [best, low] = [x, v]; }
+  let [lo, hi] = [Math.max(a, best - (b - a) / n), Math.min(b, best + (b - a) / n)];
+  const g = (Math.sqrt(5) - 1) / 2;
+  for (let i = 0; i < 100; i++) { const [c, d] = [hi - g * (hi - lo), lo + g * (hi - lo)]; if (f(c) < f(d)) hi = d; else lo = c; }
+  return f((lo + hi) / 2);
+}
+
+/** The inner radius of the free index finger (θP, θD each in [−2π/3, 0]) and of the coupled one (θD = 2/3 θP). */
+const R_MIN_FREE = least((p) => least((d) => radius(p, d), LIMIT, 0), LIMIT, 0);
+const R_MIN_COUPLED = least((p) => radius(p, (2 / 3) * p), LIMIT, 0);
+
 const LESSONS = ['fk', 'wall', 'reach', 'coupled', 'run1', 'run2', 'sliding'];
 const claim = (page, id, part) => page.textContent(`[data-testid="claim-${id}"] [data-testid="claim-${part}"]`);
 
@@ -73,12 +94,14 @@ test('the workspace lesson shows the pose at the true inner radius, nearer to M 
   await open(lab, 'reach');
   assert.equal(await page.isChecked('[data-testid="workspace-toggle"]'), true);
   assert.equal(await page.inputValue('[data-testid="model-select"]'), 'free');
+  // The tip is at the inner radius computed here, and so is the card's r_min.
   const [tx, ty] = await lab.tip();
   const r = Math.hypot(tx, ty);
+  assert.ok(Math.abs(r - R_MIN_FREE) < 2e-3, `the tip is ${r} mm from M; the inner radius is ${R_MIN_FREE}`);
   const exact = await claim(page, 'workspace.r_min', 'exact');
   const shown = Number(exact.match(/r_min = ([\d.]+)/)[1]);
-  assert.ok(Math.abs(r - shown) < 2e-3, `the tip is ${r} mm from M; the card says r_min = ${shown}`);
-  assert.ok(r < 21.47 - 1, `r = ${r}`);
+  assert.ok(Math.abs(shown - R_MIN_FREE) < 2e-3, `the card says r_min = ${shown}; the inner radius is ${R_MIN_FREE}`);
+  assert.ok(R_MIN_FREE < 21.47 - 1, `r_min = ${R_MIN_FREE}`);
   assert.equal(await claim(page, 'workspace.r_min', 'verdict'), 'wrong');
   await screenshot(page, 'lesson-workspace');
   assert.deepEqual(problems, []);
@@ -91,12 +114,21 @@ test('run (2): from (−π/6, −π/4) to (7, −6) the joints end at their lowe
   assert.match(await lab.status(), /^not found after 10 000 iterations/);
   const [tx, ty] = await numbersIn(page, 'target');
   assert.deepEqual([tx, ty], [7, -6]);
-  // The target is 9.2 mm from M, inside the smallest distance the tip can have (the workspace
-  // lesson's r_min), so no pose reaches it.
-  assert.ok(Math.hypot(7, -6) < 18);
+  // The target is 9.2 mm from M, inside the smallest distance the coupled finger's tip can have
+  // (computed here), so no pose reaches it: the tip shown ends on or beyond that radius, at
+  // least the difference away from the target.
+  assert.ok(Math.hypot(tx, ty) < R_MIN_COUPLED - 5, `|target| ${Math.hypot(tx, ty)} vs r_min ${R_MIN_COUPLED}`);
   await lab.showLast();
+  const [ex, ey] = await lab.tip();
+  assert.ok(Math.hypot(ex, ey) >= R_MIN_COUPLED - 1e-3, `the tip is ${Math.hypot(ex, ey)} mm from M, inside r_min ${R_MIN_COUPLED}`);
+  assert.ok(Math.hypot(ex - tx, ey - ty) >= R_MIN_COUPLED - Math.hypot(tx, ty) - 1e-3, `the tip ${ex}, ${ey} is nearer the target than any pose can be`);
   const [θM, θP] = await numbersIn(page, 'angles');
   assert.ok(Math.abs(θM + 60) < 0.05 && Math.abs(θP + 120) < 0.05, `angles ${θM}, ${θP}`);
+  // The tip shown is those angles' forward kinematics (θD = 2/3 θP), to the readouts' rounding.
+  const q = [θM, θP, (2 / 3) * θP].map((a) => (a * Math.PI) / 180);
+  let [x, y, phi] = [0, 0, 0];
+  q.forEach((a, i) => { phi += a; x += INDEX[i] * Math.cos(phi); y += INDEX[i] * Math.sin(phi); });
+  assert.ok(Math.hypot(x - ex, y - ey) < 0.05, `tip ${ex}, ${ey} vs the angles' ${x}, ${y}`);
   assert.equal(await claim(page, 'ik.run_2', 'verdict'), 'right');
   assert.deepEqual(problems, []);
 });

@@ -33,6 +33,17 @@ test('a panic shows the error banner; "reset scene" brings back a working page w
   assert.deepEqual(problems, []);
 });
 
+/** P, D and E of the index finger (39.8, 22.4, 15.8 mm) for the joint angles the page shows (rad, in the readout's title). */
+async function fkShown(page) {
+  const title = await page.getAttribute('[data-testid="angles"]', 'title');
+  const q = [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1]));
+  assert.equal(q.length, 3, title);
+  const out = {};
+  let [x, y, phi] = [0, 0, 0];
+  [39.8, 22.4, 15.8].forEach((l, i) => { phi += q[i]; x += l * Math.cos(phi); y += l * Math.sin(phi); out['PDE'[i]] = [x, y]; });
+  return out;
+}
+
 /** The tip readout as numbers; both must be finite. */
 async function finiteTip(lab) {
   const [x, y] = await lab.tip();
@@ -112,11 +123,27 @@ test('extreme slider values from the keyboard, rapid drags and window resizes: t
     await page.setViewportSize({ width: w, height: h });
     await page.waitForFunction((f) => Number(document.querySelector('[data-testid="canvas"]').dataset.frame) > f, frame, { timeout: 5000 });
   }
-  // Still answering: a click on the wall line solves onto it.
+  // Still answering: a click on the wall line puts the target exactly on it and solves for it.
   await lab.click('zoom-fit');
   await lab.clickAt([40, -18]);
-  assert.match(await lab.status(), /^(converged|not found|stuck|held|unreachable)/);
-  const [, ty] = await finiteTip(lab);
-  assert.ok(Math.abs((await lab.target())[1] + 18) < 1e-9 || ty < 100);
+  const [gx, gy] = await lab.target();
+  assert.ok(Math.abs(gx - 40) < 0.5 && gy === -18, `target ${gx}, ${gy}: not (40, −18) on the wall line`);
+  await lab.showLast();
+  const line = await lab.status();
+  const [ex, ey] = await finiteTip(lab);
+  // The tip shown is the forward kinematics of the angles shown, computed here.
+  const shown = await fkShown(page);
+  assert.ok(Math.hypot(shown.E[0] - ex, shown.E[1] - ey) < 1e-3, `tip ${ex}, ${ey} vs the angles' ${shown.E}`);
+  // The report's solver either reached the target or says it did not, and why.
+  if (/^converged after \d+ iterations/.test(line)) assert.ok(Math.hypot(ex - gx, ey - gy) <= 0.01 + 1e-3, `${line}: tip ${ex}, ${ey}`);
+  else assert.match(line, /^not found after 10 000 iterations — \S/);
+  // The robust solver reaches it (within the limits the keys left, M turning through ±180°),
+  // with no joint inside the wall: checked by forward kinematics here.
+  await lab.select('solver-select', 'robust');
+  await lab.showLast();
+  assert.match(await lab.status(), /^converged after \d+ iterations/);
+  const robust = await fkShown(page);
+  assert.ok(Math.hypot(robust.E[0] - gx, robust.E[1] - gy) <= 0.01 + 1e-3, `robust tip by FK ${robust.E} vs target ${gx}, ${gy}`);
+  assert.deepEqual(['P', 'D', 'E'].filter((j) => robust[j][1] < -18 - 1e-4), [], `a joint inside the wall: ${JSON.stringify(robust)}`);
   assert.deepEqual(problems, []);
 });

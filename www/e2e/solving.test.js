@@ -3,7 +3,7 @@
 // <script type="application/json" data-testid="trace-json">: {"length": n, "tips": [[x, y], …]}.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn } from './harness.js';
+import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn, pageHadItsChance } from './harness.js';
 
 let server;
 let browser;
@@ -66,9 +66,14 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
     window.clickDelays = [];
     document.addEventListener('click', (e) => window.clickDelays.push(performance.now() - e.timeStamp), true);
   });
+  // Five clicks spread over the run: after each, the run goes on (its count grows) before the next.
   for (let i = 0; i < 5; i++) {
+    const at = passesIn(await status(page));
     await page.click('[data-testid="step-back"]');
-    await page.waitForTimeout(50);
+    await page.waitForFunction((n) => {
+      const m = document.querySelector('[data-testid="status"]').textContent.match(/^solving… ([\d ]+) of 1 000 000 000/);
+      return !m || Number(m[1].replace(/ /g, '')) > n;
+    }, at, { timeout: 10000 });
   }
   const delays = await page.evaluate(() => window.clickDelays);
   assert.equal(delays.length, 5);
@@ -94,8 +99,9 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   const done = Number(m[1].replace(/ /g, ''));
   assert.ok(done >= before && done < before + 2e6, `${done} after ${before}`);
   assert.equal(await page.$('[data-testid="cancel"]'), null, 'no Cancel without a run');
-  // It stays cancelled: the count does not move any more.
-  await page.waitForTimeout(300);
+  // It stays cancelled: the count does not move any more, over ten frames (each of which would
+  // have run another budget of passes).
+  await pageHadItsChance(page, { frames: 10 });
   assert.equal(await status(page), line);
   // The pose kept is the run's last one, on its trace: the tip readout is that iterate's tip.
   const trace = await traceOf(page);
@@ -132,14 +138,39 @@ test('dragging to an unreachable target spreads its 10 000 passes over frames, t
   const from = await pagePoint(page, [40, 10]);
   const shift = await pagePoint(page, [0, 0]);
   to = { x: to.x + shift.x - origin.x, y: to.y + shift.y - origin.y };
+  // Every animation frame from here on: its time and the status line the frame found.
+  await page.evaluate(() => {
+    window.__frames = [];
+    const sample = (t) => {
+      window.__frames.push([t, document.querySelector('[data-testid="status"]').textContent]);
+      if (!window.__stopFrames) requestAnimationFrame(sample);
+    };
+    requestAnimationFrame(sample);
+  });
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await page.mouse.move(to.x, to.y, { steps: 4 });
-  // While the pointer is held, a frame computes at most 1 000 passes: the status counts them.
-  const seen = await status(page);
-  assert.match(seen, /^(solving… [\d ]+ of 10 000 passes|not found after 10 000 iterations).*$/, seen);
   await page.waitForFunction(() => document.querySelector('[data-testid="status"]').textContent.startsWith('not found after 10 000 iterations'),
     null, { timeout: 10000 });
+  const frames = await page.evaluate(() => { window.__stopFrames = true; return window.__frames; });
+  // The last run (each move of the drag starts one, and some end at once): the frames that saw
+  // it solving, the status counting up its passes. While the pointer is held a frame computes at
+  // most 1 000 passes, so its 10 000 passes took at least ten frames.
+  const counted = (i) => Number((frames[i][1].match(/^solving… ([\d ]+) of 10 000 passes/) ?? [, 'NaN'])[1].replace(/ /g, ''));
+  let last = frames.length - 1;
+  while (last >= 0 && Number.isNaN(counted(last))) last -= 1;
+  let first = last;
+  while (first > 0 && counted(first - 1) < counted(first)) first -= 1;
+  const run = frames.slice(first, last + 1).map((_, k) => counted(first + k));
+  console.log(`the drag's last run, frame by frame: ${run.join(', ')} passes, then done`);
+  // The first frame finds the move's own 1 000 passes done, each later one 1 000 more (2 000 if
+  // the app's frame callback ran before this sampler's in one frame and after it in the next).
+  assert.ok(run.length >= 8, `the run was seen solving in ${run.length} frames only: ${run.join(', ')}`);
+  assert.ok(run.at(-1) >= 8000, `the last frame seen solving had done ${run.at(-1)} passes`);
+  assert.ok(run[0] <= 2000 && run.every((n, k) => k === 0 || n - run[k - 1] <= 2000), `more than a frame's passes between two frames: ${run.join(', ')}`);
+  // Responsive meanwhile: the frames kept coming, none more than 500 ms after the one before.
+  const gaps = frames.slice(first, last + 1).map(([t], k, all) => (k === 0 ? 0 : t - all[k - 1][0]));
+  assert.ok(Math.max(...gaps) < 500, `frame gaps while solving: ${gaps.map((g) => g.toFixed(0)).join(', ')} ms`);
   await page.mouse.up();
   // On release the iterations replay from the start.
   await page.waitForFunction(() => document.querySelector('[data-testid="play"]').textContent.includes('pause'), null, { timeout: 5000 });
