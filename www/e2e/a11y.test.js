@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { createRequire } from 'node:module';
-import { serveDist, launch, openPage, screenshot, Lab, numbersIn, CVD, seenAs, deltaE } from './harness.js';
+import { serveDist, launch, openPage, screenshot, Lab, numbersIn, CVD, seenAs, deltaE, pageHadItsChance } from './harness.js';
 
 const require = createRequire(import.meta.url);
 const axeSource = readFile(require.resolve('axe-core/axe.min.js'), 'utf8');
@@ -123,7 +123,10 @@ test('shortcuts: space plays, arrows step, Home/End, + − 0 zoom; not while typ
   await page.keyboard.press(' ');
   assert.match(await lab.text('play'), /play/);
   const paused = await iteration(page);
-  await page.waitForTimeout(700);
+  // A tick booked before the pause would land within one period (1/speed s): wait two periods
+  // on the page's own clock, and two frames more, and the counter has not moved.
+  const period = 1000 / Number(await page.inputValue('[data-testid="speed"]'));
+  await pageHadItsChance(page, { ms: 2 * period });
   assert.deepEqual(await iteration(page), paused, 'Space paused the replay');
 
   // Zoom: + halves the view's width, − doubles it, 0 fits the reach again.
@@ -263,8 +266,9 @@ test('the live status speaks settled results only; the canvas description follow
   assert.deepEqual(await changes(), []);
   await lab.click('play');
   // A drag through several solves: silent while held, one announcement on release.
+  const before = await lab.status();
   await lab.drag([12, -18], [30, -40], { steps: 12, hold: true });
-  assert.notEqual(await lab.status(), 'converged after 5 iterations (tip 0.0054 mm from the target)');
+  assert.notEqual(await lab.status(), before, 'the drag solved for new targets');
   assert.deepEqual(await changes(), [], 'nothing announced during the drag');
   await page.mouse.up();
   await page.waitForFunction(() => window.__liveChanges.length > 0);
@@ -312,8 +316,12 @@ test('reduced motion: no automatic replay and no transitions; Play still plays',
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
+  // Slowly (0.5 iterations/s): a replay, had one started, would still be at iteration 0 or 1.
+  await lab.setInput('speed', 0.5);
   await lab.drag([12, -18], [20, -30]);
-  await page.waitForTimeout(800);
+  // The solve is done (nothing pending) and two frames have been drawn since.
+  await page.waitForFunction(() => !document.querySelector('[data-testid="status"]').textContent.startsWith('solving'));
+  await pageHadItsChance(page, { frames: 2 });
   const [shown, of] = await iteration(page);
   assert.ok(of > 1 && shown === of, `iteration ${shown} of ${of}: the final one, not a replay`);
   assert.match(await lab.text('play'), /play/);

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { serveDist, launch, openPage, numbersIn, Lab } from './harness.js';
+import { serveDist, launch, openPage, numbersIn, Lab, pageHadItsChance } from './harness.js';
 
 let server;
 let browser;
@@ -71,12 +71,17 @@ test('a malformed, hostile link names each bad field, keeps the good ones, and t
   assert.equal(await second.inputValue('[data-testid="tolerance"]'), '0.01');
   // Nothing of it reached the DOM as HTML.
   assert.equal(await second.$$eval('script', (s) => s.filter((e) => e.textContent.includes('alert(1)')).length), 0);
-  assert.ok(notices.join('').includes('<script>') || notices.join('').includes('script'), 'the text is shown as text');
-  // The browser still keeps the last good scene until the user changes something here.
-  await second.waitForTimeout(600);
+  assert.ok(notices.some((n) => n.includes('<script>alert(1)</script>')), `the text is shown as text: ${notices.join(' | ')}`);
+  // The browser still keeps the last good scene until the user changes something here. A save
+  // booked on opening would land SAVE_DELAY (250 ms, src/app/share.rs) later: wait twice that on
+  // the page's own clock, then two frames.
+  await pageHadItsChance(second, { ms: 500 });
   assert.equal(await second.evaluate(() => localStorage.getItem('finger-ik.scene')), good);
   await second.click('[data-testid="read-notices-close"]');
   assert.equal(await second.$('[data-testid="read-notices"]'), null);
+  // And this page does save: a change here replaces it.
+  await new Lab(second).select('finger-select', 'middle');
+  await second.waitForFunction(() => /(^|&)finger=middle(&|$)/.test(localStorage.getItem('finger-ik.scene')), null, { timeout: 5000 });
   assert.deepEqual(problems, []);
 });
 

@@ -2,7 +2,8 @@
 // 0.01 mm scale with readable labels, fit, pan, the orientation fan on hover, and resizing.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, pagePoint } from './harness.js';
+import { serveDist, launch, openPage, screenshot, pagePoint, REPORT_RUN1 } from './harness.js';
+import { canvasPixelsAt, LENGTHS, tip } from './geometry.js';
 
 let server;
 let browser;
@@ -222,11 +223,31 @@ test('touch: a two-finger pinch zooms about its midpoint; a 500 ms press shows t
   await page.click('[data-testid="zoom-fit"]');
   await page.selectOption('[data-testid="model-select"]', 'free');
   const p = await pagePoint(page, [40, -30]);
+  // From here on, on the page's clock: when the press came, and every frame the canvas draws
+  // (its data-frame counter) with the fan pixels it shows.
+  await page.evaluate(() => {
+    const c = document.querySelector('[data-testid="canvas"]');
+    window.__pressed = null;
+    window.__frames = [];
+    c.addEventListener('pointerdown', (e) => { window.__pressed ??= e.timeStamp; }, { capture: true });
+    new MutationObserver(() => {
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 117) < 12 && Math.abs(d[i + 1] - 63) < 12 && Math.abs(d[i + 2] - 176) < 12) n += 1;
+      window.__frames.push([performance.now(), n]);
+    }).observe(c, { attributes: true, attributeFilter: ['data-frame'] });
+  });
   await touch('touchStart', [p]);
-  await page.waitForTimeout(250);
-  assert.ok(await fanPixels(page) < NO_FAN, 'not yet at 250 ms');
-  await page.waitForTimeout(500);
-  assert.ok(await fanPixels(page) > 60, 'the fan after 500 ms');
+  await page.waitForFunction(() => window.__frames.some(([, n]) => n > 60), null, { timeout: 5000 });
+  const { pressed, frames } = await page.evaluate(() => ({ pressed: window.__pressed, frames: window.__frames }));
+  assert.ok(pressed !== null, 'the touch reached the canvas as a pointer press');
+  // The first frame with the fan (its point and label) came 500 ms after the press, not before;
+  // no frame before it showed one.
+  const first = frames.findIndex(([, n]) => n > 60);
+  const wait = frames[first][0] - pressed;
+  assert.ok(wait >= 500 - 1, `the fan drawn ${wait.toFixed(0)} ms after the press`);
+  assert.ok(frames.slice(0, first).every(([, n]) => n < NO_FAN), `a fan before the long press: ${JSON.stringify(frames)}`);
+  console.log(`long press: the fan drawn ${wait.toFixed(0)} ms after the press, in frame ${first + 1} since`);
   await touch('touchEnd', []);
   assert.deepEqual(problems, []);
   await context.close();
@@ -246,22 +267,18 @@ test('deep zoom on the wall shows the solve\'s last micrometres: the target and 
   }
   const v = await viewportOf(page);
   assert.ok(v.x1 - v.x0 < 0.04 && v.x0 < 12 && 12 < v.x1 && v.y0 < -18 && -18 < v.y1, JSON.stringify(v));
-  // The target cross (204, 121, 167) and the tip's final dot (black joint E) are both drawn, apart.
-  const found = await page.$eval('[data-testid="canvas"]', (c, v) => {
-    // Inside the plot only (the axis labels outside it are black too).
-    const d = c.getContext('2d').getImageData(Math.ceil(v.left) + 2, Math.ceil(v.top) + 2, Math.floor(v.width) - 4, Math.floor(v.height) - 4).data;
-    let target = 0;
-    let black = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      if (Math.abs(d[i] - 204) < 10 && Math.abs(d[i + 1] - 121) < 10 && Math.abs(d[i + 2] - 167) < 10) target += 1;
-      if (d[i] < 30 && d[i + 1] < 30 && d[i + 2] < 30) black += 1;
-    }
-    return { target, black };
-  }, v);
-  assert.ok(found.target > 20, `target cross pixels ${found.target}`);
-  assert.ok(found.black > 50, `joint E pixels ${found.black}`);
+  // The target cross (204, 121, 167) at (12, −18) and the tip's final dot (black joint E) where
+  // forward kinematics puts the report's final pose of run (1), both drawn, apart.
+  const E = tip(REPORT_RUN1.end, LENGTHS.index);
+  const [atE, atTarget] = await page.evaluate(canvasPixelsAt, { points: [E, [12, -18]], r: 1 });
+  assert.ok(atE.pixels?.every((c) => c.every((v) => v < 30)), `joint E at ${E} (px ${atE.at}): ${JSON.stringify(atE.pixels)}`);
+  // (Its 3 px strokes are anti-aliased at their edges: most of the 3×3 pixels at its centre.)
+  assert.ok((atTarget.pixels ?? []).filter((c) => Math.abs(c[0] - 204) < 10 && Math.abs(c[1] - 121) < 10 && Math.abs(c[2] - 167) < 10).length >= 6,
+    `the target's cross at px ${atTarget.at}: ${JSON.stringify(atTarget.pixels)}`);
   // 5 µm is about 80 px here: the tip and the target are drawn well apart.
-  assert.ok((v.width / (v.x1 - v.x0)) * 0.0054 > 40, `${(v.width / (v.x1 - v.x0)) * 0.0054} px`);
+  const apart = Math.hypot(atE.at[0] - atTarget.at[0], atE.at[1] - atTarget.at[1]);
+  assert.ok(apart > 40, `${apart} px apart`);
+  assert.ok(Math.abs(apart / ((v.width / (v.x1 - v.x0)) * Math.hypot(E[0] - 12, E[1] + 18)) - 1) < 0.02, `${apart} px for ${Math.hypot(E[0] - 12, E[1] + 18)} mm`);
   await screenshot(page, 'view-last-microns');
   assert.deepEqual(problems, []);
   await context.close();
