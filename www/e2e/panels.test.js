@@ -3,7 +3,8 @@
 // run (1) and from an independent finite-difference Jacobian of the forward kinematics below.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, numbersIn, pagePoint } from './harness.js';
+import { serveDist, launch, openPage, screenshot, numbersIn, pagePoint, REPORT_RUN1 } from './harness.js';
+import { canvasPixelsAt, LENGTHS, tip } from './geometry.js';
 
 let server;
 let browser;
@@ -175,6 +176,10 @@ test('the manipulability ellipse is drawn at the tip; the panels fit a phone', a
   const { page, problems, context } = await openPage(browser, server.url, { width: 390, height: 844, deviceScaleFactor: 2 });
   const ellipse = await pixelsOf(page, 'canvas', [150, 110, 20], 10);
   assert.ok(ellipse.n > 40, `ellipse pixels ${ellipse.n}`);
+  // Centred at the tip: the ellipse's pixels about the device pixel of the report's final tip of
+  // run (1), forward kinematics of its final pose here, through the canvas's data-viewport.
+  const [E] = await page.evaluate(canvasPixelsAt, { points: [tip(REPORT_RUN1.end, LENGTHS.index)], r: 0 });
+  assert.ok(Math.hypot(ellipse.x - E.at[0], ellipse.y - E.at[1]) < 6, `ellipse centred at px ${ellipse.x.toFixed(1)}, ${ellipse.y.toFixed(1)}; the tip at ${E.at}`);
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 0, `page wider than the phone by ${overflow} px`);
   await screenshot(page, 'panels-phone-390x844');

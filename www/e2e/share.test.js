@@ -1,9 +1,11 @@
 // Share and export: the canvas as PNG, the iteration trace as CSV and JSON. The files are read
-// back and checked against the page's own readouts and against identities (error = target − tip).
+// back and checked against the page's own readouts, against identities (error = target − tip)
+// and against forward kinematics written in the test (geometry.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { serveDist, launch, openPage, numbersIn, Lab } from './harness.js';
+import { LENGTHS, tip } from './geometry.js';
 
 let server;
 let browser;
@@ -37,6 +39,9 @@ test('the trace as CSV and JSON: one row per iteration, the last one the tip sho
     assert.equal(r[0], i);
     assert.ok(Math.abs(r[4] + r[6] - ex) < 1e-9 && Math.abs(r[5] + r[7] - ey) < 1e-9, `row ${i}: error = target − tip`);
     assert.ok(Math.abs(r[3] - (2 / 3) * r[2]) < 1e-12, `row ${i}: θD = 2/3 θP`);
+    // The tip is the forward kinematics of the row's angles, computed here.
+    const [fx, fy] = tip(r.slice(1, 4), LENGTHS.index);
+    assert.ok(Math.abs(r[4] - fx) < 1e-9 && Math.abs(r[5] - fy) < 1e-9, `row ${i}: tip ${r[4]}, ${r[5]} vs FK ${fx}, ${fy}`);
   });
   const end = rows[rows.length - 1];
   assert.ok(Math.abs(end[4] - tx) < 5e-4 && Math.abs(end[5] - ty) < 5e-4, `last row ${end[4]}, ${end[5]} vs the readout ${tx}, ${ty}`);

@@ -121,7 +121,10 @@ test('the solid wall off: the target goes into the object and the finger after i
   // The penetrations are still said, joint by joint, with depths from the FK here.
   const joints = await jointsShown(page);
   const status = await lab.status();
-  for (const j of await insideByFk(page)) {
+  const inside = await insideByFk(page);
+  // The tip at (29, −49) is inside by the FK here, so the loop below checks at least E.
+  assert.ok(inside.includes('E'), `inside by FK: ${inside}`);
+  for (const j of inside) {
     assert.ok(status.includes(`${j} ${(WALL - joints[j][1]).toFixed(1)} mm`) || status.includes(`${j} is ${(WALL - joints[j][1]).toFixed(1)} mm`), `${j} in ${status}`);
   }
   assert.match(status, /inside the wall$/);

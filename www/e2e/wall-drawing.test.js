@@ -5,7 +5,7 @@
 // the report's link lengths, pixels read through the canvas's data-viewport mapping.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, Lab, CVD, seenAs, deltaE } from './harness.js';
+import { serveDist, launch, openPage, screenshot, Lab, CVD, seenAs, deltaE, REPORT_RUN1 } from './harness.js';
 
 let server;
 let browser;
@@ -89,6 +89,8 @@ test('run (1): the inside-wall readout, the description and the canvas name D, h
   await recordText(page);
   const q = await shownAngles(page);
   assert.equal(q.length, 3);
+  // The report's final joint variables of run (1), to the readout's 6 decimals.
+  q.forEach((v, i) => assert.ok(Math.abs(v - REPORT_RUN1.end[i]) <= 5e-7 + 5e-8, `angle ${i}: ${v} rad vs the report's ${REPORT_RUN1.end[i]}`));
   const [M, P, D, E] = joints(q);
   // The angles are the trace's last pose: their tip is the trace's last tip.
   const { tips } = await trace(page);
