@@ -84,16 +84,26 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   assert.ok(lag < 200, `timer lag ${lag} ms`);
   // Cancel: the solver itself stops after 10⁶ passes without getting nearer (about two seconds
   // of frames here), long before the cap; on a busy machine the clicks above can take that
-  // long, so the run is started again if it has ended, and cancelled at once.
-  if (!(await page.$('[data-testid="cancel"]'))) {
-    assert.match(await status(page), /^stopped after [\d ]+ iterations: no nearer for a long while/, 'a run that ended by itself says why');
-    await page.goto(`${server.url}?iter=1000000000&target=-30,-85`);
-    await page.waitForSelector('body[data-ready="true"]');
+  // long, and the run can even end while Cancel is being clicked, so the run is started again
+  // if it has ended, and cancelled at once (three tries).
+  let line = null;
+  let before = 0;
+  for (let attempt = 0; attempt < 3 && line === null; attempt++) {
+    if (!(await page.$('[data-testid="cancel"]'))) {
+      assert.match(await status(page), /^stopped after [\d ]+ iterations: no nearer for a long while/, 'a run that ended by itself says why');
+      await page.goto(`${server.url}?iter=1000000000&target=-30,-85`);
+      await page.waitForSelector('body[data-ready="true"]');
+    }
+    before = passesIn(await status(page));
+    assert.ok(before < 1e9, `${before}`);
+    try {
+      await page.click('[data-testid="cancel"]', { timeout: 5000 });
+      line = await status(page);
+    } catch (error) {
+      if (error.name !== 'TimeoutError') throw error;
+    }
   }
-  const before = passesIn(await status(page));
-  assert.ok(before < 1e9, `${before}`);
-  await page.click('[data-testid="cancel"]');
-  const line = await status(page);
+  assert.ok(line !== null, 'Cancel was clicked while a run went on');
   const m = line.match(/^cancelled after ([\d ]+) of 1 000 000 000 passes — /);
   assert.ok(m, line);
   const done = Number(m[1].replace(/ /g, ''));
