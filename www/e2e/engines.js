@@ -9,6 +9,7 @@ import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
+import { canvasPoint } from './geometry.js';
 
 export const ENGINE_NAMES = ['chromium', 'firefox', 'webkit'];
 
@@ -263,22 +264,6 @@ class Tab {
       return r.width > 0 && r.height > 0 ? { x: r.left + r.width / 2, y: r.top + r.height / 2 } : null;
     }, selector, { timeout: 5000 });
   }
-}
-
-/** In the page: the client coordinates (CSS px) of [x, y] mm on the chain canvas, from its
- * data-viewport (bringing the canvas into the viewport first). For any driver's evaluate. */
-export function canvasPoint([x, y]) {
-  const canvas = document.querySelector('[data-testid="canvas"]');
-  const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
-  const dpr = canvas.width / canvas.clientWidth;
-  const before = canvas.getBoundingClientRect();
-  if (before.top < 0 || before.bottom > innerHeight) canvas.scrollIntoView({ block: 'nearest' });
-  // Pointer offsets are measured from the padding edge: inside the border.
-  const r = canvas.getBoundingClientRect();
-  return {
-    x: r.left + canvas.clientLeft + (left + ((x - x0) / (x1 - x0)) * width) / dpr,
-    y: r.top + canvas.clientTop + (top + ((y1 - y) / (y1 - y0)) * height) / dpr,
-  };
 }
 
 /** The client coordinates (CSS px) of a point in mm on the chain canvas, engine-neutral (place

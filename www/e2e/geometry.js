@@ -51,6 +51,22 @@ export function canvasPixelsAt({ points, r }) {
   });
 }
 
+/** In the page: the client coordinates (CSS px) of [x, y] mm on the chain canvas, from its
+ * data-viewport (bringing the canvas into the viewport first). For any driver's evaluate. */
+export function canvasPoint([x, y]) {
+  const canvas = document.querySelector('[data-testid="canvas"]');
+  const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
+  const dpr = canvas.width / canvas.clientWidth;
+  const before = canvas.getBoundingClientRect();
+  if (before.top < 0 || before.bottom > innerHeight) canvas.scrollIntoView({ block: 'nearest' });
+  // Pointer offsets are measured from the padding edge: inside the border.
+  const r = canvas.getBoundingClientRect();
+  return {
+    x: r.left + canvas.clientLeft + (left + ((x - x0) / (x1 - x0)) * width) / dpr,
+    y: r.top + canvas.clientTop + (top + ((y1 - y) / (y1 - y0)) * height) / dpr,
+  };
+}
+
 const near = (a, b, tol) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
 
 /** Distance in px from point p to the segment a–b. */

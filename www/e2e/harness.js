@@ -5,7 +5,7 @@ import { readFile, mkdir } from 'node:fs/promises';
 import { extname, join, normalize, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { checkPoseDrawn, LENGTHS } from './geometry.js';
+import { checkPoseDrawn, canvasPoint, LENGTHS } from './geometry.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const distDir = join(here, '..', '..', 'dist');
@@ -140,20 +140,8 @@ export function pageHadItsChance(page, { ms = 0, frames = 2 } = {}) {
 }
 
 /** The page coordinates (CSS px) of a point in mm on the chain canvas, from its data-viewport. */
-export async function pagePoint(page, [x, y]) {
-  return page.$eval('[data-testid="canvas"]', (canvas, [x, y]) => {
-    const [x0, x1, y0, y1, left, top, width, height] = canvas.dataset.viewport.split(',').map(Number);
-    const dpr = canvas.width / canvas.clientWidth;
-    // The mouse acts in the viewport: bring the canvas into it first (a Tab may have scrolled).
-    const before = canvas.getBoundingClientRect();
-    if (before.top < 0 || before.bottom > innerHeight) canvas.scrollIntoView({ block: 'nearest' });
-    // Pointer offsets are measured from the padding edge: inside the border.
-    const r = canvas.getBoundingClientRect();
-    return {
-      x: r.left + canvas.clientLeft + (left + ((x - x0) / (x1 - x0)) * width) / dpr,
-      y: r.top + canvas.clientTop + (top + ((y1 - y) / (y1 - y0)) * height) / dpr,
-    };
-  }, [x, y]);
+export function pagePoint(page, point) {
+  return page.evaluate(canvasPoint, point);
 }
 
 /** The numbers in a readout's text, e.g. "x = 12.000 mm, y = -18.000 mm" → [12, -18]. */
