@@ -583,16 +583,23 @@ for (const name of engineNames()) {
       noProblems();
     });
 
-    test('the wheel zooms about the cursor: the point under it stays under it', async () => {
+    test('the wheel zooms about the cursor: the point under it stays under it, and the page does not scroll', async () => {
       const s0 = await open('');
       const p = [30, 20];
+      // Where p is drawn on the canvas (device px from the canvas's corner), through a data-viewport.
+      const drawnAt = ([x0, x1, y0, y1, left, top, width, height]) => [left + ((p[0] - x0) / (x1 - x0)) * width, top + ((y1 - p[1]) / (y1 - y0)) * height];
+      await tab.eval(() => {
+        window.__wheels = [];
+        addEventListener('wheel', (e) => window.__wheels.push(e.defaultPrevented), { passive: false });
+      });
       const at = await pagePoint(tab, p);
       await tab.wheel(at.x, at.y, -100);
       const s1 = await until((r) => r.viewport[1] - r.viewport[0] < s0.viewport[1] - s0.viewport[0], 'the wheel zoom');
-      // The world point now under the cursor, through the new mapping.
-      const [x0, x1, y0, y1] = s1.viewport;
-      const again = await pagePoint(tab, p);
-      assert.ok(dist([again.x, again.y], [at.x, at.y]) < 0.75, `(30, 20) mm moved from ${at.x}, ${at.y} to ${again.x}, ${again.y} px in a view of ${x1 - x0} × ${y1 - y0} mm`);
+      const dpr = await tab.eval(() => { const c = document.querySelector('[data-testid="canvas"]'); return c.width / c.clientWidth; });
+      assert.ok(dist(drawnAt(s1.viewport), drawnAt(s0.viewport)) < 0.75 * dpr, `(30, 20) mm drawn at ${drawnAt(s0.viewport)} px, then ${drawnAt(s1.viewport)} px`);
+      // The page took the wheel: it cancelled the event's default, the page scroll. (WebKitGTK's
+      // WebDriver scrolls the viewport by the wheel's delta even so, which a user's wheel does not.)
+      assert.deepEqual(await tab.eval(() => window.__wheels), [true]);
       noProblems();
     });
 

@@ -459,10 +459,19 @@ async function startWebKit() {
         }).build();
         await driver.manage().setTimeouts({ script: 60000, pageLoad: READY });
         // The window's size includes MiniBrowser's toolbar: correct by the viewport it gives.
+        // Without a window manager the resize lands asynchronously: measure until it has, a few times.
         await driver.manage().window().setRect({ x: 0, y: 0, width, height });
-        const [w, h] = await driver.executeScript('return [innerWidth, innerHeight]');
-        if (w !== width || h !== height) await driver.manage().window().setRect({ width: 2 * width - w, height: 2 * height - h });
-        const [w2, h2] = await driver.executeScript('return [innerWidth, innerHeight]');
+        let [w2, h2] = [0, 0];
+        for (let tries = 0; tries < 20 && (w2 !== width || h2 !== height); tries++) {
+          const [w, h] = await driver.executeScript('return [innerWidth, innerHeight]');
+          if (w === width && h === height) [w2, h2] = [w, h];
+          else {
+            const rect = await driver.manage().window().getRect();
+            await driver.manage().window().setRect({ width: rect.width + width - w, height: rect.height + height - h });
+            await sleep(150);
+            [w2, h2] = await driver.executeScript('return [innerWidth, innerHeight]');
+          }
+        }
         if (w2 !== width || h2 !== height) {
           // MiniBrowser's toolbar keeps its window from getting narrower than a ~447 px viewport.
           throw new Error(`webkit: asked for a ${width}×${height} viewport, MiniBrowser gives ${w2}×${h2}`);
