@@ -77,3 +77,17 @@ fn the_reports_inner_radius_and_downward_reach_are_wrong() {
     assert_eq!(verdict("workspace.r_max"), Some(Verdict::Right));
     assert_eq!(verdict("workspace.x_max"), Some(Verdict::Right));
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_coupled_dip_range_is_judged_from_its_printed_decimals() {
+    use std::f64::consts::PI;
+    // Independently: θD = 2/3·θP over θP ∈ [−2π/3, 0] ends at −4π/9 = −1.396263…, which rounds
+    // to the −1.3963 the claim shows; the verdict compares those digits with the computed end.
+    let lo = 2.0 / 3.0 * (-2.0 * PI / 3.0);
+    assert!((lo - (-1.3963)).abs() < 0.5e-4, "{lo}");
+    let claims = fk_claims();
+    let claim = claims.iter().find(|c| c.id == "coupled.dip_range").expect("claimed");
+    assert_eq!(claim.verdict, Verdict::Right, "{}", claim.exact);
+    assert_eq!(claim.exact, "[-1.3963, 0.0000]");
+    assert!(claim.report.contains("−1.3963"), "{}", claim.report);
+}

@@ -92,8 +92,10 @@ pub fn fk_claims() -> Vec<Claim> {
         statement: "with θD = 2/3·θP and θP ∈ [−2π/3, 0], θD ∈ [−4π/9, 0]".into(),
         report: "[−4π/9, 0] = [−1.3963, 0]".into(),
         exact: format!("[{lo:.4}, {hi:.4}]"),
+        // The report writes −4π/9; the claim judges its decimal form −1.3963 (what `report`
+        // shows) against the computed end, so a wrong coupling or limit makes it wrong.
         verdict: verdict_of(&[
-            Printed::new(-4.0 * PI / 9.0, 4).matches_within(lo, ANGLE_TOLERANCE),
+            Printed::new(-1.3963, 4).matches_within(lo, ANGLE_TOLERANCE),
             Printed::new(0.0, 4).matches_within(hi, ANGLE_TOLERANCE),
         ]),
         reason: "2/3 of θP's range; inside θD's own limit [−2π/3, 0], so the coupling narrows nothing.".into(),
