@@ -142,12 +142,17 @@ fn slide_cartesian_stays_on_the_wall_and_fails_honestly() {
             jump = jump.max((f(x) - f(y)).abs());
         }
     }
-    for s in steps {
+    // The README claims the Cartesian slide stays within 2·10⁻¹⁴ mm of the wall: every printed
+    // pose, through forward kinematics here, is on the wall and at its path point to 1e-9 mm,
+    // and so is the printed largest departure.
+    for (i, s) in steps.iter().enumerate() {
         let mut q: Vec<Value> = s["q"].as_array().expect("q").clone();
         q.truncate(3);
-        let (_, y) = index_tip(&q);
-        assert!((y + 18.0).abs() < 0.01);
+        let (x, y) = index_tip(&q);
+        assert!((y + 18.0).abs() < 1e-9, "step {i}: tip y = {y} is off the wall");
+        assert!((x - f(&s["point"][0])).abs() < 1e-9, "step {i}: tip x = {x} is not at its path point");
     }
+    assert!(f(&v["max_departure"]["distance"]).abs() < 1e-9, "{}", v["max_departure"]);
     assert!((jump - f(&v["max_joint_jump"]["rad"])).abs() < 1e-12);
     assert!(jump <= f(&v["max_jump_allowed"]));
     let (code, v, _) = finger(&["slide", "--model", "coupled", "--mode", "cartesian", "--targets", "80,-18", "--json"]);

@@ -5,7 +5,7 @@
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{
-    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointLimit, Model, ReportOptions,
+    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, ReportOptions,
     SlideFailure, Unreachable, Variables, slide_cartesian, slide_waypoints,
 };
 use nalgebra::{Matrix2, Matrix3, Point2, Vector2};
@@ -107,6 +107,18 @@ fn report_waypoints_leave_the_wall() {
     assert!(run.joint_path_departure.distance >= run.departure.distance);
 }
 
+/// Forward kinematics written here (eq. 1): the tip of a chain with `lengths` at joint angles
+/// `q` (padded with zeros past the thumb's two joints).
+fn fk_tip(lengths: &[f64], q: &JointAngles) -> Point2<f64> {
+    let (mut phi, mut x, mut y) = (0.0, 0.0, 0.0);
+    for (l, a) in lengths.iter().zip(q.iter()) {
+        phi += a;
+        x += l * phi.cos();
+        y += l * phi.sin();
+    }
+    Point2::new(x, y)
+}
+
 /// Every rendered step of a Cartesian run is on the wall (FK recomputed here), on the path
 /// between consecutive targets, in steps of at most `step`, visiting every target.
 fn check_on_wall_and_path(chain: &Chain, run: &CartesianRun, start_x: f64, targets: &[Point2<f64>], step: f64) {
@@ -115,8 +127,7 @@ fn check_on_wall_and_path(chain: &Chain, run: &CartesianRun, start_x: f64, targe
     let mut segment = 0;
     let mut visited = 0;
     for (i, s) in run.steps.iter().enumerate() {
-        let tip = chain.tip(&s.q);
-        assert!((tip.y - WALL).abs() < 0.01, "step {i}: tip {tip:?} off the wall");
+        let tip = fk_tip(chain.lengths(), &s.q);
         assert!((tip.y - WALL).abs() < 1e-9, "step {i}: tip {tip:?} not exactly on the wall");
         assert!((tip - s.point).norm() < 1e-9, "step {i}: tip {tip:?} not at its path point {:?}", s.point);
         assert!(chain.within_limits(&s.q, 1e-12), "step {i}: {:?} outside the limits", s.q);
