@@ -3,8 +3,10 @@
 //! wall), brute-force sweeps of each report case, and forward kinematics of the contact curves.
 //!
 //! Tolerances: sampled contacts must lie inside the computed intervals within 1e-7 mm; every
-//! computed interval end must be approached by a sample within `END_APPROACH` mm and no stretch
-//! of an interval may lack samples for more than `APPROACH` mm.
+//! computed interval end must be where an independent membership test (forward kinematics and
+//! two-link inverse kinematics written here, not the crate's wall code) changes, found by
+//! bisection to `END` mm; and every stretch of an interval that no sample reached is probed by
+//! that test every `PROBE` mm, so no gap wider than that hides inside a computed interval.
 
 // Native only: it samples densely and runs the CLI binary.
 #![cfg(not(target_arch = "wasm32"))]
@@ -17,10 +19,11 @@ use finger_ik::analysis::wall::{
 use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64};
 use nalgebra::Vector2;
 
-/// How close samples come to every computed interval end (mm).
-const END_APPROACH: f64 = 0.05;
-/// The largest stretch of a computed interval without a sampled contact (mm).
-const APPROACH: f64 = 0.5;
+/// How close each computed interval end must be to the end found by bisection (mm): the
+/// verdicts hinge on 0.01 mm, the ends are claimed to about 1e-13 mm.
+const END: f64 = 1e-6;
+/// The widest stretch of a computed interval left unprobed by the membership test (mm).
+const PROBE: f64 = 0.01;
 /// How far outside the computed intervals a sample may be (mm).
 const INSIDE: f64 = 1e-7;
 
@@ -114,27 +117,196 @@ fn inside(intervals: &[Interval], x: f64, slack: f64) -> bool {
     intervals.iter().any(|i| x >= i[0] - slack && x <= i[1] + slack)
 }
 
-/// Every sample inside the intervals; every interval end approached and no interval stretch
-/// without samples longer than `APPROACH`.
-fn check_against_samples(label: &str, intervals: &[Interval], xs: &[f64]) {
+/// Every sample inside the intervals; every interval end where `member` changes (bisection, to
+/// `END`); every stretch of an interval without samples longer than `PROBE` probed by `member`.
+fn check_against_samples(label: &str, intervals: &[Interval], xs: &[f64], member: &dyn Fn(f64) -> bool) {
     for &x in xs {
         assert!(inside(intervals, x, INSIDE), "{label}: sampled contact x = {x} outside {intervals:?}");
     }
     for w in intervals.windows(2) {
         assert!(w[0][1] < w[1][0], "{label}: intervals not sorted and disjoint: {intervals:?}");
     }
-    for i in intervals {
+    for (k, i) in intervals.iter().enumerate() {
         assert!(i[0] <= i[1] && i[0].is_finite() && i[1].is_finite(), "{label}: bad interval {i:?}");
+        // Room on either side: half the interval and half the gaps to its neighbours.
+        let before = if k > 0 { i[0] - intervals[k - 1][1] } else { f64::INFINITY };
+        let after = intervals.get(k + 1).map_or(f64::INFINITY, |n| n[0] - i[1]);
+        let width = i[1] - i[0];
+        for (end, outward, gap) in [(i[0], -1.0, before), (i[1], 1.0, after)] {
+            let found = bisect_end(member, end, outward, width, gap)
+                .unwrap_or_else(|why| panic!("{label}: end {end} of {i:?}: {why}"));
+            assert!((found - end).abs() <= END, "{label}: end {end} of {i:?}, bisection finds {found}");
+        }
         let mut within: Vec<f64> = xs.iter().copied().filter(|&x| x >= i[0] - INSIDE && x <= i[1] + INSIDE).collect();
+        within.iter_mut().for_each(|x| *x = x.clamp(i[0], i[1]));
+        // A sampled contact in every interval (a single point has no inside to bisect from).
+        assert!(!within.is_empty(), "{label}: no sample in interval {i:?}");
+        within.push(i[0]);
+        within.push(i[1]);
         within.sort_by(f64::total_cmp);
-        let (Some(first), Some(last)) = (within.first(), within.last()) else {
-            panic!("{label}: no sample in interval {i:?}");
-        };
-        assert!(first - i[0] <= END_APPROACH, "{label}: lower end {} approached only to {first}", i[0]);
-        assert!(i[1] - last <= END_APPROACH, "{label}: upper end {} approached only to {last}", i[1]);
-        let (gap, at) =
-            within.windows(2).map(|w| (w[1] - w[0], w[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
-        assert!(gap <= APPROACH, "{label}: {i:?} has a {gap} mm stretch after x = {at} with no sampled contact");
+        for w in within.windows(2) {
+            let steps = ((w[1] - w[0]) / PROBE).floor() as usize;
+            for s in 1..=steps {
+                let x = w[0] + (w[1] - w[0]) * s as f64 / (steps + 1) as f64;
+                assert!(member(x), "{label}: x = {x} inside {i:?} is not touched (independent test)");
+            }
+        }
+    }
+}
+
+/// The end of a touch interval by bisection on `member`, from a point inside (half the width
+/// in, at most 1e-3 mm) to one outside (half the gap out, at most 1e-3 mm). A single-point
+/// interval (width below `END`) is only checked to have nothing just outside it.
+fn bisect_end(member: &dyn Fn(f64) -> bool, end: f64, outward: f64, width: f64, gap: f64) -> Result<f64, String> {
+    let out_step = (0.5 * gap).min(1e-3);
+    let mut out = end + outward * out_step;
+    if member(out) {
+        return Err(format!("{out} just outside is touched"));
+    }
+    if width < END {
+        return Ok(end);
+    }
+    let mut inn = end - outward * (0.5 * width).min(1e-3);
+    if !member(inn) {
+        return Err(format!("{inn} just inside is not touched"));
+    }
+    while (out - inn).abs() > 1e-9 {
+        let mid = 0.5 * (inn + out);
+        if member(mid) { inn = mid } else { out = mid }
+    }
+    Ok(0.5 * (inn + out))
+}
+
+/// Forward kinematics written here (eq. 1): the base M, each joint and the tip of a planar chain
+/// with link lengths `l` and relative angles `q`.
+fn fk_points(l: &[f64], q: &[f64]) -> Vec<[f64; 2]> {
+    let (mut x, mut y, mut phi) = (0.0, 0.0, 0.0);
+    let mut out = vec![[0.0, 0.0]];
+    for (len, a) in l.iter().zip(q) {
+        phi += a;
+        x += len * phi.cos();
+        y += len * phi.sin();
+        out.push([x, y]);
+    }
+    out
+}
+
+/// How far `angle` lies inside `lim` (negative outside), taking the nearest whole-turn copy.
+fn limit_slack(angle: f64, lim: JointLimit) -> f64 {
+    let mid = 0.5 * (lim.min + lim.max);
+    let a = angle - TAU * ((angle - mid) / TAU).round();
+    (a - lim.min).min(lim.max - a)
+}
+
+/// The two elbow solutions of a two-link arm (lengths a, b, based at `base`) reaching `target`
+/// by the law of cosines: (inner angle, outer relative angle). The third value is how far the
+/// target is inside the arm's reach, as 1 − |cos ψ| (negative out of reach, ψ then clamped).
+fn two_link(a: f64, b: f64, base: [f64; 2], target: [f64; 2]) -> [(f64, f64, f64); 2] {
+    let (vx, vy) = (target[0] - base[0], target[1] - base[1]);
+    let c = (vx * vx + vy * vy - a * a - b * b) / (2.0 * a * b);
+    let psi = c.clamp(-1.0, 1.0).acos();
+    [psi, -psi].map(|p| (vy.atan2(vx) - (b * p.sin()).atan2(a + b * p.cos()), p, 1.0 - c.abs()))
+}
+
+/// Which wall contacts a membership test accepts.
+#[derive(Clone, Copy)]
+enum Contact {
+    /// Tip on the wall, all joints inside their limits.
+    Touch,
+    /// Also no joint (M, P, D; thumb M, IP) below the wall.
+    Clean,
+    /// Free model, case (b): the distal phalanx points straight down.
+    DistalVertical,
+    /// Free model, case (c): the proximal phalanx is horizontal (θM = 0).
+    ProximalHorizontal,
+}
+
+/// Whether the tip touches the wall y = `h` at `x` (as `contact` says), computed without the
+/// crate's wall code: the last free angle is searched (θD on a grid refined by golden-section
+/// search, or θP's roots for the coupled model) and the rest solved by the law of cosines.
+fn member(chain: &Chain, h: f64, contact: Contact) -> impl Fn(f64) -> bool + '_ {
+    let l = chain.lengths().to_vec();
+    let lim = chain.limits().to_vec();
+    // How far a pose is inside every limit (and, for clean contacts, every joint above the wall).
+    let margin = move |q: &[f64]| {
+        let mut m = q.iter().zip(&lim).map(|(&a, &j)| limit_slack(a, j)).fold(f64::INFINITY, f64::min);
+        if matches!(contact, Contact::Clean) {
+            let points = fk_points(chain.lengths(), q);
+            m = points[..points.len() - 1].iter().map(|p| p[1] - h).fold(m, f64::min);
+        }
+        m
+    };
+    move |x: f64| match (chain.model(), l.len(), contact) {
+        (Model::Coupled { ratio }, _, Contact::Touch | Contact::Clean) => {
+            // θD = kθP: the tip at θM = 0 is g(θP); on the wall iff |g| = |(x, h)|, and then θM
+            // turns g onto (x, h).
+            let g = |t: f64| fk_points(&l, &[0.0, t, ratio * t])[3];
+            let r2 = x * x + h * h;
+            let pip = chain.limits()[1];
+            // A coarse sweep finds the simple roots of points well inside; a fine one also the
+            // close pairs near a grazing end.
+            [2_000, 20_000].into_iter().any(|n| {
+                sweep_roots(
+                    |t| {
+                        let p = g(t);
+                        p[0] * p[0] + p[1] * p[1] - r2
+                    },
+                    pip.min,
+                    pip.max,
+                    n,
+                )
+                .into_iter()
+                .any(|t| {
+                    let p = g(t);
+                    margin(&[h.atan2(x) - p[1].atan2(p[0]), t, ratio * t]) >= 0.0
+                })
+            })
+        }
+        (_, 2, Contact::Touch | Contact::Clean) => {
+            two_link(l[0], l[1], [0.0, 0.0], [x, h]).iter().any(|&(m, p, reach)| reach.min(margin(&[m, p])) >= 0.0)
+        }
+        (_, _, Contact::DistalVertical) => two_link(l[0], l[1], [0.0, 0.0], [x, h + l[2]])
+            .iter()
+            .any(|&(m, p, reach)| reach.min(margin(&[m, p, -PI / 2.0 - m - p])) >= 0.0),
+        (_, _, Contact::ProximalHorizontal) => {
+            two_link(l[1], l[2], [l[0], 0.0], [x, h]).iter().any(|&(p, d, reach)| reach.min(margin(&[0.0, p, d])) >= 0.0)
+        }
+        (_, _, Contact::Touch | Contact::Clean) => {
+            // θD fixed: D's link and the distal one are one link of length ρ at angle β past θP.
+            let at = |d: f64| {
+                let (ex, ey) = (l[1] + l[2] * d.cos(), l[2] * d.sin());
+                let (rho, beta) = (ex.hypot(ey), ey.atan2(ex));
+                two_link(l[0], rho, [0.0, 0.0], [x, h])
+                    .iter()
+                    .map(|&(m, psi, reach)| reach.min(margin(&[m, psi - beta, d])))
+                    .fold(f64::NEG_INFINITY, f64::max)
+            };
+            let dip = chain.limits()[2];
+            let n = 1_000;
+            let mut grid = Vec::with_capacity(n + 1);
+            for i in 0..=n {
+                let d = dip.min + (dip.max - dip.min) * i as f64 / n as f64;
+                let v = at(d);
+                if v >= 0.0 {
+                    return true;
+                }
+                grid.push((d, v));
+            }
+            // The best local maxima of the grid, each refined within its two neighbours.
+            let mut peaks: Vec<usize> = (0..=n)
+                .filter(|&i| (i == 0 || grid[i].1 >= grid[i - 1].1) && (i == n || grid[i].1 >= grid[i + 1].1))
+                .collect();
+            peaks.sort_by(|&a, &b| grid[b].1.total_cmp(&grid[a].1));
+            peaks.iter().take(8).any(|&i| {
+                let (mut a, mut b) = (grid[i.saturating_sub(1)].0, grid[(i + 1).min(n)].0);
+                let phi = 0.5 * (5f64.sqrt() - 1.0);
+                for _ in 0..80 {
+                    let (c, d) = (b - phi * (b - a), a + phi * (b - a));
+                    if at(c) >= at(d) { b = d } else { a = c }
+                }
+                at(0.5 * (a + b)) >= 0.0
+            })
+        }
     }
 }
 
@@ -173,7 +345,7 @@ fn touch_intervals_agree_with_sampled_wall_contacts(h: f64) {
         let clean = touch_intervals_without_penetration(&chain, h).expect("valid");
         let samples = wall_samples(&chain, h, 40_000, 1);
         let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
-        check_against_samples(&label, &touch, &xs);
+        check_against_samples(&label, &touch, &xs, &member(&chain, h, Contact::Touch));
         for i in &clean {
             assert!(inside(&touch, i[0], 1e-9) && inside(&touch, i[1], 1e-9), "{label}: {i:?} not in {touch:?}");
         }
@@ -185,7 +357,7 @@ fn touch_intervals_agree_with_sampled_wall_contacts(h: f64) {
             })
             .map(|q| chain.tip(q).x)
             .collect();
-        check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs);
+        check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs, &member(&chain, h, Contact::Clean));
     }
 }
 
@@ -204,7 +376,7 @@ fn a_wall_out_of_reach_or_above_the_base() {
     // The index finger reaches y = 5 (θM up to +60°), so the plain touch set is not empty.
     let index = chain(Finger::Index, Model::Free);
     let xs: Vec<f64> = wall_samples(&index, 5.0, 20_000, 3).iter().map(|q| index.tip(q).x).collect();
-    check_against_samples("index h=5", &touch_intervals(&index, 5.0).expect("valid"), &xs);
+    check_against_samples("index h=5", &touch_intervals(&index, 5.0).expect("valid"), &xs, &member(&index, 5.0, Contact::Touch));
 }
 
 #[test]
@@ -370,11 +542,13 @@ fn cases_b_and_c_of_the_free_model_by_brute_force() {
                 &format!("{label} (b)"),
                 &cases.distal_vertical,
                 &brute_distal_vertical(&chain, h, 40_000),
+                &member(&chain, h, Contact::DistalVertical),
             );
             check_against_samples(
                 &format!("{label} (c)"),
                 &cases.proximal_horizontal,
                 &brute_proximal_horizontal(&chain, h, 40_000),
+                &member(&chain, h, Contact::ProximalHorizontal),
             );
         }
     }
@@ -497,14 +671,24 @@ fn changed_limits_change_the_touch_set_consistently() {
         for h in [-18.0, -30.0] {
             let samples = wall_samples(&chain, h, 60_000, 5);
             let xs: Vec<f64> = samples.iter().map(|q| chain.tip(q).x).collect();
-            check_against_samples(&format!("{name} h={h}"), &touch_intervals(&chain, h).expect("valid"), &xs);
+            check_against_samples(
+                &format!("{name} h={h}"),
+                &touch_intervals(&chain, h).expect("valid"),
+                &xs,
+                &member(&chain, h, Contact::Touch),
+            );
             let clean: Vec<f64> = samples
                 .iter()
                 .filter(|q| chain.pose(q).points.iter().rev().skip(1).all(|p| p.y >= h))
                 .map(|q| chain.tip(q).x)
                 .collect();
             let computed = touch_intervals_without_penetration(&chain, h).expect("valid");
-            check_against_samples(&format!("{name} h={h} no penetration"), &computed, &clean);
+            check_against_samples(
+                &format!("{name} h={h} no penetration"),
+                &computed,
+                &clean,
+                &member(&chain, h, Contact::Clean),
+            );
         }
     }
 }
