@@ -7,6 +7,9 @@ use finger_ik::kinematics::{ChainSpec, DlsOptions, Finger, JointLimit, Model, St
 use nalgebra::Point2;
 use proptest::prelude::*;
 
+#[path = "support/counted.rs"]
+mod counted;
+
 fn tip_of(lengths: &[f64], q: &[f64]) -> Point2<f64> {
     let (mut phi, mut x, mut y) = (0.0, 0.0, 0.0);
     for (l, a) in lengths.iter().zip(q) {
@@ -17,19 +20,27 @@ fn tip_of(lengths: &[f64], q: &[f64]) -> Point2<f64> {
     Point2::new(x, y)
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+/// Cases drawn (besides those replayed from the regressions file).
+const CASES: u32 = 4000;
+/// At least this many of the drawn cases must build: a generator that drew mostly chains the
+/// core rejects (a coupling no θP satisfies inside both limits) would test nothing. With the
+/// ranges below 3354 of 4003 built (84 %; the regressions file adds 3 cases to the 4000).
+const MIN_BUILT: usize = 3000;
 
-    #[test]
-    fn any_reachable_target_is_solved_under_any_limits(
-        finger in prop::sample::select(Finger::ALL.to_vec()),
-        coupled in any::<bool>(),
-        ratio in -1.5..2.0f64,
-        lows in prop::array::uniform3(-2.5..0.3f64),
-        widths in prop::array::uniform3(0.05..2.5f64),
-        fractions in prop::array::uniform3(0.0..=1.0f64),
-        start in prop::array::uniform3(0.0..=1.0f64),
-    ) {
+/// Run through `counted` (not the `proptest!` macro) so that the skipped cases are counted and
+/// bounded after the run.
+#[test]
+fn any_reachable_target_is_solved_under_any_limits() {
+    let strategy = (
+        prop::sample::select(Finger::ALL.to_vec()),
+        any::<bool>(),
+        -1.5..2.0f64,
+        prop::array::uniform3(-2.5..0.3f64),
+        prop::array::uniform3(0.05..2.5f64),
+        prop::array::uniform3(0.0..=1.0f64),
+        prop::array::uniform3(0.0..=1.0f64),
+    );
+    let (built, skipped) = counted::run_counting_skips(file!(), CASES, &strategy, |(finger, coupled, ratio, lows, widths, fractions, start)| {
         let mut spec = ChainSpec::finger(finger, Model::Free);
         let n = spec.lengths.len();
         spec.limits = (0..n).map(|i| JointLimit { min: lows[i], max: lows[i] + widths[i] }).collect();
@@ -38,7 +49,7 @@ proptest! {
         }
         let Ok(chain) = spec.build() else {
             // This ratio leaves no θP with θD = k·θP inside both limits: nothing to solve.
-            return Ok(());
+            return Ok(false);
         };
         let dof = chain.dof();
         let limits = chain.variable_limits();
@@ -60,5 +71,9 @@ proptest! {
         for (i, l) in spec.limits.iter().enumerate() {
             prop_assert!(run.q[i] >= l.min && run.q[i] <= l.max, "joint {} = {} outside {:?}", i, run.q[i], l);
         }
-    }
+        Ok(true)
+    });
+    // Shown with `--nocapture`: how many drawn chains built.
+    eprintln!("{built} of {} drawn chains built, {skipped} skipped", built + skipped);
+    assert!(built >= MIN_BUILT, "only {built} of {} drawn chains built ({skipped} skipped)", built + skipped);
 }

@@ -13,6 +13,9 @@ use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, J
 use nalgebra::Point2;
 use proptest::prelude::*;
 
+#[path = "support/counted.rs"]
+mod counted;
+
 fn lim(min: f64, max: f64) -> JointLimit {
     JointLimit { min, max }
 }
@@ -500,21 +503,29 @@ fn region_with_the_distal_phalanx_vertical() {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+/// Cases drawn for `random_limits_keep_the_workspace_sound`.
+const RANDOM_LIMIT_CASES: u32 = 24;
+/// At least this many of them must build: a coupled chain whose ratio no θP satisfies within
+/// both limits is rejected by the core and skipped, and a generator that drew mostly such
+/// chains would test nothing. With the ranges below 24 of 28 built (the regressions file adds
+/// 4 cases to the 24).
+const RANDOM_LIMIT_MIN_BUILT: usize = 16;
 
-    /// Random limits and ratios: sampled tips stay inside, the loops close, the membership test
-    /// agrees with sampled tips, and brute-force extremes never beat ours.
-    #[test]
-    fn random_limits_keep_the_workspace_sound(
-        finger in prop::sample::select(Finger::ALL.to_vec()),
-        coupled in any::<bool>(),
-        ratio in 0.2..1.5f64,
-        m in (-1.5..0.0f64, 0.1..1.8f64),
-        p in (-2.5..-0.3f64, 0.1..2.0f64),
-        d in (-2.5..-0.2f64, 0.1..2.0f64),
-        seed in any::<u64>(),
-    ) {
+/// Random limits and ratios: sampled tips stay inside, the loops close, the membership test
+/// agrees with sampled tips, and brute-force extremes never beat ours. Run through `counted` so
+/// that the skipped cases are counted and bounded after the run.
+#[test]
+fn random_limits_keep_the_workspace_sound() {
+    let strategy = (
+        prop::sample::select(Finger::ALL.to_vec()),
+        any::<bool>(),
+        0.2..1.5f64,
+        (-1.5..0.0f64, 0.1..1.8f64),
+        (-2.5..-0.3f64, 0.1..2.0f64),
+        (-2.5..-0.2f64, 0.1..2.0f64),
+        any::<u64>(),
+    );
+    let (built, skipped) = counted::run_counting_skips(file!(), RANDOM_LIMIT_CASES, &strategy, |(finger, coupled, ratio, m, p, d, seed)| {
         let mut spec = ChainSpec::finger(finger, if coupled && finger != Finger::Thumb { Model::Coupled { ratio } } else { Model::Free });
         spec.limits[0] = lim(m.0, m.0 + m.1);
         spec.limits[1] = lim(p.0, p.0 + p.1);
@@ -522,7 +533,7 @@ proptest! {
             spec.limits[2] = lim(d.0, d.0 + d.1);
         }
         // A ratio that no θP can satisfy within both limits is rejected by the core; skip it.
-        let Ok(chain) = spec.build() else { return Ok(()) };
+        let Ok(chain) = spec.build() else { return Ok(false) };
         let ws = Workspace::of(&chain);
         prop_assert!(ws.region.closure_gap < 1e-3, "closure gap {}", ws.region.closure_gap);
         prop_assert!(ws.area() > 0.0 && ws.area().is_finite());
@@ -539,7 +550,15 @@ proptest! {
         }
         let brute = brute_force_max(&chain, &|p| -p.y, &mut rng);
         prop_assert!(brute <= -ws.y_min.value + 1e-9 && -ws.y_min.value - brute < 1e-5);
-    }
+        Ok(true)
+    });
+    // Shown with `--nocapture`: how many drawn chains built.
+    eprintln!("{built} of {} drawn chains built, {skipped} skipped", built + skipped);
+    assert!(
+        built >= RANDOM_LIMIT_MIN_BUILT,
+        "only {built} of {} drawn chains built ({skipped} skipped)",
+        built + skipped
+    );
 }
 
 #[test]
