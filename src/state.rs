@@ -1454,6 +1454,8 @@ fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
 mod tests {
     use super::*;
     use crate::kinematics::Status;
+    // Each test runs natively and under `wasm-pack test --node`, where the page runs the reducer.
+    use wasm_bindgen_test::wasm_bindgen_test;
 
     /// The default scene with the solid wall off: the lab as it was before the wall was solid
     /// (targets below the wall line, poses through it, every one flagged).
@@ -1463,7 +1465,7 @@ mod tests {
         s
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_default_scene_is_the_reports_run_1() {
         let s = AppState::default();
         let solution = s.solution.as_ref().expect("solved");
@@ -1472,7 +1474,7 @@ mod tests {
         assert_eq!(s.pose, solution.variables);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_reversed_limit_is_refused_and_nothing_is_lost() {
         let mut s = AppState::default();
         let before = s.clone();
@@ -1484,7 +1486,7 @@ mod tests {
         assert_eq!(s, before);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_nan_target_is_refused_and_the_old_target_kept() {
         let mut s = AppState::default();
         s.apply(Action::SetTarget([f64::NAN, 1.0]));
@@ -1492,7 +1494,7 @@ mod tests {
         assert_eq!(s.notice.map(|n| n.input), Some("target".to_string()));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn snapping_puts_the_target_exactly_on_the_wall() {
         let mut s = AppState::default();
         s.apply(Action::SnapTargetToWall(15.0));
@@ -1500,7 +1502,7 @@ mod tests {
         assert!(s.solution.as_ref().is_some_and(|x| x.status == Status::Converged));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_zero_tolerance_is_refused_and_a_valid_cap_adopted() {
         let mut s = AppState::default();
         s.apply(Action::SetTolerance(0.0));
@@ -1511,7 +1513,7 @@ mod tests {
         assert!(s.solution.as_ref().is_some_and(|x| x.status == crate::kinematics::Status::IterationLimit));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn playing_steps_through_the_trace_and_stops_at_the_end() {
         let mut s = AppState::default();
         let n = s.trace_len();
@@ -1533,7 +1535,7 @@ mod tests {
         assert_eq!(s.shown, n - 1);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn dragging_shows_the_converged_pose_and_release_replays() {
         let mut s = AppState::default();
         s.apply(Action::DragTarget([20.0, -30.0]));
@@ -1545,7 +1547,7 @@ mod tests {
         assert_eq!((s.shown, s.playing, s.dragging), (0, true, false));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_robust_solver_reaches_what_the_report_cannot() {
         let mut s = AppState::default();
         // From the straight finger the report's solver is stuck at θP = 0 for this target.
@@ -1559,14 +1561,14 @@ mod tests {
         assert!(s.status_line().starts_with("unreachable — nearest reachable point shown"), "{}", s.status_line());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_speed_outside_its_range_is_refused() {
         let mut s = AppState::default();
         s.apply(Action::SetSpeed(f64::NAN));
         assert_eq!((s.speed, s.notice.map(|n| n.input)), (2.0, Some("speed".to_string())));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn choosing_the_thumb_switches_to_the_free_model() {
         let mut s = AppState::default();
         s.apply(Action::SelectFinger(Finger::Thumb));
@@ -1574,7 +1576,7 @@ mod tests {
         assert!(s.notice.is_none());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn scrubbing_shows_an_iteration_and_is_clamped_to_the_trace() {
         let mut s = AppState::default();
         s.apply(Action::ShowIteration(2));
@@ -1584,7 +1586,7 @@ mod tests {
         assert_eq!(s.shown, trace.len() - 1);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn joint_angles_are_kept_inside_their_limits() {
         let mut s = AppState::default();
         s.apply(Action::SetJointAngle { joint: 1, value: 1.0 });
@@ -1604,7 +1606,7 @@ mod tests {
         s
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_long_solve_is_pending_and_advanced_frame_by_frame() {
         let mut s = a_long_run();
         let run = s.pending.clone().expect("too long for one frame");
@@ -1630,7 +1632,7 @@ mod tests {
         assert!(s.status_line().starts_with("converged after 5 iterations"), "{}", s.status_line());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_pending_run_ends_on_its_own_and_a_new_target_replaces_it() {
         let mut s = solid_off();
         s.apply(Action::SetMaxIterations(25_000));
@@ -1654,7 +1656,7 @@ mod tests {
         assert_eq!(s, before);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_scene_description_reads_the_pose_target_and_status() {
         let mut s = solid_off();
         s.apply(Action::SetTarget([20.0, -30.0]));
@@ -1680,7 +1682,7 @@ mod tests {
         assert!(s.scene_description().starts_with("thumb finger, free model; joint angles θM = "));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn reduced_motion_shows_the_final_iteration_instead_of_replaying() {
         // A drag release: with motion the replay starts at iteration 0; reduced, the last one stays.
         let mut moving = solid_off();
@@ -1727,7 +1729,7 @@ mod tests {
         assert!(!p.reduced_motion);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_failing_solve_while_dragging_is_spread_over_frames_and_replays_after_release() {
         // (−30, −85) is out of reach and the report's solver never repeats a pass there: it runs
         // to its cap of 10 000 passes.
@@ -1756,7 +1758,7 @@ mod tests {
         assert!(!s.replay_when_solved);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn unreadable_text_only_sets_the_notice() {
         let mut s = AppState::default();
         let before = s.clone();
@@ -1768,7 +1770,7 @@ mod tests {
         assert_eq!(AppState { notice: None, ..s }, before);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn counts_are_grouped_by_threes() {
         assert_eq!(grouped(0), "0");
         assert_eq!(grouped(999), "999");
@@ -1783,7 +1785,7 @@ mod tests {
         trace.iter().enumerate().map(|(i, it)| ((it.tip.y - REPORT_WALL_Y).abs(), i)).fold((-1.0, 0), |a, b| if b.0 > a.0 { b } else { a })
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_wall_sequence_by_waypoints_leaves_the_wall() {
         let mut s = AppState::default();
         s.apply(Action::SelectFinger(Finger::Little));
@@ -1803,7 +1805,7 @@ mod tests {
         assert_eq!(s.shown, solution.trace.len() - 1);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_wall_sequence_by_sliding_stays_on_the_wall() {
         let mut s = AppState::default();
         s.apply(Action::RunWallSequence(WallMode::Cartesian));
@@ -1821,7 +1823,7 @@ mod tests {
         assert!((solution.tip - Point2::new(18.0, -18.0)).norm() < 1e-9);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_closed_form_gives_an_exact_pose_or_the_reason() {
         let mut s = solid_off();
         s.apply(Action::SelectSolver(SolverChoice::Closed));
@@ -1859,7 +1861,7 @@ mod tests {
         assert!((tip - Point2::new(40.0, -20.0)).norm() < 1e-9, "{tip}");
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     #[cfg(not(target_arch = "wasm32"))] // serde_json is a native-only dependency
     fn the_trace_json_lists_the_tips() {
         let s = AppState::default();
@@ -1889,7 +1891,7 @@ mod tests {
         points.iter().all(|p| p[1] >= REPORT_WALL_Y - 1e-9)
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_target_moved_into_the_object_stops_on_its_surface_unless_the_wall_is_off() {
         let mut s = AppState::default();
         assert!(s.solid_wall, "on by default");
@@ -1915,7 +1917,7 @@ mod tests {
         assert_eq!(s.target, [29.0, -49.0]);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_robust_solver_and_the_closed_form_return_clean_poses_with_the_wall_solid() {
         for solver in [SolverChoice::Robust, SolverChoice::Closed] {
             let mut s = AppState::default();
@@ -1939,7 +1941,7 @@ mod tests {
         }
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_closed_form_with_the_solid_wall_moves_continuously_along_a_drag() {
         let mut s = AppState::default();
         s.apply(Action::SelectSolver(SolverChoice::Closed));
@@ -1978,7 +1980,7 @@ mod tests {
         best
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_target_every_pose_of_which_enters_the_wall_is_blocked_and_the_tip_goes_to_the_nearest_clean_point() {
         let mut s = AppState::default();
         s.apply(Action::SelectSolver(SolverChoice::Robust));
@@ -2011,7 +2013,7 @@ mod tests {
         assert!(is_clean_here(&shown_points(&s)));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_status_line_says_which_joints_are_inside_the_wall_for_any_pose_shown() {
         // Forward kinematics: the finger straight down at θM = −60°.
         let mut s = AppState::default();
@@ -2041,7 +2043,7 @@ mod tests {
         assert!(s.status_line().contains(&expected), "{} vs {expected}", s.status_line());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_failure_of_the_reports_solver_on_a_reachable_target_offers_the_solver_that_reaches_it() {
         for solid in [true, false] {
             let mut s = AppState::default();
@@ -2076,7 +2078,7 @@ mod tests {
         assert!(s.rescue.is_some());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn turning_the_solid_wall_off_and_on_solves_the_scene_again_from_where_it_started() {
         let mut s = AppState::default();
         s.apply(Action::SelectSolver(SolverChoice::Robust));
@@ -2095,7 +2097,7 @@ mod tests {
         assert_eq!((s.pose, s.solution.clone()), (posed.pose, None));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     #[cfg(not(target_arch = "wasm32"))] // serde_json is a native-only dependency
     fn the_trace_json_lists_the_joints_inside_the_wall_for_each_entry() {
         let s = AppState::default();
@@ -2128,7 +2130,7 @@ mod tests {
         assert!(json["inside_wall"].as_array().and_then(|v| v.last()).and_then(|v| v.as_array()).is_some_and(Vec::is_empty));
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn the_wall_sequence_says_how_much_of_its_path_a_clean_pose_can_do() {
         let mut s = AppState::default();
         s.apply(Action::RunWallSequence(WallMode::Waypoints));
@@ -2153,7 +2155,7 @@ mod tests {
         crate::scene::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn zooming_about_a_point_keeps_it_under_the_cursor() {
         let mut s = AppState::default();
         let centre = [15.0, -18.0];
@@ -2178,7 +2180,7 @@ mod tests {
     /// Found by the robustness harness: a zoom about (0, f64::MAX) by a tiny factor made the
     /// view −∞ tall. The point is clamped into the widest view, the view stays finite and its
     /// centre within it, as a pan keeps it.
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_zoom_about_a_far_point_keeps_the_view_finite_and_near() {
         let bound = 0.5 * MAX_VIEW_REACHES * AppState::default().chain.total_length();
         for (centre, factor) in [([0.0, f64::MAX], 1.86e-308), ([f64::MIN, 1e300], 1e308), ([1e6, -1e6], 0.5)] {
@@ -2195,7 +2197,7 @@ mod tests {
     /// Found by tests/share.rs (a latent flake): zoomed out to the index finger's widest view,
     /// then the thumb: the view was wider than the thumb's widest, and its link read back with
     /// a notice. The view now shrinks into the new finger's bounds on every rebuild.
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_shorter_finger_shrinks_a_wide_view_into_its_bounds() {
         let mut s = AppState::default();
         s.apply(Action::ZoomAt { centre: [0.0, 0.0], factor: 0.2 });
@@ -2206,7 +2208,7 @@ mod tests {
         assert_eq!(crate::share::SharedScene::from_query(&s.shared().to_query()).1, vec![]);
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn zoom_is_clamped_between_ten_microns_and_four_reaches() {
         let mut s = AppState::default();
         for _ in 0..40 {
@@ -2225,7 +2227,7 @@ mod tests {
         assert!(s.notice.is_none());
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn a_nan_zoom_or_pan_is_refused_and_the_view_kept() {
         let mut s = AppState::default();
         let view = s.view;
@@ -2242,7 +2244,7 @@ mod tests {
         }
     }
 
-    #[test]
+    #[wasm_bindgen_test(unsupported = test)]
     fn panning_moves_the_view_by_the_given_millimetres_and_fit_restores_it() {
         let mut s = AppState::default();
         let v0 = s.view;

@@ -1,5 +1,7 @@
 //! The resumable report solver ([`ReportRun`]) against an independent re-implementation of the
 //! report's loop written here, for every chunk size, and its bounded trace on long runs.
+//!
+//! Runs natively and under `wasm-pack test --node`: the page runs `ReportRun` as wasm.
 
 use std::f64::consts::PI;
 
@@ -8,6 +10,7 @@ use finger_ik::kinematics::{
     Variables, pseudo_inverse,
 };
 use nalgebra::Point2;
+use wasm_bindgen_test::wasm_bindgen_test;
 
 fn index_coupled() -> Chain {
     Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid")
@@ -51,7 +54,7 @@ fn run_in_chunks(chain: &Chain, start: Variables, target: Point2<f64>, options: 
 }
 
 /// Every chunk size gives exactly what one call gives, and that matches the reference loop.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn chunked_runs_equal_the_whole_run_and_the_reference_loop() {
     let chain = index_coupled();
     let options = ReportOptions { tolerance: 0.01, max_iterations: 400 };
@@ -91,7 +94,7 @@ fn chunked_runs_equal_the_whole_run_and_the_reference_loop() {
 
 /// A run that never settles, (−30, −85) from the report's start (it wanders without repeating
 /// a pass, until it stagnates after about 1.1·10⁶ passes), keeps its first and last iterates.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_long_run_keeps_the_head_and_tail_of_its_trace() {
     let chain = index_coupled();
     let target = Point2::new(-30.0, -85.0);
@@ -110,7 +113,7 @@ fn a_long_run_keeps_the_head_and_tail_of_its_trace() {
 }
 
 /// A snapshot mid-run is the run so far: its pose is the reference's at that pass.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_snapshot_is_the_run_so_far() {
     let chain = index_coupled();
     let target = Point2::new(-30.0, -85.0);
@@ -127,7 +130,7 @@ fn a_snapshot_is_the_run_so_far() {
 }
 
 /// Bad input is refused by `new` exactly as by `solve_report`.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_run_refuses_what_the_solver_refuses() {
     let chain = index_coupled();
     let bad = ReportOptions { tolerance: 0.0, max_iterations: 10 };

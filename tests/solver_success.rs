@@ -6,6 +6,8 @@
 //! A success is checked here, not taken from the solver's status: forward kinematics of the
 //! returned joint angles lies within 0.01 mm of the target and every joint is inside its limit.
 //! Times are measured by `cargo bench --bench solvers`, never asserted.
+//!
+//! Runs natively and under `wasm-pack test --node` (the page's solvers are wasm).
 
 use std::f64::consts::PI;
 
@@ -14,6 +16,7 @@ use finger_ik::kinematics::{
     reachable_targets, solve_checked, workload_chains,
 };
 use nalgebra::Point2;
+use wasm_bindgen_test::wasm_bindgen_test;
 
 const TARGETS: usize = 1000;
 const SEED: u64 = 1;
@@ -24,7 +27,7 @@ fn reaches(chain: &Chain, q: &JointAngles, target: Point2<f64>) -> bool {
     limits_hold && (chain.tip(q) - target).norm() < 0.01
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_workload_is_nine_chains_of_distinct_reachable_targets() {
     let chains = workload_chains();
     assert_eq!(chains.len(), 9, "4 fingers × 2 models + the free thumb");
@@ -39,7 +42,7 @@ fn the_workload_is_nine_chains_of_distinct_reachable_targets() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_robust_solver_reaches_every_seeded_target() {
     for (name, chain) in workload_chains() {
         let mut failures = Vec::new();
@@ -53,7 +56,7 @@ fn the_robust_solver_reaches_every_seeded_target() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_closed_form_reaches_every_seeded_target() {
     for (name, chain) in workload_chains() {
         let mut failures = Vec::new();
@@ -68,7 +71,7 @@ fn the_closed_form_reaches_every_seeded_target() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn solve_checked_agrees_with_the_independent_check() {
     // The benchmark's own check (solve_checked) counts what this file counts, on one chain.
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("catalogue finger");
@@ -83,7 +86,7 @@ fn solve_checked_agrees_with_the_independent_check() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_report_solver_gives_the_reports_results_on_its_own_runs() {
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("catalogue finger");
     let options = ReportOptions::default();
