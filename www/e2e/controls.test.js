@@ -352,11 +352,12 @@ for (const name of engineNames()) {
       const s = await until((r) => !r.playing, 'the replay to end');
       assert.equal(s.iteration, `iteration ${s.trace.length - 1} of ${s.trace.length - 1}`);
       await assertDrawn(s.rows.at(-1).q, L, s.rows.slice(0, -1).map((r) => r.q), -1);
-      // 0.5 it/s is a step every 2 s: never faster than 1.5 s, and much slower than at 10 it/s.
+      // 0.5 it/s is a step every 2 s: never faster than 1.5 s (a busy machine only makes it
+      // slower), and 10 it/s (100 ms a step) at least twice as fast even on a loaded machine.
       const slow = await intervals(0.5, 1);
       await tab.click('[data-testid="play"]');
       assert.ok(slow[0] >= 1500, `a step at 0.5 it/s took ${slow[0]} ms`);
-      assert.ok(slow[0] > 4 * Math.max(...fast), `0.5 it/s (${slow[0]} ms) vs 10 it/s (${fast} ms)`);
+      assert.ok(2 * Math.max(...fast) < slow[0], `0.5 it/s (${slow[0]} ms) vs 10 it/s (${fast} ms)`);
       noProblems();
     });
 

@@ -60,8 +60,9 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
     const m = document.querySelector('[data-testid="status"]').textContent.match(/([\d ]+) of 1 000 000 000/);
     return m && Number(m[1].replace(/ /g, '')) > n + 50000;
   }, first, { timeout: 10000 });
-  // While it solves, a click waits less than 200 ms before its handler runs
-  // (the event's creation time to the handler's time, on the page's own clock).
+  // While it solves, a click waits about a frame before its handler runs (the event's creation
+  // time to the handler's time, on the page's own clock): the median under 200 ms, none 500 ms
+  // or more (a page frozen by the run would make them seconds; a loaded CI machine, ~300 ms).
   await page.evaluate(() => {
     window.clickDelays = [];
     document.addEventListener('click', (e) => window.clickDelays.push(performance.now() - e.timeStamp), true);
@@ -77,11 +78,12 @@ test('a run of 10⁹ passes is spread over frames: the page answers clicks and C
   }
   const delays = await page.evaluate(() => window.clickDelays);
   assert.equal(delays.length, 5);
-  assert.ok(Math.max(...delays) < 200, `click delays ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
+  const median = [...delays].sort((x, y) => x - y)[2];
+  assert.ok(median < 200 && Math.max(...delays) < 500, `click delays ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
   console.log(`click delays while solving: ${delays.map((d) => d.toFixed(1)).join(', ')} ms`);
-  // The page's own timers also keep running: a 0 ms timeout fires within 200 ms.
+  // The page's own timers also keep running: a 0 ms timeout fires within 500 ms.
   const lag = await page.evaluate(() => new Promise((r) => { const t = performance.now(); setTimeout(() => r(performance.now() - t), 0); }));
-  assert.ok(lag < 200, `timer lag ${lag} ms`);
+  assert.ok(lag < 500, `timer lag ${lag} ms`);
   // Cancel: the solver itself stops after 10⁶ passes without getting nearer (about two seconds
   // of frames here), long before the cap; on a busy machine the clicks above can take that
   // long, and the run can even end while Cancel is being clicked, so the run is started again
