@@ -405,30 +405,37 @@ for (const name of engineNames()) {
     test('the workspace and clean-workspace switches show and hide their fills', async () => {
       await open('');
       // The tip of (40°, −60°, −40°) is reachable with no joint inside the wall: in both regions,
-      // away from the finger shown and the labels. Its 5×5 pixels' median colour tells the fills
-      // apart: the reachable one is sky blue (g − r ≥ 8), the clean one violet (b − g ≥ 8,
-      // r ≥ g over white), their overlap both bluish (b − r ≥ 8), none is neutral white or grid grey.
+      // away from the finger shown and the labels. The fills are translucent over white: the
+      // reachable one 12 % of sky blue (86, 180, 233), the clean one 6 % of violet (105, 0, 255)
+      // (src/render.rs). The median of the 5×5 pixels there (clear of the clean fill's hatching)
+      // must be the nearest of the four blends to the one the switches ask for.
       const point = tip([deg(40), deg(-60), deg(-40)], L);
-      const fills = async () => {
+      const over = (under, colour, alpha) => under.map((u, i) => u + alpha * (colour[i] - u));
+      const white = [255, 255, 255];
+      const reachable = over(white, [86, 180, 233], 0.12);
+      const blends = { none: white, reachable, clean: over(white, [105, 0, 255], 0.06), both: over(reachable, [105, 0, 255], 0.06) };
+      const shown = async () => {
         const { pixels } = (await tab.eval(canvasPixelsAt, { points: [point], r: 2 }))[0];
-        const median = (k) => pixels.map((p) => p[k]).sort((x, y) => x - y)[12];
-        const [r, g, b] = [0, 1, 2].map(median);
-        return { reachable: g - r >= 8 || (b - r >= 8 && g - r >= 2), clean: b - g >= 8 && r + 2 >= g - 4, tinted: b - r >= 8 };
+        const median = [0, 1, 2].map((k) => pixels.map((p) => p[k]).sort((x, y) => x - y)[12]);
+        const [name, far] = Object.entries(blends).map(([n, c]) => [n, Math.hypot(...c.map((v, i) => v - median[i]))]).sort((x, y) => x[1] - y[1])[0];
+        return { name, far, median };
       };
-      const toggle = async (id, part) => {
+      const expect = async (want, what) => {
+        const got = await shown();
+        assert.ok(got.name === want && got.far < 8, `${what}: the fill is ${JSON.stringify(got)}, not ${want} ${blends[want].map(Math.round)}`);
+      };
+      const toggle = async (id) => {
         const f = (await lab()).frame;
         await tab.click(`[data-testid="${id}"]`);
         await until((r) => r.frame > f, `a frame after ${id}`);
-        return fills();
       };
-      const both = await fills();
-      assert.ok(both.tinted, `both overlays: ${JSON.stringify(both)}`);
-      const cleanOnly = await toggle('workspace-toggle');
-      assert.ok(cleanOnly.clean && !cleanOnly.reachable, `clean only: ${JSON.stringify(cleanOnly)}`);
-      const none = await toggle('show-clean');
-      assert.ok(!none.tinted && !none.reachable && !none.clean, `none: ${JSON.stringify(none)}`);
-      const reachableOnly = await toggle('workspace-toggle');
-      assert.ok(reachableOnly.reachable && !reachableOnly.clean, `reachable only: ${JSON.stringify(reachableOnly)}`);
+      await expect('both', 'both switches on');
+      await toggle('workspace-toggle');
+      await expect('clean', 'the clean workspace only');
+      await toggle('show-clean');
+      await expect('none', 'both off');
+      await toggle('workspace-toggle');
+      await expect('reachable', 'the reachable workspace only');
       noProblems();
     });
 
