@@ -34,15 +34,17 @@ export function linkMidpoints(q, lengths) {
 }
 
 /** In the page: for each point in mm, its device pixel and the RGB of the (2r+1)² pixels around
- * it, from the chain canvas's data-viewport ("x0,x1,y0,y1,left,top,width,height"). Points outside
- * the plot rectangle get `pixels: null`. Self-contained: it is sent to the page as source text. */
-export function canvasPixelsAt({ points, r }) {
+ * it, from the chain canvas's data-viewport ("x0,x1,y0,y1,left,top,width,height"), the window
+ * moved `dy` CSS px down if given. Points outside the plot rectangle get `pixels: null`.
+ * Self-contained: it is sent to the page as source text. */
+export function canvasPixelsAt({ points, r, dy = 0 }) {
   const c = document.querySelector('[data-testid="canvas"]');
   const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
+  const dpr = c.width / c.clientWidth;
   const ctx = c.getContext('2d');
   return points.map(([x, y]) => {
     const px = Math.round(left + ((x - x0) / (x1 - x0)) * width);
-    const py = Math.round(top + ((y1 - y) / (y1 - y0)) * height);
+    const py = Math.round(top + ((y1 - y) / (y1 - y0)) * height + dy * dpr);
     if (px - r < left || px + r > left + width || py - r < top || py + r > top + height) return { at: [px, py], pixels: null };
     const data = ctx.getImageData(px - r, py - r, 2 * r + 1, 2 * r + 1).data;
     const pixels = [];

@@ -144,6 +144,18 @@ export function pagePoint(page, point) {
   return page.evaluate(canvasPoint, point);
 }
 
+/** The shown pose's joint angles (rad, 6 decimals) from the angles readout's title. */
+export async function shownAngles(page) {
+  const title = await page.getAttribute('[data-testid="angles"]', 'title');
+  return [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1]));
+}
+
+/** The current solve from the page's `<script type="application/json" data-testid="trace-json">`:
+ * {"length": n, "tips": [[x, y], …], "inside_wall": […], "solid_wall", "verdict", …}. */
+export async function traceOf(page) {
+  return JSON.parse(await page.textContent('[data-testid="trace-json"]'));
+}
+
 /** The numbers in a readout's text, e.g. "x = 12.000 mm, y = -18.000 mm" → [12, -18]. */
 export async function numbersIn(page, testid) {
   const text = await page.textContent(`[data-testid="${testid}"]`);

@@ -5,13 +5,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { serveDist, launch, openPage, screenshot, numbersIn, Lab } from './harness.js';
+import { LENGTHS, tip } from './geometry.js';
 
 let server;
 let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
-const INDEX = [39.8, 22.4, 15.8];
+const INDEX = LENGTHS.index;
 const LIMIT = -2 * Math.PI / 3; // θP and θD of the free finger: [−2π/3, 0]
 
 /** The distance of the tip from M: it depends on θP and θD only (θM turns the whole finger). */
@@ -74,10 +75,8 @@ test('forward kinematics: the start pose of run (1), its tip as eq. (1) gives it
   const lab = new Lab(page);
   await lab.setInput('scrubber', 3);
   await open(lab, 'fk');
-  const [l1, l2, l3] = [39.8, 22.4, 15.8];
-  const m = -Math.PI / 6;
-  const x = l1 * Math.cos(m) + l2 * Math.cos(m) + l3 * Math.cos(m);
-  const y = l1 * Math.sin(m) + l2 * Math.sin(m) + l3 * Math.sin(m);
+  // The report's start: the straight finger at θM = −30°.
+  const [x, y] = tip([-Math.PI / 6, 0, 0], INDEX);
   const [tx, ty] = await lab.tip();
   assert.ok(Math.abs(tx - x) < 5e-4 && Math.abs(ty - y) < 5e-4, `tip ${tx}, ${ty} vs eq. (1) ${x}, ${y}`);
   assert.match(await lab.iteration(), /iteration 0 of 5/);
@@ -126,8 +125,7 @@ test('run (2): from (−π/6, −π/4) to (7, −6) the joints end at their lowe
   assert.ok(Math.abs(θM + 60) < 0.05 && Math.abs(θP + 120) < 0.05, `angles ${θM}, ${θP}`);
   // The tip shown is those angles' forward kinematics (θD = 2/3 θP), to the readouts' rounding.
   const q = [θM, θP, (2 / 3) * θP].map((a) => (a * Math.PI) / 180);
-  let [x, y, phi] = [0, 0, 0];
-  q.forEach((a, i) => { phi += a; x += INDEX[i] * Math.cos(phi); y += INDEX[i] * Math.sin(phi); });
+  const [x, y] = tip(q, INDEX);
   assert.ok(Math.hypot(x - ex, y - ey) < 0.05, `tip ${ex}, ${ey} vs the angles' ${x}, ${y}`);
   assert.equal(await claim(page, 'ik.run_2', 'verdict'), 'right');
   assert.deepEqual(problems, []);

@@ -11,23 +11,16 @@ let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
-const INDEX = [39.8, 22.4, 15.8];
+const INDEX = LENGTHS.index;
 const K = 2 / 3;
 
-/** The tip of a planar chain: the links summed along their absolute angles. */
-function fk(lengths, q) {
-  let phi = 0; let x = 0; let y = 0;
-  lengths.forEach((l, i) => { phi += q[i]; x += l * Math.cos(phi); y += l * Math.sin(phi); });
-  return [x, y];
-}
-
-/** J (columns) by central differences of fk in the model's variables u. */
+/** J (columns) by central differences of the tip (geometry.js) in the model's variables u. */
 function jacobian(lengths, qOf, u) {
   const h = 1e-6;
   return u.map((_, c) => {
     const up = [...u]; const dn = [...u];
     up[c] += h; dn[c] -= h;
-    const a = fk(lengths, qOf(up)); const b = fk(lengths, qOf(dn));
+    const a = tip(qOf(up), lengths); const b = tip(qOf(dn), lengths);
     return [(a[0] - b[0]) / (2 * h), (a[1] - b[1]) / (2 * h)];
   });
 }
@@ -75,7 +68,7 @@ test('the table row of the shown iteration is run (1) of the report and follows 
   assert.equal(last.cells[5], await page.textContent('[data-testid="tip-y"]'));
   // The degrees shown are the radians of the tooltip, and the tip is their forward kinematics.
   last.radians.forEach((r, i) => assert.ok(Math.abs(Number(last.cells[1 + i]) - (r * 180) / Math.PI) <= 0.006));
-  const [fx, fy] = fk(INDEX, last.radians);
+  const [fx, fy] = tip(last.radians, INDEX);
   assert.ok(Math.abs(fx - tx) <= 2e-3 && Math.abs(fy - ty) <= 2e-3, `fk ${fx}, ${fy}`);
   assert.ok(Math.abs(Number(last.cells[6]) - Math.hypot(12 - fx, -18 - fy)) <= 2e-3, `|error| ${last.cells[6]}`);
   assert.ok(Math.abs(last.radians[2] - K * last.radians[1]) <= 2e-6, 'coupled: θD = 2/3 θP');

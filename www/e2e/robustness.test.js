@@ -2,7 +2,8 @@
 // instead of a dead page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, Lab } from './harness.js';
+import { serveDist, launch, openPage, Lab, shownAngles } from './harness.js';
+import { joints, LENGTHS } from './geometry.js';
 
 let server;
 let browser;
@@ -35,13 +36,10 @@ test('a panic shows the error banner; "reset scene" brings back a working page w
 
 /** P, D and E of the index finger (39.8, 22.4, 15.8 mm) for the joint angles the page shows (rad, in the readout's title). */
 async function fkShown(page) {
-  const title = await page.getAttribute('[data-testid="angles"]', 'title');
-  const q = [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1]));
-  assert.equal(q.length, 3, title);
-  const out = {};
-  let [x, y, phi] = [0, 0, 0];
-  [39.8, 22.4, 15.8].forEach((l, i) => { phi += q[i]; x += l * Math.cos(phi); y += l * Math.sin(phi); out['PDE'[i]] = [x, y]; });
-  return out;
+  const q = await shownAngles(page);
+  assert.equal(q.length, 3, `angles ${q}`);
+  const [, P, D, E] = joints(q, LENGTHS.index);
+  return { P, D, E };
 }
 
 /** The tip readout as numbers; both must be finite. */

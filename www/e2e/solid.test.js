@@ -5,7 +5,8 @@
 // the page shows (in radians, in the readout's title).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, Lab } from './harness.js';
+import { serveDist, launch, openPage, screenshot, Lab, shownAngles, traceOf } from './harness.js';
+import { joints, LENGTHS } from './geometry.js';
 
 let server;
 let browser;
@@ -14,18 +15,13 @@ after(async () => { await browser?.close(); await server?.close(); });
 
 const WALL = -18;
 const close = (a, b, tol) => Math.abs(a - b) <= tol;
-const traceOf = async (page) => JSON.parse(await page.textContent('[data-testid="trace-json"]'));
 
 /** P, D and E of the report's index finger (39.8, 22.4, 15.8 mm) for the angles the page shows. */
 async function jointsShown(page) {
-  const title = await page.getAttribute('[data-testid="angles"]', 'title');
-  const q = [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1]));
-  assert.equal(q.length, 3, title);
-  const [l1, l2, l3] = [39.8, 22.4, 15.8];
-  const a = q[0]; const b = a + q[1]; const c = b + q[2];
-  const p = [l1 * Math.cos(a), l1 * Math.sin(a)];
-  const d = [p[0] + l2 * Math.cos(b), p[1] + l2 * Math.sin(b)];
-  return { P: p, D: d, E: [d[0] + l3 * Math.cos(c), d[1] + l3 * Math.sin(c)] };
+  const q = await shownAngles(page);
+  assert.equal(q.length, 3, `angles ${q}`);
+  const [, P, D, E] = joints(q, LENGTHS.index);
+  return { P, D, E };
 }
 
 /** The joints below the wall line, by the FK above (the angles are shown to 10⁻⁶ rad: 0.1 µm slack). */

@@ -3,7 +3,7 @@
 // <script type="application/json" data-testid="trace-json">: {"length": n, "tips": [[x, y], …]}.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn, pageHadItsChance } from './harness.js';
+import { serveDist, launch, openPage, screenshot, pagePoint, numbersIn, pageHadItsChance, traceOf } from './harness.js';
 
 let server;
 let browser;
@@ -11,7 +11,6 @@ before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
 const status = (page) => page.textContent('[data-testid="status"]');
-const traceOf = async (page) => JSON.parse(await page.textContent('[data-testid="trace-json"]'));
 const passesIn = (text) => Number((text.match(/([\d ]+) of 1 000 000 000 passes/) ?? [, 'NaN'])[1].replace(/ /g, ''));
 
 async function setNumber(page, testid, value) {

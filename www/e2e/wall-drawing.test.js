@@ -5,7 +5,8 @@
 // the report's link lengths, pixels read through the canvas's data-viewport mapping.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, screenshot, Lab, CVD, seenAs, deltaE, REPORT_RUN1 } from './harness.js';
+import { serveDist, launch, openPage, screenshot, Lab, CVD, seenAs, deltaE, REPORT_RUN1, shownAngles, traceOf } from './harness.js';
+import { joints as jointsOf, LENGTHS, LINK_COLOURS as PHALANGES, canvasPixelsAt } from './geometry.js';
 
 let server;
 let browser;
@@ -13,47 +14,18 @@ before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
 // The report's index finger: MP, PD, DE (mm) and the wall y = h.
-const L = [39.8, 22.4, 15.8];
+const L = LENGTHS.index;
 const H = -18;
 // The canvas's colours for the solid wall (src/render.rs) and the finger's (Okabe–Ito).
 const INSIDE = [195, 0, 60];
 const CLEAN = [105, 0, 255];
 const TOUCH = [105, 0, 90];
-const PHALANGES = [[0, 114, 178], [213, 94, 0], [0, 158, 115]];
 
-/** M, P, D, E of joint angles q (rad), by forward kinematics: each link along its absolute angle. */
-function joints(q) {
-  let [x, y, phi] = [0, 0, 0];
-  const out = [[0, 0]];
-  q.forEach((a, i) => { phi += a; x += L[i] * Math.cos(phi); y += L[i] * Math.sin(phi); out.push([x, y]); });
-  return out;
-}
-
-/** The shown pose's joint angles (rad, 6 decimals) from the angles readout's title. */
-async function shownAngles(page) {
-  const title = await page.getAttribute('[data-testid="angles"]', 'title');
-  return [...title.matchAll(/= (-?\d+\.\d+) rad/g)].map((m) => Number(m[1]));
-}
-
-const trace = async (page) => JSON.parse(await page.textContent('[data-testid="trace-json"]'));
-
-/** The device pixel of a point in mm, from the canvas's data-viewport. */
-const devicePixel = (page, [x, y]) => page.$eval('[data-testid="canvas"]', (c, [x, y]) => {
-  const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
-  return [left + ((x - x0) / (x1 - x0)) * width, top + ((y1 - y) / (y1 - y0)) * height];
-}, [x, y]);
+/** M, P, D, E of the index finger at joint angles q (rad), by forward kinematics (geometry.js). */
+const joints = (q) => jointsOf(q, L);
 
 /** The RGB of the canvas pixels in a (2r+1)² window around a point in mm, moved by `dy` CSS px down. */
-const windowAt = (page, p, r = 0, dy = 0) => page.$eval('[data-testid="canvas"]', (c, [[x, y], r, dy]) => {
-  const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
-  const dpr = c.width / c.clientWidth;
-  const px = Math.round(left + ((x - x0) / (x1 - x0)) * width);
-  const py = Math.round(top + ((y1 - y) / (y1 - y0)) * height + dy * dpr);
-  const data = c.getContext('2d').getImageData(px - r, py - r, 2 * r + 1, 2 * r + 1).data;
-  const out = [];
-  for (let i = 0; i < data.length; i += 4) out.push([data[i], data[i + 1], data[i + 2]]);
-  return out;
-}, [p, r, dy]);
+const windowAt = async (page, p, r = 0, dy = 0) => (await page.evaluate(canvasPixelsAt, { points: [p], r, dy }))[0].pixels;
 const pixelAt = async (page, p, dy = 0) => (await windowAt(page, p, 0, dy))[0];
 const near = (a, b, tol = 10) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
 
@@ -93,7 +65,7 @@ test('run (1): the inside-wall readout, the description and the canvas name D, h
   q.forEach((v, i) => assert.ok(Math.abs(v - REPORT_RUN1.end[i]) <= 5e-7 + 5e-8, `angle ${i}: ${v} rad vs the report's ${REPORT_RUN1.end[i]}`));
   const [M, P, D, E] = joints(q);
   // The angles are the trace's last pose: their tip is the trace's last tip.
-  const { tips } = await trace(page);
+  const { tips } = await traceOf(page);
   const last = tips[tips.length - 1];
   assert.ok(Math.hypot(E[0] - last[0], E[1] - last[1]) < 1e-4, `FK tip ${E} vs the trace's ${last}`);
   // y_D = L1 sin θM + L2 sin(θM + θP), about −24.1: D is about 6 mm inside; P and E are not.
@@ -128,7 +100,7 @@ test('the ghosts mark their joints inside the wall, and stepping back shows the 
   const lab = new Lab(page);
   // Iteration 0 is the report's start: the straight finger at θM = −30°, θP = θD = 0.
   const start = joints([-Math.PI / 6, 0, 0]);
-  const { tips } = await trace(page);
+  const { tips } = await traceOf(page);
   assert.ok(Math.hypot(start[3][0] - tips[0][0], start[3][1] - tips[0][1]) < 1e-6, `start tip ${start[3]} vs ${tips[0]}`);
   const D0 = start[2];
   assert.ok(D0[1] < H - 10, `D at iteration 0 is ${H - D0[1]} mm inside`);
@@ -268,7 +240,7 @@ test('the wall sequence: a crimson bracket over its path outside the clean touch
     await page.selectOption('[data-testid="wall-sequence-mode"]', mode);
     await page.click('[data-testid="wall-sequence"]');
     await page.waitForFunction(() => document.querySelector('[data-testid="status"]').textContent.startsWith('wall sequence'));
-    const { tips } = await trace(page);
+    const { tips } = await traceOf(page);
     const from = tips[0][0];
     assert.ok(Math.abs(from - 12) < 0.01, `the path starts at x = ${from}`);
     const described = await page.textContent('[data-testid="canvas-description"]');
