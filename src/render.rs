@@ -298,12 +298,8 @@ fn paint_static(target: &HtmlCanvasElement, scene: &Scene, legend: &[u8], layout
         .draw()
         .map_err(err)?;
 
-    // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
     let context = context_of(target)?;
-    context.save();
-    context.begin_path();
-    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
-    context.clip();
+    clip_to_plot(&context, &viewport);
 
     // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
     // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
@@ -478,6 +474,15 @@ fn draw_outlined(
     Ok(())
 }
 
+/// Clips what is drawn next to the plot rectangle, until the matching `context.restore()`: zoomed
+/// in, most of the scene lies outside the plot, and nothing may cover the axes' labels.
+fn clip_to_plot(context: &web_sys::CanvasRenderingContext2d, viewport: &Viewport) {
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
+}
+
 fn context_of(canvas: &HtmlCanvasElement) -> Result<web_sys::CanvasRenderingContext2d, String> {
     canvas
         .get_context("2d")
@@ -578,11 +583,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
         .map_err(err)?;
 
-    // Zoomed in, most of the scene lies outside the plot: clip to it so nothing covers the labels.
-    context.save();
-    context.begin_path();
-    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
-    context.clip();
+    clip_to_plot(&context, &viewport);
 
     // Plotters pins points outside the plot onto its edge, so everything is clipped to the view
     // in millimetres first: lines to the parts inside, marks and labels kept only when inside.
