@@ -11,7 +11,8 @@ use wasm_bindgen::prelude::*;
 
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
-    Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets, solve_checked,
+    Chain, DlsOptions, Finger, Model, REPORT_START, ReportOptions, Variables, WorkloadSolver, reachable_targets,
+    solve_checked,
 };
 
 /// A chain and its seeded targets (each with the variables that reach it).
@@ -59,7 +60,9 @@ pub fn bench_solve(code: u32, i: usize, repeats: u32) -> bool {
             let _ = match solver {
                 WorkloadSolver::Report => chain.solve_report(&REPORT_START, *target, &ReportOptions::default()).is_ok(),
                 WorkloadSolver::Robust => chain.solve_dls(&REPORT_START, *target, &DlsOptions::default()).is_ok(),
-                WorkloadSolver::Closed => chain.solve_closed(*target, (chain.dof() == 3).then(|| u.x + u.y + u.z)).is_ok(),
+                WorkloadSolver::Closed => {
+                    chain.solve_closed(*target, (chain.dof() == 3).then(|| u.x + u.y + u.z)).is_ok()
+                }
             };
         }
         solve_checked(chain, solver, u, *target).is_ok_and(|(ok, _)| ok)

@@ -7,8 +7,8 @@
 
 use std::fmt::Write as _;
 
-use crate::kinematics::{Iterate, Solution, joint_names};
 use crate::analysis::solid::penetrations;
+use crate::kinematics::{Iterate, Solution, joint_names};
 use crate::state::{AppState, inside_wall_json};
 
 /// The pass number of trace entry `index`: entries after a [`crate::kinematics::TraceGap`] come
@@ -154,7 +154,11 @@ mod tests {
         let solution = long.solution.as_ref().expect("solved");
         if let Some(gap) = solution.trace_gap {
             let csv = trace_csv(&long).expect("solved");
-            let passes: Vec<u64> = csv.lines().skip(1).map(|l| l.split(',').next().and_then(|p| p.parse().ok()).expect("a pass")).collect();
+            let passes: Vec<u64> = csv
+                .lines()
+                .skip(1)
+                .map(|l| l.split(',').next().and_then(|p| p.parse().ok()).expect("a pass"))
+                .collect();
             assert_eq!(passes[gap.after], gap.after as u64);
             assert_eq!(passes[gap.after + 1], gap.after as u64 + 1 + gap.passes);
             assert_eq!(passes.last().copied(), Some(solution.iterations - 1));

@@ -14,7 +14,8 @@ use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{Chain, REPORT_START, REPORT_WALL_Y, ReportOptions, slide_waypoints};
 use crate::state::{
-    Action, AppState, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along, penetration_words,
+    Action, AppState, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along,
+    penetration_words,
 };
 
 /// One experiment of the report.
@@ -143,7 +144,9 @@ impl Lesson {
     pub fn wall_note(self) -> Option<String> {
         let chain = Chain::report_index();
         let h = REPORT_WALL_Y;
-        let spans = |v: &[[f64; 2]]| v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ");
+        let spans = |v: &[[f64; 2]]| {
+            v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ")
+        };
         match self {
             Self::WallCases => {
                 let touch = touch_intervals(&chain, h).ok()?;
@@ -297,11 +300,18 @@ mod tests {
         assert!(run_one.contains(&format!("D is {depth:.1} mm inside the wall")), "{run_one}");
         assert!(run_one.contains("Every pose that reaches (12, -18) puts D inside"), "{run_one}");
         let sequence = Lesson::WallSequence.wall_note().expect("a note");
-        assert!(sequence.contains("cleanly, the tip touches y = -18 mm only for x = 17.6") || sequence.contains("only for x = 17.7"), "{sequence}");
+        assert!(
+            sequence.contains("cleanly, the tip touches y = -18 mm only for x = 17.6")
+                || sequence.contains("only for x = 17.7"),
+            "{sequence}"
+        );
         assert!(sequence.contains("is impossible without a joint inside the object"), "{sequence}");
         assert!(sequence.contains(&format!("D reaches {depth:.1} mm inside the wall")), "{sequence}");
         let cases = Lesson::WallCases.wall_note().expect("a note");
-        assert!(cases.contains("for x = 7.81 to 75.89 mm, but with no joint inside the object only for x = 17.6"), "{cases}");
+        assert!(
+            cases.contains("for x = 7.81 to 75.89 mm, but with no joint inside the object only for x = 17.6"),
+            "{cases}"
+        );
         for lesson in [Lesson::ForwardKinematics, Lesson::Reachability, Lesson::CoupledModel, Lesson::RunTwo] {
             assert_eq!(lesson.wall_note(), None, "{lesson:?}");
         }
@@ -338,7 +348,11 @@ mod tests {
         let s = opened(Lesson::Reachability);
         assert!(s.show_workspace && s.model == ModelKind::Free);
         let r = s.chain.tip(&s.chain.joint_angles(&s.pose)).coords.norm();
-        let corner = s.chain.tip(&nalgebra::Vector3::new(0.0, -2.0 * std::f64::consts::FRAC_PI_3, -2.0 * std::f64::consts::FRAC_PI_3));
+        let corner = s.chain.tip(&nalgebra::Vector3::new(
+            0.0,
+            -2.0 * std::f64::consts::FRAC_PI_3,
+            -2.0 * std::f64::consts::FRAC_PI_3,
+        ));
         assert!(r < corner.coords.norm() - 1.0, "{r} vs the corner's {}", corner.coords.norm());
         let limits = s.chain.limits().to_vec();
         let mut sampled = f64::INFINITY;

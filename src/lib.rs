@@ -22,7 +22,7 @@ pub mod syntax;
 // The benchmark build for Node has no page (its start function would look for a window).
 #[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]
 mod app;
-#[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]
-mod render;
 #[cfg(all(target_arch = "wasm32", feature = "bench-exports"))]
 mod bench_exports;
+#[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]
+mod render;

@@ -10,7 +10,8 @@ use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 use crate::scene::{
-    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, iteration_tick_label, label_decimals, tick_label,
+    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, iteration_tick_label, label_decimals,
+    tick_label,
 };
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
@@ -91,7 +92,14 @@ fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64
 
 /// Draws a label with a white box behind it (so it reads on the wall's shading and over the
 /// overlays on a projector), the text's top-left corner at `at` (device px), `width` wide.
-fn boxed_text(context: &web_sys::CanvasRenderingContext2d, text: &str, at: [f64; 2], width: f64, size: f64, colour: RGBColor) {
+fn boxed_text(
+    context: &web_sys::CanvasRenderingContext2d,
+    text: &str,
+    at: [f64; 2],
+    width: f64,
+    size: f64,
+    colour: RGBColor,
+) {
     let (h, pad) = (1.15 * size, 0.2 * size);
     context.set_fill_style_str(&css(WHITE, 0.85));
     context.fill_rect(at[0] - pad, at[1] - pad, width + 2.0 * pad, h + 2.0 * pad);
@@ -112,7 +120,11 @@ struct Placer {
 
 impl Placer {
     fn new(viewport: &Viewport) -> Placer {
-        Placer { plot: [viewport.left, viewport.top, viewport.width, viewport.height], taken: Vec::new(), segments: Vec::new() }
+        Placer {
+            plot: [viewport.left, viewport.top, viewport.width, viewport.height],
+            taken: Vec::new(),
+            segments: Vec::new(),
+        }
     }
 
     fn take(&mut self, rect: [f64; 4]) {
@@ -130,7 +142,8 @@ impl Placer {
         }
         let m = 4.0;
         let grown = crate::scene::ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
-        let overlaps = |r: &[f64; 4]| r[0] < x + w + m && x - m < r[0] + r[2] && r[1] < y + h + m && y - m < r[1] + r[3];
+        let overlaps =
+            |r: &[f64; 4]| r[0] < x + w + m && x - m < r[0] + r[2] && r[1] < y + h + m && y - m < r[1] + r[3];
         !self.taken.iter().any(overlaps) && !self.segments.iter().any(|[a, b]| grown.clip_segment(*a, *b).is_some())
     }
 
@@ -138,15 +151,21 @@ impl Placer {
     fn first_free(&self, candidates: &[[f64; 4]]) -> Option<[f64; 4]> {
         candidates.iter().find(|r| self.free(r)).copied().or_else(|| {
             let [px, py, pw, ph] = self.plot;
-            candidates.iter().find(|r| r[0] >= px && r[1] >= py && r[0] + r[2] <= px + pw && r[1] + r[3] <= py + ph).copied()
+            candidates
+                .iter()
+                .find(|r| r[0] >= px && r[1] >= py && r[0] + r[2] <= px + pw && r[1] + r[3] <= py + ph)
+                .copied()
         })
     }
 }
 
 /// The legend's lines, by kind: 0 the reachable workspace, 1 the clean workspace, 2 a ghost's
 /// joint inside the wall.
-const LEGEND: [&str; 3] =
-    ["reachable workspace (tip, any pose)", "clean workspace: no joint inside the wall", "earlier iteration: joint inside the wall"];
+const LEGEND: [&str; 3] = [
+    "reachable workspace (tip, any pose)",
+    "clean workspace: no joint inside the wall",
+    "earlier iteration: joint inside the wall",
+];
 
 /// What the static layer was drawn for.
 #[derive(PartialEq)]
@@ -325,7 +344,10 @@ fn paint_static(target: &HtmlCanvasElement, scene: &Scene, legend: &[u8], layout
     }
     if (view.y_min..=view.y_max).contains(&scene.wall_y) {
         chart
-            .draw_series(LineSeries::new([(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)], WALL.stroke_width(px(2.0))))
+            .draw_series(LineSeries::new(
+                [(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)],
+                WALL.stroke_width(px(2.0)),
+            ))
             .map_err(err)?;
     }
     // The two wall bars, each bracketed by end ticks (so they differ from the wall line by shape,
@@ -494,11 +516,21 @@ fn context_of(canvas: &HtmlCanvasElement) -> Result<web_sys::CanvasRenderingCont
 
 /// The clean workspace: hatched inside, a dashed outline, on the plot rectangle of `viewport`.
 /// One path of all its loops, so that the holes (clockwise) stay open under a nonzero fill.
-fn paint_clean(context: &web_sys::CanvasRenderingContext2d, loops: &[Vec<[f64; 2]>], viewport: &Viewport, dpr: f64) -> Option<[f64; 4]> {
+fn paint_clean(
+    context: &web_sys::CanvasRenderingContext2d,
+    loops: &[Vec<[f64; 2]>],
+    viewport: &Viewport,
+    dpr: f64,
+) -> Option<[f64; 4]> {
     let view = viewport.view;
     let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
     // Far-off vertices are cut to a box around the view: zoomed in, they would be millions of pixels away.
-    let around = crate::scene::ViewBox { x_min: view.x_min - w, x_max: view.x_max + w, y_min: view.y_min - h, y_max: view.y_max + h };
+    let around = crate::scene::ViewBox {
+        x_min: view.x_min - w,
+        x_max: view.x_max + w,
+        y_min: view.y_min - h,
+        y_max: view.y_max + h,
+    };
     context.save();
     context.begin_path();
     context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
@@ -601,12 +633,20 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     for ghost in &scene.ghosts {
         let points: Vec<[f64; 2]> = ghost.iter().map(|j| j.at).collect();
         for run in runs(&points) {
-            chart.draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
+            chart
+                .draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0))))
+                .map_err(err)?;
         }
     }
-    let ghost_inside: Vec<[f64; 2]> = scene.ghosts.iter().flatten().filter(|j| j.depth.is_some()).map(|j| j.at).collect();
+    let ghost_inside: Vec<[f64; 2]> =
+        scene.ghosts.iter().flatten().filter(|j| j.depth.is_some()).map(|j| j.at).collect();
     chart
-        .draw_series(ghost_inside.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(5.0), INSIDE.mix(0.75).stroke_width(px(2.0)))))
+        .draw_series(
+            ghost_inside
+                .iter()
+                .filter(|p| inside(**p))
+                .map(|p| Circle::new((p[0], p[1]), px(5.0), INSIDE.mix(0.75).stroke_width(px(2.0)))),
+        )
         .map_err(err)?;
 
     // The tip path of the iterations, numbered as in the report's figure 15.
@@ -629,7 +669,9 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         let far = labelled.iter().all(|q| (p[0] - q[0]).hypot(p[1] - q[1]) > 2.5 * offset);
         let at = [p[0] + offset, p[1] + offset];
         if far && inside(at) {
-            chart.draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone()))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone())))
+                .map_err(err)?;
             labelled.push(p);
         }
     }
@@ -637,7 +679,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // Where the joint labels go (drawn last, over the finger): centred a little way out from
     // each joint, away from the links; the tip's beyond the target it touches and the
     // manipulability ellipse around it.
-    let ellipse_reach = scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
+    let ellipse_reach =
+        scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max));
     let tip_index = scene.joints.len().saturating_sub(1);
     let label_at: Vec<[f64; 2]> = scene
         .joints
@@ -676,11 +719,13 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             })
         };
         let roomy = viewport.width / dpr > 480.0;
-        let spot = candidates.into_iter().find(|at| inside(*at) && inside([at[0] + w, at[1] - h]) && clear_of_labels(at));
+        let spot =
+            candidates.into_iter().find(|at| inside(*at) && inside([at[0] + w, at[1] - h]) && clear_of_labels(at));
         let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
         chart
             .draw_series(
-                spot.filter(|_| roomy).map(|at| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
+                spot.filter(|_| roomy)
+                    .map(|at| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
             )
             .map_err(err)?;
     }
@@ -713,17 +758,21 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     }
     // Joints as black dots; a joint inside the wall as a larger crimson dot in a crimson ring.
     chart
+        .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| {
+            Circle::new(
+                (j.at[0], j.at[1]),
+                px(if j.depth.is_some() { 8.0 } else { 6.0 }),
+                if j.depth.is_some() { INSIDE.filled() } else { BLACK.filled() },
+            )
+        }))
+        .map_err(err)?;
+    chart
         .draw_series(
             scene
                 .joints
                 .iter()
-                .filter(|j| inside(j.at))
-                .map(|j| Circle::new((j.at[0], j.at[1]), px(if j.depth.is_some() { 8.0 } else { 6.0 }), if j.depth.is_some() { INSIDE.filled() } else { BLACK.filled() })),
-        )
-        .map_err(err)?;
-    chart
-        .draw_series(
-            scene.joints.iter().filter(|j| j.depth.is_some() && inside(j.at)).map(|j| Circle::new((j.at[0], j.at[1]), px(13.0), INSIDE.stroke_width(px(2.5)))),
+                .filter(|j| j.depth.is_some() && inside(j.at))
+                .map(|j| Circle::new((j.at[0], j.at[1]), px(13.0), INSIDE.stroke_width(px(2.5)))),
         )
         .map_err(err)?;
     // The target on top of the finger, so that a tip on it shows the cross over its dot.
@@ -753,7 +802,9 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let bracket_y = below(-8.0);
     for m in &scene.must_enter {
         for run in runs(&[[m[0], bracket_y], [m[1], bracket_y]]) {
-            chart.draw_series(DashedLineSeries::new(run, px(7.0), px(3.0), INSIDE.stroke_width(px(5.0)))).map_err(err)?;
+            chart
+                .draw_series(DashedLineSeries::new(run, px(7.0), px(3.0), INSIDE.stroke_width(px(5.0))))
+                .map_err(err)?;
         }
         for x in *m {
             for run in runs(&[[x, scene.wall_y], [x, below(-15.0)]]) {
@@ -816,7 +867,10 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let line_px = pixel([0.0, scene.wall_y])[1];
     let line_shown = line_px > viewport.top && line_px < viewport.top + viewport.height;
     let visible = |t: &[f64; 2]| -> Option<[f64; 2]> {
-        let (a, b) = (pixel([t[0], scene.wall_y])[0].max(viewport.left), pixel([t[1], scene.wall_y])[0].min(viewport.left + viewport.width));
+        let (a, b) = (
+            pixel([t[0], scene.wall_y])[0].max(viewport.left),
+            pixel([t[1], scene.wall_y])[0].min(viewport.left + viewport.width),
+        );
         (a < b && line_shown).then_some([a, b])
     };
     let h = 1.15 * small;
@@ -850,7 +904,9 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             }
         }
         if inside(fan.at) {
-            chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled()))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled())))
+                .map_err(err)?;
             let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
             // The label goes on the tip's side of the point, away from the phalanges drawn.
             let mid = fan.ranges.iter().map(|r| 0.5 * (r[0] + r[1])).sum::<f64>() / fan.ranges.len().max(1) as f64;
@@ -879,7 +935,8 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     if plot.points.is_empty() {
         // No solve (forward-kinematics mode): say so instead of drawing empty axes.
         let note = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(74, 82, 99));
-        root.draw(&Text::new("no solve yet: drag the target", (px(16.0) as i32, px(16.0) as i32), note)).map_err(err)?;
+        root.draw(&Text::new("no solve yet: drag the target", (px(16.0) as i32, px(16.0) as i32), note))
+            .map_err(err)?;
         return Ok([0.0, 0.0, layout.width, layout.height]);
     }
     let [x0, x1] = plot.x_range;
@@ -941,5 +998,10 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     }
     let area = chart.plotting_area().get_pixel_range();
     root.present().map_err(err)?;
-    Ok([f64::from(area.0.start), f64::from(area.1.start), f64::from(area.0.end - area.0.start), f64::from(area.1.end - area.1.start)])
+    Ok([
+        f64::from(area.0.start),
+        f64::from(area.1.start),
+        f64::from(area.0.end - area.0.start),
+        f64::from(area.1.end - area.1.start),
+    ])
 }

@@ -65,14 +65,16 @@ impl ViewBox {
         if t0.is_nan() || t1.is_nan() || t0 > t1 {
             return None;
         }
-        let at = |t: f64| [(a[0] + t * d[0]).clamp(self.x_min, self.x_max), (a[1] + t * d[1]).clamp(self.y_min, self.y_max)];
+        let at =
+            |t: f64| [(a[0] + t * d[0]).clamp(self.x_min, self.x_max), (a[1] + t * d[1]).clamp(self.y_min, self.y_max)];
         Some([if t0 == 0.0 { a } else { at(t0) }, if t1 == 1.0 { b } else { at(t1) }])
     }
 
     /// The part of a polygon inside the box (Sutherland–Hodgman against its four edges).
     pub fn clip_polygon(&self, polygon: &[[f64; 2]]) -> Vec<[f64; 2]> {
         let mut out: Vec<[f64; 2]> = polygon.to_vec();
-        let edges: [(usize, f64, bool); 4] = [(0, self.x_min, true), (0, self.x_max, false), (1, self.y_min, true), (1, self.y_max, false)];
+        let edges: [(usize, f64, bool); 4] =
+            [(0, self.x_min, true), (0, self.x_max, false), (1, self.y_min, true), (1, self.y_max, false)];
         for (axis, limit, keep_above) in edges {
             let inside = |p: &[f64; 2]| if keep_above { p[axis] >= limit } else { p[axis] <= limit };
             let input = std::mem::take(&mut out);
@@ -184,13 +186,20 @@ pub struct Inside {
 /// The joints of the pose the state shows that lie inside the wall, palm first.
 pub fn inside_wall(state: &AppState) -> Vec<Inside> {
     let q = state.chain.joint_angles(&state.pose);
-    penetrations(&state.chain, &q, state.wall_y).into_iter().map(|p| Inside { joint: p.joint, depth: p.depth }).collect()
+    penetrations(&state.chain, &q, state.wall_y)
+        .into_iter()
+        .map(|p| Inside { joint: p.joint, depth: p.depth })
+        .collect()
 }
 
 /// The `inside-wall` readout: each joint of the shown pose inside the wall with its depth,
 /// e.g. "D 6.094 mm"; empty when the pose is clean.
 pub fn inside_wall_readout(state: &AppState) -> String {
-    inside_wall(state).iter().map(|i| format!("{} {} mm", i.joint, depth_text(i.depth, 3))).collect::<Vec<_>>().join(", ")
+    inside_wall(state)
+        .iter()
+        .map(|i| format!("{} {} mm", i.joint, depth_text(i.depth, 3)))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// What the canvas shows of the solid wall, in words for screen readers (appended to the
@@ -208,19 +217,30 @@ pub fn solid_wall_description(state: &AppState) -> String {
         out.push_str(&format!("Warning: {}.", join_words(&parts)));
     }
     let spans = |intervals: &[[f64; 2]]| {
-        join_words(&intervals.iter().map(|t| format!("x = {:.1} to {:.1} mm", t[0], t[1]).replace('-', "−")).collect::<Vec<_>>())
+        join_words(
+            &intervals
+                .iter()
+                .map(|t| format!("x = {:.1} to {:.1} mm", t[0], t[1]).replace('-', "−"))
+                .collect::<Vec<_>>(),
+        )
     };
     if state.clean_touch.is_empty() {
         out.push_str(" With no joint inside the wall the tip cannot touch it.");
     } else {
-        out.push_str(&format!(" With no joint inside the wall the tip can touch it for {}.", spans(&state.clean_touch)));
+        out.push_str(&format!(
+            " With no joint inside the wall the tip can touch it for {}.",
+            spans(&state.clean_touch)
+        ));
     }
     if state.show_clean {
         out.push_str(" The clean workspace, where the tip can go with no joint inside the wall, is shown hatched.");
     }
     let must_enter = must_enter_of_state(state);
     if !must_enter.is_empty() {
-        out.push_str(&format!(" On the wall sequence's path the finger must enter the object for {}.", spans(&must_enter)));
+        out.push_str(&format!(
+            " On the wall sequence's path the finger must enter the object for {}.",
+            spans(&must_enter)
+        ));
     }
     out
 }
@@ -349,8 +369,11 @@ impl Fan {
         let label = if o.ranges.iter().all(|r| r[0] == r[1]) {
             format!("φ = {}", o.ranges.iter().map(|r| deg(r[0])).collect::<Vec<_>>().join(", "))
         } else {
-            let parts: Vec<String> =
-                o.ranges.iter().map(|r| if r[0] == r[1] { deg(r[0]) } else { format!("[{}, {}]", deg(r[0]), deg(r[1])) }).collect();
+            let parts: Vec<String> = o
+                .ranges
+                .iter()
+                .map(|r| if r[0] == r[1] { deg(r[0]) } else { format!("[{}, {}]", deg(r[0]), deg(r[1])) })
+                .collect();
             format!("φ ∈ {}", parts.join(" ∪ "))
         };
         Some(Fan { at: p, ranges: o.ranges, segments, label })
@@ -428,7 +451,13 @@ pub fn label_directions(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
 
 impl Scene {
     /// The finger at `q`, with the wall, the target and the tip path of `solution`.
-    pub fn new(chain: &Chain, q: &JointAngles, wall_y: f64, target: Option<[f64; 2]>, solution: Option<&Solution>) -> Scene {
+    pub fn new(
+        chain: &Chain,
+        q: &JointAngles,
+        wall_y: f64,
+        target: Option<[f64; 2]>,
+        solution: Option<&Solution>,
+    ) -> Scene {
         let shown = solution.map_or(0, |s| s.trace.len().saturating_sub(1));
         Scene::at_iteration(chain, q, wall_y, target, solution, shown)
     }
@@ -662,8 +691,11 @@ impl ErrorPlot {
         let errors: Vec<f64> =
             state.solution.as_ref().map(|s| s.trace.iter().map(|it| it.error.norm()).collect()).unwrap_or_default();
         let clamped = errors.iter().filter(|e| e.is_nan() || **e < ERROR_FLOOR_MM).count();
-        let points: Vec<[f64; 2]> =
-            errors.iter().enumerate().map(|(i, e)| [i as f64, if *e >= ERROR_FLOOR_MM { *e } else { ERROR_FLOOR_MM }]).collect();
+        let points: Vec<[f64; 2]> = errors
+            .iter()
+            .enumerate()
+            .map(|(i, e)| [i as f64, if *e >= ERROR_FLOOR_MM { *e } else { ERROR_FLOOR_MM }])
+            .collect();
         let (lo, hi) = points
             .iter()
             .map(|p| p[1])
@@ -823,8 +855,6 @@ mod tests {
     use super::*;
     use crate::kinematics::{Finger, Model};
 
-
-
     #[test]
     fn pixel_and_world_are_inverse_maps() {
         let vp = Viewport {
@@ -937,7 +967,11 @@ mod tests {
         }
         // The readout and the words for screen readers say the same.
         assert_eq!(inside_wall_readout(&state), format!("D {:.3} mm", h - y_d));
-        assert!(solid_wall_description(&state).starts_with("Warning: D is 6.1 mm inside the wall."), "{}", solid_wall_description(&state));
+        assert!(
+            solid_wall_description(&state).starts_with("Warning: D is 6.1 mm inside the wall."),
+            "{}",
+            solid_wall_description(&state)
+        );
         let mut lifted = state.clone();
         lifted.apply(crate::state::Action::SetTarget([40.0, 10.0]));
         if inside_wall(&lifted).is_empty() {
@@ -954,10 +988,15 @@ mod tests {
         let scene = Scene::of_state(&state, false);
         assert_eq!(scene.touch, state.touch);
         assert_eq!(scene.clean_touch, state.clean_touch);
-        let near = |got: &[[f64; 2]], want: [f64; 2]| got.len() == 1 && (got[0][0] - want[0]).abs() < 0.01 && (got[0][1] - want[1]).abs() < 0.01;
+        let near = |got: &[[f64; 2]], want: [f64; 2]| {
+            got.len() == 1 && (got[0][0] - want[0]).abs() < 0.01 && (got[0][1] - want[1]).abs() < 0.01
+        };
         assert!(near(&scene.touch, [7.81, 75.89]), "{:?}", scene.touch);
         assert!(near(&scene.clean_touch, [17.68, 75.89]), "{:?}", scene.clean_touch);
-        assert!(solid_wall_description(&state).contains("With no joint inside the wall the tip can touch it for x = 17.7 to 75.9 mm."));
+        assert!(
+            solid_wall_description(&state)
+                .contains("With no joint inside the wall the tip can touch it for x = 17.7 to 75.9 mm.")
+        );
     }
 
     /// The clean workspace overlay: the traced region's loops, all on or above the wall line,
@@ -974,7 +1013,8 @@ mod tests {
             assert!(drawn.iter().all(|p| p[1] >= state.wall_y - 1e-6), "a clean tip is never inside the wall");
         }
         // Its lowest points are the clean touch interval on the wall line.
-        let on_wall: Vec<f64> = scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y).abs() < 1e-6).map(|p| p[0]).collect();
+        let on_wall: Vec<f64> =
+            scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y).abs() < 1e-6).map(|p| p[0]).collect();
         let (lo, hi) = on_wall.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(*x), h.max(*x)));
         assert!((lo - state.clean_touch[0][0]).abs() < 0.3 && (hi - state.clean_touch[0][1]).abs() < 0.3, "{lo} {hi}");
         // The points www/e2e/wall-drawing.test.js samples: one in the clean workspace, one the
@@ -1004,7 +1044,9 @@ mod tests {
             assert_eq!(scene.must_enter[0][0], start);
             assert_eq!(scene.must_enter[0][1], state.clean_touch[0][0]);
             assert!((scene.must_enter[0][1] - 17.68).abs() < 0.01);
-            assert!(solid_wall_description(&state).contains("the finger must enter the object for x = 12.0 to 17.7 mm"));
+            assert!(
+                solid_wall_description(&state).contains("the finger must enter the object for x = 12.0 to 17.7 mm")
+            );
         }
     }
 
@@ -1014,7 +1056,10 @@ mod tests {
         assert_eq!(uncovered([18.0, 12.0], &[[17.5, 75.0]]), vec![[12.0, 17.5]]);
         assert_eq!(uncovered([12.0, 18.0], &[]), vec![[12.0, 18.0]]);
         assert_eq!(uncovered([12.0, 18.0], &[[0.0, 100.0]]), Vec::<[f64; 2]>::new());
-        assert_eq!(uncovered([0.0, 10.0], &[[6.0, 7.0], [2.0, 3.0], [2.5, 4.0]]), vec![[0.0, 2.0], [4.0, 6.0], [7.0, 10.0]]);
+        assert_eq!(
+            uncovered([0.0, 10.0], &[[6.0, 7.0], [2.0, 3.0], [2.5, 4.0]]),
+            vec![[0.0, 2.0], [4.0, 6.0], [7.0, 10.0]]
+        );
         assert_eq!(uncovered([0.0, 10.0], &[[-5.0, 1.0], [9.0, 20.0]]), vec![[1.0, 9.0]]);
     }
 
@@ -1084,7 +1129,11 @@ mod tests {
         for finger in Finger::ALL {
             let chain = crate::kinematics::Chain::finger(finger, Model::Free).expect("catalogue");
             for _ in 0..200 {
-                let q = crate::kinematics::JointAngles::new(rng.uniform(-1.0, 1.0), rng.uniform(-2.0, 0.0), rng.uniform(-2.0, 0.0));
+                let q = crate::kinematics::JointAngles::new(
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-2.0, 0.0),
+                    rng.uniform(-2.0, 0.0),
+                );
                 let scene = Scene::new(&chain, &q, -18.0, None, None);
                 let at: Vec<[f64; 2]> = scene.joints.iter().map(|j| j.at).collect();
                 for (i, joint) in scene.joints.iter().enumerate() {
@@ -1228,7 +1277,13 @@ mod tests {
         if let Some(s) = state.solution.as_mut() {
             for (i, it) in s.trace.iter_mut().enumerate() {
                 // A back-and-forth: 1 mm on even passes, 0.01 mm on odd ones, one spike of 50 mm.
-                let e = if i == 7777 { 50.0 } else if i % 2 == 0 { 1.0 } else { 0.01 };
+                let e = if i == 7777 {
+                    50.0
+                } else if i % 2 == 0 {
+                    1.0
+                } else {
+                    0.01
+                };
                 it.error = Vector2::new(e, 0.0);
             }
         }
@@ -1326,9 +1381,21 @@ mod tests {
 
     #[test]
     fn label_decimals_follow_the_tick_spacing() {
-        for (step, decimals) in
-            [(20.0, 0), (10.0, 0), (5.0, 0), (1.0, 0), (0.5, 1), (0.2, 1), (0.1, 1), (0.05, 2), (0.01, 2), (0.005, 3), (0.002, 3), (0.001, 3), (1e-4, 4)]
-        {
+        for (step, decimals) in [
+            (20.0, 0),
+            (10.0, 0),
+            (5.0, 0),
+            (1.0, 0),
+            (0.5, 1),
+            (0.2, 1),
+            (0.1, 1),
+            (0.05, 2),
+            (0.01, 2),
+            (0.005, 3),
+            (0.002, 3),
+            (0.001, 3),
+            (1e-4, 4),
+        ] {
             assert_eq!(label_decimals(step), decimals, "step {step}");
             // Neighbouring ticks at that spacing print differently (the labels stay distinct).
             let a = tick_label(12.0, decimals);
@@ -1365,9 +1432,12 @@ mod tests {
 
     #[test]
     fn a_fan_ends_at_its_point_with_the_distal_length_inside_the_ranges() {
-        for (finger, model) in
-            [(Finger::Index, Model::Free), (Finger::Index, Model::REPORT_COUPLED), (Finger::Thumb, Model::Free), (Finger::Little, Model::Free)]
-        {
+        for (finger, model) in [
+            (Finger::Index, Model::Free),
+            (Finger::Index, Model::REPORT_COUPLED),
+            (Finger::Thumb, Model::Free),
+            (Finger::Little, Model::Free),
+        ] {
             let chain = crate::kinematics::Chain::finger(finger, model).expect("catalogue");
             let l3 = chain.lengths().last().copied().expect("links");
             // A point the finger reaches: the tip of one of its own poses, whose φ must be in the fan.
@@ -1417,10 +1487,12 @@ mod tests {
         // A square around the box clips to the box; one inside is kept.
         let around = b.clip_polygon(&[[-1.0, -1.0], [11.0, -1.0], [11.0, 6.0], [-1.0, 6.0]]);
         let area = |pts: &[[f64; 2]]| {
-            0.5 * (0..pts.len()).map(|i| {
-                let (u, v) = (pts[i], pts[(i + 1) % pts.len()]);
-                u[0] * v[1] - v[0] * u[1]
-            }).sum::<f64>()
+            0.5 * (0..pts.len())
+                .map(|i| {
+                    let (u, v) = (pts[i], pts[(i + 1) % pts.len()]);
+                    u[0] * v[1] - v[0] * u[1]
+                })
+                .sum::<f64>()
         };
         assert!((area(&around) - 50.0).abs() < 1e-9, "{around:?}");
         let small = [[1.0, 1.0], [2.0, 1.0], [2.0, 2.0]];

@@ -19,9 +19,11 @@
 
 use std::fmt::Write as _;
 
-use crate::kinematics::{ChainSpec, Finger, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START,
-    REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, joint_names};
 use crate::analysis::solid::check_wall_line;
+use crate::kinematics::{
+    ChainSpec, Finger, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
+    REPORT_WALL_Y, ReportOptions, joint_names,
+};
 use crate::scene::ViewBox;
 use crate::state::{AppState, MAX_VIEW_REACHES, MIN_VIEW_MM, ModelKind, Notice, SolverChoice, StartPose, WallMode};
 use crate::syntax::{parse_list, parse_number};
@@ -143,7 +145,8 @@ fn start_name(s: StartPose) -> &'static str {
 
 /// The keys of a link and of a scene file, in the order they are written.
 const KEYS: [&str; 16] = [
-    "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq", "shown", "view",
+    "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
+    "shown", "view",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.
@@ -351,7 +354,11 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             None => notices.push(Notice {
                 refused: true,
                 input: format!("{source} field {}", quote(&key)),
-                message: format!("{}: not a scene field (the fields are {}); it is ignored", quote(&key), KEYS.join(", ")),
+                message: format!(
+                    "{}: not a scene field (the fields are {}); it is ignored",
+                    quote(&key),
+                    KEYS.join(", ")
+                ),
             }),
         }
     }
@@ -369,7 +376,14 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
         match v {
             "free" => scene.model = ModelKind::Free,
             "coupled" if scene.finger == Finger::Thumb => {
-                bad(notices, source, "model", v, "the thumb has no DIP joint to couple", "the thumb uses the free model");
+                bad(
+                    notices,
+                    source,
+                    "model",
+                    v,
+                    "the thumb has no DIP joint to couple",
+                    "the thumb uses the free model",
+                );
             }
             "coupled" => scene.model = ModelKind::Coupled,
             _ => bad(notices, source, "model", v, "is not a joint model", "free or coupled"),
@@ -389,7 +403,11 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
         let hint = format!("{names} in radians");
         if let Some(values) = list(notices, source, "lim", v, 2 * n, &hint) {
             let limits: Vec<JointLimit> = values.chunks(2).map(|p| JointLimit { min: p[0], max: p[1] }).collect();
-            let spec = ChainSpec { lengths: scene.finger.phalanx_lengths().to_vec(), limits: limits.clone(), model: Model::Free };
+            let spec = ChainSpec {
+                lengths: scene.finger.phalanx_lengths().to_vec(),
+                limits: limits.clone(),
+                model: Model::Free,
+            };
             match spec.build() {
                 Ok(_) => scene.limits = limits,
                 Err(e) => bad(notices, source, "lim", v, &e.to_string(), &hint),
@@ -404,7 +422,14 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             model: Model::Coupled { ratio: scene.coupling },
         };
         if let Err(e) = spec.build() {
-            bad(notices, source, "k", &scene.coupling.to_string(), &e.to_string(), "the report's ratio is 0.6666666666666666");
+            bad(
+                notices,
+                source,
+                "k",
+                &scene.coupling.to_string(),
+                &e.to_string(),
+                "the report's ratio is 0.6666666666666666",
+            );
             scene.coupling = REPORT_COUPLING;
             let report = ChainSpec { model: Model::REPORT_COUPLED, ..spec };
             if report.build().is_err() {
@@ -424,7 +449,14 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
         match v {
             "1" | "true" => scene.solid_wall = true,
             "0" | "false" => scene.solid_wall = false,
-            _ => bad(notices, source, "solid", v, "is not a yes or no", "1 for a solid wall, 0 to let the finger pass through it"),
+            _ => bad(
+                notices,
+                source,
+                "solid",
+                v,
+                "is not a yes or no",
+                "1 for a solid wall, 0 to let the finger pass through it",
+            ),
         }
     }
     if let Some(v) = get("target")
@@ -453,7 +485,9 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
     if let Some(v) = get("iter") {
         match v.trim().parse::<u64>() {
             Ok(n) if n >= 1 => scene.options.max_iterations = n,
-            _ => bad(notices, source, "iter", v, "must be a whole number of iterations from 1", "the report uses 10000"),
+            _ => {
+                bad(notices, source, "iter", v, "must be a whole number of iterations from 1", "the report uses 10000")
+            }
         }
     }
     if let Some(v) = get("start") {
@@ -491,7 +525,9 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
     }
     let reach = scene.finger.phalanx_lengths().iter().sum::<f64>();
     scene.view = ViewBox::fit_reach(
-        &ChainSpec::finger(scene.finger, Model::Free).build().unwrap_or_else(|_| crate::kinematics::Chain::report_index()),
+        &ChainSpec::finger(scene.finger, Model::Free)
+            .build()
+            .unwrap_or_else(|_| crate::kinematics::Chain::report_index()),
     );
     if let Some(v) = get("view") {
         let hint = "x_min,x_max,y_min,y_max in mm";
@@ -501,7 +537,8 @@ fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut Vec<Notice>)
             if w.is_finite() && h.is_finite() && w.min(h) >= MIN_VIEW_MM * 0.5 && w.max(h) <= widest {
                 scene.view = ViewBox { x_min: b[0], x_max: b[1], y_min: b[2], y_max: b[3] };
             } else {
-                let rule = format!("each side must be from {} mm to {widest:.0} mm long, min before max", MIN_VIEW_MM * 0.5);
+                let rule =
+                    format!("each side must be from {} mm to {widest:.0} mm long, min before max", MIN_VIEW_MM * 0.5);
                 bad(notices, source, "view", v, &rule, hint);
             }
         }

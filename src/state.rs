@@ -7,16 +7,18 @@
 
 use nalgebra::Point2;
 
-use crate::analysis::solid::{CleanWorkspace, Penetration, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid};
+use crate::analysis::solid::{
+    CleanWorkspace, Penetration, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid,
+};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
+use crate::kinematics::{
+    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, MAX_COUPLING_RATIO, Model,
+    REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
+    Solution, Status, Variables, joint_names, slide_cartesian, slide_waypoints,
+};
 use crate::lessons::Lesson;
 use crate::scene::ViewBox;
-use crate::kinematics::{
-    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, MAX_COUPLING_RATIO, Model, Status,
-    REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
-    Solution, Variables, joint_names, slide_cartesian, slide_waypoints,
-};
 
 /// Which joint model the user chose (the ratio is kept separately so it survives a switch).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -215,7 +217,9 @@ pub fn clean_path_words(clean: &[[f64; 2]], from: f64, to: f64, wall_y: f64) -> 
     if x < b {
         dirty.push([x, b]);
     }
-    let spans = |v: &[[f64; 2]]| v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ");
+    let spans = |v: &[[f64; 2]]| {
+        v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ")
+    };
     let touch = if clean.is_empty() {
         format!("the tip cannot touch y = {wall_y} mm with every joint out of the object")
     } else {
@@ -233,7 +237,11 @@ pub fn clean_path_words(clean: &[[f64; 2]], from: f64, to: f64, wall_y: f64) -> 
 }
 
 /// For each joint that enters the wall in any of the poses `qs`, its largest depth (mm), palm first.
-pub fn deepest_along<'a>(chain: &Chain, qs: impl Iterator<Item = &'a crate::kinematics::JointAngles>, wall_y: f64) -> Vec<Penetration> {
+pub fn deepest_along<'a>(
+    chain: &Chain,
+    qs: impl Iterator<Item = &'a crate::kinematics::JointAngles>,
+    wall_y: f64,
+) -> Vec<Penetration> {
     let mut deepest: Vec<Penetration> = Vec::new();
     for q in qs {
         for p in penetrations(chain, q, wall_y) {
@@ -512,7 +520,13 @@ impl AppState {
             Action::SetLimit { joint, bound, value } => {
                 let names = joint_names(self.limits.len());
                 let Some(&name) = names.get(joint) else {
-                    return self.refuse("joint limit", format!("joint {joint} does not exist on this finger (its {} joints are numbered from 0)", names.len()));
+                    return self.refuse(
+                        "joint limit",
+                        format!(
+                            "joint {joint} does not exist on this finger (its {} joints are numbered from 0)",
+                            names.len()
+                        ),
+                    );
                 };
                 let mut limits = self.limits.clone();
                 let label = match bound {
@@ -530,7 +544,13 @@ impl AppState {
             Action::SetJointAngle { joint, value } => {
                 let symbols = self.chain.variable_symbols();
                 let Some(&symbol) = symbols.get(joint) else {
-                    return self.refuse("joint angle", format!("this model has no variable number {joint} (its variables are {}, numbered from 0)", symbols.join(",")));
+                    return self.refuse(
+                        "joint angle",
+                        format!(
+                            "this model has no variable number {joint} (its variables are {}, numbered from 0)",
+                            symbols.join(",")
+                        ),
+                    );
                 };
                 if !value.is_finite() {
                     return self.refuse(symbol, format!("{value} is not a finite angle (give degrees like -30)"));
@@ -693,10 +713,15 @@ impl AppState {
                     let (done, cap) = (run.passes(), run.options().max_iterations);
                     let why = match run.snapshot() {
                         Some(solution) => {
-                            let mut why = solution.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
+                            let mut why =
+                                solution.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
                             if let Some(g) = solution.trace_gap {
                                 let tail = solution.trace.len() - g.after - 1;
-                                why.push_str(&format!(" (trace: the first {} and last {} passes)", grouped(g.after as u64 + 1), grouped(tail as u64)));
+                                why.push_str(&format!(
+                                    " (trace: the first {} and last {} passes)",
+                                    grouped(g.after as u64 + 1),
+                                    grouped(tail as u64)
+                                ));
                             }
                             self.adopt(solution);
                             self.update_rescue();
@@ -747,7 +772,11 @@ impl AppState {
             scene.options.validate()?;
             chain.variables_from(&scene.pose[..chain.dof()], "shared pose")?;
             if let Some((i, &value)) = scene.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Err(InputError::ValueNotFinite { what: "shared pose", name: ["θM", "θP", "θD"][i.min(2)], value });
+                return Err(InputError::ValueNotFinite {
+                    what: "shared pose",
+                    name: ["θM", "θP", "θD"][i.min(2)],
+                    value,
+                });
             }
             Ok(chain)
         });
@@ -756,7 +785,10 @@ impl AppState {
             Err(e) => return self.refuse("shared scene", e.to_string()),
         };
         if !view_ok {
-            return self.refuse("shared scene", format!("view {view:?}: the view needs finite edges, min below max (use fit)"));
+            return self.refuse(
+                "shared scene",
+                format!("view {view:?}: the view needs finite edges, min below max (use fit)"),
+            );
         }
         let closed_ok = scene.model == ModelKind::Coupled || chain.joint_count() == 2;
         if scene.solver == SolverChoice::Closed && !closed_ok {
@@ -820,8 +852,11 @@ impl AppState {
         let trace = self.solution.as_ref().map_or(&[][..], |s| &s.trace[..]);
         let tips: Vec<String> =
             trace.iter().take(TRACE_JSON_MAX).map(|it| format!("[{},{}]", it.tip.x, it.tip.y)).collect();
-        let inside: Vec<String> =
-            trace.iter().take(TRACE_JSON_MAX).map(|it| inside_wall_json(&penetrations(&self.chain, &it.q, self.wall_y))).collect();
+        let inside: Vec<String> = trace
+            .iter()
+            .take(TRACE_JSON_MAX)
+            .map(|it| inside_wall_json(&penetrations(&self.chain, &it.q, self.wall_y)))
+            .collect();
         let (verdict, nearest) = match &self.solid_outcome {
             Some(o) => (
                 format!("\"{}\"", o.verdict.name()),
@@ -859,9 +894,16 @@ impl AppState {
         let targets: Vec<Point2<f64>> = (13..=18).map(|x| Point2::new(f64::from(x), REPORT_WALL_Y)).collect();
         let (trace, status, headline) = match mode {
             WallMode::Waypoints => {
-                match slide_waypoints(&self.chain, &WALL_SEQUENCE_START, &targets, self.wall_y, &ReportOptions::default()) {
+                match slide_waypoints(
+                    &self.chain,
+                    &WALL_SEQUENCE_START,
+                    &targets,
+                    self.wall_y,
+                    &ReportOptions::default(),
+                ) {
                     Ok(run) => {
-                        let trace: Vec<Iterate> = run.steps.iter().flat_map(|s| s.solution.trace.iter().copied()).collect();
+                        let trace: Vec<Iterate> =
+                            run.steps.iter().flat_map(|s| s.solution.trace.iter().copied()).collect();
                         let all = run.steps.iter().all(|s| s.solution.status == Status::Converged);
                         let d = run.departure;
                         let headline = format!(
@@ -894,7 +936,11 @@ impl AppState {
                             CartesianOptions::default().step,
                             run.max_wall_error
                         );
-                        (trace, if run.failure.is_none() { Status::Converged } else { Status::IterationLimit }, headline)
+                        (
+                            trace,
+                            if run.failure.is_none() { Status::Converged } else { Status::IterationLimit },
+                            headline,
+                        )
                     }
                     Err(e) => return self.refuse("wall sequence", e.to_string()),
                 }
@@ -908,7 +954,10 @@ impl AppState {
             || "; no joint enters the wall along the run".to_string(),
             |w| format!("; along the run {}", w.replacen(" is ", " reaches ", 1)),
         );
-        let headline = format!("{headline}. {}{inside}", capitalised(&clean_path_words(&self.clean_touch, from, 18.0, self.wall_y)));
+        let headline = format!(
+            "{headline}. {}{inside}",
+            capitalised(&clean_path_words(&self.clean_touch, from, 18.0, self.wall_y))
+        );
         match solution_of_trace(trace, status) {
             Some(solution) => {
                 self.adopt(solution);
@@ -933,7 +982,12 @@ impl AppState {
                 match closed.nearest(&here).copied() {
                     Some(exact) => {
                         let count = closed.solutions.len();
-                        let it = Iterate { variables: exact.variables, q: exact.q, tip: exact.tip, error: target - exact.tip };
+                        let it = Iterate {
+                            variables: exact.variables,
+                            q: exact.q,
+                            tip: exact.tip,
+                            error: target - exact.tip,
+                        };
                         if let Some(solution) = solution_of_trace(vec![it], Status::Converged) {
                             self.adopt(solution);
                         }
@@ -977,7 +1031,13 @@ impl AppState {
             Some(words) => format!("closed form: {words}"),
             None => {
                 let (clean, count) = self.chain.solve_closed(target, None).map_or((1, 1), |c| {
-                    (c.solutions.iter().filter(|x| crate::analysis::solid::is_clean(&self.chain, &x.q, self.wall_y)).count(), c.solutions.len())
+                    (
+                        c.solutions
+                            .iter()
+                            .filter(|x| crate::analysis::solid::is_clean(&self.chain, &x.q, self.wall_y))
+                            .count(),
+                        c.solutions.len(),
+                    )
                 });
                 format!(
                     "closed form: the clean pose nearest the current one ({clean} of the {count} exact {} inside the limits keep every joint out of the wall), tip {:.1e} mm from the target",
@@ -996,7 +1056,10 @@ impl AppState {
         let nearest = match outcome.nearest {
             Some(p) => {
                 let away = (p.x - x).hypot(p.y - y);
-                format!("the tip is at the nearest clean reachable point ({:.2}, {:.2}) mm, {away:.2} mm away", p.x, p.y)
+                format!(
+                    "the tip is at the nearest clean reachable point ({:.2}, {:.2}) mm, {away:.2} mm away",
+                    p.x, p.y
+                )
             }
             None if self.clean.region().loops.is_empty() => {
                 "no pose of this finger keeps every joint out of the wall, so the finger stays where it was".to_string()
@@ -1007,7 +1070,9 @@ impl AppState {
             WallVerdict::Clean => return None,
             WallVerdict::BlockedByWall { joint, depth } => {
                 let deep = if depth > 0.0 { format!(" (at least {} deep)", mm(depth)) } else { String::new() };
-                format!("blocked by the wall: every pose that reaches {at} puts {joint} inside the object{deep}; {nearest}")
+                format!(
+                    "blocked by the wall: every pose that reaches {at} puts {joint} inside the object{deep}; {nearest}"
+                )
             }
             WallVerdict::TargetInsideWall => {
                 format!("the target {at} is inside the object (below the wall line y = {} mm); {nearest}", self.wall_y)
@@ -1085,14 +1150,18 @@ impl AppState {
                 if self.closed_form_applies() {
                     reaching.push(SolverChoice::Closed);
                 }
-            } else if let Ok(SolidOutcome { verdict: WallVerdict::BlockedByWall { joint, .. }, .. }) = self.clean.solve(target, &here) {
+            } else if let Ok(SolidOutcome { verdict: WallVerdict::BlockedByWall { joint, .. }, .. }) =
+                self.clean.solve(target, &here)
+            {
                 blocked_by = Some(joint);
             }
         } else {
             if self.chain.solve_dls(&start, target, &options).is_ok_and(|s| s.status == Status::Converged) {
                 reaching.push(SolverChoice::Robust);
             }
-            if self.closed_form_applies() && self.chain.solve_closed(target, None).is_ok_and(|c| !c.solutions.is_empty()) {
+            if self.closed_form_applies()
+                && self.chain.solve_closed(target, None).is_ok_and(|c| !c.solutions.is_empty())
+            {
                 reaching.push(SolverChoice::Closed);
             }
         }
@@ -1134,8 +1203,7 @@ impl AppState {
     /// Recomputes what depends only on the chain and the wall: the workspace and the touch set.
     fn analyse(&mut self) {
         let ws = Workspace::of(&self.chain);
-        self.workspace =
-            ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
+        self.workspace = ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
         self.touch = touch_intervals(&self.chain, self.wall_y).unwrap_or_default();
         self.clean_touch = touch_intervals_without_penetration(&self.chain, self.wall_y).unwrap_or_default();
         // The wall line was checked (finite, below M) before it was set.
@@ -1177,8 +1245,8 @@ impl AppState {
         let mut line = self.solve_status();
         // (With the wall solid, a report solve's penetrations are the report's algorithm's: the
         // wall checkbox says that only the robust solver and the closed form keep out of it.)
-        if let Some(words) =
-            pose.and_then(|pose| penetration_words(&penetrations(&self.chain, &self.chain.joint_angles(pose), self.wall_y)))
+        if let Some(words) = pose
+            .and_then(|pose| penetration_words(&penetrations(&self.chain, &self.chain.joint_angles(pose), self.wall_y)))
         {
             line.push_str("; ");
             line.push_str(&words);
@@ -1215,10 +1283,9 @@ impl AppState {
         };
         let why = s.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
         match s.status {
-            Status::Converged => format!(
-                "converged after {} iterations (tip {:.4} mm from the target)",
-                s.iterations, s.residual
-            ),
+            Status::Converged => {
+                format!("converged after {} iterations (tip {:.4} mm from the target)", s.iterations, s.residual)
+            }
             Status::IterationLimit => {
                 let kept = s.trace_gap.map_or_else(String::new, |g| {
                     format!(" (trace: the first {} and last {} passes)", g.after + 1, s.trace.len() - g.after - 1)
@@ -1232,7 +1299,9 @@ impl AppState {
                 format!("not found after {} iterations{why}{kept}{cycle}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
-            Status::Stagnated => format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations)),
+            Status::Stagnated => {
+                format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations))
+            }
         }
     }
 
@@ -1419,7 +1488,8 @@ impl AppState {
 
 /// Joints inside the wall as JSON, as the CLI writes them: `[{"joint":"D","depth_mm":6.1}, …]`.
 pub fn inside_wall_json(inside: &[Penetration]) -> String {
-    let items: Vec<String> = inside.iter().map(|p| format!("{{\"joint\":\"{}\",\"depth_mm\":{}}}", p.joint, p.depth)).collect();
+    let items: Vec<String> =
+        inside.iter().map(|p| format!("{{\"joint\":\"{}\",\"depth_mm\":{}}}", p.joint, p.depth)).collect();
     format!("[{}]", items.join(","))
 }
 
@@ -1430,8 +1500,7 @@ fn capitalised(text: &str) -> String {
 }
 
 /// Why the closed form is not offered for the free 3-joint finger.
-pub const CLOSED_NEEDS_TIP_ANGLE: &str =
-    "the free finger needs a tip angle (its 3 joints reach a point along a whole curve of poses); choose the coupled model or the thumb";
+pub const CLOSED_NEEDS_TIP_ANGLE: &str = "the free finger needs a tip angle (its 3 joints reach a point along a whole curve of poses); choose the coupled model or the thumb";
 
 /// A solution whose trace is `trace` (a wall sequence, a closed-form pose), ending at its last entry.
 fn solution_of_trace(trace: Vec<Iterate>, status: Status) -> Option<Solution> {
@@ -1556,7 +1625,11 @@ mod tests {
         s.apply(Action::SelectSolver(SolverChoice::Robust));
         assert!(s.status_line().starts_with("converged"), "{}", s.status_line());
         s.apply(Action::SetTarget([95.0, 0.0]));
-        assert!(s.status_line().starts_with("unreachable — no pose within the joint limits reaches (95.00, 0.00) mm"), "{}", s.status_line());
+        assert!(
+            s.status_line().starts_with("unreachable — no pose within the joint limits reaches (95.00, 0.00) mm"),
+            "{}",
+            s.status_line()
+        );
         s.apply(Action::SetSolidWall(false));
         assert!(s.status_line().starts_with("unreachable — nearest reachable point shown"), "{}", s.status_line());
     }
@@ -1616,7 +1689,11 @@ mod tests {
         s.apply(Action::Advance { passes: 2_500 });
         assert!(s.status_line().starts_with("solving… 12 500 of 1 000 000 000 passes"), "{}", s.status_line());
         // The pose shown is the run's latest iterate, the same as a plain solve capped there.
-        let capped = s.chain.solve_report(&REPORT_START, Point2::new(-30.0, -85.0), &ReportOptions { max_iterations: 12_500, ..s.options });
+        let capped = s.chain.solve_report(
+            &REPORT_START,
+            Point2::new(-30.0, -85.0),
+            &ReportOptions { max_iterations: 12_500, ..s.options },
+        );
         assert_eq!(Some(s.pose), capped.map(|c| c.variables).ok());
         s.apply(Action::Cancel);
         assert!(s.pending.is_none());
@@ -1695,7 +1772,11 @@ mod tests {
         still.apply(Action::SetReducedMotion(true));
         still.apply(Action::ReleaseTarget);
         assert_eq!((still.shown, still.playing, still.dragging), (last, false, false));
-        assert_eq!(still.pose, still.solution.as_ref().map(|x| x.variables).unwrap_or_default(), "posed at the final iteration");
+        assert_eq!(
+            still.pose,
+            still.solution.as_ref().map(|x| x.variables).unwrap_or_default(),
+            "posed at the final iteration"
+        );
         // Play still plays on request, from the first iteration, to the end.
         still.apply(Action::Play);
         assert_eq!((still.shown, still.playing), (0, true));
@@ -1782,7 +1863,11 @@ mod tests {
     /// The largest |y + 18| over the trace's tips, computed here from the trace itself.
     fn wall_departure(s: &AppState) -> (f64, usize) {
         let trace = &s.solution.as_ref().expect("a trace").trace;
-        trace.iter().enumerate().map(|(i, it)| ((it.tip.y - REPORT_WALL_Y).abs(), i)).fold((-1.0, 0), |a, b| if b.0 > a.0 { b } else { a })
+        trace
+            .iter()
+            .enumerate()
+            .map(|(i, it)| ((it.tip.y - REPORT_WALL_Y).abs(), i))
+            .fold((-1.0, 0), |a, b| if b.0 > a.0 { b } else { a })
     }
 
     #[wasm_bindgen_test(unsupported = test)]
@@ -1801,7 +1886,10 @@ mod tests {
         assert!(far > 0.02 && far < 0.05, "the first Newton step lifts the tip ~0.03 mm: {far}");
         assert_eq!(at, 1, "the first step of the first solve");
         let line = s.status_line();
-        assert!(line.contains(&format!("largest departure from the wall {far:.6} mm at waypoint 0, iterate 1")), "{line}");
+        assert!(
+            line.contains(&format!("largest departure from the wall {far:.6} mm at waypoint 0, iterate 1")),
+            "{line}"
+        );
         assert_eq!(s.shown, solution.trace.len() - 1);
     }
 
@@ -1838,7 +1926,11 @@ mod tests {
         assert!(s.status_line().starts_with("closed form: the exact pose nearest"), "{}", s.status_line());
         s.apply(Action::SetTarget([95.0, 0.0]));
         assert!(s.solution.is_none());
-        assert!(s.status_line().starts_with("closed form: no pose reaches the target — beyond the reach"), "{}", s.status_line());
+        assert!(
+            s.status_line().starts_with("closed form: no pose reaches the target — beyond the reach"),
+            "{}",
+            s.status_line()
+        );
         // The free finger: the option is refused, with the reason.
         s.apply(Action::SelectSolver(SolverChoice::Report));
         s.apply(Action::SelectModel(ModelKind::Free));
@@ -1851,8 +1943,16 @@ mod tests {
         assert_eq!(s.solver, SolverChoice::Closed);
         s.apply(Action::SelectModel(ModelKind::Free));
         assert_eq!(s.solver, SolverChoice::Robust);
-        assert!(s.notice.as_ref().is_some_and(|n| n.input == "solver" && n.message.contains("the robust solver is used instead")));
-        assert_eq!(crate::share::SharedScene::from_query(&s.shared().to_query()).1, vec![], "its link reads back without a notice");
+        assert!(
+            s.notice
+                .as_ref()
+                .is_some_and(|n| n.input == "solver" && n.message.contains("the robust solver is used instead"))
+        );
+        assert_eq!(
+            crate::share::SharedScene::from_query(&s.shared().to_query()).1,
+            vec![],
+            "its link reads back without a notice"
+        );
         // The thumb (free, two joints) has a closed form.
         s.apply(Action::SelectFinger(Finger::Thumb));
         s.apply(Action::SetTarget([40.0, -20.0]));
@@ -1910,7 +2010,10 @@ mod tests {
         // The robust solver puts the tip there, on the wall line, with no joint in the object.
         s.apply(Action::SelectSolver(SolverChoice::Robust));
         let points = shown_points(&s);
-        assert!((points[2][0] - 40.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && is_clean_here(&points), "{points:?}");
+        assert!(
+            (points[2][0] - 40.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && is_clean_here(&points),
+            "{points:?}"
+        );
         // Off: as before, the target goes into the object.
         s.apply(Action::SetSolidWall(false));
         s.apply(Action::DragTarget([29.0, -49.0]));
@@ -1933,7 +2036,10 @@ mod tests {
                 s.apply(Action::SetTarget(target));
                 let points = shown_points(&s);
                 let e = points[2];
-                assert!((e[0] - target[0]).hypot(e[1] - target[1]) < REPORT_TOLERANCE, "{solver:?} {target:?}: tip {e:?}");
+                assert!(
+                    (e[0] - target[0]).hypot(e[1] - target[1]) < REPORT_TOLERANCE,
+                    "{solver:?} {target:?}: tip {e:?}"
+                );
                 assert!(is_clean_here(&points), "{solver:?} {target:?}: {points:?}");
                 assert!(s.inside_wall().is_empty());
                 assert!(!s.status_line().contains("inside the wall"), "{}", s.status_line());
@@ -1986,7 +2092,12 @@ mod tests {
         s.apply(Action::SelectSolver(SolverChoice::Robust));
         s.apply(Action::SetTarget([12.0, -18.0]));
         let line = s.status_line();
-        assert!(line.starts_with("blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside the object"), "{line}");
+        assert!(
+            line.starts_with(
+                "blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside the object"
+            ),
+            "{line}"
+        );
         let points = shown_points(&s);
         assert!(is_clean_here(&points), "{points:?}");
         let (best, at) = brute_nearest_clean([12.0, -18.0]);
@@ -1994,11 +2105,19 @@ mod tests {
         let d = (e[0] - 12.0).hypot(e[1] + 18.0);
         // No clean tip is nearer than the one shown; the grid's spacing (≈ 0.1 mm at the tip) bounds the gap.
         assert!(d <= best + 1e-6 && d > best - 0.15, "shown {e:?} at {d} mm; brute force {at:?} at {best} mm");
-        assert!(line.contains(&format!("nearest clean reachable point ({:.2}, {:.2}) mm, {d:.2} mm away", e[0], e[1])), "{line}");
+        assert!(
+            line.contains(&format!("nearest clean reachable point ({:.2}, {:.2}) mm, {d:.2} mm away", e[0], e[1])),
+            "{line}"
+        );
         // The closed form says the same.
         s.apply(Action::SelectSolver(SolverChoice::Closed));
         let line = s.status_line();
-        assert!(line.starts_with("closed form: blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside"), "{line}");
+        assert!(
+            line.starts_with(
+                "closed form: blocked by the wall: every pose that reaches (12.00, -18.00) mm puts D inside"
+            ),
+            "{line}"
+        );
         assert!(is_clean_here(&shown_points(&s)));
         // Out of reach and inside the object: said so, and the nearest clean point given.
         s.apply(Action::SelectSolver(SolverChoice::Robust));
@@ -2020,7 +2139,12 @@ mod tests {
         s.apply(Action::SetJointAngle { joint: 0, value: -std::f64::consts::FRAC_PI_3 });
         s.apply(Action::SetJointAngle { joint: 1, value: 0.0 });
         let [p, d, e] = index_points([-std::f64::consts::FRAC_PI_3, 0.0, 0.0]);
-        let expected = format!("P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall", -18.0 - p[1], -18.0 - d[1], -18.0 - e[1]);
+        let expected = format!(
+            "P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall",
+            -18.0 - p[1],
+            -18.0 - d[1],
+            -18.0 - e[1]
+        );
         assert!(s.status_line().ends_with(&expected), "{} vs {expected}", s.status_line());
         // The screen reader's description (the state's, then the canvas's wall sentence) names
         // each joint once, with its depth.
@@ -2039,7 +2163,12 @@ mod tests {
         let mut s = AppState::default();
         s.apply(Action::ShowIteration(0));
         let [p, d, e] = index_points([-std::f64::consts::FRAC_PI_6, 0.0, 0.0]);
-        let expected = format!("P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall", -18.0 - p[1], -18.0 - d[1], -18.0 - e[1]);
+        let expected = format!(
+            "P is {:.1} mm, D {:.1} mm and E {:.1} mm inside the wall",
+            -18.0 - p[1],
+            -18.0 - d[1],
+            -18.0 - e[1]
+        );
         assert!(s.status_line().contains(&expected), "{} vs {expected}", s.status_line());
     }
 
@@ -2053,12 +2182,24 @@ mod tests {
             let line = s.status_line();
             assert!(line.contains("stuck: singular pose"), "{line}");
             let cleanly = if solid { " with no joint inside the wall" } else { "" };
-            assert!(line.ends_with(&format!("the target is reachable: the robust solver reaches it{cleanly}, and so does the closed form")), "{line}");
+            assert!(
+                line.ends_with(&format!(
+                    "the target is reachable: the robust solver reaches it{cleanly}, and so does the closed form"
+                )),
+                "{line}"
+            );
             let rescue = s.rescue.clone().expect("offered");
-            assert_eq!((rescue.solver, rescue.reaching.clone()), (SolverChoice::Robust, vec![SolverChoice::Robust, SolverChoice::Closed]));
+            assert_eq!(
+                (rescue.solver, rescue.reaching.clone()),
+                (SolverChoice::Robust, vec![SolverChoice::Robust, SolverChoice::Closed])
+            );
             let (limits, target, finger) = (s.limits.clone(), s.target, s.finger);
             s.apply(Action::ResolveWith(rescue.solver));
-            assert_eq!((s.solver, s.limits.clone(), s.target, s.finger), (SolverChoice::Robust, limits, target, finger), "the scene is kept");
+            assert_eq!(
+                (s.solver, s.limits.clone(), s.target, s.finger),
+                (SolverChoice::Robust, limits, target, finger),
+                "the scene is kept"
+            );
             let points = shown_points(&s);
             assert!((points[2][0] - 50.0).hypot(points[2][1] + 10.0) < REPORT_TOLERANCE, "{points:?}");
             assert!(s.status_line().starts_with("converged"), "{}", s.status_line());
@@ -2086,7 +2227,10 @@ mod tests {
         assert!(s.status_line().starts_with("blocked by the wall"));
         s.apply(Action::SetSolidWall(false));
         let points = shown_points(&s);
-        assert!((points[2][0] - 12.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && !is_clean_here(&points), "{points:?}");
+        assert!(
+            (points[2][0] - 12.0).hypot(points[2][1] + 18.0) < REPORT_TOLERANCE && !is_clean_here(&points),
+            "{points:?}"
+        );
         assert!(s.status_line().starts_with("converged") && s.status_line().contains("D is"), "{}", s.status_line());
         s.apply(Action::SetSolidWall(true));
         assert_eq!((&s.solution, s.pose, s.status_line()), (&on.solution, on.pose, on.status_line()));
@@ -2107,8 +2251,11 @@ mod tests {
         assert_eq!(inside.len(), trace.len());
         for (entry, it) in inside.iter().zip(trace) {
             let [p, d, e] = index_points([it.q.x, it.q.y, it.q.z]);
-            let expected: Vec<(&str, f64)> =
-                [("P", p), ("D", d), ("E", e)].into_iter().filter(|(_, at)| at[1] < -18.0 - 1e-9).map(|(j, at)| (j, -18.0 - at[1])).collect();
+            let expected: Vec<(&str, f64)> = [("P", p), ("D", d), ("E", e)]
+                .into_iter()
+                .filter(|(_, at)| at[1] < -18.0 - 1e-9)
+                .map(|(j, at)| (j, -18.0 - at[1]))
+                .collect();
             let got: Vec<(&str, f64)> = entry
                 .as_array()
                 .expect("a list")
@@ -2120,14 +2267,20 @@ mod tests {
                 assert!(g.0 == x.0 && (g.1 - x.1).abs() < 1e-9, "{got:?} vs {expected:?}");
             }
         }
-        assert_eq!(inside[0].as_array().map(Vec::len), Some(3), "the report's start pose (−30°, 0) has P, D and E inside");
+        assert_eq!(
+            inside[0].as_array().map(Vec::len),
+            Some(3),
+            "the report's start pose (−30°, 0) has P, D and E inside"
+        );
         assert_eq!(inside[5][0]["joint"], "D", "run (1)'s pose has D inside");
         assert_eq!((json["solid_wall"].as_bool(), json["verdict"].is_null()), (Some(true), true));
         let mut s = AppState::default();
         s.apply(Action::SelectSolver(SolverChoice::Robust));
         let json: serde_json::Value = serde_json::from_str(&s.trace_json()).expect("valid JSON");
         assert_eq!(json["verdict"], "blocked_by_wall");
-        assert!(json["inside_wall"].as_array().and_then(|v| v.last()).and_then(|v| v.as_array()).is_some_and(Vec::is_empty));
+        assert!(
+            json["inside_wall"].as_array().and_then(|v| v.last()).and_then(|v| v.as_array()).is_some_and(Vec::is_empty)
+        );
     }
 
     #[wasm_bindgen_test(unsupported = test)]
@@ -2146,7 +2299,14 @@ mod tests {
         );
         assert!(line.contains(&expected), "{line}\n{expected}");
         // And how deep the run goes, from its poses (eq. (1) written out here).
-        let deepest_d = s.solution.as_ref().expect("a trace").trace.iter().map(|it| -18.0 - index_points([it.q.x, it.q.y, it.q.z])[1][1]).fold(f64::MIN, f64::max);
+        let deepest_d = s
+            .solution
+            .as_ref()
+            .expect("a trace")
+            .trace
+            .iter()
+            .map(|it| -18.0 - index_points([it.q.x, it.q.y, it.q.z])[1][1])
+            .fold(f64::MIN, f64::max);
         assert!(line.contains(&format!("along the run D reaches {deepest_d:.1} mm inside the wall")), "{line}");
     }
 
@@ -2164,7 +2324,10 @@ mod tests {
         for _ in 0..6 {
             s.apply(Action::ZoomAt { centre, factor: 3.0 });
             let after = pixel_of(&s, centre);
-            assert!((after[0] - before[0]).abs() < 1e-6 && (after[1] - before[1]).abs() < 1e-6, "{before:?} → {after:?}");
+            assert!(
+                (after[0] - before[0]).abs() < 1e-6 && (after[1] - before[1]).abs() < 1e-6,
+                "{before:?} → {after:?}"
+            );
         }
         // Another point moves away from the centre by the total zoom (3⁶, or up to the clamp).
         let w = s.view.x_max - s.view.x_min;
@@ -2204,7 +2367,10 @@ mod tests {
         s.apply(Action::SelectFinger(Finger::Thumb));
         let widest = MAX_VIEW_REACHES * s.chain.total_length();
         let v = s.view;
-        assert!(v.x_max - v.x_min <= widest * (1.0 + 1e-12) && v.y_max - v.y_min <= widest * (1.0 + 1e-12), "{v:?} vs {widest}");
+        assert!(
+            v.x_max - v.x_min <= widest * (1.0 + 1e-12) && v.y_max - v.y_min <= widest * (1.0 + 1e-12),
+            "{v:?} vs {widest}"
+        );
         assert_eq!(crate::share::SharedScene::from_query(&s.shared().to_query()).1, vec![]);
     }
 

@@ -85,9 +85,10 @@ pub fn parse_angle(text: &str, what: &str) -> Result<f64, SyntaxError> {
     } else {
         (t, false)
     };
-    let v = number.trim().parse::<f64>().map_err(|_| {
-        error(what, text, "is not an angle (write radians like -0.52, or degrees like -30deg)")
-    })?;
+    let v = number
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| error(what, text, "is not an angle (write radians like -0.52, or degrees like -30deg)"))?;
     let v = if degrees { v.to_radians() } else { v };
     if v.is_finite() { Ok(v) } else { Err(error(what, text, "must be a finite angle (e.g. -0.52 or -30deg)")) }
 }
@@ -114,11 +115,9 @@ pub fn parse_list(
 pub fn parse_point(text: &str, what: &str) -> Result<[f64; 2], SyntaxError> {
     match parse_list(text, what, parse_number)?.as_slice() {
         &[x, y] => Ok([x, y]),
-        values => Err(error(
-            what,
-            text,
-            &format!("needs exactly two numbers x,y in mm, got {} (e.g. 12,-18)", values.len()),
-        )),
+        values => {
+            Err(error(what, text, &format!("needs exactly two numbers x,y in mm, got {} (e.g. 12,-18)", values.len())))
+        }
     }
 }
 

@@ -53,8 +53,20 @@ fn fk_of_the_thumb_lists_three_points() {
 #[test]
 fn ik_prints_run_1_of_the_report() {
     let v = json(&[
-        "ik", "--finger", "index", "--model", "coupled", "--solver", "report", "--start=-0.5235987755982988,0",
-        "--target=12,-18", "--tol", "0.01", "--max-iter", "10000", "--json",
+        "ik",
+        "--finger",
+        "index",
+        "--model",
+        "coupled",
+        "--solver",
+        "report",
+        "--start=-0.5235987755982988,0",
+        "--target=12,-18",
+        "--tol",
+        "0.01",
+        "--max-iter",
+        "10000",
+        "--json",
     ]);
     assert_eq!(v["status"], "converged");
     assert_eq!(v["iterations"], 5);
@@ -91,7 +103,10 @@ fn ik_without_json_prints_a_readable_table() {
 #[test]
 fn bad_input_exits_2_with_a_message_naming_input_rule_and_hint() {
     let cases: [(&[&str], &str); 6] = [
-        (&["ik", "--model", "coupled", "--start=-30deg", "--target=1,2"], "--start: 1 values given, this model needs 2 (θM,θP)"),
+        (
+            &["ik", "--model", "coupled", "--start=-30deg", "--target=1,2"],
+            "--start: 1 values given, this model needs 2 (θM,θP)",
+        ),
         (&["ik", "--target=nan,2"], "point \"nan\": must be a finite number"),
         (&["ik", "--target=12"], "needs exactly two numbers x,y in mm, got 1"),
         (&["ik", "--target=12,-18", "--tol", "0"], "tolerance 0 mm: it must be a finite distance above 0 mm"),

@@ -41,7 +41,8 @@ fn the_report_run_1_lists_d_inside_the_wall_with_its_depth() {
     assert!(p[1] > -18.0 && e[1] > -18.0 - 0.01 && d[1] < -18.0);
     let inside = json["inside_wall"].as_array().unwrap();
     let named: Vec<&str> = inside.iter().map(|j| j["joint"].as_str().unwrap()).collect();
-    let expected: Vec<&str> = [("P", p), ("D", d), ("E", e)].iter().filter(|(_, pt)| pt[1] < -18.0 - 1e-9).map(|(n, _)| *n).collect();
+    let expected: Vec<&str> =
+        [("P", p), ("D", d), ("E", e)].iter().filter(|(_, pt)| pt[1] < -18.0 - 1e-9).map(|(n, _)| *n).collect();
     assert_eq!(named, expected);
     let depth = inside.iter().find(|j| j["joint"] == "D").unwrap()["depth_mm"].as_f64().unwrap();
     assert!((depth - (-18.0 - d[1])).abs() < 1e-9 && depth > 6.0, "{depth}");
@@ -53,9 +54,13 @@ fn the_report_run_1_lists_d_inside_the_wall_with_its_depth() {
 #[test]
 fn a_wall_at_or_above_m_is_refused_with_the_rule_and_a_hint() {
     for h in ["--wall-y=0", "--wall-y=5", "--wall-y=nan"] {
-        let (code, _, err) = finger(&["ik", "--model", "coupled", "--solver", "dls", "--solid-wall", "--target=40,-18", h]);
+        let (code, _, err) =
+            finger(&["ik", "--model", "coupled", "--solver", "dls", "--solid-wall", "--target=40,-18", h]);
         assert_ne!(code, 0, "{h}");
-        assert!(err.contains("--wall-y") && (err.contains("below the MCP joint M") || err.contains("finite")), "{h}: {err}");
+        assert!(
+            err.contains("--wall-y") && (err.contains("below the MCP joint M") || err.contains("finite")),
+            "{h}: {err}"
+        );
     }
     let (code, _, err) = finger(&["ik", "--model", "coupled", "--solid-wall", "--target=40,-18"]);
     assert_ne!(code, 0);
@@ -65,14 +70,18 @@ fn a_wall_at_or_above_m_is_refused_with_the_rule_and_a_hint() {
 #[test]
 fn the_solid_dls_and_closed_form_block_run_1_on_d_and_go_to_a_clean_point() {
     for solver in ["dls", "closed"] {
-        let (code, json, err) = finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=12,-18", "--json"]);
+        let (code, json, err) =
+            finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=12,-18", "--json"]);
         assert_eq!(code, 0, "{err}");
         assert_eq!(json["status"], "blocked_by_wall", "{solver}");
         assert_eq!(json["blocked_by"]["joint"], "D", "{solver}");
         let pts = index_coupled_points(&json["q"]);
         assert!(pts.iter().all(|p| p[1] >= -18.0 - 1e-9), "{solver}: the returned pose is clean: {pts:?}");
         let nearest = xy(&json["nearest"]);
-        assert!((nearest[0] - pts[2][0]).abs() < 1e-9 && (nearest[1] - pts[2][1]).abs() < 1e-9, "{solver}: nearest is q's tip");
+        assert!(
+            (nearest[0] - pts[2][0]).abs() < 1e-9 && (nearest[1] - pts[2][1]).abs() < 1e-9,
+            "{solver}: nearest is q's tip"
+        );
         assert_eq!(json["inside_wall"], Value::Array(vec![]));
         // The nearest clean point is nearer than the clean wall's own end (17.683, -18).
         let d = ((nearest[0] - 12.0).powi(2) + (nearest[1] + 18.0).powi(2)).sqrt();
@@ -83,14 +92,16 @@ fn the_solid_dls_and_closed_form_block_run_1_on_d_and_go_to_a_clean_point() {
 #[test]
 fn clean_targets_converge_cleanly_and_the_other_statuses_name_the_nearest_clean_point() {
     for solver in ["dls", "closed"] {
-        let (_, json, _) = finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=40,-18", "--json"]);
+        let (_, json, _) =
+            finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=40,-18", "--json"]);
         assert_eq!(json["status"], "converged", "{solver}");
         let pts = index_coupled_points(&json["q"]);
         assert!(pts.iter().all(|p| p[1] >= -18.0 - 1e-9), "{solver}: {pts:?}");
         assert!((pts[2][0] - 40.0).abs() < 0.01 && (pts[2][1] + 18.0).abs() < 0.01, "{solver}: {pts:?}");
         assert!(json.get("nearest").is_none(), "{solver}");
 
-        let (_, inside, _) = finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=40,-30", "--json"]);
+        let (_, inside, _) =
+            finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=40,-30", "--json"]);
         assert_eq!(inside["status"], "target_inside_wall", "{solver}");
         // Straight above, on the wall: (40, -18) is clean, so it is the nearest clean point.
         let n = xy(&inside["nearest"]);
@@ -98,7 +109,8 @@ fn clean_targets_converge_cleanly_and_the_other_statuses_name_the_nearest_clean_
         let pts = index_coupled_points(&inside["q"]);
         assert!((pts[2][0] - n[0]).abs() < 1e-9 && (pts[2][1] - n[1]).abs() < 1e-9);
 
-        let (_, far, _) = finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=95,0", "--json"]);
+        let (_, far, _) =
+            finger(&["ik", "--model", "coupled", "--solver", solver, "--solid-wall", "--target=95,0", "--json"]);
         assert_eq!(far["status"], "out_of_reach", "{solver}");
         // Straight out along +x: the straight finger's tip (78, 0), 17 mm away, is clean and
         // nearest (along the reach circle the distance is flat: compare distances).
@@ -113,9 +125,11 @@ fn a_batch_with_the_wall_solid_gives_each_result_its_status_and_nearest_point() 
     let path = std::env::temp_dir().join(format!("finger-ik-{}-solid.json", std::process::id()));
     std::fs::write(&path, "[[12,-18],[40,-18],[40,-30],[95,0]]").unwrap();
     let file = path.to_str().unwrap();
-    let (code, json, err) = finger(&["ik", "--model", "coupled", "--solver", "dls", "--solid-wall", "--targets-file", file, "--json"]);
+    let (code, json, err) =
+        finger(&["ik", "--model", "coupled", "--solver", "dls", "--solid-wall", "--targets-file", file, "--json"]);
     assert_eq!(code, 0, "{err}");
-    let statuses: Vec<&str> = json["results"].as_array().unwrap().iter().map(|r| r["status"].as_str().unwrap()).collect();
+    let statuses: Vec<&str> =
+        json["results"].as_array().unwrap().iter().map(|r| r["status"].as_str().unwrap()).collect();
     assert_eq!(statuses, ["blocked_by_wall", "converged", "target_inside_wall", "out_of_reach"]);
     for r in json["results"].as_array().unwrap() {
         assert_eq!(r["inside_wall"], Value::Array(vec![]));

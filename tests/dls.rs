@@ -3,8 +3,8 @@
 //! must end at the nearest reachable point, checked by a brute-force search in this file
 //! (a dense grid over the joint box, polished by golden-section coordinate descent).
 
-use wasm_bindgen_test::wasm_bindgen_test;
 use std::f64::consts::PI;
+use wasm_bindgen_test::wasm_bindgen_test;
 
 use finger_ik::kinematics::{Chain, Diagnosis, DlsOptions, Finger, InputError, Model, SplitMix64, Status, Variables};
 use nalgebra::Point2;
@@ -77,11 +77,8 @@ fn brute_nearest(chain: &Chain, target: Point2<f64>) -> (f64, Point2<f64>) {
     let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
     let mut idx = vec![0usize; b.len()];
     loop {
-        let u: Vec<f64> = idx
-            .iter()
-            .zip(&b)
-            .map(|(&i, &(lo, hi))| lo + (hi - lo) * i as f64 / (per - 1) as f64)
-            .collect();
+        let u: Vec<f64> =
+            idx.iter().zip(&b).map(|(&i, &(lo, hi))| lo + (hi - lo) * i as f64 / (per - 1) as f64).collect();
         samples.push((dist(&u), u));
         let mut k = 0;
         while k < idx.len() {
@@ -147,28 +144,18 @@ fn every_reachable_target_is_solved_within_tolerance_inside_the_limits() {
         for i in 0..n {
             let u_true = random_in_box(&b, &mut rng);
             let target = tip_of(&chain, &u_true);
-            let start = if i % 2 == 0 {
-                vars(&random_in_box(&b, &mut rng))
-            } else {
-                Variables::new(-PI / 6.0, 0.0, 0.0)
-            };
+            let start =
+                if i % 2 == 0 { vars(&random_in_box(&b, &mut rng)) } else { Variables::new(-PI / 6.0, 0.0, 0.0) };
             let run = chain.solve_dls(&start, target, &options).expect("valid input");
             let u = &run.variables.as_slice()[..b.len()];
             let inside = u.iter().zip(&b).all(|(&a, &(lo, hi))| a >= lo && a <= hi);
             let reached = (tip_of(&chain, u) - target).norm() < 0.01;
             assert!(inside, "{name}: target {target} solved outside the limits at {u:?}");
-            assert!(
-                chain.within_limits(&run.q, 0.0),
-                "{name}: joint angles {:?} outside the limits",
-                run.q
-            );
+            assert!(chain.within_limits(&run.q, 0.0), "{name}: joint angles {:?} outside the limits", run.q);
             if run.status == Status::Converged && reached && run.diagnosis.is_none() {
                 solved += 1;
             } else {
-                panic!(
-                    "{name}: target {target} (from {u_true:?}) not solved: {:?} {:?}",
-                    run.status, run.diagnosis
-                );
+                panic!("{name}: target {target} (from {u_true:?}) not solved: {:?} {:?}", run.status, run.diagnosis);
             }
         }
         assert_eq!(solved, n, "{name}");
@@ -234,14 +221,9 @@ fn check_nearest_points(seed: u64, per_kind: usize) {
     for (name, chain) in chains() {
         let reach = chain.radial_reach();
         for (kind, target, (brute_distance, brute_tip)) in unreachable_targets(&chain, seed, per_kind) {
-            let run = chain
-                .solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options)
-                .expect("valid input");
+            let run = chain.solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &options).expect("valid input");
             assert_eq!(run.status, Status::OutOfReach, "{name} {kind:?} {target}");
-            assert!(
-                chain.within_limits(&run.q, 0.0),
-                "{name} {kind:?}: nearest pose outside the limits"
-            );
+            assert!(chain.within_limits(&run.q, 0.0), "{name} {kind:?}: nearest pose outside the limits");
             assert!((tip_of(&chain, &run.variables.as_slice()[..chain.dof()]) - run.tip).norm() < 1e-9);
             assert!(
                 run.residual <= brute_distance + 1e-4,
@@ -283,21 +265,11 @@ fn radial_reach_bounds_every_sample_and_is_attained() {
             lo = lo.min(r);
             hi = hi.max(r);
         }
-        assert!(
-            lo >= reach.r_min - 1e-9 && hi <= reach.r_max + 1e-9,
-            "{name}: samples [{lo}, {hi}] vs {reach:?}"
-        );
-        assert!(
-            lo - reach.r_min < 0.2 && reach.r_max - hi < 0.2,
-            "{name}: samples [{lo}, {hi}] vs {reach:?}"
-        );
+        assert!(lo >= reach.r_min - 1e-9 && hi <= reach.r_max + 1e-9, "{name}: samples [{lo}, {hi}] vs {reach:?}");
+        assert!(lo - reach.r_min < 0.2 && reach.r_max - hi < 0.2, "{name}: samples [{lo}, {hi}] vs {reach:?}");
         // r_min is the distance from M to the nearest reachable point: brute force agrees.
         let (brute_min, _) = brute_nearest(&chain, Point2::origin());
-        assert!(
-            (brute_min - reach.r_min).abs() < 1e-6,
-            "{name}: brute force r_min {brute_min} vs {}",
-            reach.r_min
-        );
+        assert!((brute_min - reach.r_min).abs() < 1e-6, "{name}: brute force r_min {brute_min} vs {}", reach.r_min);
         for (q, r) in [(reach.q_min, reach.r_min), (reach.q_max, reach.r_max)] {
             assert!(chain.within_limits(&q, 1e-12), "{name}: {q:?}");
             assert!((chain.tip(&q).coords.norm() - r).abs() < 1e-9, "{name}");
@@ -309,18 +281,12 @@ fn radial_reach_bounds_every_sample_and_is_attained() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_target_beyond_reach_ends_on_the_straight_finger_with_the_reason_in_words() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
-    let run = chain
-        .solve_dls(&chain.limit_centre(), Point2::new(95.0, 0.0), &DlsOptions::default())
-        .expect("valid");
+    let run = chain.solve_dls(&chain.limit_centre(), Point2::new(95.0, 0.0), &DlsOptions::default()).expect("valid");
     assert_eq!(run.status, Status::OutOfReach);
     assert!((run.tip - Point2::new(78.0, 0.0)).norm() < 1e-6);
     let d = run.diagnosis.expect("a failure says why");
     assert_eq!(d.name(), "outside_reach");
-    assert!(
-        d.message()
-            .starts_with("target 95.0 mm from M, beyond the finger's reach r_max = 78.0 mm"),
-        "{d}"
-    );
+    assert!(d.message().starts_with("target 95.0 mm from M, beyond the finger's reach r_max = 78.0 mm"), "{d}");
 }
 
 /// An iteration cap of 10⁹ does not hang on an unreachable target: stagnation ends every
@@ -328,13 +294,8 @@ fn a_target_beyond_reach_ends_on_the_straight_finger_with_the_reason_in_words() 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_huge_iteration_cap_never_hangs() {
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("valid");
-    let options = DlsOptions {
-        max_iterations: 1_000_000_000,
-        ..DlsOptions::default()
-    };
-    let run = chain
-        .solve_dls(&chain.limit_centre(), Point2::new(5.0, 5.0), &options)
-        .expect("valid");
+    let options = DlsOptions { max_iterations: 1_000_000_000, ..DlsOptions::default() };
+    let run = chain.solve_dls(&chain.limit_centre(), Point2::new(5.0, 5.0), &options).expect("valid");
     assert_eq!(run.status, Status::OutOfReach);
     assert!(run.iterations <= u64::from(options.restarts + 1) * options.max_iterations_per_start);
     assert!(matches!(run.diagnosis, Some(Diagnosis::InsideInnerLimit { .. })));
@@ -344,13 +305,8 @@ fn a_huge_iteration_cap_never_hangs() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_spent_budget_is_an_iteration_limit_not_out_of_reach() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
-    let options = DlsOptions {
-        max_iterations: 1,
-        ..DlsOptions::default()
-    };
-    let run = chain
-        .solve_dls(&Variables::new(1.0, -2.0, -2.0), Point2::new(60.0, -30.0), &options)
-        .expect("valid");
+    let options = DlsOptions { max_iterations: 1, ..DlsOptions::default() };
+    let run = chain.solve_dls(&Variables::new(1.0, -2.0, -2.0), Point2::new(60.0, -30.0), &options).expect("valid");
     assert_eq!(run.status, Status::IterationLimit);
     assert_eq!(run.iterations, 1);
     assert!(matches!(run.diagnosis, Some(Diagnosis::NotSettled { .. })));
@@ -364,16 +320,8 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
     let target = Point2::new(30.0, -40.0);
     let quiet = chain.solve_dls(&start, target, &DlsOptions::default()).expect("valid");
     assert!(quiet.trace.is_empty());
-    let traced = chain
-        .solve_dls(
-            &start,
-            target,
-            &DlsOptions {
-                record_trace: true,
-                ..DlsOptions::default()
-            },
-        )
-        .expect("valid");
+    let traced =
+        chain.solve_dls(&start, target, &DlsOptions { record_trace: true, ..DlsOptions::default() }).expect("valid");
     assert_eq!(traced.variables, quiet.variables);
     assert_eq!(traced.trace.first().map(|it| it.variables), Some(start));
     assert_eq!(traced.trace.last().map(|it| it.tip), Some(traced.tip));
@@ -385,21 +333,10 @@ fn the_trace_is_optional_and_ends_at_the_solution() {
     // (it was 5 % until the benchmark showed that 20 % saves about 1.5 steps per solve; the
     // check is the same: the first recorded iterate is the nudged start, not the straight one).
     let straight = Variables::new(-PI / 6.0, 0.0, 0.0);
-    let run = chain
-        .solve_dls(
-            &straight,
-            target,
-            &DlsOptions {
-                record_trace: true,
-                ..DlsOptions::default()
-            },
-        )
-        .expect("valid");
+    let run =
+        chain.solve_dls(&straight, target, &DlsOptions { record_trace: true, ..DlsOptions::default() }).expect("valid");
     let first = run.trace.first().map(|it| it.variables).unwrap_or(straight);
-    assert!(
-        (first - (straight + 0.2 * (chain.limit_centre() - straight))).norm() < 1e-12,
-        "{first}"
-    );
+    assert!((first - (straight + 0.2 * (chain.limit_centre() - straight))).norm() < 1e-12, "{first}");
 }
 
 /// The straight start is recognised from its angles (all joints after the first at 0), without
@@ -420,10 +357,7 @@ fn the_straight_start_is_nudged_as_its_singular_jacobian_asks() {
         }
         let centre = chain.limit_centre();
         let target = chain.tip(&chain.joint_angles(&(centre + 0.3 * (straight - centre))));
-        let options = DlsOptions {
-            record_trace: true,
-            ..DlsOptions::default()
-        };
+        let options = DlsOptions { record_trace: true, ..DlsOptions::default() };
         let a = chain.solve_dls(&straight, target, &options).expect("valid");
         let b = chain.solve_dls(&bent, target, &options).expect("valid");
         let first = |run: &finger_ik::kinematics::Solution| run.trace.first().map(|it| it.variables);
@@ -445,27 +379,12 @@ fn bad_options_are_rejected_with_the_option_named() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let start = chain.limit_centre();
     let t = Point2::new(40.0, 0.0);
-    let bad = DlsOptions {
-        initial_damping: 0.0,
-        ..DlsOptions::default()
-    };
+    let bad = DlsOptions { initial_damping: 0.0, ..DlsOptions::default() };
     let err = chain.solve_dls(&start, t, &bad).expect_err("zero damping");
-    assert!(matches!(
-        err,
-        InputError::SolverOption {
-            option: "initial_damping",
-            ..
-        }
-    ));
+    assert!(matches!(err, InputError::SolverOption { option: "initial_damping", .. }));
     assert!(err.to_string().contains("initial_damping"));
-    let bad = DlsOptions {
-        tolerance: f64::NAN,
-        ..DlsOptions::default()
-    };
-    assert!(matches!(
-        chain.solve_dls(&start, t, &bad),
-        Err(InputError::Tolerance { .. })
-    ));
+    let bad = DlsOptions { tolerance: f64::NAN, ..DlsOptions::default() };
+    assert!(matches!(chain.solve_dls(&start, t, &bad), Err(InputError::Tolerance { .. })));
     assert!(matches!(
         chain.solve_dls(&start, Point2::new(f64::NAN, 0.0), &DlsOptions::default()),
         Err(InputError::TargetNotFinite { .. })
@@ -483,9 +402,7 @@ fn a_very_far_target_gives_a_finite_outcome() {
         Err(finger_ik::kinematics::InputError::TargetTooFar { .. })
     ));
     let target = Point2::new(0.0, 1e149);
-    let run = chain
-        .solve_dls(&chain.limit_centre(), target, &DlsOptions::default())
-        .expect("valid");
+    let run = chain.solve_dls(&chain.limit_centre(), target, &DlsOptions::default()).expect("valid");
     assert_eq!(run.status, Status::OutOfReach);
     assert!(run.residual.is_finite() && run.tip.x.is_finite() && run.tip.y.is_finite());
     assert!(run.variables.iter().all(|v| v.is_finite()));
@@ -503,16 +420,10 @@ fn a_very_far_target_gives_a_finite_outcome() {
 fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_target() {
     let chain = Chain::finger(Finger::Index, Model::Free).expect("valid");
     let target = Point2::new(32.32644600812142, 55.46143900846912);
-    let run = chain
-        .solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &DlsOptions::default())
-        .expect("valid");
+    let run = chain.solve_dls(&Variables::new(-PI / 6.0, 0.0, 0.0), target, &DlsOptions::default()).expect("valid");
     let (brute_distance, brute_tip) = brute_nearest(&chain, target);
     assert_eq!(run.status, Status::OutOfReach);
-    assert!(
-        run.residual <= brute_distance + 1e-9,
-        "{} vs {brute_distance}",
-        run.residual
-    );
+    assert!(run.residual <= brute_distance + 1e-9, "{} vs {brute_distance}", run.residual);
     assert!((run.tip - brute_tip).norm() <= 0.01, "{} vs {brute_tip}", run.tip);
 }
 
@@ -523,10 +434,7 @@ fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_targ
 fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
     use finger_ik::kinematics::{ChainSpec, JointLimit};
     let ratio = -1.0882121325637992;
-    let limit = |low: f64, width: f64| JointLimit {
-        min: low,
-        max: low + width,
-    };
+    let limit = |low: f64, width: f64| JointLimit { min: low, max: low + width };
     let spec = ChainSpec {
         lengths: vec![39.8, 22.4, 15.8],
         limits: vec![
@@ -540,17 +448,11 @@ fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
     let p = chain.variable_limits()[1];
     for end in [p.min, p.max] {
         let dip = ratio * end;
-        assert!(
-            dip >= spec.limits[2].min && dip <= spec.limits[2].max,
-            "θD = {dip} outside {:?}",
-            spec.limits[2]
-        );
+        assert!(dip >= spec.limits[2].min && dip <= spec.limits[2].max, "θD = {dip} outside {:?}", spec.limits[2]);
     }
     let u = Variables::new(0.0, p.min, 0.0);
     let target = tip_of(&chain, &[u.x, u.y]);
-    let run = chain
-        .solve_dls(&Variables::new(0.02, p.max, 0.0), target, &DlsOptions::default())
-        .expect("valid");
+    let run = chain.solve_dls(&Variables::new(0.02, p.max, 0.0), target, &DlsOptions::default()).expect("valid");
     assert_eq!(run.status, Status::Converged);
     assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
 }
@@ -564,12 +466,19 @@ fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_two_variable_chain_held_in_a_local_minimum_takes_its_exact_pose() {
     use finger_ik::kinematics::{ChainSpec, JointLimit};
-    let (lows, widths) = ([0.0, -1.838_215_523_478_840_9, -2.179_577_838_562_714], [1.961_818_126_104_275_3, 0.847_877_546_489_299_4, 0.076_153_523_799_995_76]);
+    let (lows, widths) = (
+        [0.0, -1.838_215_523_478_840_9, -2.179_577_838_562_714],
+        [1.961_818_126_104_275_3, 0.847_877_546_489_299_4, 0.076_153_523_799_995_76],
+    );
     let mut spec = ChainSpec::finger(Finger::Little, Model::Coupled { ratio: 1.204_918_652_012_740_2 });
     spec.limits = (0..3).map(|i| JointLimit { min: lows[i], max: lows[i] + widths[i] }).collect();
     let chain = spec.build().expect("feasible coupling");
     let l = chain.variable_limits();
-    let u = Variables::new(l[0].min + 0.140_591_210_083_947_12 * (l[0].max - l[0].min), l[1].min + 0.525_018_968_348_328_5 * (l[1].max - l[1].min), 0.0);
+    let u = Variables::new(
+        l[0].min + 0.140_591_210_083_947_12 * (l[0].max - l[0].min),
+        l[1].min + 0.525_018_968_348_328_5 * (l[1].max - l[1].min),
+        0.0,
+    );
     let target = tip_of(&chain, &[u.x, u.y]);
     let run = chain.solve_dls(&Variables::new(l[0].min, l[1].min, 0.0), target, &DlsOptions::default()).expect("valid");
     assert_eq!(run.status, Status::Converged, "{:?}", run.diagnosis);

@@ -105,7 +105,8 @@ fn solver_messages() {
         "max iterations 0: at least 1 iteration is needed (the report uses 10000)"
     );
     assert_eq!(
-        chain.solve_report(&Variables::new(f64::NAN, 0.0, 0.0), Point2::new(1.0, 1.0), &ReportOptions::default())
+        chain
+            .solve_report(&Variables::new(f64::NAN, 0.0, 0.0), Point2::new(1.0, 1.0), &ReportOptions::default())
             .map(|_| ())
             .expect_err("NaN start")
             .to_string(),
@@ -133,7 +134,10 @@ fn syntax_messages() {
         parse_points("  ", "--targets").expect_err("empty").to_string(),
         "--targets \"  \": is empty (give points like \"13,-18 14,-18\")"
     );
-    assert_eq!(parse_points("13,-18 14,-18;15,-18", "--targets"), Ok(vec![[13.0, -18.0], [14.0, -18.0], [15.0, -18.0]]));
+    assert_eq!(
+        parse_points("13,-18 14,-18;15,-18", "--targets"),
+        Ok(vec![[13.0, -18.0], [14.0, -18.0], [15.0, -18.0]])
+    );
 }
 
 /// Messages added for hostile input (issue 7): caps that keep a solve or a drawing bounded,
@@ -152,7 +156,10 @@ fn robustness_messages() {
     );
     let options = DlsOptions { restarts: u32::MAX, ..DlsOptions::default() };
     assert_eq!(
-        free.solve_dls(&Variables::zeros(), Point2::new(40.0, -30.0), &options).map(|_| ()).expect_err("restarts").to_string(),
+        free.solve_dls(&Variables::zeros(), Point2::new(40.0, -30.0), &options)
+            .map(|_| ())
+            .expect_err("restarts")
+            .to_string(),
         "solver option restarts = 4294967295: at most 1000 restarts, each a whole run of up to max_iterations_per_start steps (default 16)"
     );
     let mut state = AppState::default();

@@ -6,8 +6,8 @@
 //! pose itself (θP on its limit 0, tip on the straight finger's circle of 78 mm), independently
 //! of the library's classifier, and the robust solver shows each such target is reachable.
 
-use wasm_bindgen_test::wasm_bindgen_test;
 use std::f64::consts::PI;
+use wasm_bindgen_test::wasm_bindgen_test;
 
 use finger_ik::kinematics::{
     Chain, Diagnosis, DlsOptions, Finger, HeldJoint, LimitSide, Model, REPORT_START, ReportOptions, SplitMix64, Status,
@@ -24,32 +24,18 @@ fn index_coupled() -> Chain {
 fn run_2_is_held_at_the_mcp_and_pip_lower_limits() {
     let chain = index_coupled();
     let run = chain
-        .solve_report(
-            &Variables::new(-PI / 6.0, -PI / 4.0, 0.0),
-            Point2::new(7.0, -6.0),
-            &ReportOptions::default(),
-        )
+        .solve_report(&Variables::new(-PI / 6.0, -PI / 4.0, 0.0), Point2::new(7.0, -6.0), &ReportOptions::default())
         .expect("valid input");
     assert_eq!(run.status.name(), "iteration_limit");
     let expected = vec![
-        HeldJoint {
-            joint: "MCP",
-            side: LimitSide::Lower,
-            angle: -PI / 3.0,
-        },
-        HeldJoint {
-            joint: "PIP",
-            side: LimitSide::Lower,
-            angle: -2.0 * PI / 3.0,
-        },
+        HeldJoint { joint: "MCP", side: LimitSide::Lower, angle: -PI / 3.0 },
+        HeldJoint { joint: "PIP", side: LimitSide::Lower, angle: -2.0 * PI / 3.0 },
     ];
     let diagnosis = run.diagnosis.expect("a failed run says why");
     assert_eq!(diagnosis, Diagnosis::HeldAtLimit { joints: expected });
     assert_eq!(diagnosis.name(), "held_at_limit");
     assert!(
-        diagnosis
-            .message()
-            .contains("MCP at its lower limit -60.0°, PIP at its lower limit -120.0°"),
+        diagnosis.message().contains("MCP at its lower limit -60.0°, PIP at its lower limit -120.0°"),
         "{diagnosis}"
     );
 }
@@ -58,9 +44,7 @@ fn run_2_is_held_at_the_mcp_and_pip_lower_limits() {
 #[wasm_bindgen_test(unsupported = test)]
 fn run_1_converged_has_no_diagnosis() {
     let chain = index_coupled();
-    let run = chain
-        .solve_report(&REPORT_START, Point2::new(12.0, -18.0), &ReportOptions::default())
-        .expect("valid");
+    let run = chain.solve_report(&REPORT_START, Point2::new(12.0, -18.0), &ReportOptions::default()).expect("valid");
     assert_eq!(run.status, Status::Converged);
     assert_eq!(run.diagnosis, None);
 }
@@ -69,15 +53,10 @@ fn run_1_converged_has_no_diagnosis() {
 #[wasm_bindgen_test(unsupported = test)]
 fn report_solver_beyond_reach_says_outside_reach() {
     let chain = index_coupled();
-    let run = chain
-        .solve_report(&REPORT_START, Point2::new(95.0, 0.0), &ReportOptions::default())
-        .expect("valid");
+    let run = chain.solve_report(&REPORT_START, Point2::new(95.0, 0.0), &ReportOptions::default()).expect("valid");
     assert_eq!(run.status, Status::IterationLimit);
     let d = run.diagnosis.expect("says why");
-    assert!(
-        matches!(d, Diagnosis::OutsideReach { r_max, .. } if (r_max - 78.0).abs() < 1e-9),
-        "{d:?}"
-    );
+    assert!(matches!(d, Diagnosis::OutsideReach { r_max, .. } if (r_max - 78.0).abs() < 1e-9), "{d:?}");
 }
 
 /// Regression: rounding left θP a few ulps below its limit 0 (−6e-17), the next step pushed
@@ -87,15 +66,9 @@ fn report_solver_beyond_reach_says_outside_reach() {
 fn report_diagnosis_counts_a_joint_a_few_ulps_inside_its_limit_as_held() {
     let chain = index_coupled();
     let target = Point2::new(53.155179942558426, 16.36619526871982);
-    let run = chain
-        .solve_report(&REPORT_START, target, &ReportOptions::default())
-        .expect("valid");
+    let run = chain.solve_report(&REPORT_START, target, &ReportOptions::default()).expect("valid");
     assert_eq!(run.status, Status::IterationLimit);
-    assert!(
-        run.variables.y.abs() < 1e-12 && run.variables.y != 0.0,
-        "θP = {}",
-        run.variables.y
-    );
+    assert!(run.variables.y.abs() < 1e-12 && run.variables.y != 0.0, "θP = {}", run.variables.y);
     let d = run.diagnosis.expect("says why");
     assert_eq!(d.name(), "stuck_singular", "{d}");
 }
@@ -109,19 +82,14 @@ fn the_report_solver_fails_on_reachable_targets_stuck_at_the_straight_finger() {
     let n = 60;
     let tally = report_weakness(&chain, n, 1).expect("valid");
     assert_eq!(tally.targets, n);
-    assert_eq!(
-        tally.converged + tally.stuck_singular + tally.held_at_limit + tally.not_settled + tally.other,
-        n
-    );
+    assert_eq!(tally.converged + tally.stuck_singular + tally.held_at_limit + tally.not_settled + tally.other, n);
     // The same targets, drawn here: θM then θP uniform in the limit box, seed 1.
     let mut rng = SplitMix64::new(1);
     let (mut failed, mut stuck_at_zero) = (0, 0);
     for _ in 0..n {
         let u = Variables::new(rng.uniform(-PI / 3.0, PI / 3.0), rng.uniform(-2.0 * PI / 3.0, 0.0), 0.0);
         let target = chain.tip(&chain.joint_angles(&u));
-        let run = chain
-            .solve_report(&REPORT_START, target, &ReportOptions::default())
-            .expect("valid");
+        let run = chain.solve_report(&REPORT_START, target, &ReportOptions::default()).expect("valid");
         if run.status == Status::Converged {
             continue;
         }
@@ -131,33 +99,14 @@ fn the_report_solver_fails_on_reachable_targets_stuck_at_the_straight_finger() {
         if run.variables.y.abs() < 1e-9 && straight {
             stuck_at_zero += 1;
             assert!(
-                matches!(
-                    d,
-                    Diagnosis::StuckSingular {
-                        joint: HeldJoint {
-                            joint: "PIP",
-                            side: LimitSide::Upper,
-                            ..
-                        }
-                    }
-                ),
+                matches!(d, Diagnosis::StuckSingular { joint: HeldJoint { joint: "PIP", side: LimitSide::Upper, .. } }),
                 "target {target}: {d:?}"
             );
-            assert!(
-                d.message().contains("stuck: singular pose held at a joint limit"),
-                "{d}"
-            );
+            assert!(d.message().contains("stuck: singular pose held at a joint limit"), "{d}");
         } else {
-            assert_ne!(
-                d.name(),
-                "stuck_singular",
-                "target {target}: θP = {} is not at its limit",
-                run.variables.y
-            );
+            assert_ne!(d.name(), "stuck_singular", "target {target}: θP = {} is not at its limit", run.variables.y);
         }
-        let robust = chain
-            .solve_dls(&REPORT_START, target, &DlsOptions::default())
-            .expect("valid");
+        let robust = chain.solve_dls(&REPORT_START, target, &DlsOptions::default()).expect("valid");
         assert_eq!(robust.status, Status::Converged, "target {target} is reachable");
     }
     assert_eq!(failed, tally.failed());

@@ -18,7 +18,12 @@ fn index_coupled() -> Chain {
 
 /// The report's appendix loop, pass by pass, with no shortcut and no trace cap: every iterate
 /// up to the one it stops at, and whether it stopped as converged.
-fn reference_loop(chain: &Chain, start: Variables, target: Point2<f64>, options: &ReportOptions) -> (Vec<Iterate>, bool) {
+fn reference_loop(
+    chain: &Chain,
+    start: Variables,
+    target: Point2<f64>,
+    options: &ReportOptions,
+) -> (Vec<Iterate>, bool) {
     let mut u = start;
     let mut trace = Vec::new();
     for i in 0..options.max_iterations {
@@ -38,7 +43,13 @@ fn reference_loop(chain: &Chain, start: Variables, target: Point2<f64>, options:
     (trace, false)
 }
 
-fn run_in_chunks(chain: &Chain, start: Variables, target: Point2<f64>, options: &ReportOptions, chunk: u64) -> Solution {
+fn run_in_chunks(
+    chain: &Chain,
+    start: Variables,
+    target: Point2<f64>,
+    options: &ReportOptions,
+    chunk: u64,
+) -> Solution {
     let mut run = ReportRun::new(chain, &start, target, options).expect("valid input");
     let mut calls = 0u64;
     loop {
@@ -67,7 +78,11 @@ fn chunked_runs_equal_the_whole_run_and_the_reference_loop() {
                 let target = Point2::new(f64::from(x), f64::from(y));
                 let whole = chain.solve_report(&start, target, &options).expect("valid");
                 for chunk in [1, 7, 399, 10_000] {
-                    assert_eq!(run_in_chunks(&chain, start, target, &options, chunk), whole, "chunk {chunk} at {target}");
+                    assert_eq!(
+                        run_in_chunks(&chain, start, target, &options, chunk),
+                        whole,
+                        "chunk {chunk} at {target}"
+                    );
                 }
                 let (reference, ok) = reference_loop(&chain, start, target, &options);
                 let last = reference.last().expect("at least one pass");
@@ -123,7 +138,8 @@ fn a_snapshot_is_the_run_so_far() {
     assert!(run.advance(500).is_none());
     assert_eq!(run.passes(), 500);
     let snap = run.snapshot().expect("500 passes");
-    let (reference, _) = reference_loop(&chain, REPORT_START, target, &ReportOptions { max_iterations: 501, ..options });
+    let (reference, _) =
+        reference_loop(&chain, REPORT_START, target, &ReportOptions { max_iterations: 501, ..options });
     assert_eq!(snap.trace, reference[..500]);
     assert_eq!((snap.status, snap.iterations), (Status::IterationLimit, 500));
     assert!(snap.diagnosis.is_some());

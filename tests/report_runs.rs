@@ -16,9 +16,7 @@ fn index_coupled() -> Chain {
 }
 
 fn solve(chain: &Chain, start: Variables, target: [f64; 2]) -> Solution {
-    chain
-        .solve_report(&start, Point2::new(target[0], target[1]), &ReportOptions::default())
-        .expect("valid input")
+    chain.solve_report(&start, Point2::new(target[0], target[1]), &ReportOptions::default()).expect("valid input")
 }
 
 fn assert_close(got: f64, want: f64, tol: f64, what: &str) {

@@ -43,9 +43,9 @@ mod native {
     };
     use finger_ik::analysis::workspace::Workspace;
     use finger_ik::kinematics::{
-        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, JointAngles, JointLimit, MAX_COUPLING_RATIO,
-        MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_START,
-        ReportOptions, ReportRun, STAGNATION_PASSES, Solution, SplitMix64, Status, Variables, joint_jump, pseudo_inverse,
+        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, JointAngles, JointLimit,
+        MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_START, ReportOptions, ReportRun,
+        STAGNATION_PASSES, Solution, SplitMix64, Status, Variables, joint_jump, pseudo_inverse,
         random_reachable_target, report_weakness, slide_cartesian, slide_waypoints,
     };
     use finger_ik::scene::Scene;
@@ -251,7 +251,10 @@ mod native {
                     let seconds = current.since.map_or(0.0, |since| since.elapsed().as_secs_f64());
                     if seconds > limit && !current.reported {
                         current.reported = true;
-                        eprintln!("robustness: SLOW {} — a case running for {seconds:.0} s: {}", current.entry, current.input);
+                        eprintln!(
+                            "robustness: SLOW {} — a case running for {seconds:.0} s: {}",
+                            current.entry, current.input
+                        );
                     }
                 }
             });
@@ -349,7 +352,17 @@ mod native {
         let lows = prop::array::uniform3(-4.0..1.0f64);
         let widths = prop::array::uniform3(prop_oneof![1 => Just(0.0), 1 => 1e-9..1e-3f64, 6 => 0.05..3.5f64]);
         let ratio = prop_oneof![3 => -1.5..2.0f64, 1 => Just(0.0), 1 => Just(MAX_COUPLING_RATIO), 1 => Just(-1e-6)];
-        (finger(), any::<bool>(), scale, prop::array::uniform3(0.3..3.0f64), any::<bool>(), lows, widths, any::<bool>(), ratio)
+        (
+            finger(),
+            any::<bool>(),
+            scale,
+            prop::array::uniform3(0.3..3.0f64),
+            any::<bool>(),
+            lows,
+            widths,
+            any::<bool>(),
+            ratio,
+        )
             .prop_map(|(finger, catalogue, scale, stretch, default_limits, lows, widths, coupled, ratio)| {
                 let mut spec = ChainSpec::finger(finger, Model::Free);
                 let n = spec.lengths.len();
@@ -373,7 +386,14 @@ mod native {
     }
 
     fn dls_options() -> impl Strategy<Value = DlsOptions> {
-        let valid = (1e-6..1.0f64, prop::sample::select(vec![1u64, 10, 10_000, 1_000_000_000]), prop::sample::select(vec![1u64, 5, 100]), 0u32..40, any::<u64>(), any::<bool>())
+        let valid = (
+            1e-6..1.0f64,
+            prop::sample::select(vec![1u64, 10, 10_000, 1_000_000_000]),
+            prop::sample::select(vec![1u64, 5, 100]),
+            0u32..40,
+            any::<u64>(),
+            any::<bool>(),
+        )
             .prop_map(|(tolerance, max_iterations, per_start, restarts, seed, record_trace)| DlsOptions {
                 tolerance,
                 max_iterations,
@@ -393,18 +413,20 @@ mod native {
             hostile(0.0..1e-6),
             any::<bool>(),
         )
-            .prop_map(|(tolerance, max_iterations, per_start, restarts, seed, initial_damping, min_step, record_trace)| {
-                DlsOptions {
-                    tolerance,
-                    max_iterations,
-                    max_iterations_per_start: per_start,
-                    restarts,
-                    seed,
-                    initial_damping,
-                    min_step,
-                    record_trace,
-                }
-            });
+            .prop_map(
+                |(tolerance, max_iterations, per_start, restarts, seed, initial_damping, min_step, record_trace)| {
+                    DlsOptions {
+                        tolerance,
+                        max_iterations,
+                        max_iterations_per_start: per_start,
+                        restarts,
+                        seed,
+                        initial_damping,
+                        min_step,
+                        record_trace,
+                    }
+                },
+            );
         prop_oneof![3 => valid, 1 => hostile_options]
     }
 
@@ -417,11 +439,14 @@ mod native {
             ok(s),
             Check::Ok(message),
             broken_if(outside.is_some(), || format!("iterate {outside:?} outside the limits")),
-            broken_if(s.status == Status::Converged && s.residual.partial_cmp(&tolerance) != Some(std::cmp::Ordering::Less), || {
-                format!("converged with residual {} ≥ tolerance {tolerance}", s.residual)
-            }),
+            broken_if(
+                s.status == Status::Converged && s.residual.partial_cmp(&tolerance) != Some(std::cmp::Ordering::Less),
+                || format!("converged with residual {} ≥ tolerance {tolerance}", s.residual),
+            ),
             broken_if(s.iterations > cap, || format!("{} iterations over the cap {cap}", s.iterations)),
-            broken_if((s.status == Status::Converged) == s.diagnosis.is_some(), || "a diagnosis iff not converged".into()),
+            broken_if((s.status == Status::Converged) == s.diagnosis.is_some(), || {
+                "a diagnosis iff not converged".into()
+            }),
         ])
     }
 
@@ -447,7 +472,9 @@ mod native {
                 let cap = options.max_iterations;
                 checks.push(solution_checks(chain, &solution, options.tolerance, cap));
                 if solution.iterations < cap && solution.status != Status::Converged {
-                    checks.push(broken_if(solution.status != Status::Stagnated, || "stopped early but not as stagnated".into()));
+                    checks.push(broken_if(solution.status != Status::Stagnated, || {
+                        "stopped early but not as stagnated".into()
+                    }));
                 }
                 return Check::All(checks);
             }
@@ -482,7 +509,8 @@ mod native {
             hostile(1e-6..1.0).prop_map(Action::SetTolerance),
             cap().prop_map(Action::SetMaxIterations),
             prop_oneof![Just(StartPose::Current), Just(StartPose::ReportGuess)].prop_map(Action::SelectStart),
-            prop::sample::select(vec![SolverChoice::Report, SolverChoice::Robust, SolverChoice::Closed]).prop_map(Action::SelectSolver),
+            prop::sample::select(vec![SolverChoice::Report, SolverChoice::Robust, SolverChoice::Closed])
+                .prop_map(Action::SelectSolver),
             pair.clone().prop_map(Action::DragTarget),
             Just(Action::ReleaseTarget),
             Just(Action::Play),
@@ -509,7 +537,9 @@ mod native {
         f(s.variables.as_slice())
             && f(s.q.as_slice())
             && f(&[s.tip.x, s.tip.y, s.residual])
-            && s.trace.iter().all(|it| f(it.variables.as_slice()) && f(it.q.as_slice()) && f(&[it.tip.x, it.tip.y, it.error.x, it.error.y]))
+            && s.trace.iter().all(|it| {
+                f(it.variables.as_slice()) && f(it.q.as_slice()) && f(&[it.tip.x, it.tip.y, it.error.x, it.error.y])
+            })
     }
 
     fn state_checks(before: &AppState, after: &AppState) -> Check {
@@ -519,12 +549,26 @@ mod native {
             Check::Ok(after.status_line()),
             Check::Ok(after.trace_json()),
             broken_if(after.solution.as_ref().is_some_and(|s| !solution_finite(s)), || {
-                let s = after.solution.as_ref().map(|s| format!("{:?} {} {:?} {:?}", s.status, s.residual, s.tip, s.trace.iter().find(|it| !it.error.x.is_finite() || !it.error.y.is_finite())));
+                let s = after.solution.as_ref().map(|s| {
+                    format!(
+                        "{:?} {} {:?} {:?}",
+                        s.status,
+                        s.residual,
+                        s.tip,
+                        s.trace.iter().find(|it| !it.error.x.is_finite() || !it.error.y.is_finite())
+                    )
+                });
                 format!("non-finite solution: {s:?}, target {:?}", after.target)
             }),
-            broken_if(after.workspace.iter().flatten().flatten().any(|v| !v.is_finite()), || "non-finite workspace".into()),
-            broken_if(after.solution.as_ref().is_some_and(|s| after.shown >= s.trace.len().max(1)), || "shown past the trace".into()),
-            broken_if(!after.chain.within_limits(&after.chain.joint_angles(&after.pose), 1e-9), || "pose outside the limits".into()),
+            broken_if(after.workspace.iter().flatten().flatten().any(|v| !v.is_finite()), || {
+                "non-finite workspace".into()
+            }),
+            broken_if(after.solution.as_ref().is_some_and(|s| after.shown >= s.trace.len().max(1)), || {
+                "shown past the trace".into()
+            }),
+            broken_if(!after.chain.within_limits(&after.chain.joint_angles(&after.pose), 1e-9), || {
+                "pose outside the limits".into()
+            }),
             broken_if(after.solver == SolverChoice::Closed && !after.closed_form_applies(), || {
                 "the closed form is chosen for a chain it cannot solve (the free 3-joint finger)".into()
             }),
@@ -588,10 +632,15 @@ mod native {
     /// Query strings: real scenes with one field mangled, and junk.
     fn query_text() -> impl Strategy<Value = String> {
         let key = prop::sample::select(vec![
-            "finger", "model", "k", "lim", "wall", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq", "shown",
-            "view", "zoom", "", "%66inger",
+            "finger", "model", "k", "lim", "wall", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
+            "shown", "view", "zoom", "", "%66inger",
         ]);
-        let value = prop_oneof![near_valid(), any::<String>(), prop::sample::select(vec!["index", "thumb", "coupled", "closed", "current", "waypoints", "1"]).prop_map(str::to_string)];
+        let value = prop_oneof![
+            near_valid(),
+            any::<String>(),
+            prop::sample::select(vec!["index", "thumb", "coupled", "closed", "current", "waypoints", "1"])
+                .prop_map(str::to_string)
+        ];
         let base = prop::sample::select(vec![
             SharedScene::default().to_query(),
             "finger=thumb&model=free&lim=-1,0.1,-1.3,0.1".to_string(),
@@ -616,9 +665,11 @@ mod native {
             near_valid().prop_map(|v| format!("{v:?}")),
             near_valid().prop_map(|v| format!("[{v}]")),
             any::<String>().prop_map(|v| format!("{v:?}")),
-            prop::sample::select(vec!["true", "false", "null", "{}", "[", "\"\\u12\"", "-", "1e999", "[1,]"]).prop_map(str::to_string),
+            prop::sample::select(vec!["true", "false", "null", "{}", "[", "\"\\u12\"", "-", "1e999", "[1,]"])
+                .prop_map(str::to_string),
         ];
-        let key = prop::sample::select(vec!["finger", "model", "k", "lim", "tol", "iter", "view", "shown", "format", "x"]);
+        let key =
+            prop::sample::select(vec!["finger", "model", "k", "lim", "tol", "iter", "view", "shown", "format", "x"]);
         let fields = prop::collection::vec((key, value), 0..5);
         prop_oneof![
             3 => fields.prop_map(|f| format!("{{{}}}", f.iter().map(|(k, v)| format!("\"{k}\":{v}")).collect::<Vec<_>>().join(","))),
@@ -637,9 +688,13 @@ mod native {
             checks.push(broken_if(n.message.len() > 600, || format!("a notice of {} bytes", n.message.len())));
         }
         let again = SharedScene::from_query(&scene.to_query());
-        checks.push(broken_if(again != (scene.clone(), vec![]), || format!("the link does not reproduce {scene:?}: {again:?}")));
+        checks.push(broken_if(again != (scene.clone(), vec![]), || {
+            format!("the link does not reproduce {scene:?}: {again:?}")
+        }));
         let file = SharedScene::from_json(&scene.to_json());
-        checks.push(broken_if(file != (scene.clone(), vec![]), || format!("the file does not reproduce {scene:?}: {file:?}")));
+        checks.push(broken_if(file != (scene.clone(), vec![]), || {
+            format!("the file does not reproduce {scene:?}: {file:?}")
+        }));
         Check::All(checks)
     }
 
@@ -662,7 +717,10 @@ mod native {
         };
         let budget = h.passes;
         let fail_long = budget >= 5_000_000;
-        println!("robustness: {} cases per entry point (ROBUSTNESS_CASES), report runs within {budget} passes, seed {}", h.cases, h.seed);
+        println!(
+            "robustness: {} cases per entry point (ROBUSTNESS_CASES), report runs within {budget} passes, seed {}",
+            h.cases, h.seed
+        );
 
         // ---- the core ----
         h.entry("ChainSpec::build", 2.0, any_spec(), |spec| {
@@ -672,8 +730,12 @@ mod native {
             let bad_ratio = matches!(spec.model, Model::Coupled { ratio } if !ratio.is_finite());
             Check::All(vec![
                 result(&built, &["phalanx", "link lengths", "joint", "coupling", "coupled"]),
-                broken_if(built.is_ok() && (bad_length || bad_limit || bad_ratio), || "an invalid spec was accepted".into()),
-                broken_if(built.as_ref().is_ok_and(|c| c.variable_limits().iter().any(|l| l.min > l.max)), || "empty variable limit".into()),
+                broken_if(built.is_ok() && (bad_length || bad_limit || bad_ratio), || {
+                    "an invalid spec was accepted".into()
+                }),
+                broken_if(built.as_ref().is_ok_and(|c| c.variable_limits().iter().any(|l| l.min > l.max)), || {
+                    "empty variable limit".into()
+                }),
             ])
         });
         // Joint angles up to 10¹⁵ rad: beyond that, FK's running sum θM + θP + θD can overflow
@@ -682,26 +744,48 @@ mod native {
         let q_range = prop_oneof![4 => -4.0..4.0f64, 1 => -1e6..1e6f64, 1 => special().prop_filter("finite", |v| v.is_finite() && v.abs() <= 1e15)];
         let qs = (q_range.clone(), q_range.clone(), q_range).prop_map(|(a, b, c)| JointAngles::new(a, b, c));
         let values = prop::collection::vec(hostile(-4.0..4.0), 0..5);
-        h.entry("Chain geometry (tip, pose, transforms, Jacobian, clamp, limits, variables_from)", 1.0, (valid_chain(), qs, values), |(chain, q, values)| {
-            let u = chain.clamp(&q);
-            let joints = chain.joint_angles(&u);
-            let transforms: Vec<_> = (0..chain.joint_count()).map(|j| chain.link_transform(j, &q)).collect();
-            let tip = chain.tip(&q);
-            Check::All(vec![
-                ok(&(tip, chain.pose(&q), chain.pose_by_transforms(&q), chain.chain_transform(&q), transforms)),
-                ok(&(chain.jacobian(&u), u, joints, chain.limit_centre(), chain.held_joints(&u, 1e-9), chain.is_singular(&u))),
-                broken_if(!chain.within_limits(&joints, 1e-12), || format!("clamped {u:?} gives {joints:?} outside the limits")),
-                broken_if(tip.coords.norm() > chain.total_length() * (1.0 + 1e-12), || "tip beyond the chain's length".into()),
-                result(&chain.variables_from(&values, "--start"), &["--start"]),
-            ])
-        });
+        h.entry(
+            "Chain geometry (tip, pose, transforms, Jacobian, clamp, limits, variables_from)",
+            1.0,
+            (valid_chain(), qs, values),
+            |(chain, q, values)| {
+                let u = chain.clamp(&q);
+                let joints = chain.joint_angles(&u);
+                let transforms: Vec<_> = (0..chain.joint_count()).map(|j| chain.link_transform(j, &q)).collect();
+                let tip = chain.tip(&q);
+                Check::All(vec![
+                    ok(&(tip, chain.pose(&q), chain.pose_by_transforms(&q), chain.chain_transform(&q), transforms)),
+                    ok(&(
+                        chain.jacobian(&u),
+                        u,
+                        joints,
+                        chain.limit_centre(),
+                        chain.held_joints(&u, 1e-9),
+                        chain.is_singular(&u),
+                    )),
+                    broken_if(!chain.within_limits(&joints, 1e-12), || {
+                        format!("clamped {u:?} gives {joints:?} outside the limits")
+                    }),
+                    broken_if(tip.coords.norm() > chain.total_length() * (1.0 + 1e-12), || {
+                        "tip beyond the chain's length".into()
+                    }),
+                    result(&chain.variables_from(&values, "--start"), &["--start"]),
+                ])
+            },
+        );
         h.entry("Chain::radial_reach", 1.0, valid_chain(), |chain| {
             let r = chain.radial_reach();
             let tip = |q: &JointAngles| chain.tip(q).coords.norm();
             Check::All(vec![
                 ok(&r),
-                broken_if(r.r_min.partial_cmp(&(r.r_max + 1e-9 * r.r_max.max(1.0))) == Some(std::cmp::Ordering::Greater) || r.r_min.is_nan(), || format!("r_min {} > r_max {}", r.r_min, r.r_max)),
-                broken_if((tip(&r.q_max) - r.r_max).abs() > 1e-9 * r.r_max.max(1e-9), || "q_max does not attain r_max".into()),
+                broken_if(
+                    r.r_min.partial_cmp(&(r.r_max + 1e-9 * r.r_max.max(1.0))) == Some(std::cmp::Ordering::Greater)
+                        || r.r_min.is_nan(),
+                    || format!("r_min {} > r_max {}", r.r_min, r.r_max),
+                ),
+                broken_if((tip(&r.q_max) - r.r_max).abs() > 1e-9 * r.r_max.max(1e-9), || {
+                    "q_max does not attain r_max".into()
+                }),
             ])
         });
         let passes_cell = Cell::new(0u64);
@@ -709,7 +793,13 @@ mod native {
         h.entry(
             "Chain::solve_report / ReportRun (advance, snapshot)",
             1.0,
-            (valid_chain(), hostile_pose(), (hostile(-1.5..1.5), hostile(-1.5..1.5)), report_options(), prop::sample::select(vec![1u64, 7, 1000, 10_000, u64::MAX])),
+            (
+                valid_chain(),
+                hostile_pose(),
+                (hostile(-1.5..1.5), hostile(-1.5..1.5)),
+                report_options(),
+                prop::sample::select(vec![1u64, 7, 1000, 10_000, u64::MAX]),
+            ),
             |(chain, start, (x, y), options, chunk)| {
                 let target = Point2::new(x * chain.total_length(), y * chain.total_length());
                 passes_cell.set(passes_cell.get() + 1);
@@ -717,56 +807,91 @@ mod native {
             },
         );
         if long.get() > 0 {
-            println!("robustness:   ({} report runs were still going after {budget} passes: counted as long, see ROBUSTNESS_PASSES)", long.get());
+            println!(
+                "robustness:   ({} report runs were still going after {budget} passes: counted as long, see ROBUSTNESS_PASSES)",
+                long.get()
+            );
         }
-        h.entry("Chain::solve_dls", 1.0, (valid_chain(), hostile_pose(), (hostile(-1.5..1.5), hostile(-1.5..1.5)), dls_options()), |(chain, start, (x, y), options)| {
-            let target = Point2::new(x * chain.total_length(), y * chain.total_length());
-            match chain.solve_dls(&start, target, &options) {
-                Ok(s) => {
-                    let bound = (u64::from(options.restarts) + 1).saturating_mul(options.max_iterations_per_start);
-                    Check::All(vec![
-                        solution_checks(&chain, &s, options.tolerance, options.max_iterations),
-                        broken_if(s.iterations > bound, || format!("{} steps over (restarts + 1) × per-start cap {bound}", s.iterations)),
-                        broken_if(s.status == Status::Stagnated, || "the robust solver never stagnates as the report's".into()),
-                    ])
+        h.entry(
+            "Chain::solve_dls",
+            1.0,
+            (valid_chain(), hostile_pose(), (hostile(-1.5..1.5), hostile(-1.5..1.5)), dls_options()),
+            |(chain, start, (x, y), options)| {
+                let target = Point2::new(x * chain.total_length(), y * chain.total_length());
+                match chain.solve_dls(&start, target, &options) {
+                    Ok(s) => {
+                        let bound = (u64::from(options.restarts) + 1).saturating_mul(options.max_iterations_per_start);
+                        Check::All(vec![
+                            solution_checks(&chain, &s, options.tolerance, options.max_iterations),
+                            broken_if(s.iterations > bound, || {
+                                format!("{} steps over (restarts + 1) × per-start cap {bound}", s.iterations)
+                            }),
+                            broken_if(s.status == Status::Stagnated, || {
+                                "the robust solver never stagnates as the report's".into()
+                            }),
+                        ])
+                    }
+                    Err(e) => Check::Rejected(
+                        e.to_string(),
+                        &["target", "tolerance", "iterations", "start pose", "solver option"],
+                    ),
                 }
-                Err(e) => Check::Rejected(e.to_string(), &["target", "tolerance", "iterations", "start pose", "solver option"]),
-            }
-        });
-        h.entry("Chain::solve_closed / ClosedForm::nearest / joint_jump", 1.0, (valid_chain(), hostile_point(100.0), prop::option::of(hostile(-4.0..4.0)), hostile_pose()), |(chain, target, phi, near)| {
-            match chain.solve_closed(target, phi) {
-                Ok(form) => {
-                    // The pose to stay near comes in as every caller reads one: checked by
-                    // variables_from (a NaN is refused there, naming the start pose), then clamped.
-                    let near = match chain.variables_from(&near.as_slice()[..chain.dof()], "start pose") {
-                        Ok(u) => u,
-                        Err(e) => return Check::Rejected(e.to_string(), &["start pose"]),
-                    };
-                    let q = chain.joint_angles(&chain.clamp(&near));
-                    let nearest = form.nearest(&q).copied();
-                    let outside = form.solutions.iter().any(|s| !chain.within_limits(&s.q, 1e-9));
-                    let scale = chain.total_length().max(target.coords.norm());
-                    let off = form.solutions.iter().any(|s| (chain.tip(&s.q) - target).norm() > 1e-6 * scale.max(1.0));
-                    Check::All(vec![
-                        ok(&form),
-                        ok(&(nearest, nearest.map(|n| joint_jump(&n.q, &q)))),
-                        Check::Ok(form.reason.map(|r| r.to_string()).unwrap_or_default()),
-                        broken_if(outside, || "an exact pose outside the limits".into()),
-                        broken_if(off, || "an exact pose whose tip is off the target".into()),
-                    ])
+            },
+        );
+        h.entry(
+            "Chain::solve_closed / ClosedForm::nearest / joint_jump",
+            1.0,
+            (valid_chain(), hostile_point(100.0), prop::option::of(hostile(-4.0..4.0)), hostile_pose()),
+            |(chain, target, phi, near)| {
+                match chain.solve_closed(target, phi) {
+                    Ok(form) => {
+                        // The pose to stay near comes in as every caller reads one: checked by
+                        // variables_from (a NaN is refused there, naming the start pose), then clamped.
+                        let near = match chain.variables_from(&near.as_slice()[..chain.dof()], "start pose") {
+                            Ok(u) => u,
+                            Err(e) => return Check::Rejected(e.to_string(), &["start pose"]),
+                        };
+                        let q = chain.joint_angles(&chain.clamp(&near));
+                        let nearest = form.nearest(&q).copied();
+                        let outside = form.solutions.iter().any(|s| !chain.within_limits(&s.q, 1e-9));
+                        let scale = chain.total_length().max(target.coords.norm());
+                        let off =
+                            form.solutions.iter().any(|s| (chain.tip(&s.q) - target).norm() > 1e-6 * scale.max(1.0));
+                        Check::All(vec![
+                            ok(&form),
+                            ok(&(nearest, nearest.map(|n| joint_jump(&n.q, &q)))),
+                            Check::Ok(form.reason.map(|r| r.to_string()).unwrap_or_default()),
+                            broken_if(outside, || "an exact pose outside the limits".into()),
+                            broken_if(off, || "an exact pose whose tip is off the target".into()),
+                        ])
+                    }
+                    Err(e) => Check::Rejected(e.to_string(), &["target", "tip angle"]),
                 }
-                Err(e) => Check::Rejected(e.to_string(), &["target", "tip angle"]),
-            }
-        });
+            },
+        );
         h.entry(
             "slide_waypoints",
             0.5,
-            (valid_chain(), hostile_pose(), prop::collection::vec(hostile_point(60.0), 0..4), hostile(-60.0..60.0), (hostile(1e-4..1.0), prop::sample::select(vec![0u64, 1, 5, 60]))),
+            (
+                valid_chain(),
+                hostile_pose(),
+                prop::collection::vec(hostile_point(60.0), 0..4),
+                hostile(-60.0..60.0),
+                (hostile(1e-4..1.0), prop::sample::select(vec![0u64, 1, 5, 60])),
+            ),
             |(chain, start, targets, wall, (tolerance, max_iterations))| {
                 let options = ReportOptions { tolerance, max_iterations };
                 match slide_waypoints(&chain, &start, &targets, wall, &options) {
-                    Ok(run) => Check::All(run.steps.iter().map(|s| solution_checks(&chain, &s.solution, tolerance, max_iterations)).chain([ok(&run.departure), ok(&run.joint_path_departure), ok(&run.overshoot)]).collect()),
-                    Err(e) => Check::Rejected(e.to_string(), &["target", "tolerance", "iterations", "start pose", "wall"]),
+                    Ok(run) => Check::All(
+                        run.steps
+                            .iter()
+                            .map(|s| solution_checks(&chain, &s.solution, tolerance, max_iterations))
+                            .chain([ok(&run.departure), ok(&run.joint_path_departure), ok(&run.overshoot)])
+                            .collect(),
+                    ),
+                    Err(e) => {
+                        Check::Rejected(e.to_string(), &["target", "tolerance", "iterations", "start pose", "wall"])
+                    }
                 }
             },
         );
@@ -805,16 +930,23 @@ mod native {
                 }
             },
         );
-        h.entry("report_weakness / random_reachable_target", 0.5, (valid_chain(), 0..4usize, any::<u64>()), |(chain, n, seed)| {
-            let mut rng = SplitMix64::new(seed);
-            let (u, tip) = random_reachable_target(&chain, &mut rng);
-            let reach = chain.radial_reach().r_max;
-            Check::All(vec![
-                ok(&(u, tip)),
-                broken_if(tip.coords.norm() > reach * (1.0 + 1e-9) + 1e-12, || "a reachable target beyond r_max".into()),
-                result(&report_weakness(&chain, n, seed), &[]),
-            ])
-        });
+        h.entry(
+            "report_weakness / random_reachable_target",
+            0.5,
+            (valid_chain(), 0..4usize, any::<u64>()),
+            |(chain, n, seed)| {
+                let mut rng = SplitMix64::new(seed);
+                let (u, tip) = random_reachable_target(&chain, &mut rng);
+                let reach = chain.radial_reach().r_max;
+                Check::All(vec![
+                    ok(&(u, tip)),
+                    broken_if(tip.coords.norm() > reach * (1.0 + 1e-9) + 1e-12, || {
+                        "a reachable target beyond r_max".into()
+                    }),
+                    result(&report_weakness(&chain, n, seed), &[]),
+                ])
+            },
+        );
         let entry = prop_oneof![4 => -1e3..1e3f64, 1 => Just(0.0), 1 => -1e-200..1e-200f64, 1 => -1e150..1e150f64];
         h.entry("pseudo_inverse", 1.0, prop::array::uniform6(entry), |m| {
             let j = Matrix2x3::from_row_slice(&m);
@@ -823,50 +955,73 @@ mod native {
             let moderate = m.iter().all(|v| v.abs() < 1e6 && (v.abs() > 1e-100 || *v == 0.0));
             let scale = m.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let identity = (j * p * j - j).amax();
-            Check::All(vec![ok(&p), broken_if(moderate && identity > 1e-9 * scale.max(1.0), || format!("J J⁺ J − J = {identity}"))])
+            Check::All(vec![
+                ok(&p),
+                broken_if(moderate && identity > 1e-9 * scale.max(1.0), || format!("J J⁺ J − J = {identity}")),
+            ])
         });
 
         // ---- the analysis ----
-        h.entry("Workspace::of / contains / pose_at / area / extremes", 0.5, (valid_chain(), hostile_point(100.0)), |(chain, p)| {
-            let ws = Workspace::of(&chain);
-            let pose = ws.pose_at(p);
-            let bad_pose = pose.as_ref().is_ok_and(|q| q.is_some_and(|q| !chain.within_limits(&q, 1e-9)));
-            Check::All(vec![
-                ok(&ws),
-                ok(&(ws.area(), ws.extremes(), ws.boundary_points().count())),
-                result(&ws.contains(p), &["point"]),
-                result(&pose, &["point"]),
-                broken_if(bad_pose, || "a workspace pose outside the limits".into()),
-                broken_if(ws.area() < 0.0 || ws.area().is_nan(), || "negative area".into()),
-            ])
-        });
-        h.entry("reachable_orientations / pose_with_tip_angle", 1.0, (valid_chain(), hostile_point(100.0), hostile(-4.0..4.0)), |(chain, p, phi)| {
-            let pose = pose_with_tip_angle(&chain, p, phi);
-            let bad = pose.as_ref().is_ok_and(|q| q.is_some_and(|q| !chain.within_limits(&q, 1e-9)));
-            Check::All(vec![
-                result(&reachable_orientations(&chain, p), &["point"]),
-                result(&pose, &["point", "tip angle"]),
-                broken_if(bad, || "a pose with the tip angle outside the limits".into()),
-            ])
-        });
+        h.entry(
+            "Workspace::of / contains / pose_at / area / extremes",
+            0.5,
+            (valid_chain(), hostile_point(100.0)),
+            |(chain, p)| {
+                let ws = Workspace::of(&chain);
+                let pose = ws.pose_at(p);
+                let bad_pose = pose.as_ref().is_ok_and(|q| q.is_some_and(|q| !chain.within_limits(&q, 1e-9)));
+                Check::All(vec![
+                    ok(&ws),
+                    ok(&(ws.area(), ws.extremes(), ws.boundary_points().count())),
+                    result(&ws.contains(p), &["point"]),
+                    result(&pose, &["point"]),
+                    broken_if(bad_pose, || "a workspace pose outside the limits".into()),
+                    broken_if(ws.area() < 0.0 || ws.area().is_nan(), || "negative area".into()),
+                ])
+            },
+        );
+        h.entry(
+            "reachable_orientations / pose_with_tip_angle",
+            1.0,
+            (valid_chain(), hostile_point(100.0), hostile(-4.0..4.0)),
+            |(chain, p, phi)| {
+                let pose = pose_with_tip_angle(&chain, p, phi);
+                let bad = pose.as_ref().is_ok_and(|q| q.is_some_and(|q| !chain.within_limits(&q, 1e-9)));
+                Check::All(vec![
+                    result(&reachable_orientations(&chain, p), &["point"]),
+                    result(&pose, &["point", "tip angle"]),
+                    broken_if(bad, || "a pose with the tip angle outside the limits".into()),
+                ])
+            },
+        );
         h.entry("region_with_tip_angle", 0.5, (valid_chain(), hostile(-4.0..4.0)), |(chain, phi)| {
             result(&region_with_tip_angle(&chain, phi), &["tip angle"])
         });
-        h.entry("wall: touch intervals and contacts (with and without penetration)", 1.0, (valid_chain(), hostile(-80.0..80.0)), |(chain, wall)| {
-            Check::All(vec![
-                result(&touch_intervals(&chain, wall), &["wall"]),
-                result(&touch_contacts(&chain, wall), &["wall"]),
-                result(&touch_intervals_without_penetration(&chain, wall), &["wall"]),
-                result(&touch_contacts_without_penetration(&chain, wall), &["wall"]),
-            ])
-        });
-        h.entry("wall: wall_cases / analyse_wall / wall_claims", 0.5, (valid_chain(), hostile(-80.0..80.0)), |(chain, wall)| {
-            Check::All(vec![
-                result(&wall_cases(&chain, wall), &["wall"]),
-                result(&analyse_wall(&chain, wall), &["wall"]),
-                result(&wall_claims(wall), &["wall"]),
-            ])
-        });
+        h.entry(
+            "wall: touch intervals and contacts (with and without penetration)",
+            1.0,
+            (valid_chain(), hostile(-80.0..80.0)),
+            |(chain, wall)| {
+                Check::All(vec![
+                    result(&touch_intervals(&chain, wall), &["wall"]),
+                    result(&touch_contacts(&chain, wall), &["wall"]),
+                    result(&touch_intervals_without_penetration(&chain, wall), &["wall"]),
+                    result(&touch_contacts_without_penetration(&chain, wall), &["wall"]),
+                ])
+            },
+        );
+        h.entry(
+            "wall: wall_cases / analyse_wall / wall_claims",
+            0.5,
+            (valid_chain(), hostile(-80.0..80.0)),
+            |(chain, wall)| {
+                Check::All(vec![
+                    result(&wall_cases(&chain, wall), &["wall"]),
+                    result(&analyse_wall(&chain, wall), &["wall"]),
+                    result(&wall_claims(wall), &["wall"]),
+                ])
+            },
+        );
         h.entry(
             "wall: contact_curves",
             0.5,
@@ -881,17 +1036,22 @@ mod native {
         // ---- the state ----
         // (At the nightly size this entry found a sequence that froze: a coupling ratio of 10³⁰⁰
         // after a wall sequence; see tests/robustness_regressions.rs.)
-        h.entry("AppState::apply (random action sequences)", 0.5, prop::collection::vec(hostile_action(), 1..10), |actions| {
-            let mut state = AppState::default();
-            let mut checks = Vec::new();
-            for action in actions {
-                let before = state.clone();
-                state.apply(action);
-                checks.push(state_checks(&before, &state));
-            }
-            checks.push(ok(&Scene::of_state(&state, true)));
-            Check::All(checks)
-        });
+        h.entry(
+            "AppState::apply (random action sequences)",
+            0.5,
+            prop::collection::vec(hostile_action(), 1..10),
+            |actions| {
+                let mut state = AppState::default();
+                let mut checks = Vec::new();
+                for action in actions {
+                    let before = state.clone();
+                    state.apply(action);
+                    checks.push(state_checks(&before, &state));
+                }
+                checks.push(ok(&Scene::of_state(&state, true)));
+                Check::All(checks)
+            },
+        );
 
         // ---- the parsers (fuzz) ----
         h.entry("parse_number", 2.0, any_text(), |text| {
@@ -910,7 +1070,11 @@ mod native {
             let round = numbers.as_ref().ok().map(|v| {
                 parse_list(&v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(","), "--fuzz", parse_number)
             });
-            Check::All(vec![syntax(&numbers), syntax(&angles), broken_if(round.is_some_and(|again| again != numbers), || "no round trip".into())])
+            Check::All(vec![
+                syntax(&numbers),
+                syntax(&angles),
+                broken_if(round.is_some_and(|again| again != numbers), || "no round trip".into()),
+            ])
         });
         h.entry("parse_point / parse_points", 2.0, any_text(), |text| {
             let point = parse_point(&text, "--fuzz");
@@ -918,7 +1082,11 @@ mod native {
             let round = points.as_ref().ok().map(|ps| {
                 parse_points(&ps.iter().map(|p| format!("{},{}", p[0], p[1])).collect::<Vec<_>>().join(" "), "--fuzz")
             });
-            Check::All(vec![syntax(&point), syntax(&points), broken_if(round.is_some_and(|again| again != points), || "no round trip".into())])
+            Check::All(vec![
+                syntax(&point),
+                syntax(&points),
+                broken_if(round.is_some_and(|again| again != points), || "no round trip".into()),
+            ])
         });
         h.entry("SharedScene::from_query (links)", 2.0, query_text(), |q| {
             let (scene, notices) = SharedScene::from_query(&q);
@@ -929,21 +1097,45 @@ mod native {
             scene_checks(&scene, &notices)
         });
         let cli = env!("CARGO_BIN_EXE_finger");
-        h.entry("the finger CLI (hostile arguments)", 0.25, (prop::sample::select(vec!["fk", "ik", "workspace", "wall", "slide", "orient"]), prop::sample::select(vec!["--q", "--target", "--lengths", "--coupling", "--tol", "--max-iter", "--start", "--wall-y", "--targets", "--step"]), any_text()), |(command, flag, value)| {
-            let value = value.replace('\0', "");
-            let out = std::process::Command::new(cli).args([command, flag, &value]).output();
-            match out {
-                Ok(out) => {
-                    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-                    Check::All(vec![
-                        broken_if(out.status.code() == Some(101) || stderr.contains("panicked"), || format!("the CLI panicked: {stderr}")),
-                        broken_if(!out.status.success() && stderr.trim().is_empty(), || "a failure without a message".into()),
-                        Check::Ok(String::from_utf8_lossy(&out.stdout).to_string()),
-                    ])
+        h.entry(
+            "the finger CLI (hostile arguments)",
+            0.25,
+            (
+                prop::sample::select(vec!["fk", "ik", "workspace", "wall", "slide", "orient"]),
+                prop::sample::select(vec![
+                    "--q",
+                    "--target",
+                    "--lengths",
+                    "--coupling",
+                    "--tol",
+                    "--max-iter",
+                    "--start",
+                    "--wall-y",
+                    "--targets",
+                    "--step",
+                ]),
+                any_text(),
+            ),
+            |(command, flag, value)| {
+                let value = value.replace('\0', "");
+                let out = std::process::Command::new(cli).args([command, flag, &value]).output();
+                match out {
+                    Ok(out) => {
+                        let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+                        Check::All(vec![
+                            broken_if(out.status.code() == Some(101) || stderr.contains("panicked"), || {
+                                format!("the CLI panicked: {stderr}")
+                            }),
+                            broken_if(!out.status.success() && stderr.trim().is_empty(), || {
+                                "a failure without a message".into()
+                            }),
+                            Check::Ok(String::from_utf8_lossy(&out.stdout).to_string()),
+                        ])
+                    }
+                    Err(e) => Check::Broken(format!("the CLI did not start: {e}")),
                 }
-                Err(e) => Check::Broken(format!("the CLI did not start: {e}")),
-            }
-        });
+            },
+        );
 
         // ---- an iteration cap of 10⁹ on hard targets: bounded work ----
         let hard_cases = h.only.as_ref().is_none_or(|only| "cap 10⁹ on hard targets".contains(only.as_str()));
@@ -1002,11 +1194,21 @@ mod native {
                             computed <= 2 * STAGNATION_PASSES,
                             "{finger:?} {model:?} from {start:?} to {target}: {computed} passes"
                         );
-                        assert!(s.status == Status::Converged || s.repeats_from.is_some() || s.status == Status::Stagnated);
+                        assert!(
+                            s.status == Status::Converged || s.repeats_from.is_some() || s.status == Status::Stagnated
+                        );
                         let dls = DlsOptions { max_iterations: cap, ..DlsOptions::default() };
                         let r = chain.solve_dls(&start, target, &dls).expect("valid input");
-                        assert!(r.iterations <= (u64::from(dls.restarts) + 1) * dls.max_iterations_per_start, "{}", r.iterations);
-                        assert_ne!(r.status, Status::IterationLimit, "the robust solver stops on stagnation, not on the cap");
+                        assert!(
+                            r.iterations <= (u64::from(dls.restarts) + 1) * dls.max_iterations_per_start,
+                            "{}",
+                            r.iterations
+                        );
+                        assert_ne!(
+                            r.status,
+                            Status::IterationLimit,
+                            "the robust solver stops on stagnation, not on the cap"
+                        );
                         count += 2;
                     }
                 }

@@ -5,7 +5,8 @@
 use finger_ik::analysis::orientation::region_with_tip_angle;
 use finger_ik::analysis::wall::contact_curves;
 use finger_ik::kinematics::{
-    Chain, ChainSpec, DlsOptions, Finger, Model, REPORT_START, ReportOptions, STAGNATION_PASSES, Status, Variables, pseudo_inverse,
+    Chain, ChainSpec, DlsOptions, Finger, Model, REPORT_START, ReportOptions, STAGNATION_PASSES, Status, Variables,
+    pseudo_inverse,
 };
 use finger_ik::state::{Action, AppState};
 use nalgebra::Point2;
@@ -35,7 +36,8 @@ fn reference_loop(chain: &Chain, start: Variables, target: Point2<f64>, cap: u64
 fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
     let chain = Chain::report_index();
     let target = Point2::new(90.0, -30.0);
-    let huge = chain.solve_report(&REPORT_START, target, &ReportOptions { tolerance: 0.01, max_iterations: 1_000_000_000 });
+    let huge =
+        chain.solve_report(&REPORT_START, target, &ReportOptions { tolerance: 0.01, max_iterations: 1_000_000_000 });
     let huge = huge.expect("valid input");
     let from = huge.repeats_from.expect("a cycle");
     let period = huge.trace.len() - from;
@@ -73,7 +75,10 @@ fn a_far_finite_target_gives_a_finite_residual() {
     // is refused, by every solver and by the page.
     let far = Point2::new(f64::MAX, f64::MAX);
     let refused = "target (1.7976931348623157e308, 1.7976931348623157e308): it must lie within 1e150 mm of M, or its distance overflows (e.g. 12,-18 on the report's wall)";
-    assert_eq!(chain.solve_report(&REPORT_START, far, &options).map(|_| ()).map_err(|e| e.to_string()), Err(refused.to_string()));
+    assert_eq!(
+        chain.solve_report(&REPORT_START, far, &options).map(|_| ()).map_err(|e| e.to_string()),
+        Err(refused.to_string())
+    );
     assert!(chain.solve_dls(&REPORT_START, far, &DlsOptions::default()).is_err());
     assert!(chain.solve_closed(far, None).is_err());
     let mut state = AppState::default();
@@ -181,7 +186,11 @@ fn an_overflowing_coupling_ratio_is_refused_and_the_scene_kept() {
     use finger_ik::state::{SolverChoice, WallMode};
     for k in [f64::MAX, 1e300, -1e300, 100.000_000_1] {
         let mut s = AppState::default();
-        for a in [Action::SetCoupling(0.368), Action::RunWallSequence(WallMode::Cartesian), Action::SelectSolver(SolverChoice::Robust)] {
+        for a in [
+            Action::SetCoupling(0.368),
+            Action::RunWallSequence(WallMode::Cartesian),
+            Action::SelectSolver(SolverChoice::Robust),
+        ] {
             s.apply(a);
         }
         let before = (s.coupling, s.pose, s.target, s.chain.clone());
@@ -226,9 +235,16 @@ fn a_limit_beyond_a_full_turn_is_refused_and_the_widest_is_analysed() {
         let r = chain.total_length();
         let half_chord = (r * r - 18.0 * 18.0).sqrt();
         let (lo, hi) = (touch.first().map(|t| t[0]), touch.last().map(|t| t[1]));
-        assert!(lo.is_some_and(|x| (x + half_chord).abs() < 1e-6) && hi.is_some_and(|x| (x - half_chord).abs() < 1e-6), "{touch:?} vs ±{half_chord}");
+        assert!(
+            lo.is_some_and(|x| (x + half_chord).abs() < 1e-6) && hi.is_some_and(|x| (x - half_chord).abs() < 1e-6),
+            "{touch:?} vs ±{half_chord}"
+        );
     }
-    let bad = ChainSpec { lengths: Finger::Index.phalanx_lengths().to_vec(), limits: vec![JointLimit { min: -7.0, max: 0.0 }; 3], model: Model::Free };
+    let bad = ChainSpec {
+        lengths: Finger::Index.phalanx_lengths().to_vec(),
+        limits: vec![JointLimit { min: -7.0, max: 0.0 }; 3],
+        model: Model::Free,
+    };
     assert!(bad.build().is_err());
 }
 
@@ -265,12 +281,21 @@ fn a_nan_ratio_on_the_thumb_and_a_huge_jump_bound_are_handled() {
 fn phalanx_lengths_are_bounded_and_right_at_the_bounds() {
     use finger_ik::analysis::workspace::Workspace;
     use finger_ik::kinematics::JointLimit;
-    let huge = ChainSpec { lengths: vec![542_601.08, 582_680.66, 51_900.0], limits: Finger::Index.default_limits(), model: Model::Free };
+    let huge = ChainSpec {
+        lengths: vec![542_601.08, 582_680.66, 51_900.0],
+        limits: Finger::Index.default_limits(),
+        model: Model::Free,
+    };
     assert!(huge.build().is_err());
     let d = -0.7f64;
     let turn = JointLimit { min: -std::f64::consts::PI, max: std::f64::consts::PI };
-    for (a, b, c) in [(500.0, 1.0, 1.0), (1.0, 500.0, 500.0), (500.0, 500.0, 1.0), (1.0, 1.0, 1.0), (500.0, 1.0, 500.0)] {
-        let spec = ChainSpec { lengths: vec![a, b, c], limits: vec![turn, turn, JointLimit { min: d, max: d }], model: Model::Free };
+    for (a, b, c) in [(500.0, 1.0, 1.0), (1.0, 500.0, 500.0), (500.0, 500.0, 1.0), (1.0, 1.0, 1.0), (500.0, 1.0, 500.0)]
+    {
+        let spec = ChainSpec {
+            lengths: vec![a, b, c],
+            limits: vec![turn, turn, JointLimit { min: d, max: d }],
+            model: Model::Free,
+        };
         let chain = spec.build().expect("lengths at the bounds");
         let rho = (b + c * d.cos()).hypot(c * d.sin());
         let exact = 4.0 * std::f64::consts::PI * a * rho;

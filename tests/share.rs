@@ -118,7 +118,10 @@ fn the_solid_wall_setting_travels_in_the_link_and_the_file() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_wall_line_above_m_is_refused_with_the_rule_and_the_scene_kept() {
     let (scene, notices) = SharedScene::from_query("finger=little&wall=3&target=20,-10&solid=0");
-    assert_eq!((scene.finger, scene.target, scene.solid_wall, scene.wall_y), (Finger::Little, [20.0, -10.0], false, -18.0));
+    assert_eq!(
+        (scene.finger, scene.target, scene.solid_wall, scene.wall_y),
+        (Finger::Little, [20.0, -10.0], false, -18.0)
+    );
     assert_eq!(notices.len(), 1, "{notices:?}");
     let n = &notices[0];
     assert_eq!(n.input, "link field wall");
@@ -128,7 +131,10 @@ fn a_wall_line_above_m_is_refused_with_the_rule_and_the_scene_kept() {
     let (scene, notices) = SharedScene::from_json(r#"{"finger":"middle","wall":0,"tol":0.5}"#);
     assert_eq!((scene.finger, scene.options.tolerance, scene.wall_y), (Finger::Middle, 0.5, -18.0));
     assert_eq!(notices.len(), 1, "{notices:?}");
-    assert!(notices[0].input == "scene file field wall" && notices[0].message.starts_with("wall \"0\": wall line y = 0 mm"), "{notices:?}");
+    assert!(
+        notices[0].input == "scene file field wall" && notices[0].message.starts_with("wall \"0\": wall line y = 0 mm"),
+        "{notices:?}"
+    );
     // Loading a scene whose wall slipped past the reader is refused as a whole; nothing is lost.
     let mut state = AppState::default();
     let before = state.clone();
@@ -146,11 +152,16 @@ fn hostile_links_are_plain_data() {
     let (scene, notices) = SharedScene::from_query("finger=%6Diddle&target=1%2C2&%3Cb%3E=1&finger=thumb");
     assert_eq!((scene.finger, scene.target), (Finger::Middle, [1.0, 2.0]));
     assert_eq!(notices.len(), 2, "{notices:?}");
-    assert!(notices[0].message.starts_with("\"<b>\": not a scene field (the fields are finger, model,"), "{}", notices[0].message);
+    assert!(
+        notices[0].message.starts_with("\"<b>\": not a scene field (the fields are finger, model,"),
+        "{}",
+        notices[0].message
+    );
     assert!(notices[1].message.starts_with("\"finger\" given again"), "{}", notices[1].message);
     // Huge numbers, NaN, infinities, broken escapes and control characters.
     // (A wall line at 1e308 mm would hold M inside the object: refused, with the rule.)
-    let (scene, notices) = SharedScene::from_query("wall=1e308&k=inf&tol=%ZZ&target=1e300,-1e300&shown=99999999999999999999999");
+    let (scene, notices) =
+        SharedScene::from_query("wall=1e308&k=inf&tol=%ZZ&target=1e300,-1e300&shown=99999999999999999999999");
     assert_eq!(scene.wall_y, -18.0);
     assert_eq!(scene.target, [1e300, -1e300]);
     assert_eq!(notices.len(), 4, "{notices:?}");
@@ -166,13 +177,18 @@ fn hostile_links_are_plain_data() {
     // A long bad value is quoted shortened and escaped.
     let (_, notices) = SharedScene::from_query(&format!("solver={}", "\"<img src=x onerror=alert(1)>".repeat(50)));
     assert!(notices[0].message.len() < 400, "{}", notices[0].message);
-    assert!(notices[0].message.starts_with("solver \"\\\"<img src=x onerror=alert(1)>\\\"<img"), "{}", notices[0].message);
+    assert!(
+        notices[0].message.starts_with("solver \"\\\"<img src=x onerror=alert(1)>\\\"<img"),
+        "{}",
+        notices[0].message
+    );
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn scene_files_fall_back_per_field_and_refuse_what_is_not_an_object() {
-    let (scene, notices) =
-        SharedScene::from_json(r#"{"finger":"little","tol":"abc","lim":[0,-1,0,0,0,0],"view":[1,2,3,4],"seq":"cartesian","extra":[1]}"#);
+    let (scene, notices) = SharedScene::from_json(
+        r#"{"finger":"little","tol":"abc","lim":[0,-1,0,0,0,0],"view":[1,2,3,4],"seq":"cartesian","extra":[1]}"#,
+    );
     assert_eq!(scene.finger, Finger::Little);
     assert_eq!(scene.limits, Finger::Little.default_limits());
     assert_eq!(scene.sequence, Some(WallMode::Cartesian));
@@ -186,7 +202,8 @@ fn scene_files_fall_back_per_field_and_refuse_what_is_not_an_object() {
         well_formed(&notices[0].message, "scene file");
     }
     // JSON escapes and a duplicated key.
-    let (scene, notices) = SharedScene::from_json("{\"finger\":\"\\u0074humb\",\"finger\":\"ring\",\"model\":\"coupled\"}");
+    let (scene, notices) =
+        SharedScene::from_json("{\"finger\":\"\\u0074humb\",\"finger\":\"ring\",\"model\":\"coupled\"}");
     assert_eq!((scene.finger, scene.model), (Finger::Thumb, ModelKind::Free));
     assert_eq!(notices.len(), 2, "{notices:?}");
 }
@@ -235,12 +252,14 @@ mod round_trip {
             (1e-6..1.0f64).prop_map(Action::SetTolerance),
             prop::sample::select(vec![1u64, 2, 7, 100, 10_000, 30_000]).prop_map(Action::SetMaxIterations),
             prop_oneof![Just(StartPose::Current), Just(StartPose::ReportGuess)].prop_map(Action::SelectStart),
-            prop::sample::select(vec![SolverChoice::Report, SolverChoice::Robust, SolverChoice::Closed]).prop_map(Action::SelectSolver),
+            prop::sample::select(vec![SolverChoice::Report, SolverChoice::Robust, SolverChoice::Closed])
+                .prop_map(Action::SelectSolver),
             (0..40usize).prop_map(Action::ShowIteration),
             Just(Action::StepBack),
             Just(Action::Play),
             Just(Action::Tick),
-            (-50.0..50.0f64, -50.0..50.0f64, 0.2..5.0f64).prop_map(|(x, y, factor)| Action::ZoomAt { centre: [x, y], factor }),
+            (-50.0..50.0f64, -50.0..50.0f64, 0.2..5.0f64)
+                .prop_map(|(x, y, factor)| Action::ZoomAt { centre: [x, y], factor }),
             (-50.0..50.0f64, -50.0..50.0f64).prop_map(|(x, y)| Action::Pan { by: [x, y] }),
             prop_oneof![Just(WallMode::Waypoints), Just(WallMode::Cartesian)].prop_map(Action::RunWallSequence),
             (1u64..20_000).prop_map(|passes| Action::Advance { passes }),

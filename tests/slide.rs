@@ -5,8 +5,8 @@
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{
-    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, ReportOptions,
-    SlideFailure, Unreachable, Variables, slide_cartesian, slide_waypoints,
+    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model,
+    ReportOptions, SlideFailure, Unreachable, Variables, slide_cartesian, slide_waypoints,
 };
 use nalgebra::{Matrix2, Matrix3, Point2, Vector2};
 use wasm_bindgen_test::wasm_bindgen_test;

@@ -133,11 +133,17 @@ fn poses_by_sampling(chain: &Chain, p: Point2<f64>, steps: usize) -> Vec<JointAn
         (Model::Coupled { ratio }, _) => {
             let tl = chain.variable_limits()[1];
             let w = |t: f64| {
-                nalgebra::Vector2::new(l[0] + l[1] * t.cos() + l[2] * ((1.0 + ratio) * t).cos(), l[1] * t.sin() + l[2] * ((1.0 + ratio) * t).sin())
+                nalgebra::Vector2::new(
+                    l[0] + l[1] * t.cos() + l[2] * ((1.0 + ratio) * t).cos(),
+                    l[1] * t.sin() + l[2] * ((1.0 + ratio) * t).sin(),
+                )
             };
             let f = |t: f64| w(t).norm_squared() - p.coords.norm_squared();
             for i in 0..steps {
-                let (mut a, mut b) = (tl.min + (tl.max - tl.min) * i as f64 / steps as f64, tl.min + (tl.max - tl.min) * (i + 1) as f64 / steps as f64);
+                let (mut a, mut b) = (
+                    tl.min + (tl.max - tl.min) * i as f64 / steps as f64,
+                    tl.min + (tl.max - tl.min) * (i + 1) as f64 / steps as f64,
+                );
                 if (f(a) < 0.0) == (f(b) < 0.0) {
                     continue;
                 }
@@ -162,7 +168,10 @@ fn poses_by_sampling(chain: &Chain, p: Point2<f64>, steps: usize) -> Vec<JointAn
 /// Whether sampling finds a clean pose reaching `p`: 3600 samples, then 36 000 and 360 000 for
 /// points whose clean φ-range is narrower than the coarser step (near a corner of the limits).
 fn clean_by_sampling(chain: &Chain, p: Point2<f64>, h: f64) -> bool {
-    p.y >= h && [3_600, 36_000, 360_000].iter().any(|&n| poses_by_sampling(chain, p, n).iter().any(|q| clean_here(chain, q, h)))
+    p.y >= h
+        && [3_600, 36_000, 360_000]
+            .iter()
+            .any(|&n| poses_by_sampling(chain, p, n).iter().any(|q| clean_here(chain, q, h)))
 }
 
 #[test]
@@ -191,7 +200,10 @@ fn a_wall_at_or_above_m_or_not_finite_is_refused_with_the_rule_and_a_hint() {
         let e = check_wall_line(h).unwrap_err();
         assert!(matches!(e, InputError::WallAboveBase { .. }), "{e:?}");
         let text = e.to_string();
-        assert!(text.contains(&format!("y = {h} mm")) && text.contains("below the MCP joint M") && text.contains("-18"), "{text}");
+        assert!(
+            text.contains(&format!("y = {h} mm")) && text.contains("below the MCP joint M") && text.contains("-18"),
+            "{text}"
+        );
     }
     assert!(matches!(check_wall_line(f64::NAN), Err(InputError::WallHeight { .. })));
     assert!(CleanWorkspace::new(&Chain::report_index(), 1.0).is_err());
@@ -214,15 +226,23 @@ fn the_clean_distal_angle_ranges_match_dense_sampling() {
             let q = random_pose(&chain, &mut rng);
             let p = points(&chain, &q)[3];
             let got = clean_orientations(&chain, p, H).unwrap();
-            let in_range = |phi: f64| got.ranges.iter().any(|r| (0..3).any(|k| {
-                let f = phi + TAU * f64::from(k - 1);
-                f >= r[0] - 1e-9 && f <= r[1] + 1e-9
-            }));
+            let in_range = |phi: f64| {
+                got.ranges.iter().any(|r| {
+                    (0..3).any(|k| {
+                        let f = phi + TAU * f64::from(k - 1);
+                        f >= r[0] - 1e-9 && f <= r[1] + 1e-9
+                    })
+                })
+            };
             let clean_at = |phi: f64| {
                 let d = p - l[2] * nalgebra::Vector2::new(phi.cos(), phi.sin());
                 two_link(l[0], l[1], d).into_iter().any(|(tm, tp)| {
                     let lim = chain.limits();
-                    match (into(tm, lim[0].min, lim[0].max), into(tp, lim[1].min, lim[1].max), into(phi - tm - tp, lim[2].min, lim[2].max)) {
+                    match (
+                        into(tm, lim[0].min, lim[0].max),
+                        into(tp, lim[1].min, lim[1].max),
+                        into(phi - tm - tp, lim[2].min, lim[2].max),
+                    ) {
                         (Some(m), Some(pp), Some(dd)) => clean_here(&chain, &JointAngles::new(m, pp, dd), H),
                         _ => false,
                     }
@@ -236,7 +256,9 @@ fn the_clean_distal_angle_ranges_match_dense_sampling() {
                 assert!(clean_at(0.5 * (r[0] + r[1])), "{finger:?} p = {p:?}: middle of {r:?} is not clean");
                 if r[1] - r[0] > 4.0 * step {
                     for end in [r[0], r[1]] {
-                        let near = samples.iter().any(|&f| (0..3).any(|k| (f + TAU * f64::from(k - 1) - end).abs() <= 2.0 * step));
+                        let near = samples
+                            .iter()
+                            .any(|&f| (0..3).any(|k| (f + TAU * f64::from(k - 1) - end).abs() <= 2.0 * step));
                         assert!(near, "{finger:?} p = {p:?}: no clean sample near the end {end} of {r:?}");
                     }
                 }
@@ -274,8 +296,16 @@ fn every_random_clean_target_gets_a_clean_pose_on_it() {
             let start = Variables::from_iterator(near.iter().copied());
             let start = if chain.dof() == 2 { Variables::new(start.x, start.y, 0.0) } else { start };
             let (solution, outcome) = solve_dls_solid(&clean, &start, target, &DlsOptions::default()).unwrap();
-            assert_eq!((solution.status, outcome.verdict), (Status::Converged, WallVerdict::Clean), "{name}: {target:?}");
-            assert!(clean_here(&chain, &solution.q, H) && within_limits(&chain, &solution.q), "{name}: {:?}", solution.q);
+            assert_eq!(
+                (solution.status, outcome.verdict),
+                (Status::Converged, WallVerdict::Clean),
+                "{name}: {target:?}"
+            );
+            assert!(
+                clean_here(&chain, &solution.q, H) && within_limits(&chain, &solution.q),
+                "{name}: {:?}",
+                solution.q
+            );
             let tip = *points(&chain, &solution.q).last().unwrap();
             assert!((tip - target).norm() <= DlsOptions::default().tolerance, "{name}: {target:?} → {tip:?}");
             solved += 1;
@@ -367,11 +397,20 @@ fn blocked_inside_and_unreachable_targets_go_to_the_brute_force_nearest_clean_po
             let out = clean.solve(target, &near).unwrap();
             assert_eq!(out.verdict.name(), verdict, "{name}: {target:?}");
             let nearest = out.nearest.expect("every catalogue finger has clean poses");
-            assert!(clean_here(&chain, &out.q, H) && within_limits(&chain, &out.q), "{name}: {:?} {:?} {:?}", out.q, points(&chain, &out.q), out.verdict);
+            assert!(
+                clean_here(&chain, &out.q, H) && within_limits(&chain, &out.q),
+                "{name}: {:?} {:?} {:?}",
+                out.q,
+                points(&chain, &out.q),
+                out.verdict
+            );
             assert!((points(&chain, &out.q).last().unwrap() - nearest).norm() < 1e-9);
             let ours = (nearest - target).norm();
             let brute = brute_nearest(&chain, target, H);
-            assert!((ours - brute).abs() <= 0.01, "{name}: {target:?} ({verdict}): ours {ours} mm, brute force {brute} mm");
+            assert!(
+                (ours - brute).abs() <= 0.01,
+                "{name}: {target:?} ({verdict}): ours {ours} mm, brute force {brute} mm"
+            );
             if let WallVerdict::BlockedByWall { joint, depth } = out.verdict {
                 assert!(["P", "D", "I"].contains(&joint) && depth > 0.0, "{name}: {joint} {depth}");
             }
@@ -399,14 +438,19 @@ fn the_clean_workspace_boundary_is_within_a_tenth_of_a_millimetre() {
                 for j in 0..n {
                     let (a, b) = (lp.points[j], lp.points[(j + 1) % n]);
                     let ab = b - a;
-                    let t = if ab.norm_squared() > 0.0 { ((x - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0) } else { 0.0 };
+                    let t = if ab.norm_squared() > 0.0 {
+                        ((x - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
                     d = d.min((a + ab * t - x).norm());
                 }
             }
             d
         };
         for lp in &region.loops {
-            let corners: Vec<Point2<f64>> = lp.arcs.iter().flat_map(|a| [lp.points[a.first], lp.points[a.last]]).collect();
+            let corners: Vec<Point2<f64>> =
+                lp.arcs.iter().flat_map(|a| [lp.points[a.first], lp.points[a.last]]).collect();
             let n = lp.points.len();
             for i in (0..n).step_by(19) {
                 let (a, b) = (lp.points[(i + n - 1) % n], lp.points[(i + 1) % n]);
@@ -426,8 +470,16 @@ fn the_clean_workspace_boundary_is_within_a_tenth_of_a_millimetre() {
                 if !one_curve {
                     continue;
                 }
-                assert!(clean_by_sampling(&chain, p + inward * 0.1, H), "{name}: {:?} inside the boundary is not clean", p + inward * 0.1);
-                assert!(!clean_by_sampling(&chain, p - inward * 0.1, H), "{name}: {:?} outside the boundary is clean", p - inward * 0.1);
+                assert!(
+                    clean_by_sampling(&chain, p + inward * 0.1, H),
+                    "{name}: {:?} inside the boundary is not clean",
+                    p + inward * 0.1
+                );
+                assert!(
+                    !clean_by_sampling(&chain, p - inward * 0.1, H),
+                    "{name}: {:?} outside the boundary is clean",
+                    p - inward * 0.1
+                );
                 checked += 1;
             }
         }

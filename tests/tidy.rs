@@ -26,8 +26,17 @@ fn root() -> PathBuf {
 
 /// Words that must not appear in the pure core's code (comments are skipped).
 const FORBIDDEN_IN_CORE: [&str; 11] = [
-    "leptos", "web_sys", "wasm_bindgen", "js_sys", "plotters", "std::time", "Instant", "std::fs", "std::io",
-    "std::net", "std::env",
+    "leptos",
+    "web_sys",
+    "wasm_bindgen",
+    "js_sys",
+    "plotters",
+    "std::time",
+    "Instant",
+    "std::fs",
+    "std::io",
+    "std::net",
+    "std::env",
 ];
 
 #[test]

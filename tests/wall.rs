@@ -268,9 +268,9 @@ fn member(chain: &Chain, h: f64, contact: Contact) -> impl Fn(f64) -> bool + '_ 
         (_, _, Contact::DistalVertical) => two_link(l[0], l[1], [0.0, 0.0], [x, h + l[2]])
             .iter()
             .any(|&(m, p, reach)| reach.min(margin(&[m, p, -PI / 2.0 - m - p])) >= 0.0),
-        (_, _, Contact::ProximalHorizontal) => {
-            two_link(l[1], l[2], [l[0], 0.0], [x, h]).iter().any(|&(p, d, reach)| reach.min(margin(&[0.0, p, d])) >= 0.0)
-        }
+        (_, _, Contact::ProximalHorizontal) => two_link(l[1], l[2], [l[0], 0.0], [x, h])
+            .iter()
+            .any(|&(p, d, reach)| reach.min(margin(&[0.0, p, d])) >= 0.0),
         (_, _, Contact::Touch | Contact::Clean) => {
             // θD fixed: D's link and the distal one are one link of length ρ at angle β past θP.
             let at = |d: f64| {
@@ -357,7 +357,12 @@ fn touch_intervals_agree_with_sampled_wall_contacts(h: f64) {
             })
             .map(|q| chain.tip(q).x)
             .collect();
-        check_against_samples(&format!("{label} no penetration"), &clean, &clean_xs, &member(&chain, h, Contact::Clean));
+        check_against_samples(
+            &format!("{label} no penetration"),
+            &clean,
+            &clean_xs,
+            &member(&chain, h, Contact::Clean),
+        );
     }
 }
 
@@ -376,7 +381,12 @@ fn a_wall_out_of_reach_or_above_the_base() {
     // The index finger reaches y = 5 (θM up to +60°), so the plain touch set is not empty.
     let index = chain(Finger::Index, Model::Free);
     let xs: Vec<f64> = wall_samples(&index, 5.0, 20_000, 3).iter().map(|q| index.tip(q).x).collect();
-    check_against_samples("index h=5", &touch_intervals(&index, 5.0).expect("valid"), &xs, &member(&index, 5.0, Contact::Touch));
+    check_against_samples(
+        "index h=5",
+        &touch_intervals(&index, 5.0).expect("valid"),
+        &xs,
+        &member(&index, 5.0, Contact::Touch),
+    );
 }
 
 #[test]

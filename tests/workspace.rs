@@ -9,7 +9,9 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use finger_ik::analysis::orientation::{reachable_orientations, region_with_tip_angle};
 use finger_ik::analysis::workspace::{JointRole, Region, Workspace};
-use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Variables};
+use finger_ik::kinematics::{
+    Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Variables,
+};
 use nalgebra::Point2;
 use proptest::prelude::*;
 
@@ -37,7 +39,11 @@ fn chains() -> Vec<(String, Chain)> {
     out.push(("middle coupled k=1, wide".into(), custom(&[44.6, 26.3, 17.4], wide, Model::Coupled { ratio: 1.0 })));
     out.push((
         "little coupled k=0.3".into(),
-        custom(&[32.7, 18.1, 16.0], vec![lim(-0.5, 1.0), lim(-2.4, 0.0), lim(-1.0, 0.0)], Model::Coupled { ratio: 0.3 }),
+        custom(
+            &[32.7, 18.1, 16.0],
+            vec![lim(-0.5, 1.0), lim(-2.4, 0.0), lim(-1.0, 0.0)],
+            Model::Coupled { ratio: 0.3 },
+        ),
     ));
     out.push((
         "ring free, near-fist limits".into(),
@@ -114,7 +120,13 @@ fn brute_force_max(chain: &Chain, f: &dyn Fn(Point2<f64>) -> f64, rng: &mut Spli
             for (i, l) in limits.iter().enumerate() {
                 // Limits are hit exactly a tenth of the time: extremes often sit at a limit.
                 let pick = rng.next_f64();
-                u[i] = if pick < 0.05 { l.min } else if pick < 0.1 { l.max } else { rng.uniform(l.min, l.max) };
+                u[i] = if pick < 0.05 {
+                    l.min
+                } else if pick < 0.1 {
+                    l.max
+                } else {
+                    rng.uniform(l.min, l.max)
+                };
             }
             (value(&u), u)
         })
@@ -266,7 +278,8 @@ fn area_matches_a_grid_estimate_with_an_independent_membership_test() {
     // scale with the perimeter and are far below this).
     let all = chains();
     for (name, chain) in all.iter().filter(|(n, _)| {
-        ["index free", "index coupled 2/3", "thumb free", "index free, wide limits", "little coupled k=0.3"].contains(&n.as_str())
+        ["index free", "index coupled 2/3", "thumb free", "index free, wide limits", "little coupled k=0.3"]
+            .contains(&n.as_str())
     }) {
         let ws = Workspace::of(chain);
         let estimate = grid_area(&ws, 1.0, &|p| reachable_by_scan(chain, p, 400));
@@ -293,18 +306,20 @@ fn area_of_special_chains_equals_closed_forms() {
     // MCP through Δ, the distal joint fully round: a circle of radius L2 at distance L1 swept
     // through Δ ≥ 2·asin(L2/L1) covers 2·Δ·L1·L2 + π·L2².
     let delta = PI;
-    let swept = ChainSpec { lengths: vec![l1, l2], limits: vec![lim(-FRAC_PI_2, FRAC_PI_2), lim(-PI, PI)], model: Model::Free }
-        .build()
-        .unwrap();
+    let swept =
+        ChainSpec { lengths: vec![l1, l2], limits: vec![lim(-FRAC_PI_2, FRAC_PI_2), lim(-PI, PI)], model: Model::Free }
+            .build()
+            .unwrap();
     let ws = Workspace::of(&swept);
     let exact = 2.0 * delta * l1 * l2 + PI * l2 * l2;
     assert!((ws.area() - exact).abs() / exact < 1e-3, "swept circle {} vs {exact}", ws.area());
     // Free finger with DIP held (min = max): a two-link chain of length ρ = |L2 + L3·e(θD)|.
     let (a, b, c, d) = (39.8, 22.4, 15.8, -0.7f64);
     let rho = (b + c * d.cos()).hypot(c * d.sin());
-    let held = ChainSpec { lengths: vec![a, b, c], limits: vec![lim(-PI, PI), lim(-PI, PI), lim(d, d)], model: Model::Free }
-        .build()
-        .unwrap();
+    let held =
+        ChainSpec { lengths: vec![a, b, c], limits: vec![lim(-PI, PI), lim(-PI, PI), lim(d, d)], model: Model::Free }
+            .build()
+            .unwrap();
     let ws = Workspace::of(&held);
     let exact = 4.0 * PI * a * rho;
     assert!((ws.area() - exact).abs() / exact < 1e-3, "held DIP annulus {} vs {exact}", ws.area());
@@ -369,7 +384,10 @@ fn invalid_points_and_angles_are_typed_errors() {
     let ws = Workspace::of(&index);
     let nan = Point2::new(f64::NAN, 1.0);
     assert!(matches!(ws.contains(nan), Err(InputError::PointNotFinite { .. })));
-    assert!(matches!(reachable_orientations(&index, Point2::new(1.0, f64::INFINITY)), Err(InputError::PointNotFinite { .. })));
+    assert!(matches!(
+        reachable_orientations(&index, Point2::new(1.0, f64::INFINITY)),
+        Err(InputError::PointNotFinite { .. })
+    ));
     let err = region_with_tip_angle(&index, f64::NAN).unwrap_err();
     assert!(matches!(err, InputError::TipAngleNotFinite { .. }));
     assert!(err.to_string().contains("tip angle"), "{err}");
@@ -433,7 +451,11 @@ fn orientation_ranges_are_exact_for_the_free_model() {
             for i in 0..360 {
                 let phi = i as f64 / 360.0 * TAU;
                 if !in_ranges(&o.ranges, phi, 1e-6) {
-                    assert!(poses_with_tip_angle(&chain, p, phi).is_empty(), "{name}: φ {phi} reaches {p} but is outside {:?}", o.ranges);
+                    assert!(
+                        poses_with_tip_angle(&chain, p, phi).is_empty(),
+                        "{name}: φ {phi} reaches {p} but is outside {:?}",
+                        o.ranges
+                    );
                 }
             }
             for (r, pose) in o.ranges.iter().zip(&o.poses) {
@@ -525,33 +547,41 @@ fn random_limits_keep_the_workspace_sound() {
         (-2.5..-0.2f64, 0.1..2.0f64),
         any::<u64>(),
     );
-    let (built, skipped) = counted::run_counting_skips(file!(), RANDOM_LIMIT_CASES, &strategy, |(finger, coupled, ratio, m, p, d, seed)| {
-        let mut spec = ChainSpec::finger(finger, if coupled && finger != Finger::Thumb { Model::Coupled { ratio } } else { Model::Free });
-        spec.limits[0] = lim(m.0, m.0 + m.1);
-        spec.limits[1] = lim(p.0, p.0 + p.1);
-        if spec.limits.len() == 3 {
-            spec.limits[2] = lim(d.0, d.0 + d.1);
-        }
-        // A ratio that no θP can satisfy within both limits is rejected by the core; skip it.
-        let Ok(chain) = spec.build() else { return Ok(false) };
-        let ws = Workspace::of(&chain);
-        prop_assert!(ws.region.closure_gap < 1e-3, "closure gap {}", ws.region.closure_gap);
-        prop_assert!(ws.area() > 0.0 && ws.area().is_finite());
-        // Green's theorem on the curves and the shoelace area of the polygon agree only if the
-        // loops are really closed (a missing piece shows up as a wedge to the origin).
-        let poly = ws.region.polygon_area();
-        prop_assert!((poly - ws.area()).abs() <= 1e-3 * ws.area() + 1e-3, "polygon {poly} vs {}", ws.area());
-        let mut rng = SplitMix64::new(seed);
-        for _ in 0..300 {
-            let q = random_q(&chain, &mut rng);
-            let tip = chain.tip(&q);
-            prop_assert!(inside(&ws.region, tip) || distance_to_boundary(&ws.region, tip) < 2e-3, "{tip} outside");
-            prop_assert!(ws.contains(tip).unwrap(), "membership test rejects FK of {q:?}");
-        }
-        let brute = brute_force_max(&chain, &|p| -p.y, &mut rng);
-        prop_assert!(brute <= -ws.y_min.value + 1e-9 && -ws.y_min.value - brute < 1e-5);
-        Ok(true)
-    });
+    let (built, skipped) = counted::run_counting_skips(
+        file!(),
+        RANDOM_LIMIT_CASES,
+        &strategy,
+        |(finger, coupled, ratio, m, p, d, seed)| {
+            let mut spec = ChainSpec::finger(
+                finger,
+                if coupled && finger != Finger::Thumb { Model::Coupled { ratio } } else { Model::Free },
+            );
+            spec.limits[0] = lim(m.0, m.0 + m.1);
+            spec.limits[1] = lim(p.0, p.0 + p.1);
+            if spec.limits.len() == 3 {
+                spec.limits[2] = lim(d.0, d.0 + d.1);
+            }
+            // A ratio that no θP can satisfy within both limits is rejected by the core; skip it.
+            let Ok(chain) = spec.build() else { return Ok(false) };
+            let ws = Workspace::of(&chain);
+            prop_assert!(ws.region.closure_gap < 1e-3, "closure gap {}", ws.region.closure_gap);
+            prop_assert!(ws.area() > 0.0 && ws.area().is_finite());
+            // Green's theorem on the curves and the shoelace area of the polygon agree only if the
+            // loops are really closed (a missing piece shows up as a wedge to the origin).
+            let poly = ws.region.polygon_area();
+            prop_assert!((poly - ws.area()).abs() <= 1e-3 * ws.area() + 1e-3, "polygon {poly} vs {}", ws.area());
+            let mut rng = SplitMix64::new(seed);
+            for _ in 0..300 {
+                let q = random_q(&chain, &mut rng);
+                let tip = chain.tip(&q);
+                prop_assert!(inside(&ws.region, tip) || distance_to_boundary(&ws.region, tip) < 2e-3, "{tip} outside");
+                prop_assert!(ws.contains(tip).unwrap(), "membership test rejects FK of {q:?}");
+            }
+            let brute = brute_force_max(&chain, &|p| -p.y, &mut rng);
+            prop_assert!(brute <= -ws.y_min.value + 1e-9 && -ws.y_min.value - brute < 1e-5);
+            Ok(true)
+        },
+    );
     // Shown with `--nocapture`: how many drawn chains built.
     eprintln!("{built} of {} drawn chains built, {skipped} skipped", built + skipped);
     assert!(
@@ -580,7 +610,12 @@ fn degenerate_limits_give_zero_area_and_exact_extremes() {
         let brute = brute_force_max(&chain, &|p| p.x, &mut rng);
         assert!(brute <= ws.x_max.value + 1e-9 && ws.x_max.value - brute < 1e-6, "x_max {} vs {brute}", ws.x_max.value);
         let brute = brute_force_max(&chain, &|p| -p.coords.norm(), &mut rng);
-        assert!(-brute <= ws.r_min.value + 1e-6 && ws.r_min.value + brute < 1e-9, "r_min {} vs {}", ws.r_min.value, -brute);
+        assert!(
+            -brute <= ws.r_min.value + 1e-6 && ws.r_min.value + brute < 1e-9,
+            "r_min {} vs {}",
+            ws.r_min.value,
+            -brute
+        );
         for _ in 0..200 {
             let tip = chain.tip(&random_q(&chain, &mut rng));
             assert!(ws.contains(tip).unwrap(), "{tip} rejected");

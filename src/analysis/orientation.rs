@@ -158,7 +158,12 @@ impl Free {
     /// ends): each root and each gap between two roots is an atom, tested by `pose_at(φ, slack)`
     /// (a root with slack, a gap at its middle without); feasible atoms merge into ranges, and
     /// each range gets a witness pose at its middle.
-    fn assemble(&self, start: f64, mut roots: Vec<f64>, pose_at: impl Fn(f64, f64) -> Option<JointAngles>) -> Orientations {
+    fn assemble(
+        &self,
+        start: f64,
+        mut roots: Vec<f64>,
+        pose_at: impl Fn(f64, f64) -> Option<JointAngles>,
+    ) -> Orientations {
         roots.sort_by(f64::total_cmp);
         roots.dedup_by(|a, b| (*a - *b).abs() < 1e-13);
         // Atoms in order: root 0, gap (0,1), root 1, …; feasible atoms merge into ranges.
@@ -287,9 +292,15 @@ impl Free {
                 };
                 let span = r[1] - r[0];
                 let n = if span < 1e-9 { 0 } else { SAMPLES };
-                let phis: Vec<f64> = (0..=n).map(|i| if i == n { r[1] } else { r[0] + span * i as f64 / n.max(1) as f64 }).collect();
+                let phis: Vec<f64> =
+                    (0..=n).map(|i| if i == n { r[1] } else { r[0] + span * i as f64 / n.max(1) as f64 }).collect();
                 let cost = |phi: f64| at(phi).map_or(f64::INFINITY, |q| (q - near).amax());
-                let Some((i, _)) = phis.iter().map(|&p| cost(p)).enumerate().filter(|(_, c)| c.is_finite()).min_by(|a, b| a.1.total_cmp(&b.1))
+                let Some((i, _)) = phis
+                    .iter()
+                    .map(|&p| cost(p))
+                    .enumerate()
+                    .filter(|(_, c)| c.is_finite())
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
                 else {
                     continue;
                 };
@@ -381,12 +392,8 @@ pub(crate) fn clean_orientations(chain: &Chain, p: Point2<f64>, h: f64) -> Resul
         return Ok(free.clean_orientations(p, h));
     }
     let all = reachable_orientations(chain, p)?;
-    let (ranges, poses) = all
-        .ranges
-        .into_iter()
-        .zip(all.poses)
-        .filter(|(_, q)| super::solid::is_clean(chain, q, h))
-        .unzip();
+    let (ranges, poses) =
+        all.ranges.into_iter().zip(all.poses).filter(|(_, q)| super::solid::is_clean(chain, q, h)).unzip();
     Ok(Orientations { ranges, poses })
 }
 
@@ -396,7 +403,12 @@ pub(crate) fn free_clean_reachable(chain: &Chain, p: Point2<f64>, h: f64) -> Opt
 }
 
 /// Free model only: the clean pose reaching `p` nearest `near` (outer None for other models).
-pub(crate) fn free_nearest_clean(chain: &Chain, p: Point2<f64>, h: f64, near: &JointAngles) -> Option<Option<JointAngles>> {
+pub(crate) fn free_nearest_clean(
+    chain: &Chain,
+    p: Point2<f64>,
+    h: f64,
+    near: &JointAngles,
+) -> Option<Option<JointAngles>> {
     Free::of(chain).map(|free| free.nearest_clean(p, h, near))
 }
 
@@ -473,7 +485,10 @@ pub fn reachable_orientations(chain: &Chain, p: Point2<f64>) -> Result<Orientati
         false
     });
     found.sort_by(|x, y| x.0.total_cmp(&y.0));
-    Ok(Orientations { ranges: found.iter().map(|(f, _)| [*f, *f]).collect(), poses: found.into_iter().map(|(_, q)| q).collect() })
+    Ok(Orientations {
+        ranges: found.iter().map(|(f, _)| [*f, *f]).collect(),
+        poses: found.into_iter().map(|(_, q)| q).collect(),
+    })
 }
 
 /// A pose inside the limits whose tip is at `p` with distal-phalanx angle `phi` (mod 2π), if any.
@@ -607,7 +622,9 @@ fn tip_angle_curves(chain: &Chain, phi: f64) -> Vec<Vec<Point2<f64>>> {
     let n0 = ((start - phi) / TAU).floor() as i64;
     let tips = |f: &dyn Fn(f64) -> JointAngles, t0: f64, t1: f64| -> Vec<Point2<f64>> {
         let n = 400;
-        (0..=n).map(|i| tip_and_velocity(&oracle.l, &f(t0 + (t1 - t0) * i as f64 / n as f64), &JointAngles::zeros()).0).collect()
+        (0..=n)
+            .map(|i| tip_and_velocity(&oracle.l, &f(t0 + (t1 - t0) * i as f64 / n as f64), &JointAngles::zeros()).0)
+            .collect()
     };
     if slope.abs() < 1e-12 {
         // φ = θM: the whole sub-chain curve turned by θM = φ, if φ is inside the MCP limit.

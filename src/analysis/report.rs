@@ -142,7 +142,11 @@ pub fn ik_claims() -> Result<Vec<Claim>, InputError> {
         },
     ];
     for PrintedRun { id, start, target, status, iterations, q, tip } in runs {
-        let run = index.solve_report(&Variables::new(start[0], start[1], 0.0), Point2::new(target[0], target[1]), &options)?;
+        let run = index.solve_report(
+            &Variables::new(start[0], start[1], 0.0),
+            Point2::new(target[0], target[1]),
+            &options,
+        )?;
         let digits = |v: f64| {
             let text = format!("{v}");
             text.split('.').nth(1).map_or(0, |d| d.len() as u32)
@@ -161,7 +165,10 @@ pub fn ik_claims() -> Result<Vec<Claim>, InputError> {
                 "index finger, coupled, from ({:.4}, {:.4}) to ({}, {}), tolerance 0.01 mm, cap 10 000",
                 start[0], start[1], target[0], target[1]
             ),
-            report: format!("{outcome} {iterations} iterations, q = ({}, {}), tip ({}, {})", q[0], q[1], tip[0], tip[1]),
+            report: format!(
+                "{outcome} {iterations} iterations, q = ({}, {}), tip ({}, {})",
+                q[0], q[1], tip[0], tip[1]
+            ),
             exact: format!(
                 "{} {} iterations, q = ({:.8}, {:.8}), tip ({:.8}, {:.8})",
                 run.status.name(),
@@ -182,11 +189,13 @@ pub fn ik_claims() -> Result<Vec<Claim>, InputError> {
         });
     }
     let targets: Vec<Point2<f64>> = (13..=18).map(|x| Point2::new(f64::from(x), REPORT_WALL_Y)).collect();
-    let slide = slide_waypoints(&index, &Variables::new(-0.1439013, -2.03578803, 0.0), &targets, REPORT_WALL_Y, &options)?;
+    let slide =
+        slide_waypoints(&index, &Variables::new(-0.1439013, -2.03578803, 0.0), &targets, REPORT_WALL_Y, &options)?;
     let all_converged = slide.steps.iter().all(|s| s.solution.status == Status::Converged);
     claims.push(Claim {
         id: "ik.run_3_illusion",
-        statement: "warm-started waypoints (13, −18) … (18, −18) only look like sliding: the tip steps back and forth".into(),
+        statement: "warm-started waypoints (13, −18) … (18, −18) only look like sliding: the tip steps back and forth"
+            .into(),
         report: "each target reached; the zoom (figure 27) shows the tip leaving the wall".into(),
         exact: format!(
             "{}; the largest departure from the wall is {:.6} mm (waypoint {}, iterate {}), overshoot {:.6} mm",
@@ -221,7 +230,8 @@ pub fn all_claims() -> Result<Vec<Claim>, InputError> {
 pub fn workspace_claims() -> Result<Vec<Claim>, InputError> {
     let free = Chain::finger(Finger::Index, Model::Free)?;
     let ws = Workspace::of(&free);
-    let deg = |q: &JointAngles| format!("({:.2}°, {:.2}°, {:.2}°)", q.x.to_degrees(), q.y.to_degrees(), q.z.to_degrees());
+    let deg =
+        |q: &JointAngles| format!("({:.2}°, {:.2}°, {:.2}°)", q.x.to_degrees(), q.y.to_degrees(), q.z.to_degrees());
     // The report's inner radius: |E| at its corner θP = θD = −2π/3.
     let corner = JointAngles::new(0.0, -2.0 * PI / 3.0, -2.0 * PI / 3.0);
     let corner_r = free.tip(&corner).coords.norm();
@@ -231,7 +241,11 @@ pub fn workspace_claims() -> Result<Vec<Claim>, InputError> {
         id: "workspace.r_min",
         statement: "the tip stays outside the circle r = √461.16 about M (the annulus' inner radius)".into(),
         report: "r ≥ 21.47, at θP = θD = −2π/3".into(),
-        exact: format!("r_min = {:.4} at {}; |E| at the report's corner is {corner_r:.4}", ws.r_min.value, deg(&ws.r_min.q)),
+        exact: format!(
+            "r_min = {:.4} at {}; |E| at the report's corner is {corner_r:.4}",
+            ws.r_min.value,
+            deg(&ws.r_min.q)
+        ),
         verdict: Verdict::judge(Printed::new(21.47, 2).matches(ws.r_min.value), None),
         reason: "The corner θP = θD = −2π/3 is not the minimum of |E|: there ∂|E|/∂θD ≠ 0, and opening the DIP \
                  until the distal phalanx points back at M shortens the reach to |MD| − DE."

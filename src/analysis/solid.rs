@@ -28,18 +28,20 @@
 //! every other piece lies on its exact curve. Membership is exact: the clean φ-ranges in
 //! closed form (free model) or the clean poses of the closed form (coupled model, thumb).
 
-use std::sync::OnceLock;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 use nalgebra::{Point2, Vector2};
 
 use super::orientation::{Orientations, free_clean_reachable, free_nearest_clean, sampled_poses};
 use super::wall::sub_intervals;
 use super::workspace::{
-    Candidate, JointRole, JointSegment, Oracle, Region, angle_into, candidate_segments, check_point, e, trace_candidates, turn,
+    Candidate, JointRole, JointSegment, Oracle, Region, angle_into, candidate_segments, check_point, e,
+    trace_candidates, turn,
 };
 use crate::kinematics::{
-    Chain, ChainSpec, DlsOptions, InputError, Iterate, JointAngles, JointLimit, Model, REPORT_WALL_Y, Solution, Status, Variables,
+    Chain, ChainSpec, DlsOptions, InputError, Iterate, JointAngles, JointLimit, Model, REPORT_WALL_Y, Solution, Status,
+    Variables,
 };
 
 /// How far below the wall line a joint may be and still count as on it (mm): rounding only.
@@ -301,7 +303,8 @@ impl CleanWorkspace {
         let mut points = self.region().loops.iter().flat_map(|l| l.points.iter());
         let first = points.next()?;
         let r = first.coords.norm();
-        let mut x = CleanExtremes { x_min: first.x, x_max: first.x, y_min: first.y, y_max: first.y, r_min: r, r_max: r };
+        let mut x =
+            CleanExtremes { x_min: first.x, x_max: first.x, y_min: first.y, y_max: first.y, r_min: r, r_max: r };
         for p in points {
             let r = p.coords.norm();
             x = CleanExtremes {
@@ -359,7 +362,9 @@ impl CleanWorkspace {
             if ab.norm() > 0.0 { Vector2::new(-ab.y, ab.x) / ab.norm() } else { up }
         };
         let try_at = |at: Point2<f64>| {
-            self.nearest_pose(at, near).filter(|q| is_clean(&self.chain, q, self.wall_y)).map(|q| (self.chain.tip(&q), q))
+            self.nearest_pose(at, near)
+                .filter(|q| is_clean(&self.chain, q, self.wall_y))
+                .map(|q| (self.chain.tip(&q), q))
         };
         for step in [0.0, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3] {
             for at in [foot + inward * step, foot + (inward + up) * step] {
@@ -577,7 +582,14 @@ fn distal_swings(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f
 /// dip.1·θP` (free model: θD held, (td, 0); coupled: (0, k)), on both branches of θM: one exact
 /// candidate per run of θP for which θM stays inside its piece, the run's ends found by
 /// bisection. Along it dθM/dθP = −L2·cos(θM + θP) / x_D (from y_D = L1·sin θM + L2·sin(θM + θP) = h).
-fn wall_curve(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f64, f64), roles: [JointRole; 3]) -> Vec<Candidate> {
+fn wall_curve(
+    l: &[f64; 3],
+    h: f64,
+    mcp: (f64, f64),
+    pip: (f64, f64),
+    dip: (f64, f64),
+    roles: [JointRole; 3],
+) -> Vec<Candidate> {
     let mut out = Vec::new();
     let span = pip.1 - pip.0;
     // Also refuses a NaN span.

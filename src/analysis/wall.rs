@@ -996,7 +996,6 @@ fn bisect(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     0.5 * (a + b)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

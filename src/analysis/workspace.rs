@@ -621,7 +621,11 @@ fn monotone_pieces(l: &[f64; 3], k: f64, lo: f64, hi: f64) -> Vec<MonotonePiece>
                 let (mut a, mut b) = (prev_t, t);
                 for _ in 0..80 {
                     let mid = 0.5 * (a + b);
-                    if (curve_f_g(l, k, mid).1 < 0.0) == (prev_g < 0.0) { a = mid } else { b = mid }
+                    if (curve_f_g(l, k, mid).1 < 0.0) == (prev_g < 0.0) {
+                        a = mid
+                    } else {
+                        b = mid
+                    }
                     if b - a < 1e-15 {
                         break;
                     }
@@ -648,18 +652,19 @@ fn monotone_pieces(l: &[f64; 3], k: f64, lo: f64, hi: f64) -> Vec<MonotonePiece>
 fn solve_monotone(l: &[f64; 3], k: f64, piece: &MonotonePiece, r2: f64) -> f64 {
     let increasing = piece.f1 >= piece.f0;
     let (mut a, mut b) = (piece.t0, piece.t1);
-    let mut t = if piece.f1 != piece.f0 {
-        a + (b - a) * ((r2 - piece.f0) / (piece.f1 - piece.f0)).clamp(0.0, 1.0)
-    } else {
-        a
-    };
+    let mut t =
+        if piece.f1 != piece.f0 { a + (b - a) * ((r2 - piece.f0) / (piece.f1 - piece.f0)).clamp(0.0, 1.0) } else { a };
     for _ in 0..60 {
         let (f, g) = curve_f_g(l, k, t);
         let h = f - r2;
         if h == 0.0 {
             return t;
         }
-        if (h < 0.0) == increasing { a = t } else { b = t }
+        if (h < 0.0) == increasing {
+            a = t
+        } else {
+            b = t
+        }
         let newton = t - h / g;
         let next = if g != 0.0 && newton > a && newton < b { newton } else { 0.5 * (a + b) };
         if (next - t).abs() < 1e-15 || b - a < 1e-15 {
@@ -693,7 +698,11 @@ pub(crate) fn candidate_segments(oracle: &Oracle) -> Vec<JointSegment> {
                     } else {
                         [role, c.held_role, JointRole::Moving]
                     };
-                    out.push(JointSegment { start: JointAngles::new(m, p0, d0), end: JointAngles::new(m, p1, d1), roles });
+                    out.push(JointSegment {
+                        start: JointAngles::new(m, p0, d0),
+                        end: JointAngles::new(m, p1, d1),
+                        roles,
+                    });
                 }
             }
         }
@@ -730,9 +739,7 @@ fn length_bound(l: &[f64; 3], seg: &JointSegment) -> f64 {
         let (p, _) = tip_and_velocity(l, &seg.start, &dq);
         return p.coords.norm() * dq.x.abs();
     }
-    let fastest = (0..=8)
-        .map(|i| tip_and_velocity(l, &seg.at(i as f64 / 8.0), &dq).1.norm())
-        .fold(0.0, f64::max);
+    let fastest = (0..=8).map(|i| tip_and_velocity(l, &seg.at(i as f64 / 8.0), &dq).1.norm()).fold(0.0, f64::max);
     1.25 * fastest
 }
 
@@ -787,7 +794,9 @@ impl Candidate {
     fn length_bound(&self, l: &[f64; 3]) -> f64 {
         match self {
             Self::Joint(seg) => length_bound(l, seg),
-            Self::Path { .. } => 1.25 * (0..=16).map(|i| self.tip_velocity(l, i as f64 / 16.0).1.norm()).fold(0.0, f64::max),
+            Self::Path { .. } => {
+                1.25 * (0..=16).map(|i| self.tip_velocity(l, i as f64 / 16.0).1.norm()).fold(0.0, f64::max)
+            }
             Self::Line { from, to } => (to - from).norm(),
         }
     }
@@ -990,16 +999,18 @@ pub(crate) fn trace_candidates(l: &[f64; 3], segments: &[Candidate], contains: &
         .collect();
     let passes_near = |si: usize, p: Point2<f64>| coarse[si].iter().any(|c| (c - p).norm() <= 0.26 + BRIDGE);
     let bridge = |from: Point2<f64>, to: Point2<f64>| -> Option<(usize, f64, f64)> {
-        (0..segments.len()).filter(|&si| lengths[si] > 1e-9 && passes_near(si, from) && passes_near(si, to)).find_map(|si| {
-            let (t0, d0) = nearest_t(si, from);
-            if d0 > BRIDGE {
-                return None;
-            }
-            let (t1, d1) = nearest_t(si, to);
-            // The bridge must be about as long as the gap, not a detour along the curve.
-            let detour = lengths[si] * (t1 - t0).abs() > 3.0 * (to - from).norm() + 1e-3;
-            (d1 <= BRIDGE && !detour).then_some((si, t0, t1))
-        })
+        (0..segments.len()).filter(|&si| lengths[si] > 1e-9 && passes_near(si, from) && passes_near(si, to)).find_map(
+            |si| {
+                let (t0, d0) = nearest_t(si, from);
+                if d0 > BRIDGE {
+                    return None;
+                }
+                let (t1, d1) = nearest_t(si, to);
+                // The bridge must be about as long as the gap, not a detour along the curve.
+                let detour = lengths[si] * (t1 - t0).abs() > 3.0 * (to - from).norm() + 1e-3;
+                (d1 <= BRIDGE && !detour).then_some((si, t0, t1))
+            },
+        )
     };
     // Chain the pieces end to start into loops.
     let mut used = vec![false; oriented.len()];
@@ -1146,7 +1157,11 @@ fn maximise_all(l: &[f64; 3], segments: &[JointSegment]) -> [Option<(f64, JointA
                     for _ in 0..60 {
                         let mid = 0.5 * (a + b);
                         let (_, pm, vm) = eval(mid);
-                        if objective(k, pm, vm).1 > 0.0 { a = mid } else { b = mid }
+                        if objective(k, pm, vm).1 > 0.0 {
+                            a = mid
+                        } else {
+                            b = mid
+                        }
                         if b - a < 1e-15 {
                             break;
                         }

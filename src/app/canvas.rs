@@ -100,7 +100,9 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         resized.track();
         clean_ready.track();
         let fresh = |s: &AppState| {
-            clean_traced.with_value(|c| c.as_ref().is_some_and(|(chain, h, _)| chain == s.clean.chain() && *h == s.clean.wall_y()))
+            clean_traced.with_value(|c| {
+                c.as_ref().is_some_and(|(chain, h, _)| chain == s.clean.chain() && *h == s.clean.wall_y())
+            })
         };
         if state.with(|s| s.show_clean && !fresh(s)) {
             if let Some(handle) = clean_booked.get_value() {
@@ -127,7 +129,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             })
         });
         // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
-        scene.fan = fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
+        scene.fan =
+            fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
             let size = match layout.get_value() {
                 Some(cached) if state.with_untracked(|s| s.dragging) => cached,
@@ -140,7 +143,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                     let v = vp.view;
                     let _ = element.set_attribute(
                         "data-viewport",
-                        &format!("{},{},{},{},{},{},{},{}", v.x_min, v.x_max, v.y_min, v.y_max, vp.left, vp.top, vp.width, vp.height),
+                        &format!(
+                            "{},{},{},{},{},{},{},{}",
+                            v.x_min, v.x_max, v.y_min, v.y_max, vp.left, vp.top, vp.width, vp.height
+                        ),
                     );
                     viewport.set_value(Some(vp));
                     frames.update_value(|n| *n += 1);
@@ -166,7 +172,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let measure_origin = move || {
         if let Some(element) = canvas.get_untracked() {
             let r = element.get_bounding_client_rect();
-            origin.set_value(Some([r.left() + f64::from(element.client_left()), r.top() + f64::from(element.client_top())]));
+            origin.set_value(Some([
+                r.left() + f64::from(element.client_left()),
+                r.top() + f64::from(element.client_top()),
+            ]));
         }
     };
     let css_of = move |ev: &PointerEvent| match origin.get_value() {

@@ -26,7 +26,8 @@ pub fn ErrorPlotCanvas(state: RwSignal<AppState>) -> impl IntoView {
             plot.with(|p| match render::draw_error_plot(&element, p) {
                 Ok(area) => {
                     // The plot rectangle (device px), for tests and tools.
-                    let _ = element.set_attribute("data-plot-area", &format!("{},{},{},{}", area[0], area[1], area[2], area[3]));
+                    let _ = element
+                        .set_attribute("data-plot-area", &format!("{},{},{},{}", area[0], area[1], area[2], area[3]));
                     set_draw_error.set(None);
                 }
                 Err(e) => set_draw_error.set(Some(format!("drawing the error plot failed: {e}"))),

@@ -19,14 +19,15 @@ const KEYS: [(&str, &str); 8] = [
 ];
 
 /// The keys of the focused canvas.
-const CANVAS_KEYS: [(&str, &str); 2] = [
-    ("← ↑ → ↓", "nudge the target by 0.5 mm (the solver follows)"),
-    ("Shift + arrows", "nudge the target by 5 mm"),
-];
+const CANVAS_KEYS: [(&str, &str); 2] =
+    [("← ↑ → ↓", "nudge the target by 0.5 mm (the solver follows)"), ("Shift + arrows", "nudge the target by 5 mm")];
 
 /// The pointer and touch gestures on the canvas.
 const GESTURES: [(&str, &str); 5] = [
-    ("drag the target", "solve for each new target; the iterations replay on release. A solid wall stops the target on the wall line: drag on into the object and it slides along the wall"),
+    (
+        "drag the target",
+        "solve for each new target; the iterations replay on release. A solid wall stops the target on the wall line: drag on into the object and it slides along the wall",
+    ),
     ("click the wall line", "put the target exactly on the wall"),
     ("wheel or pinch", "zoom about the pointer"),
     ("Shift+drag, middle button or two fingers", "pan the view"),
@@ -35,7 +36,10 @@ const GESTURES: [(&str, &str); 5] = [
 
 /// What the canvas draws, told by shape and label as well as by colour.
 const LEGEND: [(&str, &str); 8] = [
-    ("three thick segments between dots labelled M, P, D, E", "the phalanges (blue, vermillion, green) and their joints"),
+    (
+        "three thick segments between dots labelled M, P, D, E",
+        "the phalanges (blue, vermillion, green) and their joints",
+    ),
     ("× cross", "the target (pink)"),
     ("numbered dots on a line", "the tip after each iteration (orange)"),
     ("faint grey fingers", "the poses of the earlier iterations"),

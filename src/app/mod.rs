@@ -83,11 +83,10 @@ fn App() -> impl IntoView {
     let progress = Memo::new(move |_| state.with(|s| s.pending.as_ref().map(|run| run.passes())));
     Effect::new(move |_| {
         if progress.get().is_some()
-            && let Ok(handle) =
-                request_animation_frame_with_handle(move || {
-                    let passes = state.with_untracked(AppState::passes_per_frame);
-                    dispatch(state, Action::Advance { passes });
-                })
+            && let Ok(handle) = request_animation_frame_with_handle(move || {
+                let passes = state.with_untracked(AppState::passes_per_frame);
+                dispatch(state, Action::Advance { passes });
+            })
         {
             on_cleanup(move || handle.cancel());
         }

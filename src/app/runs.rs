@@ -14,7 +14,8 @@ pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
     // The JSON is rebuilt only when the trace changes, not on every animation tick.
     let trace_key = Memo::new(move |_| {
         state.with(|s| {
-            let trace = s.solution.as_ref().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits()));
+            let trace =
+                s.solution.as_ref().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits()));
             (trace, s.solid_wall, s.wall_y.to_bits(), s.solid_outcome.as_ref().map(|o| o.verdict.name()))
         })
     });

@@ -114,7 +114,8 @@ fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
     let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options).map_err(|_| "the browser refused to make the file")?;
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|_| "the browser refused to make the file")?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| "the browser refused a link to the file")?;
     let clicked = click_link(name, &url);
     // The download reads the Blob after this returns: free it a little later.
@@ -185,7 +186,11 @@ fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored
             Some(text) => SharedScene::from_json(&text),
             None => (
                 SharedScene::default(),
-                vec![Notice { input: "scene file".into(), message: "the browser could not read the file".into(), refused: true }],
+                vec![Notice {
+                    input: "scene file".into(),
+                    message: "the browser could not read the file".into(),
+                    refused: true,
+                }],
             ),
         };
         dispatch(state, Action::LoadShared(scene));

@@ -48,7 +48,8 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
         }
         // Only on the page itself, the canvas and buttons: never in inputs, selects, text areas,
         // scroll boxes or anything else that uses keys of its own.
-        let tag = ev.target().and_then(|t| t.dyn_into::<web_sys::Element>().ok()).map(|e| e.tag_name().to_ascii_lowercase());
+        let tag =
+            ev.target().and_then(|t| t.dyn_into::<web_sys::Element>().ok()).map(|e| e.tag_name().to_ascii_lowercase());
         let on_button = match tag.as_deref() {
             None | Some("body" | "html" | "canvas") => false,
             Some("button") => true,

@@ -282,21 +282,23 @@ impl ChainSpec {
                 }
             }
             if lo > hi {
-                return Err(InputError::CouplingInfeasible {
-                    ratio,
-                    pip: (pip.min, pip.max),
-                    dip: (dip.min, dip.max),
-                });
+                return Err(InputError::CouplingInfeasible { ratio, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
             }
             if lo == hi && pip.min < pip.max {
                 // Only one θP is left (a negative k against same-signed limits leaves θP = 0):
                 // the coupled finger could not move its PIP at all.
-                return Err(InputError::CouplingRigid { ratio, only: lo, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
+                return Err(InputError::CouplingRigid {
+                    ratio,
+                    only: lo,
+                    pip: (pip.min, pip.max),
+                    dip: (dip.min, dip.max),
+                });
             }
             variable_limits[1] = JointLimit { min: lo, max: hi };
             variable_limits[2] = zero;
         }
-        Ok(Chain { lengths, joints: n, limits, variable_limits, model: self.model, reach_profile: None }.with_reach_profile())
+        Ok(Chain { lengths, joints: n, limits, variable_limits, model: self.model, reach_profile: None }
+            .with_reach_profile())
     }
 }
 

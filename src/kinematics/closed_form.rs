@@ -532,9 +532,8 @@ impl SubChain {
         let sin_distal = sin * cos_k + cos * sin_k;
         let g = l1 * l1 + l2 * l2 + l3 * l3 + 2.0 * l1 * l2 * cos + 2.0 * l1 * l3 * cos_distal + 2.0 * l2 * l3 * cos_k;
         let dg = -2.0 * l1 * l2 * sin - 2.0 * l1 * l3 * (1.0 + k) * sin_distal - 2.0 * l2 * l3 * k * sin_k;
-        let d2g = -2.0 * l1 * l2 * cos
-            - 2.0 * l1 * l3 * (1.0 + k) * (1.0 + k) * cos_distal
-            - 2.0 * l2 * l3 * k * k * cos_k;
+        let d2g =
+            -2.0 * l1 * l2 * cos - 2.0 * l1 * l3 * (1.0 + k) * (1.0 + k) * cos_distal - 2.0 * l2 * l3 * k * k * cos_k;
         SubPose { tp, cos, sin, cos_k, sin_k, cos_distal, sin_distal, g, dg, d2g }
     }
 
@@ -1070,7 +1069,6 @@ impl Chain {
         };
         collector.finish(|| otherwise)
     }
-
 
     /// The two-link law of cosines for a link of length `l1` then one of length `l2` whose
     /// end must be at `at`: the elbow (joint-2) bend, or None when |at| is out of reach.

@@ -46,13 +46,7 @@ pub struct HeldJoint {
 
 impl fmt::Display for HeldJoint {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} at its {} limit {}",
-            self.joint,
-            self.side.name(),
-            deg(self.angle)
-        )
+        write!(f, "{} at its {} limit {}", self.joint, self.side.name(), deg(self.angle))
     }
 }
 
@@ -195,9 +189,8 @@ impl Chain {
                 continue;
             };
             let bound = if side == LimitSide::Lower { limit.min } else { limit.max };
-            let own = joint_limits
-                .get(i)
-                .is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
+            let own =
+                joint_limits.get(i).is_some_and(|l| (if side == LimitSide::Lower { l.min } else { l.max }) == bound);
             // The angle reported is the limit itself (u may sit a few ulps inside it).
             let mut on_limit = *u;
             on_limit[i] = bound;

@@ -325,11 +325,8 @@ impl Chain {
             // start with every link in line (all joints but the first at 0) is singular
             // without computing its Jacobian; any other start is judged by its Jacobian.
             let straight = self.is_straight(&u);
-            let (mut tip, mut jac) = if straight {
-                (Point2::origin(), Matrix2x3::zeros())
-            } else {
-                self.tip_and_jacobian(&u)
-            };
+            let (mut tip, mut jac) =
+                if straight { (Point2::origin(), Matrix2x3::zeros()) } else { self.tip_and_jacobian(&u) };
             let mut tau = options.initial_damping;
             if straight || singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
                 u += SINGULAR_NUDGE * (centre - u);
@@ -339,12 +336,7 @@ impl Chain {
             let mut e = target - tip;
             let mut cost = e.norm_squared();
             if options.record_trace {
-                trace.push(Iterate {
-                    variables: u,
-                    q: self.joint_angles(&u),
-                    tip,
-                    error: e,
-                });
+                trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
             }
             let mut lambda = -1.0;
             let mut nu = 2.0;
@@ -464,12 +456,7 @@ impl Chain {
                     cost = t_cost;
                     last_step = step_norm;
                     if options.record_trace {
-                        trace.push(Iterate {
-                            variables: u,
-                            q: self.joint_angles(&u),
-                            tip,
-                            error: e,
-                        });
+                        trace.push(Iterate { variables: u, q: self.joint_angles(&u), tip, error: e });
                     }
                     if stalls >= STALL_STEPS {
                         break;
@@ -483,12 +470,7 @@ impl Chain {
                 }
             }
             if best.is_none_or(|b| cost < b.cost) {
-                best = Some(Best {
-                    u,
-                    tip,
-                    cost,
-                    last_step,
-                });
+                best = Some(Best { u, tip, cost, last_step });
             }
             if budget_spent {
                 break 'starts;
@@ -507,7 +489,12 @@ impl Chain {
         {
             let exact = *exact;
             if options.record_trace {
-                trace.push(Iterate { variables: exact.variables, q: exact.q, tip: exact.tip, error: target - exact.tip });
+                trace.push(Iterate {
+                    variables: exact.variables,
+                    q: exact.q,
+                    tip: exact.tip,
+                    error: target - exact.tip,
+                });
             }
             return Ok(Solution {
                 status: Status::Converged,
@@ -531,19 +518,10 @@ impl Chain {
         if !budget_spent && best.cost.is_finite() {
             let (u, tip, cost) = self.polish_nearest(best.u, target, &lo, &hi);
             if cost <= best.cost {
-                best = Best {
-                    u,
-                    tip,
-                    cost,
-                    last_step: best.last_step,
-                };
+                best = Best { u, tip, cost, last_step: best.last_step };
             }
         }
-        let status = if budget_spent {
-            Status::IterationLimit
-        } else {
-            Status::OutOfReach
-        };
+        let status = if budget_spent { Status::IterationLimit } else { Status::OutOfReach };
         let diagnosis = self.diagnose_nearest(&best.u, target, status, best.last_step);
         Ok(Solution {
             status,

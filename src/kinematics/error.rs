@@ -17,7 +17,11 @@ pub(crate) struct Num(pub f64);
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let v = self.0;
-        if v == 0.0 || !v.is_finite() || (1e-6..1e16).contains(&v.abs()) { write!(f, "{v}") } else { write!(f, "{v:e}") }
+        if v == 0.0 || !v.is_finite() || (1e-6..1e16).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
     }
 }
 
@@ -259,12 +263,9 @@ impl fmt::Display for InputError {
                 "joint {joint}: limit [{min}, {max}] is not a pair of finite angles \
                  (give two numbers in radians, or with a deg suffix)"
             ),
-            Self::LimitReversed { joint, min, max } => write!(
-                f,
-                "joint {joint}: limit [{}, {}] has min above max (swap them?)",
-                deg(*min),
-                deg(*max)
-            ),
+            Self::LimitReversed { joint, min, max } => {
+                write!(f, "joint {joint}: limit [{}, {}] has min above max (swap them?)", deg(*min), deg(*max))
+            }
             Self::LimitBeyondTurn { joint, min, max } => {
                 let (min, max) = (num(min.to_degrees()), num(max.to_degrees()));
                 write!(
@@ -309,14 +310,12 @@ impl fmt::Display for InputError {
                 deg(dip.0),
                 deg(dip.1)
             ),
-            Self::ValueCount { what, expected, got, names } => write!(
-                f,
-                "{what}: {got} values given, this model needs {expected} ({names})"
-            ),
-            Self::ValueNotFinite { what, name, value } => write!(
-                f,
-                "{what}: {name} = {value} is not a finite angle (give radians, or degrees with a deg suffix)"
-            ),
+            Self::ValueCount { what, expected, got, names } => {
+                write!(f, "{what}: {got} values given, this model needs {expected} ({names})")
+            }
+            Self::ValueNotFinite { what, name, value } => {
+                write!(f, "{what}: {name} = {value} is not a finite angle (give radians, or degrees with a deg suffix)")
+            }
             Self::TargetNotFinite { x, y } => write!(
                 f,
                 "target ({x}, {y}): both coordinates must be finite numbers of millimetres \
@@ -345,15 +344,11 @@ impl fmt::Display for InputError {
             ),
             Self::Tolerance { value } => {
                 let value = num(*value);
-                write!(
-                    f,
-                    "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)"
-                )
+                write!(f, "tolerance {value} mm: it must be a finite distance above 0 mm (the report uses 0.01)")
             }
-            Self::MaxIterations { value } => write!(
-                f,
-                "max iterations {value}: at least 1 iteration is needed (the report uses 10000)"
-            ),
+            Self::MaxIterations { value } => {
+                write!(f, "max iterations {value}: at least 1 iteration is needed (the report uses 10000)")
+            }
             Self::TipAngleRequired => write!(
                 f,
                 "tip angle: the free 3-joint finger reaches a point with a whole range of distal phalanx \
@@ -366,17 +361,11 @@ impl fmt::Display for InputError {
             ),
             Self::StepSize { value } => {
                 let value = num(*value);
-                write!(
-                    f,
-                    "step {value} mm: the path step must be a finite distance above 0 mm (e.g. 0.1)"
-                )
+                write!(f, "step {value} mm: the path step must be a finite distance above 0 mm (e.g. 0.1)")
             }
             Self::JointJumpBound { value } => {
                 let value = num(*value);
-                write!(
-                    f,
-                    "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)"
-                )
+                write!(f, "joint jump bound {value} rad: it must be a finite angle above 0 (e.g. 0.05)")
             }
             Self::PathTooLong { steps, max } => write!(
                 f,
@@ -413,10 +402,9 @@ impl fmt::Display for InputError {
                  curves at fixed θD, from 1 to 1000 of them (e.g. 9)"
             ),
             Self::SolverOption { option, value, rule } => write!(f, "solver option {option} = {value}: {rule}"),
-            Self::TargetList { problem } => write!(
-                f,
-                "target list: {problem} (give a JSON array of [x, y] pairs in mm, e.g. [[12,-18],[30,-20]])"
-            ),
+            Self::TargetList { problem } => {
+                write!(f, "target list: {problem} (give a JSON array of [x, y] pairs in mm, e.g. [[12,-18],[30,-20]])")
+            }
         }
     }
 }

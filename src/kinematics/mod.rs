@@ -36,24 +36,25 @@ mod solver;
 mod weakness;
 
 pub use chain::{
-    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_COUPLING, Variables, angle_symbols,
-    joint_names, link_names,
+    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, MAX_PHALANX_MM,
+    MIN_PHALANX_MM, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names, link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
 pub use error::{InputError, MAX_TARGET_MM};
+pub use fk::Pose;
 pub use reach::RadialReach;
 pub use rng::SplitMix64;
 pub use slide::{
-    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, START_ON_WALL, SlideFailure, SlideStep, TARGET_ON_WALL,
-    WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
+    CartesianOptions, CartesianRun, Departure, JUMP_PER_MM, MAX_STEPS, START_ON_WALL, SlideFailure, SlideStep,
+    TARGET_ON_WALL, WaypointRun, WaypointStep, slide_cartesian, slide_waypoints,
+};
+pub use solver::{
+    Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
+    STAGNATION_PASSES, Solution, Status, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
 };
 pub use weakness::{
-    WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked, workload_chains,
-};
-pub use fk::Pose;
-pub use solver::{
-    Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status,
-    STAGNATION_PASSES, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
+    WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked,
+    workload_chains,
 };

@@ -13,8 +13,8 @@ use nalgebra::Vector2;
 
 use std::f64::consts::PI;
 
-use super::search::golden_section_min;
 use super::chain::{Chain, JointAngles, Model, Variables};
+use super::search::golden_section_min;
 
 /// The radial extremes of the reachable set: the annulus r_min ≤ |tip| ≤ r_max around M
 /// that contains every reachable tip position.
@@ -111,21 +111,11 @@ impl Chain {
         let pose = |t: f64| self.joint_angles(&Variables::new(mcp, t, 0.0));
         let Some(&second) = limits.get(1) else {
             let r = self.total_length();
-            return RadialReach {
-                r_min: r,
-                q_min: pose(0.0),
-                r_max: r,
-                q_max: pose(0.0),
-            };
+            return RadialReach { r_min: r, q_min: pose(0.0), r_max: r, q_max: pose(0.0) };
         };
         let radius2 = |t: f64| self.tip(&pose(t)).coords.norm_squared();
         let (tmax, r2max) = argmax_1d(radius2, second.min, second.max);
         let (tmin, r2min_neg) = argmax_1d(|t| -radius2(t), second.min, second.max);
-        RadialReach {
-            r_min: (-r2min_neg).max(0.0).sqrt(),
-            q_min: pose(tmin),
-            r_max: r2max.sqrt(),
-            q_max: pose(tmax),
-        }
+        RadialReach { r_min: (-r2min_neg).max(0.0).sqrt(), q_min: pose(tmin), r_max: r2max.sqrt(), q_max: pose(tmax) }
     }
 }

@@ -327,7 +327,8 @@ impl ReportRun {
     }
 
     fn take_trace(&mut self) -> (Vec<Iterate>, Option<TraceGap>) {
-        let gap = (self.omitted > 0).then(|| TraceGap { after: self.head.len().saturating_sub(1), passes: self.omitted });
+        let gap =
+            (self.omitted > 0).then(|| TraceGap { after: self.head.len().saturating_sub(1), passes: self.omitted });
         let mut trace = std::mem::take(&mut self.head);
         trace.extend(self.tail.drain(..));
         (trace, gap)

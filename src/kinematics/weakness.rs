@@ -6,15 +6,13 @@
 //! to 0, the Jacobian there only lets θM swing the straight finger, and the run is stuck on
 //! the circle of radius 78 mm: "stuck: singular pose held at a joint limit".
 
-
-
 use nalgebra::Point2;
 
 use super::chain::{Chain, Finger, Model, Variables};
 use super::diagnosis::Diagnosis;
+use super::dls::DlsOptions;
 use super::error::InputError;
 use super::rng::SplitMix64;
-use super::dls::DlsOptions;
 use super::solver::{REPORT_START, REPORT_TOLERANCE, ReportOptions, Status};
 
 /// A reachable target: the tip of uniformly random variables inside the limits.
@@ -82,7 +80,12 @@ impl WorkloadSolver {
 ///
 /// The iterative solvers start from the report's start (−π/6, 0); the closed form of the free
 /// 3-joint finger is given the tip angle φ = θM + θP + θD of the drawn pose.
-pub fn solve_checked(chain: &Chain, solver: WorkloadSolver, u: &Variables, target: Point2<f64>) -> Result<(bool, u64), InputError> {
+pub fn solve_checked(
+    chain: &Chain,
+    solver: WorkloadSolver,
+    u: &Variables,
+    target: Point2<f64>,
+) -> Result<(bool, u64), InputError> {
     let hit = |q: &super::chain::JointAngles| {
         chain.within_limits(q, 0.0) && (chain.tip(q) - target).norm() < REPORT_TOLERANCE
     };
@@ -128,23 +131,14 @@ impl WeaknessTally {
 
     /// The share of failed runs, 0…1.
     pub fn failed_share(&self) -> f64 {
-        if self.targets == 0 {
-            0.0
-        } else {
-            self.failed() as f64 / self.targets as f64
-        }
+        if self.targets == 0 { 0.0 } else { self.failed() as f64 / self.targets as f64 }
     }
 
     /// The share of runs stuck at the singular pose, 0…1.
     pub fn stuck_share(&self) -> f64 {
-        if self.targets == 0 {
-            0.0
-        } else {
-            self.stuck_singular as f64 / self.targets as f64
-        }
+        if self.targets == 0 { 0.0 } else { self.stuck_singular as f64 / self.targets as f64 }
     }
 }
-
 
 /// Draws `n` reachable targets (the tips of uniformly random variables inside the limits,
 /// seeded [`SplitMix64`]), runs the report's solver on each from the report's start
@@ -153,10 +147,7 @@ impl WeaknessTally {
 /// Not converging is counted, never an error; `Err` only for invalid input.
 pub fn report_weakness(chain: &Chain, n: usize, seed: u64) -> Result<WeaknessTally, InputError> {
     let mut rng = SplitMix64::new(seed);
-    let mut tally = WeaknessTally {
-        targets: n,
-        ..WeaknessTally::default()
-    };
+    let mut tally = WeaknessTally { targets: n, ..WeaknessTally::default() };
     let options = ReportOptions::default();
     for _ in 0..n {
         let (_, target) = random_reachable_target(chain, &mut rng);

@@ -206,7 +206,8 @@ fn solid_wall_table() {
             .collect();
         let (trace_ms, _) = median_p99(&mut trace);
         black_box(clean.region());
-        let clean_targets: Vec<(Variables, Point2<f64>)> = targets.iter().copied().filter(|(_, t)| clean.contains(*t)).collect();
+        let clean_targets: Vec<(Variables, Point2<f64>)> =
+            targets.iter().copied().filter(|(_, t)| clean.contains(*t)).collect();
         let dls = DlsOptions::default();
         for (label, set) in [("clean-reachable", &clean_targets), ("all", &targets)] {
             let time = |solid: bool| {
@@ -385,9 +386,7 @@ fn main() {
         return;
     }
     let filter = args.iter().position(|a| a == "--filter").and_then(|i| args.get(i + 1));
-    let mut c = Criterion::default()
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2));
+    let mut c = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
     if let Some(f) = filter {
         c = c.with_filter(f.clone());
     }

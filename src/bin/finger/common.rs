@@ -119,7 +119,6 @@ pub fn joints(chain: &Chain, q: &nalgebra::Vector3<f64>) -> Value {
     json!(q.as_slice()[..chain.joint_count()])
 }
 
-
 /// A checked report claim as JSON: id, statement, the report's value, the exact one, verdict, reason.
 pub fn claim_json(c: &finger_ik::analysis::claims::Claim) -> Value {
     json!({

@@ -33,11 +33,6 @@ pub fn run(args: &FkArgs) -> Output {
     for (label, p) in labels.iter().zip(&pose.points) {
         text += &format!("{label}: ({:9.4}, {:9.4}) mm\n", p.x, p.y);
     }
-    text += &format!(
-        "tip angle φ = {:+.6} rad ({:+.2}°)",
-        pose.tip_angle,
-        pose.tip_angle.to_degrees()
-    );
+    text += &format!("tip angle φ = {:+.6} rad ({:+.2}°)", pose.tip_angle, pose.tip_angle.to_degrees());
     Ok((Value::Object(out), text))
 }
-

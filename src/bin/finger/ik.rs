@@ -6,11 +6,13 @@
 use std::time::Instant;
 
 use clap::{ArgGroup, Args, ValueEnum};
-use finger_ik::analysis::solid::{CleanWorkspace, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid};
+use finger_ik::analysis::solid::{
+    CleanWorkspace, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid,
+};
 use finger_ik::kinematics::{
     Chain, ClosedForm, DlsOptions, InputError, JointAngles, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
-    REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, Unreachable, Variables, joint_jump, random_reachable_target,
-    report_weakness,
+    REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, Unreachable, Variables, joint_jump,
+    random_reachable_target, report_weakness,
 };
 use nalgebra::Point2;
 use serde_json::{Value, json};
@@ -39,9 +41,16 @@ impl SolverArg {
     }
 
     /// The solution, and with the wall solid the wall's verdict on it.
-    fn solve(self, chain: &Chain, start: &Variables, target: Point2<f64>, args: &IkArgs) -> Result<(Solution, Option<SolidOutcome>), String> {
+    fn solve(
+        self,
+        chain: &Chain,
+        start: &Variables,
+        target: Point2<f64>,
+        args: &IkArgs,
+    ) -> Result<(Solution, Option<SolidOutcome>), String> {
         if let (Self::Dls, Some(clean)) = (self, args.clean.get()) {
-            let (solution, outcome) = solve_dls_solid(clean, start, target, &args.dls_options()).map_err(|e| e.to_string())?;
+            let (solution, outcome) =
+                solve_dls_solid(clean, start, target, &args.dls_options()).map_err(|e| e.to_string())?;
             return Ok((solution, Some(outcome)));
         }
         match self {
@@ -49,7 +58,9 @@ impl SolverArg {
                 chain.solve_report(start, target, &ReportOptions { tolerance: args.tol, max_iterations: args.max_iter })
             }
             Self::Dls => chain.solve_dls(start, target, &args.dls_options()),
-            Self::Closed => return Err("--solver closed solves one --target at a time (it has no iterations to batch)".into()),
+            Self::Closed => {
+                return Err("--solver closed solves one --target at a time (it has no iterations to batch)".into());
+            }
         }
         .map(|s| (s, None))
         .map_err(|e: InputError| e.to_string())
@@ -121,7 +132,12 @@ pub struct IkArgs {
 
 impl IkArgs {
     fn dls_options(&self) -> DlsOptions {
-        DlsOptions { tolerance: self.tol, max_iterations: self.max_iter, record_trace: self.trace, ..DlsOptions::default() }
+        DlsOptions {
+            tolerance: self.tol,
+            max_iterations: self.max_iter,
+            record_trace: self.trace,
+            ..DlsOptions::default()
+        }
     }
 }
 
@@ -187,7 +203,9 @@ pub fn run(args: &IkArgs) -> Output {
 fn wall_text(chain: &Chain, q: &JointAngles, h: f64, solid: Option<&SolidOutcome>) -> String {
     let mut text = String::new();
     if let Some(o) = solid {
-        let nearest = o.nearest.map_or("none: the finger has no clean pose".to_string(), |p| format!("({:.4}, {:.4}) mm", p.x, p.y));
+        let nearest = o
+            .nearest
+            .map_or("none: the finger has no clean pose".to_string(), |p| format!("({:.4}, {:.4}) mm", p.x, p.y));
         text += &match o.verdict {
             WallVerdict::Clean => format!("\nsolid wall y = {h} mm: clean, no joint inside the wall"),
             WallVerdict::BlockedByWall { joint, depth } => format!(
@@ -195,9 +213,13 @@ fn wall_text(chain: &Chain, q: &JointAngles, h: f64, solid: Option<&SolidOutcome
                  the object (at least {depth:.4} mm deep); nearest clean reachable point {nearest}"
             ),
             WallVerdict::TargetInsideWall => {
-                format!("\nsolid wall y = {h} mm: the target is inside the wall; nearest clean reachable point {nearest}")
+                format!(
+                    "\nsolid wall y = {h} mm: the target is inside the wall; nearest clean reachable point {nearest}"
+                )
             }
-            WallVerdict::OutOfReach => format!("\nsolid wall y = {h} mm: out of reach; nearest clean reachable point {nearest}"),
+            WallVerdict::OutOfReach => {
+                format!("\nsolid wall y = {h} mm: out of reach; nearest clean reachable point {nearest}")
+            }
         };
     }
     for p in penetrations(chain, q, h) {
@@ -225,7 +247,13 @@ fn solid_fields(m: &mut serde_json::Map<String, Value>, outcome: &SolidOutcome) 
 
 /// The per-target fields: target, status, iterations, q, tip, residual, diagnosis, nearest,
 /// inside_wall (and with the wall solid, its verdict).
-fn outcome(args: &IkArgs, chain: &Chain, target: Point2<f64>, s: &Solution, solid: Option<&SolidOutcome>) -> serde_json::Map<String, Value> {
+fn outcome(
+    args: &IkArgs,
+    chain: &Chain,
+    target: Point2<f64>,
+    s: &Solution,
+    solid: Option<&SolidOutcome>,
+) -> serde_json::Map<String, Value> {
     let mut m = serde_json::Map::new();
     m.insert("target".into(), xy(target));
     m.insert("status".into(), json!(s.status.name()));
@@ -427,7 +455,11 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
     }
     match s.repeats_from {
         Some(r) if r + 1 == n => {
-            text += &format!("passes {}–{} repeat pass {r} exactly (every moving joint held at a limit)\n", n, s.iterations - 1);
+            text += &format!(
+                "passes {}–{} repeat pass {r} exactly (every moving joint held at a limit)\n",
+                n,
+                s.iterations - 1
+            );
         }
         Some(r) => {
             text += &format!(
@@ -444,7 +476,9 @@ fn ik_table(chain: &Chain, s: &Solution) -> String {
         Status::Converged => format!("converged after {} iterations", s.iterations),
         Status::IterationLimit => format!("not found after {} iterations", s.iterations),
         Status::OutOfReach => format!("out of reach, nearest reachable point found after {} iterations", s.iterations),
-        Status::Stagnated => format!("stopped after {} iterations: no nearer to the target for a long while", s.iterations),
+        Status::Stagnated => {
+            format!("stopped after {} iterations: no nearer to the target for a long while", s.iterations)
+        }
     };
     let mut text = text
         + &format!(
@@ -485,7 +519,13 @@ pub fn reason_json(reason: &Unreachable) -> Value {
 /// no tip angle: among all clean poses; with one, among the clean ones at that tip angle), or
 /// the wall's verdict with the nearest clean point. "solutions" lists every exact solution with
 /// its "inside_wall".
-fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Variables, target: Point2<f64>) -> Output {
+fn closed_solid(
+    args: &IkArgs,
+    clean: &CleanWorkspace,
+    chain: &Chain,
+    start: &Variables,
+    target: Point2<f64>,
+) -> Output {
     let start_q = chain.joint_angles(start);
     let h = args.wall_y;
     let mut outcome = clean.solve(target, &start_q).map_err(|e| e.to_string())?;
@@ -494,9 +534,12 @@ fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Va
         let form = chain.solve_closed(target, args.tip_angle).map_err(|e| format!("--tip-angle: {e}"))?;
         if args.tip_angle.is_some() && outcome.verdict == WallVerdict::Clean {
             // At the chosen tip angle: the clean solution nearest the start, if there is one.
-            match form.solutions.iter().filter(|s| penetrations(chain, &s.q, h).is_empty()).min_by(|a, b| {
-                joint_jump(&a.q, &start_q).total_cmp(&joint_jump(&b.q, &start_q))
-            }) {
+            match form
+                .solutions
+                .iter()
+                .filter(|s| penetrations(chain, &s.q, h).is_empty())
+                .min_by(|a, b| joint_jump(&a.q, &start_q).total_cmp(&joint_jump(&b.q, &start_q)))
+            {
                 Some(s) => (outcome.q, outcome.tip) = (s.q, s.tip),
                 None => {
                     let (joint, depth) = least_entering(chain, &form, h);
@@ -521,7 +564,12 @@ fn closed_solid(args: &IkArgs, clean: &CleanWorkspace, chain: &Chain, start: &Va
     out.insert("inside_wall".into(), inside_wall(chain, &outcome.q, h));
     out.insert("solutions".into(), Value::Array(solutions));
     let names = finger_ik::kinematics::angle_symbols(chain.joint_count());
-    let mut text = format!("closed form, solid wall y = {h} mm, target ({:.4}, {:.4}) mm: {}\n", target.x, target.y, outcome.verdict.name());
+    let mut text = format!(
+        "closed form, solid wall y = {h} mm, target ({:.4}, {:.4}) mm: {}\n",
+        target.x,
+        target.y,
+        outcome.verdict.name()
+    );
     for (n, a) in names.iter().zip(outcome.q.iter()) {
         text += &format!(" {n} = {a:+.8} rad ({:+8.3}°)", a.to_degrees());
     }

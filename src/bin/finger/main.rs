@@ -11,13 +11,13 @@ mod fk;
 #[cfg(not(target_arch = "wasm32"))]
 mod ik;
 #[cfg(not(target_arch = "wasm32"))]
+mod orient;
+#[cfg(not(target_arch = "wasm32"))]
 mod report;
 #[cfg(not(target_arch = "wasm32"))]
 mod slide;
 #[cfg(not(target_arch = "wasm32"))]
 mod wall;
-#[cfg(not(target_arch = "wasm32"))]
-mod orient;
 #[cfg(not(target_arch = "wasm32"))]
 mod workspace;
 

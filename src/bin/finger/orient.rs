@@ -24,7 +24,13 @@ pub fn run(args: &OrientArgs) -> Output {
     out.insert("at".into(), json!(args.at));
     out.insert("ranges".into(), json!(o.ranges));
     out.insert("poses".into(), Value::Array(o.poses.iter().map(|q| joints(&chain, q)).collect()));
-    let mut text = format!("point ({}, {}) mm, {} finger, {} model: ", args.at[0], args.at[1], args.chain.finger().name(), chain.model().name());
+    let mut text = format!(
+        "point ({}, {}) mm, {} finger, {} model: ",
+        args.at[0],
+        args.at[1],
+        args.chain.finger().name(),
+        chain.model().name()
+    );
     if o.ranges.is_empty() {
         text += "unreachable (no pose inside the limits puts the tip there)";
     } else {
@@ -32,7 +38,8 @@ pub fn run(args: &OrientArgs) -> Output {
         for (r, q) in o.ranges.iter().zip(&o.poses) {
             let pose: Vec<String> = q.as_slice()[..chain.joint_count()].iter().map(|a| format!("{a:+.6}")).collect();
             if r[0] == r[1] {
-                text += &format!("  φ = {:+.6} rad ({:+.2}°), pose ({}) rad\n", r[0], r[0].to_degrees(), pose.join(", "));
+                text +=
+                    &format!("  φ = {:+.6} rad ({:+.2}°), pose ({}) rad\n", r[0], r[0].to_degrees(), pose.join(", "));
             } else {
                 text += &format!(
                     "  {:+.6} ≤ φ ≤ {:+.6} rad ({:+.2}° … {:+.2}°, width {:.2}°), e.g. pose ({}) rad\n",

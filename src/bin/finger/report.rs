@@ -80,7 +80,8 @@ pub fn run(_args: &ReportArgs) -> Output {
     text += "\nEvery finger: workspace (mm, mm²) and the wall y = -18 mm (x in mm):\n";
     let mut fingers = Vec::new();
     for finger in Finger::ALL {
-        let models: &[Model] = if finger == Finger::Thumb { &[Model::Free] } else { &[Model::Free, Model::REPORT_COUPLED] };
+        let models: &[Model] =
+            if finger == Finger::Thumb { &[Model::Free] } else { &[Model::Free, Model::REPORT_COUPLED] };
         for &model in models {
             let (value, line) = finger_row(finger, model)?;
             fingers.push(value);

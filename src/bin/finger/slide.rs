@@ -108,7 +108,12 @@ fn unclean_stretches(clean: &CleanWorkspace, points: &[Point2<f64>]) -> Vec<(f64
     out
 }
 
-fn solid_report(chain: &Chain, args: &SlideArgs, path: &[Point2<f64>], out: &mut serde_json::Map<String, Value>) -> Result<String, String> {
+fn solid_report(
+    chain: &Chain,
+    args: &SlideArgs,
+    path: &[Point2<f64>],
+    out: &mut serde_json::Map<String, Value>,
+) -> Result<String, String> {
     let clean = CleanWorkspace::new(chain, args.wall_y).map_err(|e| format!("--wall-y: {e}"))?;
     let stretches = unclean_stretches(&clean, path);
     let clean_touch = touch_intervals_without_penetration(chain, args.wall_y).map_err(|e| e.to_string())?;
@@ -136,9 +141,14 @@ fn solid_report(chain: &Chain, args: &SlideArgs, path: &[Point2<f64>], out: &mut
     if stretches.is_empty() {
         text += "every point of the path has a clean pose";
     } else {
-        text += &format!("{missing:.4} of {total:.4} mm of the path have no clean pose (the finger must enter the object):");
+        text += &format!(
+            "{missing:.4} of {total:.4} mm of the path have no clean pose (the finger must enter the object):"
+        );
         for (s0, s1, p0, p1) in &stretches {
-            text += &format!("\n  from ({:.4}, {:.4}) to ({:.4}, {:.4}) mm ({s0:.4}–{s1:.4} mm along the path)", p0.x, p0.y, p1.x, p1.y);
+            text += &format!(
+                "\n  from ({:.4}, {:.4}) to ({:.4}, {:.4}) mm ({s0:.4}–{s1:.4} mm along the path)",
+                p0.x, p0.y, p1.x, p1.y
+            );
         }
     }
     Ok(text)

@@ -28,7 +28,6 @@ pub struct WorkspaceArgs {
     pub wall_y: f64,
 }
 
-
 fn angle(text: &str) -> Result<f64, String> {
     finger_ik::syntax::parse_angle(text, "--tip-angle").map_err(|e| e.to_string())
 }
@@ -39,11 +38,8 @@ fn extreme_json(chain: &Chain, e: &Extreme) -> Value {
 
 fn pose_text(chain: &Chain, e: &Extreme) -> String {
     let names = angle_symbols(chain.joint_count());
-    let angles: Vec<String> = names
-        .iter()
-        .zip(e.q.iter())
-        .map(|(n, a)| format!("{n} = {a:+.6} rad ({:+.2}°)", a.to_degrees()))
-        .collect();
+    let angles: Vec<String> =
+        names.iter().zip(e.q.iter()).map(|(n, a)| format!("{n} = {a:+.6} rad ({:+.2}°)", a.to_degrees())).collect();
     format!("{} at tip ({:.4}, {:.4}) mm", angles.join(", "), e.tip.x, e.tip.y)
 }
 
@@ -157,8 +153,7 @@ pub fn run(args: &WorkspaceArgs) -> Output {
             .iter()
             .map(|l| json!({"hole": l.hole, "points": l.points.iter().map(|p| xy(*p)).collect::<Vec<_>>()}))
             .collect();
-        let curves: Vec<Value> =
-            sub.curves.iter().map(|c| Value::Array(c.iter().map(|p| xy(*p)).collect())).collect();
+        let curves: Vec<Value> = sub.curves.iter().map(|c| Value::Array(c.iter().map(|p| xy(*p)).collect())).collect();
         out.insert(
             "tip_angle_region".into(),
             json!({"tip_angle": phi, "area": sub.region.area, "loops": loops, "curves": curves}),
