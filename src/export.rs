@@ -1,4 +1,5 @@
-//! The current iteration trace as files: CSV for a spreadsheet, JSON for a notebook.
+//! The current iteration trace as files: CSV for a spreadsheet, JSON for a notebook; and the
+//! tips of the trace as JSON for the page's `trace-json` element, which tests read.
 //!
 //! Pure text from the state (the page turns it into a download). Every row is one pass of the
 //! solver as the trace records it: the pass number, the joint angles (rad, every physical
@@ -7,9 +8,9 @@
 
 use std::fmt::Write as _;
 
-use crate::analysis::solid::penetrations;
+use crate::analysis::solid::{Penetration, penetrations};
 use crate::kinematics::{Iterate, Solution, joint_names};
-use crate::state::{AppState, inside_wall_json};
+use crate::state::AppState;
 
 /// The pass number of trace entry `index`: entries after a [`crate::kinematics::TraceGap`] come
 /// that many passes later.
@@ -101,6 +102,48 @@ pub fn trace_json(state: &AppState) -> Option<String> {
 /// A file name for an export of this scene, e.g. `finger-ik-index-coupled-trace.csv`.
 pub fn file_name(state: &AppState, what: &str, extension: &str) -> String {
     format!("finger-ik-{}-{}-{what}.{extension}", state.finger.name(), state.chain.model().name())
+}
+
+/// At most this many tips of the trace are written into [`tips_json`].
+pub const TRACE_JSON_MAX: usize = 2_000;
+
+/// The tips of the current trace as JSON, for tests and for reading:
+/// `{"length": n, "tips": [[x, y], …], "inside_wall": [[{"joint": "D", "depth_mm": 6.1}, …], …],
+/// "wall_y_mm": h, "solid_wall": true, "verdict": "blocked_by_wall" | … | null,
+/// "nearest_mm": [x, y] | null}` with n the trace length, at most [`TRACE_JSON_MAX`] tips (mm),
+/// the first ones, and for each the joints of its pose inside the wall (empty when clean);
+/// the verdict and the nearest clean point are the solid wall's, when it judged the solve.
+pub fn tips_json(state: &AppState) -> String {
+    let trace = state.solution.as_ref().map_or(&[][..], |s| &s.trace[..]);
+    let tips: Vec<String> =
+        trace.iter().take(TRACE_JSON_MAX).map(|it| format!("[{},{}]", it.tip.x, it.tip.y)).collect();
+    let inside: Vec<String> = trace
+        .iter()
+        .take(TRACE_JSON_MAX)
+        .map(|it| inside_wall_json(&penetrations(&state.chain, &it.q, state.wall_y)))
+        .collect();
+    let (verdict, nearest) = match &state.solid_outcome {
+        Some(o) => (
+            format!("\"{}\"", o.verdict.name()),
+            o.nearest.map_or_else(|| "null".to_string(), |p| format!("[{},{}]", p.x, p.y)),
+        ),
+        None => ("null".to_string(), "null".to_string()),
+    };
+    format!(
+        "{{\"length\":{},\"tips\":[{}],\"inside_wall\":[{}],\"wall_y_mm\":{},\"solid_wall\":{},\"verdict\":{verdict},\"nearest_mm\":{nearest}}}",
+        trace.len(),
+        tips.join(","),
+        inside.join(","),
+        state.wall_y,
+        state.solid_wall
+    )
+}
+
+/// Joints inside the wall as JSON, as the CLI writes them: `[{"joint":"D","depth_mm":6.1}, …]`.
+pub fn inside_wall_json(inside: &[Penetration]) -> String {
+    let items: Vec<String> =
+        inside.iter().map(|p| format!("{{\"joint\":\"{}\",\"depth_mm\":{}}}", p.joint, p.depth)).collect();
+    format!("[{}]", items.join(","))
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

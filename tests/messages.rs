@@ -146,7 +146,7 @@ fn syntax_messages() {
 fn robustness_messages() {
     use finger_ik::analysis::wall::contact_curves;
     use finger_ik::kinematics::DlsOptions;
-    use finger_ik::share::SharedScene;
+    use finger_ik::state::SharedScene;
     use finger_ik::state::{Action, AppState, Bound};
     let free = Chain::finger(Finger::Index, Model::Free).expect("valid");
     assert_eq!(

@@ -49,7 +49,7 @@ mod native {
         random_reachable_target, report_weakness, slide_cartesian, slide_waypoints,
     };
     use finger_ik::scene::Scene;
-    use finger_ik::share::SharedScene;
+    use finger_ik::state::SharedScene;
     use finger_ik::state::{Action, AppState, Bound, ModelKind, SolverChoice, StartPose, WallMode};
     use finger_ik::syntax::{SyntaxError, parse_angle, parse_list, parse_number, parse_point, parse_points};
     use nalgebra::{Matrix2x3, Point2};
@@ -547,7 +547,7 @@ mod native {
             ok(&(after.pose, after.target, after.view, after.wall_y, after.coupling, &after.limits, &after.chain)),
             ok(&(&after.options, after.speed, &after.touch, &after.headline, after.shared())),
             Check::Ok(after.status_line()),
-            Check::Ok(after.trace_json()),
+            Check::Ok(finger_ik::export::tips_json(&after)),
             broken_if(after.solution.as_ref().is_some_and(|s| !solution_finite(s)), || {
                 let s = after.solution.as_ref().map(|s| {
                     format!(

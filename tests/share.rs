@@ -6,8 +6,8 @@
 
 use finger_ik::kinematics::{Finger, JointLimit};
 use finger_ik::scene::ViewBox;
-use finger_ik::share::{MAX_SHARED_LEN, SharedScene};
-use finger_ik::state::{Action, AppState, ModelKind, SolverChoice, StartPose, WallMode};
+use finger_ik::share::MAX_SHARED_LEN;
+use finger_ik::state::{Action, AppState, ModelKind, SharedScene, SolverChoice, StartPose, WallMode};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// A message names its input, states the rule after a colon and ends with a hint or the fallback.

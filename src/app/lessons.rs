@@ -6,7 +6,7 @@ use leptos::prelude::*;
 use super::dispatch;
 use crate::analysis::claims::Claim;
 use crate::analysis::report::all_claims;
-use crate::lessons::Lesson;
+use crate::state::Lesson;
 use crate::state::{Action, AppState};
 
 /// The buttons that open a lesson.

@@ -31,7 +31,7 @@ pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
     };
     let trace_json = move || {
         let _changed = trace_key.get();
-        state.with_untracked(|s| s.trace_json())
+        state.with_untracked(crate::export::tips_json)
     };
     view! {
         <div class="runs" role="group" aria-label="Runs">

@@ -12,8 +12,8 @@ use wasm_bindgen::JsCast;
 
 use super::dispatch;
 use crate::export;
-use crate::share::SharedScene;
-use crate::state::{Action, AppState, Notice};
+
+use crate::state::{Action, AppState, Notice, SharedScene};
 
 /// Where the last scene is kept in the browser (www/main.js's "reset scene" clears it too).
 pub const SCENE_KEY: &str = "finger-ik.scene";

@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 import { engineNames, startEngine, pagePoint } from './engines.js';
 import { serveDist } from './harness.js';
 import { LENGTHS, joints, tip, checkPoseDrawn, canvasPixelsAt } from './geometry.js';
+import { captureDownloads } from './downloads.js';
 
 const deg = (d) => (d * Math.PI) / 180;
 const L = LENGTHS.index;
@@ -43,19 +44,6 @@ function readLab() {
     frame: Number(canvas.dataset.frame), viewport: canvas.dataset.viewport.split(',').map(Number),
     trace: JSON.parse(text('trace-json')), notice: text('notice'), playing: text('play').includes('pause'),
     search: location.search,
-  };
-}
-/** Records the files the page offers for download (it clicks an `<a download>`), instead of saving them. */
-function captureDownloads() {
-  // The page's CSP allows no fetch of blob: or data: URLs: the Blob is kept as it is made.
-  window.__downloads = [];
-  const blobs = new Map();
-  const make = URL.createObjectURL;
-  URL.createObjectURL = (blob) => { const url = make(blob); blobs.set(url, blob); return url; };
-  HTMLAnchorElement.prototype.click = function () {
-    const { download, href } = this;
-    const body = blobs.has(href) ? blobs.get(href).text() : Promise.resolve(href);
-    window.__downloads.push(body.then((text) => ({ download, body: text })));
   };
 }
 

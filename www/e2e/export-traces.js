@@ -3,6 +3,7 @@
 // between two commits (`node export-traces.js > a.jsonl`, then again on the other build).
 // Not a test: it asserts nothing; it records what the page offers for download.
 import { serveDist, launch, openPage, Lab } from './harness.js';
+import { captureDownloads } from './downloads.js';
 
 const server = await serveDist();
 const browser = await launch();
@@ -14,16 +15,7 @@ try {
     await page.waitForSelector('[data-testid="lesson-card"]');
     // Solved when the status no longer says it is solving (the lesson's runs finish in frames).
     await page.waitForFunction(() => !/solving|running/i.test(document.querySelector('[data-testid="status"]')?.textContent ?? ''));
-    await page.evaluate(() => {
-      window.__downloads = [];
-      const blobs = new Map();
-      const make = URL.createObjectURL;
-      URL.createObjectURL = (blob) => { const url = make(blob); blobs.set(url, blob); return url; };
-      HTMLAnchorElement.prototype.click = function () {
-        const { download, href } = this;
-        window.__downloads.push((blobs.get(href)?.text() ?? Promise.resolve(href)).then((body) => ({ download, body })));
-      };
-    });
+    await page.evaluate(captureDownloads);
     await lab.click('export-json');
     const [file] = await page.waitForFunction(() => window.__downloads.length === 1 && Promise.all(window.__downloads)).then((h) => h.jsonValue());
     const hook = await page.textContent('[data-testid="trace-json"]');

@@ -8,65 +8,17 @@
 
 use nalgebra::Point2;
 
+use super::{
+    Action, AppState, Lesson, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along,
+    penetration_words,
+};
 use crate::analysis::claims::Claim;
 use crate::analysis::solid::{CleanWorkspace, WallVerdict, penetrations};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{Chain, REPORT_START, REPORT_WALL_Y, ReportOptions, slide_waypoints};
-use crate::state::{
-    Action, AppState, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along,
-    penetration_words,
-};
-
-/// One experiment of the report.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Lesson {
-    /// Forward kinematics two ways: eq. (1) and the homogeneous-transform product.
-    ForwardKinematics,
-    /// The fingertip on the wall y = −18 mm: cases (a), (b) and (c).
-    WallCases,
-    /// The reachability space (d): the workspace and its inner radius.
-    Reachability,
-    /// IK run (1): from (−π/6, 0) to (12, −18), converging in 5 iterations.
-    RunOne,
-    /// IK run (2): from (−π/6, −π/4) to (7, −6), stopped by the iteration cap.
-    RunTwo,
-    /// The wall sequence 12 → 18 mm and its illusion of sliding (figures 26–27).
-    WallSequence,
-    /// The coupled model θD = 2/3 θP.
-    CoupledModel,
-}
 
 impl Lesson {
-    /// Every lesson, in the report's order.
-    pub const ALL: [Lesson; 7] = [
-        Self::ForwardKinematics,
-        Self::WallCases,
-        Self::Reachability,
-        Self::CoupledModel,
-        Self::RunOne,
-        Self::RunTwo,
-        Self::WallSequence,
-    ];
-
-    /// A short stable name, e.g. for a link or a test id: "fk", "wall", "reach" …
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::ForwardKinematics => "fk",
-            Self::WallCases => "wall",
-            Self::Reachability => "reach",
-            Self::RunOne => "run1",
-            Self::RunTwo => "run2",
-            Self::WallSequence => "sliding",
-            Self::CoupledModel => "coupled",
-        }
-    }
-
-    /// The lesson named `name` (see [`Lesson::name`]).
-    pub fn from_name(name: &str) -> Option<Lesson> {
-        Self::ALL.into_iter().find(|l| l.name() == name)
-    }
-
     /// The title shown on its button and card.
     pub fn title(self) -> &'static str {
         match self {
@@ -214,51 +166,86 @@ impl Lesson {
         all.iter().filter(|c| self.shows_claim(c.id)).collect()
     }
 
-    /// Sets up the lesson's scene: back to the report's defaults, then the lesson's own actions.
-    pub fn open(self, state: &mut AppState) {
-        state.apply(Action::Reset);
+    /// How the lesson sets up its scene, as data: back to the report's defaults, then the lesson's
+    /// own steps, each an ordinary [`Action`] (checked like the user's own) or a step whose
+    /// action depends on the scene so far. [`AppState::apply`] runs it on
+    /// [`Action::OpenLesson`](super::Action::OpenLesson).
+    pub fn script(self) -> Vec<Step> {
+        let mut steps = vec![Step::Do(Action::Reset)];
         match self {
             // The report's start pose of run (1), as the joint sliders would set it.
-            Self::ForwardKinematics => state.apply(Action::ShowIteration(0)),
+            Self::ForwardKinematics => steps.push(Step::Do(Action::ShowIteration(0))),
             // The report's scene: the tip on the wall at (12, −18), the touch intervals marked.
             Self::WallCases => {}
-            Self::Reachability => {
-                state.apply(Action::SelectModel(ModelKind::Free));
-                state.apply(Action::ShowWorkspace(true));
-                // The pose of the true inner radius, set joint by joint (free model: u = q).
-                let nearest = Workspace::of(&state.chain).r_min.q;
-                for (joint, value) in nearest.iter().enumerate() {
-                    state.apply(Action::SetJointAngle { joint, value: *value });
+            Self::Reachability => steps.extend([
+                Step::Do(Action::SelectModel(ModelKind::Free)),
+                Step::Do(Action::ShowWorkspace(true)),
+                Step::PoseAtInnerRadius,
+            ]),
+            Self::CoupledModel => steps.push(Step::Do(Action::ShowWorkspace(true))),
+            Self::RunOne => steps.push(Step::Do(Action::Play)),
+            Self::RunTwo => steps.extend([
+                Step::Do(Action::SetJointAngle { joint: 0, value: -std::f64::consts::FRAC_PI_6 }),
+                Step::Do(Action::SetJointAngle { joint: 1, value: -std::f64::consts::FRAC_PI_4 }),
+                Step::Do(Action::SelectStart(StartPose::Current)),
+                Step::Do(Action::SetTarget([7.0, -6.0])),
+                Step::Do(Action::Play),
+            ]),
+            Self::WallSequence => steps.extend([
+                Step::Do(Action::RunWallSequence(WallMode::Waypoints)),
+                Step::ShowFarthestFromWall { view_mm: WALL_SEQUENCE_VIEW_MM },
+            ]),
+        }
+        steps
+    }
+}
+
+/// One step of a lesson's script.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    /// Apply this action.
+    Do(Action),
+    /// Pose the finger, joint by joint, where the tip is nearest M (the workspace's true inner
+    /// radius; free model, so the variables are the joint angles).
+    PoseAtInnerRadius,
+    /// Show the iterate of the trace farthest from the wall line, and zoom onto it until the
+    /// view is this wide (mm).
+    ShowFarthestFromWall {
+        /// The width of the view (mm).
+        view_mm: f64,
+    },
+}
+
+impl AppState {
+    /// Runs a lesson's script and opens its card.
+    pub(super) fn open_lesson(&mut self, lesson: Lesson) {
+        for step in lesson.script() {
+            match step {
+                Step::Do(action) => self.apply(action),
+                Step::PoseAtInnerRadius => {
+                    let nearest = Workspace::of(&self.chain).r_min.q;
+                    for (joint, value) in nearest.iter().enumerate() {
+                        self.apply(Action::SetJointAngle { joint, value: *value });
+                    }
                 }
-            }
-            Self::CoupledModel => state.apply(Action::ShowWorkspace(true)),
-            Self::RunOne => state.apply(Action::Play),
-            Self::RunTwo => {
-                state.apply(Action::SetJointAngle { joint: 0, value: -std::f64::consts::FRAC_PI_6 });
-                state.apply(Action::SetJointAngle { joint: 1, value: -std::f64::consts::FRAC_PI_4 });
-                state.apply(Action::SelectStart(StartPose::Current));
-                state.apply(Action::SetTarget([7.0, -6.0]));
-                state.apply(Action::Play);
-            }
-            Self::WallSequence => {
-                state.apply(Action::RunWallSequence(WallMode::Waypoints));
-                // The iterate farthest from the wall line, shown and zoomed onto.
-                let wall_y = state.wall_y;
-                let farthest = state.solution.as_ref().and_then(|s| {
-                    s.trace
-                        .iter()
-                        .enumerate()
-                        .max_by(|a, b| (a.1.tip.y - wall_y).abs().total_cmp(&(b.1.tip.y - wall_y).abs()))
-                        .map(|(i, it)| (i, [it.tip.x, it.tip.y]))
-                });
-                if let Some((i, tip)) = farthest {
-                    state.apply(Action::ShowIteration(i));
-                    let width = state.view.x_max - state.view.x_min;
-                    state.apply(Action::ZoomAt { centre: [tip[0], wall_y], factor: width / WALL_SEQUENCE_VIEW_MM });
+                Step::ShowFarthestFromWall { view_mm } => {
+                    let wall_y = self.wall_y;
+                    let farthest = self.solution.as_ref().and_then(|s| {
+                        s.trace
+                            .iter()
+                            .enumerate()
+                            .max_by(|a, b| (a.1.tip.y - wall_y).abs().total_cmp(&(b.1.tip.y - wall_y).abs()))
+                            .map(|(i, it)| (i, [it.tip.x, it.tip.y]))
+                    });
+                    if let Some((i, tip)) = farthest {
+                        self.apply(Action::ShowIteration(i));
+                        let width = self.view.x_max - self.view.x_min;
+                        self.apply(Action::ZoomAt { centre: [tip[0], wall_y], factor: width / view_mm });
+                    }
                 }
             }
         }
-        state.lesson = Some(self);
+        self.lesson = Some(lesson);
     }
 }
 
@@ -322,7 +309,7 @@ mod tests {
         let opened = |lesson: Lesson| {
             let mut s = AppState::default();
             s.apply(Action::SelectFinger(crate::kinematics::Finger::Little));
-            lesson.open(&mut s);
+            s.apply(Action::OpenLesson(lesson));
             assert_eq!(s.lesson, Some(lesson));
             s
         };

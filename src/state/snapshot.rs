@@ -1,0 +1,196 @@
+//! The scene as a snapshot ([`SharedScene`]) and its one checker.
+
+use crate::analysis::solid::check_wall_line;
+use crate::kinematics::{
+    Chain, ChainSpec, Finger, InputError, JointLimit, MAX_TARGET_MM, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
+    REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Variables,
+};
+use crate::view::ViewBox;
+
+use super::AppState;
+use super::choices::{ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
+use super::text::CLOSED_NEEDS_TIP_ANGLE;
+use super::view_ops::check_shared_view;
+
+/// Everything that makes a scene, as plain data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SharedScene {
+    /// The finger of the catalogue (its phalanx lengths come with it).
+    pub finger: Finger,
+    /// The joint model.
+    pub model: ModelKind,
+    /// The coupling ratio k of θD = k·θP (kept also when the model is free).
+    pub coupling: f64,
+    /// One limit per joint, palm first (rad).
+    pub limits: Vec<JointLimit>,
+    /// The wall line y = h (mm).
+    pub wall_y: f64,
+    /// Whether the wall is solid (targets stop on it, the robust solver and the closed form
+    /// keep every joint out of the object).
+    pub solid_wall: bool,
+    /// The IK target (mm).
+    pub target: [f64; 2],
+    /// The solver.
+    pub solver: SolverChoice,
+    /// The solver's tolerance (mm) and iteration cap.
+    pub options: ReportOptions,
+    /// Where solves start.
+    pub start: StartPose,
+    /// The pose the scene's solve starts from (with [`StartPose::Current`], and the closed
+    /// form's reference pose), or the pose shown when nothing is solved (rad, model variables).
+    pub pose: [f64; 3],
+    /// Whether the scene is forward kinematics only: the pose is shown and nothing is solved.
+    pub posed: bool,
+    /// The scene is the report's wall sequence in this mode (it then fixes the chain, wall and target).
+    pub sequence: Option<WallMode>,
+    /// The iteration of the trace shown (clamped to the trace); `None` for the run's final
+    /// pose, as a solve leaves it.
+    pub shown: Option<usize>,
+    /// The region of the plane shown (mm).
+    pub view: ViewBox,
+}
+
+impl Default for SharedScene {
+    /// The scene of [`AppState::default`]: the report's run (1), its last iteration shown.
+    fn default() -> Self {
+        AppState::default().shared()
+    }
+}
+
+impl SharedScene {
+    /// The default of every field, without solving anything (what a bad field of a link or a
+    /// scene file falls back to).
+    pub fn defaults() -> SharedScene {
+        let finger = Finger::Index;
+        SharedScene {
+            finger,
+            model: ModelKind::Coupled,
+            coupling: REPORT_COUPLING,
+            limits: finger.default_limits(),
+            wall_y: REPORT_WALL_Y,
+            solid_wall: true,
+            target: [12.0, REPORT_WALL_Y],
+            solver: SolverChoice::Report,
+            options: ReportOptions { tolerance: REPORT_TOLERANCE, max_iterations: REPORT_MAX_ITERATIONS },
+            start: StartPose::ReportGuess,
+            pose: [REPORT_START.x, REPORT_START.y, REPORT_START.z],
+            posed: false,
+            sequence: None,
+            shown: None,
+            view: ViewBox::fit_reach(&crate::kinematics::Chain::report_index()),
+        }
+    }
+}
+
+impl AppState {
+    /// The scene of this state, to share as a link or a file.
+    pub fn shared(&self) -> SharedScene {
+        let posed = self.is_posed();
+        let from = if posed { self.pose } else { self.solved_from };
+        // As a solve leaves it: the last iteration shown, posed at the run's final variables
+        // (which differ from the last iterate's when the run ended in a cycle).
+        let at_end = self.solution.as_ref().is_none_or(|s| self.shown + 1 >= s.trace.len() && self.pose == s.variables);
+        SharedScene {
+            finger: self.finger,
+            model: self.model,
+            coupling: self.coupling,
+            limits: self.limits.clone(),
+            wall_y: self.wall_y,
+            solid_wall: self.solid_wall,
+            target: self.target,
+            solver: self.solver,
+            options: self.options,
+            start: self.start,
+            pose: [from.x, from.y, from.z],
+            posed,
+            sequence: self.sequence,
+            shown: (!at_end).then_some(self.shown),
+            view: self.view,
+        }
+    }
+}
+
+impl SharedScene {
+    /// The one checker of a whole scene, for links, scene files and [`Action::LoadShared`]
+    /// alike: the chain it builds, or the first rule it breaks, in words that name the input.
+    pub fn check(&self) -> Result<Chain, String> {
+        let spec = ChainSpec {
+            lengths: self.finger.phalanx_lengths().to_vec(),
+            limits: self.limits.clone(),
+            model: self.model.with_coupling(self.coupling),
+        };
+        let chain = spec
+            .build()
+            .and_then(|chain| {
+                if !self.coupling.is_finite() {
+                    return Err(InputError::CouplingRatio { value: self.coupling });
+                }
+                check_wall_line(self.wall_y)?;
+                check_target(self.target)?;
+                self.options.validate()?;
+                chain.variables_from(&self.pose[..chain.dof()], "shared pose")?;
+                if let Some((i, &value)) = self.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                    return Err(InputError::ValueNotFinite {
+                        what: "shared pose",
+                        name: ["θM", "θP", "θD"][i.min(2)],
+                        value,
+                    });
+                }
+                Ok(chain)
+            })
+            .map_err(|e| e.to_string())?;
+        check_shared_view(&self.view, chain.total_length()).map_err(|rule| format!("view {:?}: {rule}", self.view))?;
+        if self.solver == SolverChoice::Closed && !closed_form_applies(self.model, chain.joint_count()) {
+            return Err(CLOSED_NEEDS_TIP_ANGLE.to_string());
+        }
+        Ok(chain)
+    }
+}
+
+impl AppState {
+    /// Checks a whole shared scene and adopts it, or refuses it and keeps everything.
+    pub(super) fn load_shared(&mut self, scene: SharedScene) {
+        let chain = match scene.check() {
+            Ok(chain) => chain,
+            Err(message) => return self.refuse("shared scene", message),
+        };
+        self.finger = scene.finger;
+        self.model = scene.model;
+        self.coupling = scene.coupling;
+        self.limits = scene.limits;
+        self.chain = chain;
+        self.wall_y = scene.wall_y;
+        self.target = scene.target;
+        self.options = scene.options;
+        self.start = scene.start;
+        self.solver = scene.solver;
+        self.solid_wall = scene.solid_wall;
+        self.playing = false;
+        self.dragging = false;
+        self.analyse();
+        let pose = self.chain.clamp(&Variables::from_column_slice(&scene.pose));
+        if let Some(mode) = scene.sequence {
+            self.run_wall_sequence(mode);
+        } else if scene.posed {
+            self.pose_without_solving(pose);
+        } else {
+            self.pose = pose;
+            self.solve();
+        }
+        if let Some(n) = scene.shown {
+            self.show(n);
+        }
+        self.view = scene.view;
+    }
+}
+
+/// A target the solvers can take: finite, and within [`MAX_TARGET_MM`] of M on each axis.
+pub fn check_target(target: [f64; 2]) -> Result<(), InputError> {
+    if !target.iter().all(|v| v.is_finite()) {
+        Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
+    } else if target.iter().any(|v| v.abs() > MAX_TARGET_MM) {
+        Err(InputError::TargetTooFar { x: target[0], y: target[1] })
+    } else {
+        Ok(())
+    }
+}

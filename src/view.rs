@@ -1,0 +1,2 @@
+//! The view box (placeholder until the view module lands).
+pub use crate::scene::ViewBox;
