@@ -1,9 +1,6 @@
 // Loads the wasm module; its start function mounts the Leptos app into <body>.
 import init from './pkg/finger_ik.js';
 
-// Where the page keeps the last scene (the app writes it; "reset scene" clears it).
-const SCENE_KEY = 'finger-ik.scene';
-
 init().catch((error) => {
   const banner = document.createElement('p');
   banner.className = 'load-error';
@@ -33,7 +30,9 @@ window.addEventListener('finger-ik-panic', (event) => {
   reset.textContent = 'reset scene';
   reset.dataset.testid = 'panic-reset';
   reset.addEventListener('click', () => {
-    try { localStorage.removeItem(SCENE_KEY); } catch { /* storage may be off */ }
+    // Where the app keeps the last scene: it names the key on <body> when it starts.
+    const key = document.body.dataset.sceneKey;
+    try { if (key) localStorage.removeItem(key); } catch { /* storage may be off */ }
     location.replace(location.pathname);
   });
   banner.append(title, detail, reload, reset);

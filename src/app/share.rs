@@ -15,7 +15,8 @@ use crate::export;
 
 use crate::state::{Action, AppState, Notice, SharedScene};
 
-/// Where the last scene is kept in the browser (www/main.js's "reset scene" clears it too).
+/// Where the last scene is kept in the browser. Written once, here: the page's `<body>` carries
+/// it as `data-scene-key`, where www/main.js's "reset scene" reads it to clear the scene.
 pub const SCENE_KEY: &str = "finger-ik.scene";
 /// How long the scene must stay unchanged before the URL and the storage follow it.
 const SAVE_DELAY: Duration = Duration::from_millis(250);
@@ -35,6 +36,9 @@ pub struct Restored {
 
 /// Loads the scene of the page's link, or else the one kept in the browser, into the state.
 pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
+    if let Some(body) = document().body() {
+        let _ = body.set_attribute("data-scene-key", SCENE_KEY);
+    }
     let search = window().location().search().unwrap_or_default();
     let query = search.strip_prefix('?').unwrap_or(&search).to_string();
     let (source, text) = if !query.is_empty() {
