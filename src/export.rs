@@ -32,8 +32,8 @@ pub fn csv_header(joints: usize) -> String {
 }
 
 fn rows(state: &AppState) -> Option<(&Solution, usize)> {
-    let solution = state.solution.as_ref().filter(|s| !s.trace.is_empty())?;
-    Some((solution, state.chain.joint_count()))
+    let solution = state.solution().filter(|s| !s.trace.is_empty())?;
+    Some((solution, state.chain().joint_count()))
 }
 
 fn angles(it: &Iterate, joints: usize) -> impl Iterator<Item = f64> + '_ {
@@ -66,14 +66,14 @@ pub fn trace_json(state: &AppState) -> Option<String> {
     let _ = write!(
         out,
         "{{\"finger\":\"{}\",\"model\":\"{}\",\"joints\":[{}],\"target_mm\":[{},{}],\"wall_y_mm\":{},\"solid_wall\":{},\"wall_verdict\":{},\"status\":\"{}\",\"iterations\":{},\"passes_left_out\":{},\"trace\":[",
-        state.finger.name(),
-        state.chain.model().name(),
+        state.finger().name(),
+        state.chain().model().name(),
         joint_names(joints).iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(","),
-        state.target[0],
-        state.target[1],
-        state.wall_y,
-        state.solid_wall,
-        state.solid_outcome.as_ref().map_or_else(|| "null".to_string(), |o| format!("\"{}\"", o.verdict.name())),
+        state.target()[0],
+        state.target()[1],
+        state.wall_y(),
+        state.solid_wall(),
+        state.solid_outcome().map_or_else(|| "null".to_string(), |o| format!("\"{}\"", o.verdict.name())),
         solution.status.name(),
         solution.iterations,
         solution.trace_gap.map_or(0, |g| g.passes),
@@ -92,7 +92,7 @@ pub fn trace_json(state: &AppState) -> Option<String> {
             it.tip.y,
             it.error.x,
             it.error.y,
-            inside_wall_json(&penetrations(&state.chain, &it.q, state.wall_y))
+            inside_wall_json(&penetrations(state.chain(), &it.q, state.wall_y()))
         );
     }
     out.push_str("]}");
@@ -101,7 +101,7 @@ pub fn trace_json(state: &AppState) -> Option<String> {
 
 /// A file name for an export of this scene, e.g. `finger-ik-index-coupled-trace.csv`.
 pub fn file_name(state: &AppState, what: &str, extension: &str) -> String {
-    format!("finger-ik-{}-{}-{what}.{extension}", state.finger.name(), state.chain.model().name())
+    format!("finger-ik-{}-{}-{what}.{extension}", state.finger().name(), state.chain().model().name())
 }
 
 /// At most this many tips of the trace are written into [`tips_json`].
@@ -114,15 +114,15 @@ pub const TRACE_JSON_MAX: usize = 2_000;
 /// the first ones, and for each the joints of its pose inside the wall (empty when clean);
 /// the verdict and the nearest clean point are the solid wall's, when it judged the solve.
 pub fn tips_json(state: &AppState) -> String {
-    let trace = state.solution.as_ref().map_or(&[][..], |s| &s.trace[..]);
+    let trace = state.solution().map_or(&[][..], |s| &s.trace[..]);
     let tips: Vec<String> =
         trace.iter().take(TRACE_JSON_MAX).map(|it| format!("[{},{}]", it.tip.x, it.tip.y)).collect();
     let inside: Vec<String> = trace
         .iter()
         .take(TRACE_JSON_MAX)
-        .map(|it| inside_wall_json(&penetrations(&state.chain, &it.q, state.wall_y)))
+        .map(|it| inside_wall_json(&penetrations(state.chain(), &it.q, state.wall_y())))
         .collect();
-    let (verdict, nearest) = match &state.solid_outcome {
+    let (verdict, nearest) = match &state.solid_outcome() {
         Some(o) => (
             format!("\"{}\"", o.verdict.name()),
             o.nearest.map_or_else(|| "null".to_string(), |p| format!("[{},{}]", p.x, p.y)),
@@ -134,8 +134,8 @@ pub fn tips_json(state: &AppState) -> String {
         trace.len(),
         tips.join(","),
         inside.join(","),
-        state.wall_y,
-        state.solid_wall
+        state.wall_y(),
+        state.solid_wall()
     )
 }
 
@@ -155,7 +155,7 @@ mod tests {
     fn the_csv_of_run_1_has_one_row_per_pass_and_rereads_to_the_trace() {
         let s = AppState::default();
         let csv = trace_csv(&s).expect("run (1) is solved");
-        let solution = s.solution.as_ref().expect("solved");
+        let solution = s.solution().expect("solved");
         let mut lines = csv.lines();
         assert_eq!(lines.next(), Some("pass,MCP_rad,PIP_rad,DIP_rad,tip_x_mm,tip_y_mm,error_x_mm,error_y_mm,error_mm"));
         let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect()).collect();
@@ -171,7 +171,9 @@ mod tests {
         }
         // The coupled model derives θD = 2/3 θP.
         assert!(rows.iter().all(|r| (r[3] - 2.0 / 3.0 * r[2]).abs() < 1e-12));
-        assert_eq!(trace_json(&AppState { solution: None, ..s.clone() }), None);
+        let mut unsolved = s.clone();
+        unsolved.set_solution_shown(None, 0);
+        assert_eq!(trace_json(&unsolved), None);
     }
 
     #[test]
@@ -183,7 +185,7 @@ mod tests {
         assert_eq!(json["finger"], "thumb");
         assert_eq!(json["joints"], serde_json::json!(["MCP", "IP"]));
         let trace = json["trace"].as_array().expect("an array");
-        let solution = s.solution.as_ref().expect("solved");
+        let solution = s.solution().expect("solved");
         assert_eq!(trace.len(), solution.trace.len());
         assert_eq!(trace[0]["q_rad"].as_array().map(Vec::len), Some(2));
         // A long run keeps its first 10 000 and last 1 000 passes: numbered as computed.
@@ -191,10 +193,10 @@ mod tests {
         long.apply(Action::SetSolidWall(false));
         long.apply(Action::SetMaxIterations(25_000));
         long.apply(Action::SetTarget([-30.0, -85.0]));
-        while long.pending.is_some() {
+        while long.pending().is_some() {
             long.apply(Action::Advance { passes: 10_000 });
         }
-        let solution = long.solution.as_ref().expect("solved");
+        let solution = long.solution().expect("solved");
         if let Some(gap) = solution.trace_gap {
             let csv = trace_csv(&long).expect("solved");
             let passes: Vec<u64> = csv

@@ -185,8 +185,8 @@ pub struct Inside {
 
 /// The joints of the pose the state shows that lie inside the wall, palm first.
 pub fn inside_wall(state: &AppState) -> Vec<Inside> {
-    let q = state.chain.joint_angles(&state.pose);
-    penetrations(&state.chain, &q, state.wall_y)
+    let q = state.chain().joint_angles(&state.pose());
+    penetrations(state.chain(), &q, state.wall_y())
         .into_iter()
         .map(|p| Inside { joint: p.joint, depth: p.depth })
         .collect()
@@ -224,15 +224,15 @@ pub fn solid_wall_description(state: &AppState) -> String {
                 .collect::<Vec<_>>(),
         )
     };
-    if state.clean_touch.is_empty() {
+    if state.clean_touch().is_empty() {
         out.push_str(" With no joint inside the wall the tip cannot touch it.");
     } else {
         out.push_str(&format!(
             " With no joint inside the wall the tip can touch it for {}.",
-            spans(&state.clean_touch)
+            spans(state.clean_touch())
         ));
     }
-    if state.show_clean {
+    if state.show_clean() {
         out.push_str(" The clean workspace, where the tip can go with no joint inside the wall, is shown hatched.");
     }
     let must_enter = must_enter_of_state(state);
@@ -287,15 +287,15 @@ pub fn uncovered(path: [f64; 2], covered: &[[f64; 2]]) -> Vec<[f64; 2]> {
 /// The wall sequence's path along the wall line, when the state shows one: from the x of its
 /// first tip (the report's pose for (12, −18)) to its final target (x = 18).
 pub fn sequence_path(state: &AppState) -> Option<[f64; 2]> {
-    state.sequence?;
-    let first = state.solution.as_ref()?.trace.first()?.tip;
-    Some([first.x.min(state.target[0]), first.x.max(state.target[0])])
+    state.sequence()?;
+    let first = state.solution()?.trace.first()?.tip;
+    Some([first.x.min(state.target()[0]), first.x.max(state.target()[0])])
 }
 
 /// Where the shown wall sequence's path on the wall lies outside the clean touch intervals:
 /// where the finger must enter the object to put the tip there (empty without a sequence).
 pub fn must_enter_of_state(state: &AppState) -> Vec<[f64; 2]> {
-    sequence_path(state).map_or_else(Vec::new, |path| uncovered(path, &state.clean_touch))
+    sequence_path(state).map_or_else(Vec::new, |path| uncovered(path, state.clean_touch()))
 }
 
 /// Everything the canvas shows.
@@ -501,33 +501,33 @@ impl Scene {
     /// The scene of an application state (the workspace overlay when `overlay` is set; the
     /// clean workspace when the state shows it, traced now if it was not yet).
     pub fn of_state(state: &AppState, overlay: bool) -> Scene {
-        let clean = state.show_clean.then(|| state.clean.region());
+        let clean = state.show_clean().then(|| state.clean().region());
         Scene::of_state_with_clean(state, overlay, clean)
     }
 
     /// Like [`of_state`](Self::of_state), with the clean workspace's region given (or None,
     /// not drawn): the page traces it off the drawing path, so a limit change never waits for it.
     pub fn of_state_with_clean(state: &AppState, overlay: bool, clean: Option<&Region>) -> Scene {
-        let q = state.chain.joint_angles(&state.pose);
+        let q = state.chain().joint_angles(&state.pose());
         let mut scene = Scene::at_iteration(
-            &state.chain,
+            state.chain(),
             &q,
-            state.wall_y,
-            Some(state.target),
-            state.solution.as_ref(),
-            state.shown,
+            state.wall_y(),
+            Some(state.target()),
+            state.solution(),
+            state.shown(),
         );
         if overlay {
-            scene.workspace.clone_from(&state.workspace);
+            scene.workspace = state.workspace().to_vec();
         }
-        scene.touch.clone_from(&state.touch);
-        scene.clean_touch.clone_from(&state.clean_touch);
-        if let Some(region) = clean.filter(|_| state.show_clean) {
+        scene.touch = state.touch().to_vec();
+        scene.clean_touch = state.clean_touch().to_vec();
+        if let Some(region) = clean.filter(|_| state.show_clean()) {
             scene.clean = region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
         }
         scene.must_enter = must_enter_of_state(state);
-        scene.ellipse = Some(Ellipse::at(&state.chain, &state.pose, ELLIPSE_SCALE_RAD));
-        scene.view = state.view;
+        scene.ellipse = Some(Ellipse::at(state.chain(), &state.pose(), ELLIPSE_SCALE_RAD));
+        scene.view = state.view();
         scene
     }
 }
@@ -646,11 +646,11 @@ impl TableWindow {
     /// The rows within `half` passes of the iteration shown (the window is shifted, not cut,
     /// near either end of the trace so that it keeps `2·half + 1` rows when the trace has them).
     pub fn of_state(state: &AppState, half: usize) -> TableWindow {
-        let Some(solution) = state.solution.as_ref().filter(|s| !s.trace.is_empty()) else {
+        let Some(solution) = state.solution().filter(|s| !s.trace.is_empty()) else {
             return TableWindow { rows: Vec::new(), first: 0, last: 0, total: 0, shown: 0 };
         };
         let total = solution.trace.len();
-        let shown = state.shown.min(total - 1);
+        let shown = state.shown().min(total - 1);
         let width = (2 * half + 1).min(total);
         let first = shown.saturating_sub(half).min(total - width);
         let last = first + width - 1;
@@ -687,9 +687,9 @@ pub struct ErrorPlot {
 impl ErrorPlot {
     /// The plot of the current trace's errors.
     pub fn of_state(state: &AppState) -> ErrorPlot {
-        let tolerance = state.options.tolerance;
+        let tolerance = state.options().tolerance;
         let errors: Vec<f64> =
-            state.solution.as_ref().map(|s| s.trace.iter().map(|it| it.error.norm()).collect()).unwrap_or_default();
+            state.solution().map(|s| s.trace.iter().map(|it| it.error.norm()).collect()).unwrap_or_default();
         let clamped = errors.iter().filter(|e| e.is_nan() || **e < ERROR_FLOOR_MM).count();
         let points: Vec<[f64; 2]> = errors
             .iter()
@@ -706,7 +706,7 @@ impl ErrorPlot {
         let y_max = 10f64.powf(hi.log10().ceil()).max(y_min * 10.0);
         let last = points.len().saturating_sub(1) as f64;
         ErrorPlot {
-            shown: (!points.is_empty()).then(|| state.shown.min(points.len() - 1)),
+            shown: (!points.is_empty()).then(|| state.shown().min(points.len() - 1)),
             points,
             clamped,
             tolerance,
@@ -885,9 +885,9 @@ mod tests {
     #[test]
     fn ghosts_and_the_tip_path_follow_the_iteration_shown() {
         let state = AppState::default();
-        let solution = state.solution.as_ref().expect("solved");
-        let q = state.chain.joint_angles(&solution.trace[3].variables);
-        let scene = Scene::at_iteration(&state.chain, &q, -18.0, None, Some(solution), 3);
+        let solution = state.solution().expect("solved");
+        let q = state.chain().joint_angles(&solution.trace[3].variables);
+        let scene = Scene::at_iteration(state.chain(), &q, -18.0, None, Some(solution), 3);
         assert_eq!(scene.tip_path.len(), 4, "iterations 0..=3");
         assert_eq!(scene.ghosts.len(), 3, "the poses before the one shown");
         assert_eq!(scene.ghosts[0].len(), 4, "M, P, D, E");
@@ -932,11 +932,11 @@ mod tests {
     #[test]
     fn a_joint_inside_the_wall_is_flagged_with_its_depth_and_a_clean_pose_has_none() {
         let state = AppState::default();
-        let solution = state.solution.as_ref().expect("solved");
+        let solution = state.solution().expect("solved");
         let last = solution.trace.last().expect("a trace");
-        let lengths = state.chain.lengths();
+        let lengths = state.chain().lengths();
         let (tm, tp) = (last.q[0], last.q[1]);
-        let h = state.wall_y;
+        let h = state.wall_y();
         let y_d = lengths[0] * tm.sin() + lengths[1] * (tm + tp).sin();
         assert!((h - y_d - 6.1).abs() < 0.1, "the report's D is about 6 mm inside: {}", h - y_d);
         let scene = Scene::of_state(&state, false);
@@ -986,8 +986,8 @@ mod tests {
     fn the_two_wall_bars_carry_the_plain_and_the_clean_touch_intervals() {
         let state = AppState::default();
         let scene = Scene::of_state(&state, false);
-        assert_eq!(scene.touch, state.touch);
-        assert_eq!(scene.clean_touch, state.clean_touch);
+        assert_eq!(scene.touch, state.touch());
+        assert_eq!(scene.clean_touch, state.clean_touch());
         let near = |got: &[[f64; 2]], want: [f64; 2]| {
             got.len() == 1 && (got[0][0] - want[0]).abs() < 0.01 && (got[0][1] - want[1]).abs() < 0.01
         };
@@ -1005,25 +1005,28 @@ mod tests {
     fn the_clean_overlay_is_the_clean_region_above_the_wall() {
         let mut state = AppState::default();
         let scene = Scene::of_state(&state, false);
-        let region = state.clean.region();
+        let region = state.clean().region();
         assert_eq!(scene.clean.len(), region.loops.len());
         assert!(!scene.clean.is_empty());
         for (drawn, traced) in scene.clean.iter().zip(&region.loops) {
             assert_eq!(drawn.len(), traced.points.len());
-            assert!(drawn.iter().all(|p| p[1] >= state.wall_y - 1e-6), "a clean tip is never inside the wall");
+            assert!(drawn.iter().all(|p| p[1] >= state.wall_y() - 1e-6), "a clean tip is never inside the wall");
         }
         // Its lowest points are the clean touch interval on the wall line.
         let on_wall: Vec<f64> =
-            scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y).abs() < 1e-6).map(|p| p[0]).collect();
+            scene.clean.iter().flatten().filter(|p| (p[1] - state.wall_y()).abs() < 1e-6).map(|p| p[0]).collect();
         let (lo, hi) = on_wall.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(*x), h.max(*x)));
-        assert!((lo - state.clean_touch[0][0]).abs() < 0.3 && (hi - state.clean_touch[0][1]).abs() < 0.3, "{lo} {hi}");
+        assert!(
+            (lo - state.clean_touch()[0][0]).abs() < 0.3 && (hi - state.clean_touch()[0][1]).abs() < 0.3,
+            "{lo} {hi}"
+        );
         // The points www/e2e/wall-drawing.test.js samples: one in the clean workspace, one the
         // tip reaches only inside the wall. (Above the wall, the coupled index reaches only a
         // sliver with a joint inside, around (14, −16).)
         let at = |x: f64, y: f64| nalgebra::Point2::new(x, y);
-        assert!(state.clean.contains(at(65.0, 10.0)));
-        assert!(state.clean.reachable(at(20.0, -50.0)) && !state.clean.contains(at(20.0, -50.0)));
-        assert!(state.clean.reachable(at(14.0, -16.0)) && !state.clean.contains(at(14.0, -16.0)));
+        assert!(state.clean().contains(at(65.0, 10.0)));
+        assert!(state.clean().reachable(at(20.0, -50.0)) && !state.clean().contains(at(20.0, -50.0)));
+        assert!(state.clean().reachable(at(14.0, -16.0)) && !state.clean().contains(at(14.0, -16.0)));
         state.apply(crate::state::Action::ShowClean(false));
         assert!(Scene::of_state(&state, false).clean.is_empty());
         assert!(Scene::of_state_with_clean(&AppState::default(), false, None).clean.is_empty());
@@ -1038,11 +1041,11 @@ mod tests {
         for mode in [crate::state::WallMode::Cartesian, crate::state::WallMode::Waypoints] {
             state.apply(crate::state::Action::RunWallSequence(mode));
             let scene = Scene::of_state(&state, false);
-            let start = state.solution.as_ref().and_then(|s| s.trace.first()).map(|it| it.tip.x).expect("a trace");
+            let start = state.solution().and_then(|s| s.trace.first()).map(|it| it.tip.x).expect("a trace");
             assert!((start - 12.0).abs() < 0.01);
             assert_eq!(scene.must_enter.len(), 1, "{:?}", scene.must_enter);
             assert_eq!(scene.must_enter[0][0], start);
-            assert_eq!(scene.must_enter[0][1], state.clean_touch[0][0]);
+            assert_eq!(scene.must_enter[0][1], state.clean_touch()[0][0]);
             assert!((scene.must_enter[0][1] - 17.68).abs() < 0.01);
             assert!(
                 solid_wall_description(&state).contains("the finger must enter the object for x = 12.0 to 17.7 mm")
@@ -1193,7 +1196,7 @@ mod tests {
 
     fn long_trace_state(n: usize) -> AppState {
         let mut state = AppState::default();
-        if let Some(s) = state.solution.as_mut() {
+        if let Some(s) = state.solution_mut() {
             let first = s.trace[0];
             s.trace = (0..n)
                 .map(|i| {
@@ -1216,9 +1219,9 @@ mod tests {
         assert_eq!(row.pass, 5);
         assert!((row.tip[0] - 11.995).abs() < 5e-4 && (row.tip[1] + 17.998).abs() < 5e-4, "{:?}", row.tip);
         for row in &table.rows {
-            let tip = fk(state.chain.lengths(), row.q.as_slice());
+            let tip = fk(state.chain().lengths(), row.q.as_slice());
             assert!((tip[0] - row.tip[0]).abs() < 1e-9 && (tip[1] - row.tip[1]).abs() < 1e-9);
-            let d = ((state.target[0] - tip[0]).powi(2) + (state.target[1] - tip[1]).powi(2)).sqrt();
+            let d = ((state.target()[0] - tip[0]).powi(2) + (state.target()[1] - tip[1]).powi(2)).sqrt();
             assert!((row.error - d).abs() < 1e-9, "pass {}: {} vs {d}", row.pass, row.error);
         }
         // The start pose of run (1) is the straight finger at θM = −30°.
@@ -1229,22 +1232,25 @@ mod tests {
     fn a_long_trace_renders_a_window_around_the_shown_iteration() {
         let mut state = long_trace_state(10_000);
         for (shown, first, last) in [(5000, 4970, 5030), (0, 0, 60), (9999, 9939, 9999), (12, 0, 60)] {
-            state.shown = shown;
+            let solution = state.solution().cloned();
+            state.set_solution_shown(solution, shown);
             let t = TableWindow::of_state(&state, TABLE_HALF_WINDOW);
             assert_eq!((t.first, t.last, t.total, t.rows.len()), (first, last, 10_000, 61), "shown {shown}");
             let row = &t.rows[shown - first];
             assert_eq!(row.pass, shown);
             assert!((row.q[0] - shown as f64 * 1e-4).abs() < 1e-12, "the row of the shown pass is that pass");
         }
-        state.solution = None;
+        state.set_solution_shown(None, 0);
         assert!(TableWindow::of_state(&state, TABLE_HALF_WINDOW).rows.is_empty());
     }
 
     #[test]
     fn the_error_plot_is_the_trace_on_whole_decades_and_exact_hits_sit_on_the_floor() {
-        let mut state = AppState { shown: 2, ..AppState::default() };
+        let mut state = AppState::default();
+        let solution = state.solution().cloned();
+        state.set_solution_shown(solution, 2);
         let plot = ErrorPlot::of_state(&state);
-        let trace = &state.solution.as_ref().expect("solved").trace;
+        let trace = &state.solution().expect("solved").trace;
         assert_eq!(plot.points.len(), trace.len());
         assert_eq!(plot.shown, Some(2));
         assert_eq!(plot.clamped, 0);
@@ -1259,14 +1265,14 @@ mod tests {
             assert!((decade - decade.round()).abs() < 1e-9, "{bound} is a power of ten");
         }
         // An exact hit: error 0 is drawn at the floor and counted, the axis stays finite.
-        if let Some(s) = state.solution.as_mut() {
+        if let Some(s) = state.solution_mut() {
             s.trace[3].error = Vector2::zeros();
         }
         let plot = ErrorPlot::of_state(&state);
         assert_eq!(plot.clamped, 1);
         assert_eq!(plot.points[3][1], ERROR_FLOOR_MM);
         assert!(plot.y_range[0] > 0.0 && plot.y_range[0] <= ERROR_FLOOR_MM && plot.y_range[1].is_finite());
-        state.solution = None;
+        state.set_solution_shown(None, 0);
         let empty = ErrorPlot::of_state(&state);
         assert!(empty.points.is_empty() && empty.shown.is_none() && empty.y_range[0] > 0.0);
     }
@@ -1274,7 +1280,7 @@ mod tests {
     #[test]
     fn a_long_error_trace_is_drawn_from_each_buckets_extremes() {
         let mut state = long_trace_state(10_000);
-        if let Some(s) = state.solution.as_mut() {
+        if let Some(s) = state.solution_mut() {
             for (i, it) in s.trace.iter_mut().enumerate() {
                 // A back-and-forth: 1 mm on even passes, 0.01 mm on odd ones, one spike of 50 mm.
                 let e = if i == 7777 {
@@ -1307,8 +1313,8 @@ mod tests {
         let k = 2.0 / 3.0;
         for u in [[-0.3, -0.5], [0.4, -1.2], [-0.9, -0.05], [0.1, -2.0]] {
             let v = Variables::new(u[0], u[1], 0.0);
-            let panel = JacobianPanel::at(&state.chain, &v);
-            let j = jacobian_by_differences(state.chain.lengths(), Some(k), &u);
+            let panel = JacobianPanel::at(state.chain(), &v);
+            let j = jacobian_by_differences(state.chain().lengths(), Some(k), &u);
             let det = j[0][0] * j[1][1] - j[1][0] * j[0][1];
             let got = panel.det.expect("two variables");
             assert!((got - det).abs() < 1e-5 * det.abs().max(1.0), "{got} vs {det}");
@@ -1358,13 +1364,13 @@ mod tests {
     #[test]
     fn the_straight_finger_is_singular_and_its_ellipse_is_a_segment() {
         let state = AppState::default();
-        let trace = &state.solution.as_ref().expect("solved").trace;
-        let start = JacobianPanel::at(&state.chain, &trace[0].variables);
+        let trace = &state.solution().expect("solved").trace;
+        let start = JacobianPanel::at(state.chain(), &trace[0].variables);
         assert!(start.near_singular, "{:?}", start.singular_values);
         assert!(start.det.expect("coupled").abs() < 1e-9);
-        let end = JacobianPanel::at(&state.chain, &trace[trace.len() - 1].variables);
+        let end = JacobianPanel::at(state.chain(), &trace[trace.len() - 1].variables);
         assert!(!end.near_singular, "{:?}", end.singular_values);
-        let e = Ellipse::at(&state.chain, &trace[0].variables, ELLIPSE_SCALE_RAD);
+        let e = Ellipse::at(state.chain(), &trace[0].variables, ELLIPSE_SCALE_RAD);
         let outline = e.outline(40);
         assert_eq!(outline.first(), outline.last(), "closed");
         // All points on the line through the tip along the first axis: a segment.
@@ -1374,7 +1380,7 @@ mod tests {
             assert!((dx * a[1] - dy * a[0]).abs() < 1e-9 * a[0].hypot(a[1]).max(1.0));
         }
         // The tip moves perpendicular to the straight finger: the segment is perpendicular to M→E.
-        let tip = state.chain.tip(&trace[0].q);
+        let tip = state.chain().tip(&trace[0].q);
         assert!((a[0] * tip.x + a[1] * tip.y).abs() < 1e-9 * a[0].hypot(a[1]) * tip.coords.norm());
         assert!(Scene::of_state(&state, false).ellipse.is_some());
     }
@@ -1418,7 +1424,7 @@ mod tests {
         let mut state = AppState::default();
         state.apply(crate::state::Action::ZoomAt { centre: [15.0, -18.0], factor: 5000.0 });
         let scene = Scene::of_state(&state, false);
-        assert_eq!(scene.view, state.view);
+        assert_eq!(scene.view, state.view());
         let vp = Layout { width: 1760.0, height: 1210.0, dpr: 2.0 }.viewport(&scene.view);
         assert!(vp.view.x_max - vp.view.x_min < 0.1, "{:?}", vp.view);
         // At this zoom one device pixel is well under a micron, and picking is still exact.

@@ -165,7 +165,7 @@ fn robustness_messages() {
     let mut state = AppState::default();
     let notice = |state: &mut AppState, action: Action| {
         state.apply(action);
-        state.notice.clone().map(|n| format!("{}: {}", n.input, n.message)).unwrap_or_default()
+        state.notice().cloned().map(|n| format!("{}: {}", n.input, n.message)).unwrap_or_default()
     };
     assert_eq!(
         notice(&mut state, Action::SetLimit { joint: 7, bound: Bound::Min, value: 0.0 }),

@@ -544,12 +544,20 @@ mod native {
 
     fn state_checks(before: &AppState, after: &AppState) -> Check {
         let mut checks = vec![
-            ok(&(after.pose, after.target, after.view, after.wall_y, after.coupling, &after.limits, &after.chain)),
-            ok(&(&after.options, after.speed, &after.touch, &after.headline, after.shared())),
+            ok(&(
+                after.pose(),
+                after.target(),
+                after.view(),
+                after.wall_y(),
+                after.coupling(),
+                &after.limits(),
+                &after.chain(),
+            )),
+            ok(&(&after.options(), after.speed(), &after.touch(), &after.headline(), after.shared())),
             Check::Ok(after.status_line()),
-            Check::Ok(finger_ik::export::tips_json(&after)),
-            broken_if(after.solution.as_ref().is_some_and(|s| !solution_finite(s)), || {
-                let s = after.solution.as_ref().map(|s| {
+            Check::Ok(finger_ik::export::tips_json(after)),
+            broken_if(after.solution().is_some_and(|s| !solution_finite(s)), || {
+                let s = after.solution().map(|s| {
                     format!(
                         "{:?} {} {:?} {:?}",
                         s.status,
@@ -558,30 +566,28 @@ mod native {
                         s.trace.iter().find(|it| !it.error.x.is_finite() || !it.error.y.is_finite())
                     )
                 });
-                format!("non-finite solution: {s:?}, target {:?}", after.target)
+                format!("non-finite solution: {s:?}, target {:?}", after.target())
             }),
-            broken_if(after.workspace.iter().flatten().flatten().any(|v| !v.is_finite()), || {
+            broken_if(after.workspace().iter().flatten().flatten().any(|v| !v.is_finite()), || {
                 "non-finite workspace".into()
             }),
-            broken_if(after.solution.as_ref().is_some_and(|s| after.shown >= s.trace.len().max(1)), || {
+            broken_if(after.solution().is_some_and(|s| after.shown() >= s.trace.len().max(1)), || {
                 "shown past the trace".into()
             }),
-            broken_if(!after.chain.within_limits(&after.chain.joint_angles(&after.pose), 1e-9), || {
+            broken_if(!after.chain().within_limits(&after.chain().joint_angles(&after.pose()), 1e-9), || {
                 "pose outside the limits".into()
             }),
-            broken_if(after.solver == SolverChoice::Closed && !after.closed_form_applies(), || {
+            broken_if(after.solver() == SolverChoice::Closed && !after.closed_form_applies(), || {
                 "the closed form is chosen for a chain it cannot solve (the free 3-joint finger)".into()
             }),
         ];
-        if let Some(n) = &after.notice {
+        if let Some(n) = after.notice() {
             checks.push(Check::Rejected(format!("{}: {}", n.input, n.message), &[]));
             // A refusal leaves everything as it was; a notice of a taken input says what else
             // changed with it (the closed form giving way to the robust solver on the free finger).
             if n.refused {
-                let mut quiet = after.clone();
-                quiet.notice = None;
-                let mut was = before.clone();
-                was.notice = None;
+                let quiet = after.clone().without_notice();
+                let was = before.clone().without_notice();
                 checks.push(broken_if(quiet != was, || format!("refused ({}) but the state changed", n.message)));
             }
         }

@@ -50,7 +50,7 @@ fn a_cycling_report_run_ends_at_once_with_the_whole_loops_result() {
     state.apply(Action::SetSolidWall(false));
     state.apply(Action::SetMaxIterations(1_000_000_000));
     state.apply(Action::SetTarget([90.0, -30.0]));
-    assert!(state.pending.is_none(), "the cycle ends the run in its first frame");
+    assert!(state.pending().is_none(), "the cycle ends the run in its first frame");
     // The status ends with the joints inside the wall, after the cycle.
     let line = state.status_line();
     assert!(line.contains(&format!("(the passes go round a cycle of {period} from iteration {from}); ")), "{line}");
@@ -83,7 +83,7 @@ fn a_far_finite_target_gives_a_finite_residual() {
     assert!(chain.solve_closed(far, None).is_err());
     let mut state = AppState::default();
     state.apply(Action::SetTarget([1e200, 0.0]));
-    assert_eq!(state.notice.map(|n| n.input), Some("target".to_string()));
+    assert_eq!(state.notice().map(|n| n.input.clone()), Some("target".to_string()));
 }
 
 /// Bug: region_with_tip_angle(1e300) panicked (its count of turns overflowed i64).
@@ -116,11 +116,11 @@ fn huge_counts_are_refused() {
 fn a_refused_drag_changes_nothing() {
     let mut state = AppState::default();
     state.apply(Action::Play);
-    assert!(state.playing);
+    assert!(state.playing());
     let before = state.clone();
     state.apply(Action::DragTarget([f64::NAN, 0.0]));
-    assert!(state.notice.is_some());
-    assert_eq!(AppState { notice: None, ..state }, before);
+    assert!(state.notice().is_some());
+    assert_eq!(state.without_notice(), before);
 }
 
 /// A run that wanders without repeating a pass, (−30, −85) from the report's start, stops as
@@ -193,11 +193,11 @@ fn an_overflowing_coupling_ratio_is_refused_and_the_scene_kept() {
         ] {
             s.apply(a);
         }
-        let before = (s.coupling, s.pose, s.target, s.chain.clone());
+        let before = (s.coupling(), s.pose(), s.target(), s.chain().clone());
         s.apply(Action::SetCoupling(k));
-        let notice = s.notice.as_ref().map(|n| n.message.clone()).unwrap_or_default();
+        let notice = s.notice().map(|n| n.message.clone()).unwrap_or_default();
         assert!(notice.contains("coupling ratio k") && notice.contains("from −100 to 100"), "k = {k}: {notice}");
-        assert_eq!((s.coupling, s.pose, s.target, s.chain.clone()), before, "k = {k} changed the scene");
+        assert_eq!((s.coupling(), s.pose(), s.target(), s.chain().clone()), before, "k = {k} changed the scene");
     }
     // The bound itself is accepted, and the robust solver ends there as everywhere.
     let lengths = Finger::Index.phalanx_lengths().to_vec();
@@ -221,10 +221,10 @@ fn a_limit_beyond_a_full_turn_is_refused_and_the_widest_is_analysed() {
     let mut s = AppState::default();
     let before = s.clone();
     s.apply(Action::SetLimit { joint: 0, bound: Bound::Max, value: 1e15 });
-    let notice = s.notice.as_ref().map(|n| (n.input.clone(), n.message.clone())).unwrap_or_default();
+    let notice = s.notice().map(|n| (n.input.clone(), n.message.clone())).unwrap_or_default();
     assert_eq!(notice.0, "MCP max");
     assert!(notice.1.contains("beyond ±360°"), "{}", notice.1);
-    assert_eq!(AppState { notice: None, ..s }, before);
+    assert_eq!(s.without_notice(), before);
     let widest = vec![JointLimit { min: -MAX_LIMIT_RAD, max: MAX_LIMIT_RAD }; 3];
     for model in [Model::Free, Model::REPORT_COUPLED] {
         let spec = ChainSpec { lengths: Finger::Index.phalanx_lengths().to_vec(), limits: widest.clone(), model };
@@ -258,8 +258,8 @@ fn a_nan_ratio_on_the_thumb_and_a_huge_jump_bound_are_handled() {
     s.apply(Action::SelectFinger(Finger::Thumb));
     let before = s.clone();
     s.apply(Action::SetCoupling(f64::NAN));
-    assert_eq!(s.notice.as_ref().map(|n| n.input.as_str()), Some("coupling ratio k"));
-    assert_eq!(AppState { notice: None, ..s }, before);
+    assert_eq!(s.notice().map(|n| n.input.as_str()), Some("coupling ratio k"));
+    assert_eq!(s.without_notice(), before);
     // The free index finger slides 1 mm along the wall under its tip: with no bound worth the
     // name every step succeeds, and stays on the wall like with the default bound.
     let chain = Chain::finger(Finger::Index, Model::Free).expect("catalogue");
@@ -313,16 +313,15 @@ fn a_model_change_that_moves_the_solver_is_a_taken_input_not_a_refusal() {
     use finger_ik::state::{ModelKind, SolverChoice};
     let mut s = AppState::default();
     s.apply(Action::SelectSolver(SolverChoice::Closed));
-    assert_eq!(s.solver, SolverChoice::Closed, "the default scene is coupled: the closed form applies");
+    assert_eq!(s.solver(), SolverChoice::Closed, "the default scene is coupled: the closed form applies");
     s.apply(Action::SelectModel(ModelKind::Free));
-    assert_eq!((s.model, s.solver), (ModelKind::Free, SolverChoice::Robust));
-    let notice = s.notice.clone().expect("the change is told");
+    assert_eq!((s.model(), s.solver()), (ModelKind::Free, SolverChoice::Robust));
+    let notice = s.notice().cloned().expect("the change is told");
     assert!(!notice.refused && notice.input == "solver", "{notice:?}");
     // Choosing the closed form on the free finger is refused, and nothing changes.
     let before = s.clone();
     s.apply(Action::SelectSolver(SolverChoice::Closed));
-    let refusal = s.notice.clone().expect("refused");
+    let refusal = s.notice().cloned().expect("refused");
     assert!(refusal.refused, "{refusal:?}");
-    s.notice = before.notice.clone();
-    assert_eq!(s, before);
+    assert_eq!(s.without_notice(), before.without_notice());
 }

@@ -79,7 +79,7 @@ fn a_bad_field_falls_back_alone_and_says_why() {
             "start" => expected.start = defaults.start,
             "pose" => expected.pose = defaults.pose,
             "shown" => expected.shown = defaults.shown,
-            "view" => expected.view = ViewBox::fit_reach(&state.chain),
+            "view" => expected.view = ViewBox::fit_reach(state.chain()),
             "model" => expected.model = defaults.model,
             _ => unreachable!(),
         }
@@ -104,7 +104,7 @@ fn the_solid_wall_setting_travels_in_the_link_and_the_file() {
     // A fresh page given the link: the wall is not solid and the target stays inside the object.
     let mut page = AppState::default();
     page.apply(Action::LoadShared(SharedScene::from_query(&query).0));
-    assert_eq!((page.solid_wall, page.target, page.notice.clone()), (false, [29.0, -49.0], None));
+    assert_eq!((page.solid_wall(), page.target(), page.notice().cloned()), (false, [29.0, -49.0], None));
     // An old link without the field: the default, a solid wall.
     let (old, notices) = SharedScene::from_query("finger=ring");
     assert!(old.solid_wall && notices.is_empty());
@@ -141,9 +141,9 @@ fn a_wall_line_above_m_is_refused_with_the_rule_and_the_scene_kept() {
     let mut bad = state.shared();
     bad.wall_y = 2.0;
     state.apply(Action::LoadShared(bad));
-    let notice = state.notice.clone().expect("refused");
+    let notice = state.notice().cloned().expect("refused");
     assert!(notice.message.contains("wall line y = 2 mm"), "{}", notice.message);
-    assert_eq!(AppState { notice: None, ..state }, before);
+    assert_eq!(state.without_notice(), before);
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -215,20 +215,20 @@ fn loading_a_scene_checks_it_like_the_controls() {
     let mut scene = state.shared();
     scene.limits[1] = JointLimit { min: 0.0, max: -1.0 };
     state.apply(Action::LoadShared(scene.clone()));
-    assert_eq!(state.notice.as_ref().map(|n| n.input.as_str()), Some("shared scene"));
-    assert_eq!(AppState { notice: None, ..state.clone() }, before, "a refused scene changes nothing");
+    assert_eq!(state.notice().map(|n| n.input.as_str()), Some("shared scene"));
+    assert_eq!(state.clone().without_notice(), before, "a refused scene changes nothing");
     scene.limits = Finger::Index.default_limits();
     scene.solver = SolverChoice::Closed;
     scene.model = ModelKind::Free;
     state.apply(Action::LoadShared(scene));
-    assert!(state.notice.is_some(), "the closed form needs the coupled model or the thumb");
+    assert!(state.notice().is_some(), "the closed form needs the coupled model or the thumb");
     // A scene with a start pose outside the limits is loaded with the pose clamped.
     let mut scene = before.shared();
     scene.start = StartPose::Current;
     scene.pose = [5.0, 5.0, 5.0];
     state.apply(Action::LoadShared(scene));
-    assert_eq!(state.notice, None);
-    assert!(state.chain.within_limits(&state.chain.joint_angles(&state.solved_from), 0.0));
+    assert_eq!(state.notice(), None);
+    assert!(state.chain().within_limits(&state.chain().joint_angles(&state.solved_from()), 0.0));
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -288,20 +288,20 @@ mod round_trip {
             prop_assert_eq!(&from_file, &scene);
             let mut s2 = AppState::default();
             s2.apply(Action::LoadShared(from_link));
-            prop_assert_eq!(&s2.notice, &None);
+            prop_assert_eq!(&s2.notice(), &None);
             prop_assert_eq!(s2.shared(), scene);
-            prop_assert_eq!(&s2.chain, &s1.chain);
-            prop_assert_eq!(s2.view, s1.view);
-            if s1.pending.is_some() {
+            prop_assert_eq!(&s2.chain(), &s1.chain());
+            prop_assert_eq!(s2.view(), s1.view());
+            if s1.pending().is_some() {
                 // A run in progress is shared as its solve: the new page starts it again.
-                prop_assert!(s2.pending.is_some());
-            } else if s1.headline.as_deref().is_some_and(|h| h.starts_with("cancelled")) {
+                prop_assert!(s2.pending().is_some());
+            } else if s1.headline().is_some_and(|h| h.starts_with("cancelled")) {
                 // (Cancel is not among the actions drawn.)
             } else {
-                prop_assert_eq!(&s2.solution, &s1.solution);
-                prop_assert_eq!(s2.pose, s1.pose);
-                prop_assert_eq!(&s2.headline, &s1.headline);
-                prop_assert_eq!(s2.shown, s1.shown);
+                prop_assert_eq!(&s2.solution(), &s1.solution());
+                prop_assert_eq!(s2.pose(), s1.pose());
+                prop_assert_eq!(&s2.headline(), &s1.headline());
+                prop_assert_eq!(s2.shown(), s1.shown());
             }
         }
     }

@@ -91,7 +91,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let (clean_ready, set_clean_ready) = signal(0_u32);
     let trace_clean = move || {
         let start = js_sys::Date::now();
-        let traced = state.with_untracked(|s| (s.clean.chain().clone(), s.clean.wall_y(), s.clean.region().clone()));
+        let traced =
+            state.with_untracked(|s| (s.clean().chain().clone(), s.clean().wall_y(), s.clean().region().clone()));
         clean_cost_ms.set_value(js_sys::Date::now() - start);
         clean_traced.set_value(Some(traced));
     };
@@ -101,10 +102,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         clean_ready.track();
         let fresh = |s: &AppState| {
             clean_traced.with_value(|c| {
-                c.as_ref().is_some_and(|(chain, h, _)| chain == s.clean.chain() && *h == s.clean.wall_y())
+                c.as_ref().is_some_and(|(chain, h, _)| chain == s.clean().chain() && *h == s.clean().wall_y())
             })
         };
-        if state.with(|s| s.show_clean && !fresh(s)) {
+        if state.with(|s| s.show_clean() && !fresh(s)) {
             if let Some(handle) = clean_booked.get_value() {
                 handle.clear();
                 clean_booked.set_value(None);
@@ -125,15 +126,15 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
         let mut scene = state.with(|s| {
             clean_traced.with_value(|c| {
                 let region = c.as_ref().filter(|_| fresh(s)).map(|(_, _, r)| r);
-                Scene::of_state_with_clean(s, s.show_workspace, region)
+                Scene::of_state_with_clean(s, s.show_workspace(), region)
             })
         });
         // A fan belongs to the chain it was computed for: not drawn once the finger, model or limits change.
-        scene.fan =
-            fan.with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain == *chain)).map(|(_, fan)| fan.clone()));
+        scene.fan = fan
+            .with(|f| f.as_ref().filter(|(chain, _)| state.with(|s| s.chain() == chain)).map(|(_, fan)| fan.clone()));
         if let Some(element) = canvas.get() {
             let size = match layout.get_value() {
-                Some(cached) if state.with_untracked(|s| s.dragging) => cached,
+                Some(cached) if state.with_untracked(|s| s.dragging()) => cached,
                 _ => render::fit_canvas(&element),
             };
             layout.set_value(Some(size));
@@ -185,22 +186,22 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     // Whether a position in CSS px is on the wall line.
     let on_wall_line = move |css: [f64; 2], p: [f64; 2]| -> bool {
         let (Some(vp), Some(dpr)) = (viewport.get_value(), dpr()) else { return false };
-        let wall_y = state.with_untracked(|s| s.wall_y);
+        let wall_y = state.with_untracked(|s| s.wall_y());
         (vp.to_pixel([p[0], wall_y])[1] / dpr - css[1]).abs() <= WALL_SNAP_PX
     };
     // Whether a position in CSS px is on the target.
     let on_target = move |css: [f64; 2]| -> bool {
         let (Some(vp), Some(dpr)) = (viewport.get_value(), dpr()) else { return false };
-        let at = vp.to_pixel(state.with_untracked(|s| s.target));
+        let at = vp.to_pixel(state.with_untracked(|s| s.target()));
         distance([at[0] / dpr, at[1] / dpr], css) <= TARGET_GRAB_PX
     };
     // Where a press puts the target: a press on the target picks it up where it is, one on the
     // wall line puts it there (at the pointer's x), anywhere else under the pointer.
     let pressed_target = move |css: [f64; 2], p: [f64; 2]| -> [f64; 2] {
         if on_target(css) {
-            state.with_untracked(|s| s.target)
+            state.with_untracked(|s| s.target())
         } else if on_wall_line(css, p) {
-            [p[0], state.with_untracked(|s| s.wall_y)]
+            [p[0], state.with_untracked(|s| s.wall_y())]
         } else {
             p
         }
@@ -213,7 +214,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     };
     let show_fan_at = move |css: [f64; 2]| {
         let at = world_of(css);
-        let new = at.and_then(|p| state.with_untracked(|s| Fan::at(&s.chain, p).map(|f| (s.chain.clone(), f))));
+        let new = at.and_then(|p| state.with_untracked(|s| Fan::at(s.chain(), p).map(|f| (s.chain().clone(), f))));
         if fan.with_untracked(|f| *f != new) {
             fan.set(new);
         }
@@ -369,8 +370,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     };
     let on_key = move |ev: KeyboardEvent| {
         let step = if ev.shift_key() { 10.0 * NUDGE_MM } else { NUDGE_MM };
-        let [x, y] = state.with_untracked(|s| s.target);
-        let centre = state.with_untracked(|s| s.view.centre());
+        let [x, y] = state.with_untracked(|s| s.target());
+        let centre = state.with_untracked(|s| s.view().centre());
         let view_action = match ev.key().as_str() {
             "+" | "=" => Some(Action::ZoomAt { centre, factor: 2.0 }),
             "-" => Some(Action::ZoomAt { centre, factor: 0.5 }),
@@ -417,7 +418,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 <input
                     type="checkbox"
                     data-testid="workspace-toggle"
-                    prop:checked=move || state.with(|s| s.show_workspace)
+                    prop:checked=move || state.with(|s| s.show_workspace())
                     on:change=move |ev| dispatch(state, Action::ShowWorkspace(event_target_checked(&ev)))
                 />
                 " show the reachable workspace"
@@ -426,7 +427,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 <input
                     type="checkbox"
                     data-testid="show-clean"
-                    prop:checked=move || state.with(|s| s.show_clean)
+                    prop:checked=move || state.with(|s| s.show_clean())
                     on:change=move |ev| dispatch(state, Action::ShowClean(event_target_checked(&ev)))
                 />
                 " show the clean workspace"

@@ -17,8 +17,8 @@ fn number(text: &str) -> Option<f64> {
 
 #[component]
 pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::share::Restored>>) -> impl IntoView {
-    let joint_count = Memo::new(move |_| state.with(|s| s.chain.joint_count()));
-    let dof = Memo::new(move |_| state.with(|s| s.chain.dof()));
+    let joint_count = Memo::new(move |_| state.with(|s| s.chain().joint_count()));
+    let dof = Memo::new(move |_| state.with(|s| s.chain().dof()));
     view! {
         <aside class="controls" aria-label="Controls">
             <super::lessons::LessonList state/>
@@ -29,7 +29,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     "finger "
                     <select
                         data-testid="finger-select"
-                        prop:value=move || state.with(|s| s.finger.name())
+                        prop:value=move || state.with(|s| s.finger().name())
                         on:change=move |ev| {
                             if let Some(f) = Finger::from_name(&event_target_value(&ev)) {
                                 dispatch(state, Action::SelectFinger(f));
@@ -46,7 +46,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     "model "
                     <select
                         data-testid="model-select"
-                        prop:value=move || state.with(|s| if s.model == ModelKind::Free { "free" } else { "coupled" })
+                        prop:value=move || state.with(|s| if s.model() == ModelKind::Free { "free" } else { "coupled" })
                         on:change=move |ev| {
                             let kind = if event_target_value(&ev) == "free" { ModelKind::Free } else { ModelKind::Coupled };
                             dispatch(state, Action::SelectModel(kind));
@@ -66,8 +66,8 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         min="-100"
                         max="100"
                         data-testid="coupling"
-                        disabled=move || state.with(|s| s.model == ModelKind::Free)
-                        prop:value=move || state.with(|s| format!("{:.4}", s.coupling))
+                        disabled=move || state.with(|s| s.model() == ModelKind::Free)
+                        prop:value=move || state.with(|s| format!("{:.4}", s.coupling()))
                         on:change=move |ev| match parse_number(&event_target_value(&ev), "coupling ratio k") {
                             Ok(k) => dispatch(state, Action::SetCoupling(k)),
                             Err(e) => dispatch(state, Action::Unreadable(e)),
@@ -85,7 +85,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                 let label = format!("{name} {}", if bound == Bound::Min { "min" } else { "max" });
                                 let value = move || {
                                     state.with(|s| {
-                                        s.limits.get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max }).to_degrees()
+                                        s.limits().get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max }).to_degrees()
                                     })
                                 };
                                 view! {
@@ -119,9 +119,9 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                 {move || {
                     (0..dof.get())
                         .map(|j| {
-                            let symbol = state.with_untracked(|s| s.chain.variable_symbols()[j]);
-                            let limit = move || state.with(|s| s.chain.variable_limits()[j.min(s.chain.dof() - 1)]);
-                            let value = move || state.with(|s| s.pose[j].to_degrees());
+                            let symbol = state.with_untracked(|s| s.chain().variable_symbols()[j]);
+                            let limit = move || state.with(|s| s.chain().variable_limits()[j.min(s.chain().dof() - 1)]);
+                            let value = move || state.with(|s| s.pose()[j].to_degrees());
                             view! {
                                 <label class="slider">
                                     <span>{symbol}</span>
@@ -155,7 +155,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     <input
                         type="checkbox"
                         data-testid="solid-wall"
-                        prop:checked=move || state.with(|s| s.solid_wall)
+                        prop:checked=move || state.with(|s| s.solid_wall())
                         on:change=move |ev| dispatch(state, Action::SetSolidWall(event_target_checked(&ev)))
                     />
                     <span>
@@ -169,7 +169,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     "solver "
                     <select
                         data-testid="solver-select"
-                        prop:value=move || state.with(|s| s.solver.name())
+                        prop:value=move || state.with(|s| s.solver().name())
                         on:change=move |ev| {
                             if let Some(choice) = SolverChoice::from_name(&event_target_value(&ev)) {
                                 dispatch(state, Action::SelectSolver(choice));
@@ -197,7 +197,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     "start "
                     <select
                         data-testid="start"
-                        prop:value=move || state.with(|s| if s.start == StartPose::ReportGuess { "report" } else { "current" })
+                        prop:value=move || state.with(|s| if s.start() == StartPose::ReportGuess { "report" } else { "current" })
                         on:change=move |ev| {
                             let start = if event_target_value(&ev) == "report" { StartPose::ReportGuess } else { StartPose::Current };
                             dispatch(state, Action::SelectStart(start));
@@ -214,7 +214,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         step="0.001"
                         min="0"
                         data-testid="tolerance"
-                        prop:value=move || state.with(|s| s.options.tolerance.to_string())
+                        prop:value=move || state.with(|s| s.options().tolerance.to_string())
                         on:change=move |ev| {
                             match parse_number(&event_target_value(&ev), "tolerance") {
                                 Ok(t) => dispatch(state, Action::SetTolerance(t)),
@@ -230,7 +230,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         step="1"
                         min="1"
                         data-testid="max-iterations"
-                        prop:value=move || state.with(|s| s.options.max_iterations.to_string())
+                        prop:value=move || state.with(|s| s.options().max_iterations.to_string())
                         on:change=move |ev| {
                             match parse_count(&event_target_value(&ev), "max iterations") {
                                 Ok(n) => dispatch(state, Action::SetMaxIterations(n)),

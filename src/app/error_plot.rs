@@ -13,7 +13,7 @@ pub fn ErrorPlotCanvas(state: RwSignal<AppState>) -> impl IntoView {
     // While the target is dragged the plot keeps its last drawing; it follows on release.
     let plot = Memo::new(move |previous: Option<&ErrorPlot>| {
         state.with(|s| match previous {
-            Some(p) if s.dragging => p.clone(),
+            Some(p) if s.dragging() => p.clone(),
             _ => ErrorPlot::of_state(s),
         })
     });

@@ -23,11 +23,11 @@ pub fn IterationTable(state: RwSignal<AppState>) -> impl IntoView {
     // While the target is dragged the table keeps its rows; it follows on release.
     let window = Memo::new(move |previous: Option<&TableWindow>| {
         state.with(|s| match previous {
-            Some(w) if s.dragging => w.clone(),
+            Some(w) if s.dragging() => w.clone(),
             _ => TableWindow::of_state(s, TABLE_HALF_WINDOW),
         })
     });
-    let symbols = Memo::new(move |_| state.with(|s| angle_symbols(s.chain.joint_count())));
+    let symbols = Memo::new(move |_| state.with(|s| angle_symbols(s.chain().joint_count())));
     let scroller = NodeRef::<Div>::new();
 
     // Keep the highlighted row in view inside the table's own scroll box (not the page).

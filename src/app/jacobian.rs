@@ -8,8 +8,8 @@ use crate::state::AppState;
 
 #[component]
 pub fn Jacobian(state: RwSignal<AppState>) -> impl IntoView {
-    let panel = Memo::new(move |_| state.with(|s| JacobianPanel::at(&s.chain, &s.pose)));
-    let symbols = Memo::new(move |_| state.with(|s| s.chain.variable_symbols()));
+    let panel = Memo::new(move |_| state.with(|s| JacobianPanel::at(s.chain(), &s.pose())));
+    let symbols = Memo::new(move |_| state.with(|s| s.chain().variable_symbols()));
     view! {
         <section class="panel jacobian" data-testid="jacobian" aria-label="Jacobian at the pose shown">
             <h2>"Jacobian J = ∂(x, y)/∂u at the pose shown"</h2>

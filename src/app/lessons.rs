@@ -12,7 +12,7 @@ use crate::state::{Action, AppState};
 /// The buttons that open a lesson.
 #[component]
 pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
-    let open = Memo::new(move |_| state.with(|s| s.lesson));
+    let open = Memo::new(move |_| state.with(|s| s.lesson()));
     view! {
         <nav class="lessons" aria-label="Lessons from the report">
             <h2>"Lessons from the report"</h2>
@@ -44,7 +44,7 @@ pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
 #[component]
 pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
     let claims = StoredValue::new(None::<Result<Vec<Claim>, String>>);
-    let open = Memo::new(move |_| state.with(|s| s.lesson));
+    let open = Memo::new(move |_| state.with(|s| s.lesson()));
     move || {
         let lesson = open.get()?;
         if claims.with_value(Option::is_none) {

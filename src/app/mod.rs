@@ -67,7 +67,7 @@ fn App() -> impl IntoView {
     shortcuts::follow_reduced_motion(state);
 
     // The animation clock: while playing, one iteration every 1/speed seconds.
-    let clock = Memo::new(move |_| state.with(|s| (s.playing, s.speed, s.shown)));
+    let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.speed(), s.shown())));
     Effect::new(move |_| {
         let (playing, speed, _) = clock.get();
         if playing {
@@ -80,7 +80,7 @@ fn App() -> impl IntoView {
 
     // Long solves: one budget of passes per animation frame until done or cancelled, so the
     // page stays responsive between frames.
-    let progress = Memo::new(move |_| state.with(|s| s.pending.as_ref().map(|run| run.passes())));
+    let progress = Memo::new(move |_| state.with(|s| s.pending().map(|run| run.passes())));
     Effect::new(move |_| {
         if progress.get().is_some()
             && let Ok(handle) = request_animation_frame_with_handle(move || {

@@ -8,7 +8,7 @@ use crate::state::{Action, AppState, SPEED_RANGE};
 #[component]
 pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
     let last = Memo::new(move |_| state.with(|s| s.trace_len().saturating_sub(1)));
-    let playing = Memo::new(move |_| state.with(|s| s.playing));
+    let playing = Memo::new(move |_| state.with(|s| s.playing()));
     view! {
         <div class="playback" role="group" aria-label="Iterations">
             <button data-testid="step-back" aria-label="step back to the previous iteration" on:click=move |_| dispatch(state, Action::StepBack)>
@@ -31,7 +31,7 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                 data-testid="scrubber"
                 aria-label="iteration shown"
                 max=move || last.get().to_string()
-                prop:value=move || state.with(|s| s.shown.to_string())
+                prop:value=move || state.with(|s| s.shown().to_string())
                 on:input=move |ev| {
                     if let Ok(n) = event_target_value(&ev).parse::<usize>() {
                         dispatch(state, Action::ShowIteration(n));
@@ -39,7 +39,7 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                 }
             />
             <span class="counter" data-testid="iteration">
-                {move || state.with(|s| format!("iteration {} of {}", s.shown, s.trace_len().saturating_sub(1)))}
+                {move || state.with(|s| format!("iteration {} of {}", s.shown(), s.trace_len().saturating_sub(1)))}
             </span>
             <label class="speed">
                 "speed "
@@ -50,14 +50,14 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                     step="0.5"
                     data-testid="speed"
                     aria-label="iterations per second"
-                    prop:value=move || state.with(|s| s.speed.to_string())
+                    prop:value=move || state.with(|s| s.speed().to_string())
                     on:input=move |ev| {
                         if let Ok(v) = event_target_value(&ev).parse::<f64>() {
                             dispatch(state, Action::SetSpeed(v));
                         }
                     }
                 />
-                <output>{move || state.with(|s| format!("{} it/s", s.speed))}</output>
+                <output>{move || state.with(|s| format!("{} it/s", s.speed()))}</output>
             </label>
         </div>
     }

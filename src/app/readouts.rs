@@ -9,7 +9,7 @@ use crate::state::AppState;
 
 #[component]
 pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
-    let tip = move || state.with(|s| s.chain.tip(&s.chain.joint_angles(&s.pose)));
+    let tip = move || state.with(|s| s.chain().tip(&s.chain().joint_angles(&s.pose())));
     // What screen readers hear: the status line of the solve's final pose, once it has settled
     // (the visible line names the joints inside the wall for each replayed iteration). It holds
     // still while the target is dragged and says only "solving…" while a long solve counts its
@@ -17,8 +17,8 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
     // either).
     let announced = Memo::new(move |previous: Option<&String>| {
         state.with(|s| match previous {
-            Some(p) if s.dragging => p.clone(),
-            _ if s.pending.is_some() => "solving…".to_string(),
+            Some(p) if s.dragging() => p.clone(),
+            _ if s.pending().is_some() => "solving…".to_string(),
             _ => s.announcement(),
         })
     });
@@ -30,12 +30,12 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
             {move || announced.get()}
         </p>
         <p class="notice" data-testid="notice" role="alert">
-            {move || state.with(|s| s.notice.as_ref().map(|n| format!("{}: {}", n.input, n.message)))}
+            {move || state.with(|s| s.notice().map(|n| format!("{}: {}", n.input, n.message)))}
         </p>
         <dl class="readouts">
             <dt>"target"</dt>
             <dd data-testid="target">
-                {move || state.with(|s| format!("x = {:.3} mm, y = {:.3} mm", s.target[0], s.target[1]))}
+                {move || state.with(|s| format!("x = {:.3} mm, y = {:.3} mm", s.target()[0], s.target()[1]))}
             </dd>
             <dt>"tip"</dt>
             <dd data-testid="tip">
@@ -50,8 +50,8 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
                 data-testid="angles"
                 title=move || {
                     state.with(|s| {
-                        let q = s.chain.joint_angles(&s.pose);
-                        angle_symbols(s.chain.joint_count())
+                        let q = s.chain().joint_angles(&s.pose());
+                        angle_symbols(s.chain().joint_count())
                             .iter()
                             .zip(q.iter())
                             .map(|(n, a)| format!("{n} = {a:.6} rad"))
@@ -62,8 +62,8 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
             >
                 {move || {
                     state.with(|s| {
-                        let q = s.chain.joint_angles(&s.pose);
-                        angle_symbols(s.chain.joint_count())
+                        let q = s.chain().joint_angles(&s.pose());
+                        angle_symbols(s.chain().joint_count())
                             .iter()
                             .zip(q.iter())
                             .map(|(n, a)| format!("{n} = {:.2}°", a.to_degrees()))
@@ -79,8 +79,8 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
             <dd data-testid="residual">
                 {move || {
                     state.with(|s| {
-                        let tip = s.chain.tip(&s.chain.joint_angles(&s.pose));
-                        format!("{:.4} mm", ((tip.x - s.target[0]).powi(2) + (tip.y - s.target[1]).powi(2)).sqrt())
+                        let tip = s.chain().tip(&s.chain().joint_angles(&s.pose()));
+                        format!("{:.4} mm", ((tip.x - s.target()[0]).powi(2) + (tip.y - s.target()[1]).powi(2)).sqrt())
                     })
                 }}
             </dd>

@@ -9,18 +9,17 @@ use crate::state::{Action, AppState, SolverChoice, WallMode};
 
 #[component]
 pub fn Runs(state: RwSignal<AppState>) -> impl IntoView {
-    let solving = Memo::new(move |_| state.with(|s| s.pending.is_some()));
+    let solving = Memo::new(move |_| state.with(|s| s.pending().is_some()));
     let mode = RwSignal::new(WallMode::Waypoints);
     // The JSON is rebuilt only when the trace changes, not on every animation tick.
     let trace_key = Memo::new(move |_| {
         state.with(|s| {
-            let trace =
-                s.solution.as_ref().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits()));
-            (trace, s.solid_wall, s.wall_y.to_bits(), s.solid_outcome.as_ref().map(|o| o.verdict.name()))
+            let trace = s.solution().map(|x| (x.trace.len(), x.iterations, x.tip.x.to_bits(), x.tip.y.to_bits()));
+            (trace, s.solid_wall(), s.wall_y().to_bits(), s.solid_outcome().map(|o| o.verdict.name()))
         })
     });
     // The solver the status line offers after the report's solver failed on a reachable target.
-    let rescue = Memo::new(move |_| state.with(|s| s.rescue.as_ref().map(|r| r.solver)));
+    let rescue = Memo::new(move |_| state.with(|s| s.rescue().map(|r| r.solver)));
     let rescue_label = move || {
         let name = match rescue.get() {
             Some(SolverChoice::Closed) => "the closed form",

@@ -49,7 +49,7 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
     };
     let (scene, mut notices) = SharedScene::from_query(&text);
     dispatch(state, Action::LoadShared(scene));
-    if let Some(refused) = state.with_untracked(|s| s.notice.clone()) {
+    if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
         notices.push(refused);
     }
     Some(Restored { source, notices })
@@ -60,7 +60,7 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
 /// page opened: a malformed link does not replace the last good scene kept in the browser, and
 /// opening the page does not rewrite its address.
 pub fn keep_in_step(state: RwSignal<AppState>) {
-    let query = Memo::new(move |_| state.with(|s| (!s.dragging).then(|| s.shared().to_query())));
+    let query = Memo::new(move |_| state.with(|s| (!s.dragging()).then(|| s.shared().to_query())));
     let held = StoredValue::new(Some(query.get_untracked()));
     Effect::new(move |_| {
         let Some(text) = query.get() else { return };
@@ -198,7 +198,7 @@ fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored
             ),
         };
         dispatch(state, Action::LoadShared(scene));
-        if let Some(refused) = state.with_untracked(|s| s.notice.clone()) {
+        if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
             notices.push(refused);
         }
         restored.set(Some(Restored { source: "scene file", notices }));
@@ -220,7 +220,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
             }));
         });
     };
-    let solved = Memo::new(move |_| state.with(|s| s.solution.as_ref().is_some_and(|x| !x.trace.is_empty())));
+    let solved = Memo::new(move |_| state.with(|s| s.solution().is_some_and(|x| !x.trace.is_empty())));
     let report = move |result: Result<(), String>, what: &str| {
         set_message.set(match result {
             Ok(()) => Some(format!("saved {what}")),

@@ -64,7 +64,7 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
             Shortcut::Act(action) => dispatch(state, action),
             Shortcut::Zoom(factor) => zoom_about_centre(state, factor),
             Shortcut::PlayPause => {
-                dispatch(state, if state.with_untracked(|s| s.playing) { Action::Pause } else { Action::Play });
+                dispatch(state, if state.with_untracked(|s| s.playing()) { Action::Pause } else { Action::Play });
             }
             Shortcut::First => {
                 dispatch(state, Action::Pause);

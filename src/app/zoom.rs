@@ -10,7 +10,7 @@ pub(crate) const ZOOM_STEP: f64 = 2.0;
 
 /// Zooms by `factor` about the centre of the view (the buttons and the + / − keys).
 pub(crate) fn zoom_about_centre(state: RwSignal<AppState>, factor: f64) {
-    let centre = state.with_untracked(|s| s.view.centre());
+    let centre = state.with_untracked(|s| s.view().centre());
     dispatch(state, Action::ZoomAt { centre, factor });
 }
 

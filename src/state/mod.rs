@@ -72,85 +72,87 @@ pub struct Rescue {
     pub blocked_by: Option<&'static str>,
 }
 
-/// The whole state of the page.
+/// The whole state of the page. Its fields are private: only [`AppState::apply`] changes them,
+/// so the chain always agrees with the finger, model and limits, the analyses with the chain and
+/// the wall, and the pose with the iteration shown; everything else reads them through getters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AppState {
     /// The chosen finger.
-    pub finger: Finger,
+    finger: Finger,
     /// The chosen model.
-    pub model: ModelKind,
+    model: ModelKind,
     /// The coupling ratio k (used when the model is coupled).
-    pub coupling: f64,
+    coupling: f64,
     /// One limit per joint (rad).
-    pub limits: Vec<JointLimit>,
+    limits: Vec<JointLimit>,
     /// The validated chain built from the fields above.
-    pub chain: Chain,
+    chain: Chain,
     /// The pose shown (the model's variables, rad).
-    pub pose: Variables,
+    pose: Variables,
     /// The wall line y = h (mm).
-    pub wall_y: f64,
+    wall_y: f64,
     /// The IK target (mm).
-    pub target: [f64; 2],
+    target: [f64; 2],
     /// The report solver's options.
-    pub options: ReportOptions,
+    options: ReportOptions,
     /// Where solves start.
-    pub start: StartPose,
+    start: StartPose,
     /// The last solve, if any.
-    pub solution: Option<Solution>,
+    solution: Option<Solution>,
     /// The iteration of `solution` shown.
-    pub shown: usize,
+    shown: usize,
     /// The solver used.
-    pub solver: SolverChoice,
+    solver: SolverChoice,
     /// Whether the iterations are being played.
-    pub playing: bool,
+    playing: bool,
     /// Whether the target is being dragged: the panels below the canvas wait for the release
     /// (the canvas itself follows every move).
-    pub dragging: bool,
+    dragging: bool,
     /// Animation speed (iterations per second).
-    pub speed: f64,
+    speed: f64,
     /// The last refused input, if any.
-    pub notice: Option<Notice>,
+    notice: Option<Notice>,
     /// The reachable workspace of the tip for the current chain: boundary loops (mm).
-    pub workspace: Vec<Vec<[f64; 2]>>,
+    workspace: Vec<Vec<[f64; 2]>>,
     /// Where the tip can touch the wall line: x-intervals (mm).
-    pub touch: Vec<[f64; 2]>,
+    touch: Vec<[f64; 2]>,
     /// Where the tip can touch the wall line with no joint inside the wall: x-intervals (mm).
-    pub clean_touch: Vec<[f64; 2]>,
+    clean_touch: Vec<[f64; 2]>,
     /// The wall is solid (on by default): targets stop on its surface and the robust solver and
     /// the closed form return only clean poses (no joint inside the object).
-    pub solid_wall: bool,
+    solid_wall: bool,
     /// Whether the canvas shows the clean workspace (where the tip goes with no joint inside).
-    pub show_clean: bool,
+    show_clean: bool,
     /// Where the tip can go with no joint inside the wall, for the current chain and wall (its
     /// boundary is traced when first asked for).
-    pub clean: CleanWorkspace,
+    clean: CleanWorkspace,
     /// The solid wall's verdict on the last solve by the robust solver or the closed form with
     /// the solid wall on (None otherwise).
-    pub solid_outcome: Option<SolidOutcome>,
+    solid_outcome: Option<SolidOutcome>,
     /// The report's solver failed on a reachable target (or, with the solid wall on, reached it
     /// with a joint inside the wall where a clean pose exists): the solver that does better.
-    pub rescue: Option<Rescue>,
+    rescue: Option<Rescue>,
     /// A report solve too long for one frame, advanced by [`Action::Advance`].
-    pub pending: Option<ReportRun>,
+    pending: Option<ReportRun>,
     /// The target was released while its solve was still pending: replay it once it ends.
-    pub replay_when_solved: bool,
+    replay_when_solved: bool,
     /// What the last run was, in words, when the status line says more than a plain solve
     /// (a cancelled run, the wall sequence, the closed form).
-    pub headline: Option<String>,
+    headline: Option<String>,
     /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
-    pub view: ViewBox,
+    view: ViewBox,
     /// Whether the canvas shows the reachable workspace.
-    pub show_workspace: bool,
+    show_workspace: bool,
     /// The lesson whose card is open, if any.
-    pub lesson: Option<Lesson>,
+    lesson: Option<Lesson>,
     /// The pose shown when the last solve began: where it starts with [`StartPose::Current`]
     /// and the closed form's reference pose (kept so that a shared scene solves the same).
-    pub solved_from: Variables,
+    solved_from: Variables,
     /// The wall sequence shown, if the last run was one.
-    pub sequence: Option<WallMode>,
+    sequence: Option<WallMode>,
     /// The viewer prefers reduced motion: a release or a finished solve shows the final
     /// iteration instead of replaying the iterations (Play still plays them).
-    pub reduced_motion: bool,
+    reduced_motion: bool,
 }
 
 impl Default for AppState {
@@ -201,6 +203,188 @@ impl Default for AppState {
     }
 }
 
+/// Read access, one getter per field.
+impl AppState {
+    /// This state once its notice has been read: what a refused input must leave unchanged.
+    pub fn without_notice(mut self) -> AppState {
+        self.notice = None;
+        self
+    }
+
+    /// The chosen finger.
+    pub fn finger(&self) -> Finger {
+        self.finger
+    }
+
+    /// The chosen model.
+    pub fn model(&self) -> ModelKind {
+        self.model
+    }
+
+    /// The coupling ratio k (used when the model is coupled).
+    pub fn coupling(&self) -> f64 {
+        self.coupling
+    }
+
+    /// One limit per joint (rad).
+    pub fn limits(&self) -> &[JointLimit] {
+        &self.limits
+    }
+
+    /// The validated chain built from the fields above.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// The pose shown (the model's variables, rad).
+    pub fn pose(&self) -> Variables {
+        self.pose
+    }
+
+    /// The wall line y = h (mm).
+    pub fn wall_y(&self) -> f64 {
+        self.wall_y
+    }
+
+    /// The IK target (mm).
+    pub fn target(&self) -> [f64; 2] {
+        self.target
+    }
+
+    /// The report solver's options.
+    pub fn options(&self) -> ReportOptions {
+        self.options
+    }
+
+    /// Where solves start.
+    pub fn start(&self) -> StartPose {
+        self.start
+    }
+
+    /// The last solve, if any.
+    pub fn solution(&self) -> Option<&Solution> {
+        self.solution.as_ref()
+    }
+
+    /// The iteration of `solution` shown.
+    pub fn shown(&self) -> usize {
+        self.shown
+    }
+
+    /// The solver used.
+    pub fn solver(&self) -> SolverChoice {
+        self.solver
+    }
+
+    /// Whether the iterations are being played.
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// Whether the target is being dragged: the panels below the canvas wait for the release
+    /// (the canvas itself follows every move).
+    pub fn dragging(&self) -> bool {
+        self.dragging
+    }
+
+    /// Animation speed (iterations per second).
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// The last refused input, if any.
+    pub fn notice(&self) -> Option<&Notice> {
+        self.notice.as_ref()
+    }
+
+    /// The reachable workspace of the tip for the current chain: boundary loops (mm).
+    pub fn workspace(&self) -> &[Vec<[f64; 2]>] {
+        &self.workspace
+    }
+
+    /// Where the tip can touch the wall line: x-intervals (mm).
+    pub fn touch(&self) -> &[[f64; 2]] {
+        &self.touch
+    }
+
+    /// Where the tip can touch the wall line with no joint inside the wall: x-intervals (mm).
+    pub fn clean_touch(&self) -> &[[f64; 2]] {
+        &self.clean_touch
+    }
+
+    /// The wall is solid (on by default): targets stop on its surface and the robust solver and
+    /// the closed form return only clean poses (no joint inside the object).
+    pub fn solid_wall(&self) -> bool {
+        self.solid_wall
+    }
+
+    /// Whether the canvas shows the clean workspace (where the tip goes with no joint inside).
+    pub fn show_clean(&self) -> bool {
+        self.show_clean
+    }
+
+    /// Where the tip can go with no joint inside the wall, for the current chain and wall (its
+    /// boundary is traced when first asked for).
+    pub fn clean(&self) -> &CleanWorkspace {
+        &self.clean
+    }
+
+    /// The solid wall's verdict on the last solve by the robust solver or the closed form with
+    /// the solid wall on (None otherwise).
+    pub fn solid_outcome(&self) -> Option<&SolidOutcome> {
+        self.solid_outcome.as_ref()
+    }
+
+    /// The report's solver failed on a reachable target (or, with the solid wall on, reached it
+    /// with a joint inside the wall where a clean pose exists): the solver that does better.
+    pub fn rescue(&self) -> Option<&Rescue> {
+        self.rescue.as_ref()
+    }
+
+    /// A report solve too long for one frame, advanced by [`Action::Advance`].
+    pub fn pending(&self) -> Option<&ReportRun> {
+        self.pending.as_ref()
+    }
+
+    /// What the last run was, in words, when the status line says more than a plain solve
+    /// (a cancelled run, the wall sequence, the closed form).
+    pub fn headline(&self) -> Option<&str> {
+        self.headline.as_deref()
+    }
+
+    /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
+    pub fn view(&self) -> ViewBox {
+        self.view
+    }
+
+    /// Whether the canvas shows the reachable workspace.
+    pub fn show_workspace(&self) -> bool {
+        self.show_workspace
+    }
+
+    /// The lesson whose card is open, if any.
+    pub fn lesson(&self) -> Option<Lesson> {
+        self.lesson
+    }
+
+    /// The pose shown when the last solve began: where it starts with [`StartPose::Current`]
+    /// and the closed form's reference pose (kept so that a shared scene solves the same).
+    pub fn solved_from(&self) -> Variables {
+        self.solved_from
+    }
+
+    /// The wall sequence shown, if the last run was one.
+    pub fn sequence(&self) -> Option<WallMode> {
+        self.sequence
+    }
+
+    /// The viewer prefers reduced motion: a release or a finished solve shows the final
+    /// iteration instead of replaying the iterations (Play still plays them).
+    pub fn reduced_motion(&self) -> bool {
+        self.reduced_motion
+    }
+}
+
 impl AppState {
     /// The joints of the pose shown that are inside the wall, palm first (empty when clean).
     pub fn inside_wall(&self) -> Vec<Penetration> {
@@ -220,5 +404,21 @@ impl AppState {
     /// Whether the closed form can solve this chain without a tip angle (coupled or thumb).
     pub fn closed_form_applies(&self) -> bool {
         closed_form_applies(self.model, self.chain.joint_count())
+    }
+}
+
+/// Write access for the crate's unit tests (the scene's tests build traces of 10 000 passes
+/// that no quick solve makes): not part of the page.
+#[cfg(test)]
+impl AppState {
+    /// The last solve, to change its trace.
+    pub(crate) fn solution_mut(&mut self) -> Option<&mut Solution> {
+        self.solution.as_mut()
+    }
+
+    /// Sets the solve (None: nothing solved) and the iteration shown, as they are.
+    pub(crate) fn set_solution_shown(&mut self, solution: Option<Solution>, shown: usize) {
+        self.solution = solution;
+        self.shown = shown;
     }
 }
