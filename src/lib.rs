@@ -5,7 +5,8 @@
 //! - [`syntax`]: the number and list syntax shared by the CLI and (later) the URL state.
 //! - [`state`]: the page's one state, its typed actions and their pure update; [`lessons`]: the report's experiments as one-click scenes.
 //! - [`share`]: the scene as a link (URL query) and as a scene file (flat JSON).
-//! - [`scene`]: what to draw, as plain data, and the world ↔ pixel mapping.
+//! - [`view`]: the view box, the canvas layout, clipping and the world ↔ pixel mapping.
+//! - [`scene`]: what to draw, as plain data.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
 //! See ARCHITECTURE.md for the map and its invariants.
@@ -18,6 +19,7 @@ pub mod scene;
 pub mod share;
 pub mod state;
 pub mod syntax;
+pub mod view;
 
 // The benchmark build for Node has no page (its start function would look for a window).
 #[cfg(all(target_arch = "wasm32", not(feature = "bench-exports")))]

@@ -10,9 +10,9 @@ use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 use crate::scene::{
-    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Layout, Scene, Viewport, iteration_tick_label, label_decimals,
-    tick_label,
+    ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, Scene, iteration_tick_label, label_decimals, tick_label,
 };
+use crate::view::{Layout, ViewBox, Viewport};
 
 /// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
 const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
@@ -141,7 +141,7 @@ impl Placer {
             return false;
         }
         let m = 4.0;
-        let grown = crate::scene::ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
+        let grown = ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
         let overlaps =
             |r: &[f64; 4]| r[0] < x + w + m && x - m < r[0] + r[2] && r[1] < y + h + m && y - m < r[1] + r[3];
         !self.taken.iter().any(overlaps) && !self.segments.iter().any(|[a, b]| grown.clip_segment(*a, *b).is_some())
@@ -261,7 +261,7 @@ fn draw_static(
 /// Where the wall's label goes (its top-left corner, mm): the bottom-left corner of the object,
 /// away from the finger and the bars on the wall line; just under the line when the object
 /// shows only as a thin band.
-fn wall_label_at(scene: &Scene, view: &crate::scene::ViewBox, mm_per_css_px: f64) -> [f64; 2] {
+fn wall_label_at(scene: &Scene, view: &ViewBox, mm_per_css_px: f64) -> [f64; 2] {
     let corner = [view.x_min + 10.0 * mm_per_css_px, view.y_min + 30.0 * mm_per_css_px];
     if corner[1] < scene.wall_y - 6.0 * mm_per_css_px {
         corner
@@ -461,7 +461,7 @@ fn paint_legend(context: &web_sys::CanvasRenderingContext2d, legend: &[u8], view
 /// The 2D context of a canvas.
 /// The parts of the polyline `pts` (mm) inside `view`, as runs of plot points: plotters pins
 /// points outside the plot onto its edge, so lines are cut to the view first.
-fn clipped_runs(view: &crate::scene::ViewBox, pts: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
+fn clipped_runs(view: &ViewBox, pts: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
     let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
     for w in pts.windows(2) {
         if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
@@ -477,7 +477,7 @@ fn clipped_runs(view: &crate::scene::ViewBox, pts: &[[f64; 2]]) -> Vec<Vec<(f64,
 /// A closed outline in mm: its translucent `fill` and its `edge`, both cut to the view.
 fn draw_outlined(
     chart: &mut Chart,
-    view: &crate::scene::ViewBox,
+    view: &ViewBox,
     outline: &[[f64; 2]],
     fill: RGBAColor,
     edge: ShapeStyle,
@@ -525,12 +525,7 @@ fn paint_clean(
     let view = viewport.view;
     let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
     // Far-off vertices are cut to a box around the view: zoomed in, they would be millions of pixels away.
-    let around = crate::scene::ViewBox {
-        x_min: view.x_min - w,
-        x_max: view.x_max + w,
-        y_min: view.y_min - h,
-        y_max: view.y_max + h,
-    };
+    let around = ViewBox { x_min: view.x_min - w, x_max: view.x_max + w, y_min: view.y_min - h, y_max: view.y_max + h };
     context.save();
     context.begin_path();
     context.rect(viewport.left, viewport.top, viewport.width, viewport.height);

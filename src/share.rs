@@ -24,9 +24,9 @@ use crate::kinematics::{
     ChainSpec, Finger, JointLimit, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
     REPORT_WALL_Y, ReportOptions, joint_names,
 };
-use crate::scene::ViewBox;
 use crate::state::{AppState, MAX_VIEW_REACHES, MIN_VIEW_MM, ModelKind, Notice, SolverChoice, StartPose, WallMode};
 use crate::syntax::{parse_list, parse_number};
+use crate::view::ViewBox;
 
 /// The longest link or scene file read, in bytes (a full scene takes about 400).
 pub const MAX_SHARED_LEN: usize = 8 * 1024;

@@ -18,7 +18,7 @@ use crate::kinematics::{
     Solution, Status, Variables, joint_names, slide_cartesian, slide_waypoints,
 };
 use crate::lessons::Lesson;
-use crate::scene::ViewBox;
+use crate::view::ViewBox;
 
 /// Which joint model the user chose (the ratio is kept separately so it survives a switch).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -2312,7 +2312,7 @@ mod tests {
 
     /// The pixel of a world point on a typical canvas for a state's view.
     fn pixel_of(s: &AppState, p: [f64; 2]) -> [f64; 2] {
-        crate::scene::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
+        crate::view::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
     }
 
     #[wasm_bindgen_test(unsupported = test)]

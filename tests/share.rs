@@ -5,9 +5,9 @@
 //! only); the fallback and hostile cases are fixed and also run under `wasm-pack test --node`.
 
 use finger_ik::kinematics::{Finger, JointLimit};
-use finger_ik::scene::ViewBox;
 use finger_ik::share::{MAX_SHARED_LEN, SharedScene};
 use finger_ik::state::{Action, AppState, ModelKind, SolverChoice, StartPose, WallMode};
+use finger_ik::view::ViewBox;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// A message names its input, states the rule after a colon and ends with a hint or the fallback.

@@ -13,8 +13,9 @@ use super::zoom::ZoomButtons;
 use crate::analysis::workspace::Region;
 use crate::kinematics::Chain;
 use crate::render;
-use crate::scene::{Fan, Layout, Scene, Viewport, solid_wall_description};
+use crate::scene::{Fan, Scene, solid_wall_description};
 use crate::state::{Action, AppState};
+use crate::view::{Layout, Viewport};
 
 /// How close to the wall line (CSS px) a press snaps the target onto it.
 const WALL_SNAP_PX: f64 = 8.0;
