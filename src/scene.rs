@@ -588,20 +588,10 @@ impl JacobianPanel {
         let j = chain.jacobian(u);
         let rows = [(0..dof).map(|c| j[(0, c)]).collect(), (0..dof).map(|c| j[(1, c)]).collect()];
         let det = (dof == 2).then(|| j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)]);
-        // The unused third column is zero, so the singular values are those of the 2×dof part.
-        // nalgebra's SVD panics on NaN singular values (an overflowed Jacobian): none then.
-        let finite = j.iter().all(|v| v.is_finite());
-        let svd = if finite { j.svd(true, false) } else { nalgebra::Matrix2x3::zeros().svd(true, false) };
-        let (mut s, mut dirs) = ([svd.singular_values[0], svd.singular_values[1]], [[1.0, 0.0], [0.0, 1.0]]);
-        if let Some(uu) = svd.u {
-            dirs = [[uu[(0, 0)], uu[(1, 0)]], [uu[(0, 1)], uu[(1, 1)]]];
-        }
-        if s[0] < s[1] {
-            s.swap(0, 1);
-            dirs.swap(0, 1);
-        }
+        let m = chain.manipulability(u);
+        let s = m.singular_values;
         let near_singular = s[1] < NEAR_SINGULAR_RATIO * s[0] || s[0] == 0.0 || s[1].is_nan();
-        JacobianPanel { rows, det, manipulability: s[0] * s[1], singular_values: s, directions: dirs, near_singular }
+        JacobianPanel { rows, det, manipulability: m.w(), singular_values: s, directions: m.directions, near_singular }
     }
 }
 
@@ -623,14 +613,8 @@ pub struct Ellipse {
 impl Ellipse {
     /// The ellipse at the pose `u` of `chain`, for joint changes up to `scale` rad.
     pub fn at(chain: &Chain, u: &Variables, scale: f64) -> Ellipse {
-        let panel = JacobianPanel::at(chain, u);
         let tip = chain.tip(&chain.joint_angles(u));
-        let axis = |i: usize| {
-            let [dx, dy] = panel.directions[i];
-            let r = panel.singular_values[i] * scale;
-            [dx * r, dy * r]
-        };
-        Ellipse { centre: [tip.x, tip.y], semi_axes: [axis(0), axis(1)], scale }
+        Ellipse { centre: [tip.x, tip.y], semi_axes: chain.manipulability(u).semi_axes(scale), scale }
     }
 
     /// `n` points around the ellipse (mm), closed (the first repeated at the end).

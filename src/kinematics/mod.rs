@@ -14,6 +14,7 @@
 //! | eq. (1) / (3) | [`Chain::tip`], [`Chain::pose`] |
 //! | T₀³ | [`Chain::chain_transform`] |
 //! | J(θM, θP) | [`Chain::jacobian`] |
+//! | σ₁, σ₂, w = σ₁σ₂ (manipulability) | [`Chain::manipulability`] |
 //! | the iterative solution, eq. (4) | [`Chain::solve_report`] |
 //! | (exact reference, not in the report) | [`Chain::solve_closed`] |
 //! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
@@ -27,6 +28,7 @@ mod dls;
 mod error;
 mod fk;
 mod jacobian;
+mod manipulability;
 mod reach;
 mod rng;
 #[doc(hidden)]
@@ -44,6 +46,7 @@ pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
 pub use error::{InputError, MAX_TARGET_MM};
 pub use fk::Pose;
+pub use manipulability::Manipulability;
 pub use reach::RadialReach;
 pub use rng::SplitMix64;
 pub use slide::{
