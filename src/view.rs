@@ -199,6 +199,12 @@ impl Viewport {
         ]
     }
 
+    /// Millimetres per CSS pixel across the plot, on a canvas of `dpr` device pixels per CSS
+    /// pixel: text and marks have a size in pixels whatever the zoom, and this turns it into mm.
+    pub fn mm_per_css_px(&self, dpr: f64) -> f64 {
+        (self.view.x_max - self.view.x_min) / (self.width / dpr).max(1.0)
+    }
+
     /// The point in mm under a pixel.
     pub fn to_world(&self, px: [f64; 2]) -> [f64; 2] {
         let v = &self.view;

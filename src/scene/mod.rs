@@ -11,6 +11,7 @@ mod fan;
 mod finger;
 mod jacobian;
 mod labels;
+mod placement;
 mod table;
 #[cfg(test)]
 mod testing;
@@ -23,6 +24,10 @@ pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
 pub use labels::label_directions;
+pub use placement::{
+    BoxedLabel, BoxedMark, CanvasLabels, LegendBox, LegendEntry, MARKED_ITERATES, Measure, Placer, legend,
+    wall_label_at, wall_label_text,
+};
 pub use table::{IterationRow, TABLE_HALF_WINDOW, TableWindow};
 pub use text::{Inside, depth_text, inside_wall, inside_wall_readout, solid_wall_description};
 pub use wall::{must_enter_of_state, sequence_path, uncovered};
@@ -68,6 +73,12 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// The length of the palm drawn behind M (mm): 0.6 × the proximal phalanx (M to the next
+    /// joint), so that it does not change with the pose.
+    pub fn palm_length(&self) -> f64 {
+        0.6 * self.joints.get(1).map_or(40.0, |p| p.at[0].hypot(p.at[1]))
+    }
+
     /// The finger at `q`, with the wall, the target and the tip path of `solution`.
     pub fn new(
         chain: &Chain,

@@ -1,0 +1,153 @@
+//! The only module that knows plotters-canvas: turns a [`Scene`](crate::scene::Scene) into
+//! drawing calls, at the places the scene gives (it only measures text, which the canvas does).
+//!
+//! [`draw`] returns the [`Viewport`] it drew with, so that pointer events map back to millimetres.
+
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use web_sys::HtmlCanvasElement;
+
+mod error_plot;
+mod finger;
+mod static_layer;
+
+pub use error_plot::draw_error_plot;
+pub use finger::draw;
+
+use crate::view::{Layout, ViewBox, Viewport};
+
+/// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
+const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
+const WALL: RGBColor = RGBColor(120, 120, 120);
+/// Where the tip touches the wall at all (a joint may be inside): a plum no other mark uses.
+/// The four solid-wall colours were chosen to stay at least ΔE 18 (CIELAB) from every other
+/// colour of the canvas for normal, protan, deutan and tritan vision (`www/e2e/wall-drawing.test.js`).
+pub const TOUCH: RGBColor = RGBColor(105, 0, 90);
+/// Where the tip touches the wall with no joint inside, and the clean workspace it bounds: a violet.
+pub const CLEAN: RGBColor = RGBColor(105, 0, 255);
+/// A joint inside the wall (its dot, ring and depth), and the stretch of the wall sequence's
+/// path where the finger must enter the object: the one warning colour, a crimson.
+pub const INSIDE: RGBColor = RGBColor(195, 0, 60);
+const TARGET: RGBColor = RGBColor(204, 121, 167);
+const PATH: RGBColor = RGBColor(230, 159, 0);
+const REACH: RGBColor = RGBColor(86, 180, 233);
+/// The manipulability ellipse at the tip.
+pub const ELLIPSE: RGBColor = RGBColor(150, 110, 20);
+/// The error-vs-iteration line (e2e tests look for this colour).
+pub const ERROR_LINE: RGBColor = RGBColor(0, 114, 178);
+/// The marker of the iteration shown on the error plot (e2e tests look for this colour).
+pub const ERROR_MARKER: RGBColor = RGBColor(213, 94, 0);
+/// The orientation fan at a hovered point (a purple no other element uses).
+pub const FAN: RGBColor = RGBColor(117, 63, 176);
+
+/// The finger chart: millimetres on both axes, drawn on the canvas.
+type Chart<'a> = ChartContext<'a, CanvasBackend, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Sizes the canvas backing store to its CSS box times the device pixel ratio (sharp on
+/// high-DPI screens) and returns the layout to draw with.
+pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
+    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
+    let css_w = f64::from(canvas.client_width().max(320));
+    let css_h = f64::from(canvas.client_height().max(240));
+    let (w, h) = ((css_w * dpr).round(), (css_h * dpr).round());
+    if f64::from(canvas.width()) != w || f64::from(canvas.height()) != h {
+        canvas.set_width(w as u32);
+        canvas.set_height(h as u32);
+    }
+    Layout { width: w, height: h, dpr }
+}
+
+/// The whole canvas as a plotters drawing area, cleared to white.
+fn blank_area(canvas: &HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, plotters::coord::Shift>, String> {
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
+    let root = backend.into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    Ok(root)
+}
+
+/// A CSS colour of an RGB colour with an alpha.
+fn css(colour: RGBColor, alpha: f64) -> String {
+    format!("rgba({},{},{},{alpha})", colour.0, colour.1, colour.2)
+}
+
+thread_local! {
+    /// Text widths measured so far, by text and font size (device px).
+    static WIDTHS: std::cell::RefCell<Vec<(String, u64, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The width (device px) of `text` in a sans-serif font of `size` px, measured by the canvas
+/// (`measureText`, called by name: plotters-canvas measures no text); about 0.5 em a character
+/// if the browser does not answer.
+fn text_width(context: &web_sys::CanvasRenderingContext2d, text: &str, size: f64) -> f64 {
+    let bits = size.to_bits();
+    if let Some(w) = WIDTHS.with(|m| m.borrow().iter().find(|(t, b, _)| *b == bits && t == text).map(|e| e.2)) {
+        return w;
+    }
+    context.set_font(&format!("{size}px sans-serif"));
+    let measured = js_sys::Reflect::get(context, &"measureText".into())
+        .ok()
+        .and_then(|f| wasm_bindgen::JsCast::dyn_into::<js_sys::Function>(f).ok())
+        .and_then(|f| f.call1(context, &text.into()).ok())
+        .and_then(|m| js_sys::Reflect::get(&m, &"width".into()).ok())
+        .and_then(|w| w.as_f64());
+    let width = measured.unwrap_or(0.5 * size * text.chars().count() as f64);
+    WIDTHS.with(|m| m.borrow_mut().push((text.to_string(), bits, width)));
+    width
+}
+
+/// The parts of the polyline `pts` (mm) inside `view`, as runs of plot points: plotters pins
+/// points outside the plot onto its edge, so lines are cut to the view first.
+fn clipped_runs(view: &ViewBox, pts: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = Vec::new();
+    for w in pts.windows(2) {
+        if let Some([a, b]) = view.clip_segment(w[0], w[1]) {
+            match out.last_mut() {
+                Some(run) if run.last() == Some(&(a[0], a[1])) => run.push((b[0], b[1])),
+                _ => out.push(vec![(a[0], a[1]), (b[0], b[1])]),
+            }
+        }
+    }
+    out
+}
+
+/// A closed outline in mm: its translucent `fill` and its `edge`, both cut to the view.
+fn draw_outlined(
+    chart: &mut Chart,
+    view: &ViewBox,
+    outline: &[[f64; 2]],
+    fill: RGBAColor,
+    edge: ShapeStyle,
+) -> Result<(), String> {
+    let pts: Vec<(f64, f64)> = view.clip_polygon(outline).iter().map(|p| (p[0], p[1])).collect();
+    if pts.len() >= 3 {
+        chart.draw_series(std::iter::once(Polygon::new(pts, fill.filled()))).map_err(|e| e.to_string())?;
+    }
+    let mut closed = outline.to_vec();
+    if let Some(&first) = closed.first() {
+        closed.push(first);
+    }
+    for run in clipped_runs(view, &closed) {
+        chart.draw_series(LineSeries::new(run, edge)).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// Clips what is drawn next to the plot rectangle, until the matching `context.restore()`: zoomed
+/// in, most of the scene lies outside the plot, and nothing may cover the axes' labels.
+fn clip_to_plot(context: &web_sys::CanvasRenderingContext2d, viewport: &Viewport) {
+    context.save();
+    context.begin_path();
+    context.rect(viewport.left, viewport.top, viewport.width, viewport.height);
+    context.clip();
+}
+
+/// The 2D context of a canvas.
+fn context_of(canvas: &HtmlCanvasElement) -> Result<web_sys::CanvasRenderingContext2d, String> {
+    canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| wasm_bindgen::JsCast::dyn_into::<web_sys::CanvasRenderingContext2d>(c).ok())
+        .ok_or_else(|| "no 2D canvas context".to_string())
+}
