@@ -8,7 +8,7 @@ use web_sys::HtmlCanvasElement;
 use super::static_layer::draw_static;
 use super::{
     CLEAN, Chart, ELLIPSE, FAN, INSIDE, LINK_COLOURS, PATH, TARGET, TOUCH, clip_to_plot, clipped_runs, context_of, css,
-    draw_outlined, text_width,
+    draw_outlined, finger_chart, text_width,
 };
 use crate::scene::{BoxedLabel, BoxedMark, CanvasLabels, MARKED_ITERATES, Scene, legend};
 use crate::view::{Layout, Viewport};
@@ -51,13 +51,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let legend_box = draw_static(&context, scene, &legend, &viewport, layout)?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
     let root = backend.into_drawing_area();
-    let mut chart = ChartBuilder::on(&root)
-        .margin(layout.margin() as u32)
-        .margin_right(layout.margin_right() as u32)
-        .x_label_area_size(layout.x_label_area() as u32)
-        .y_label_area_size(layout.y_label_area() as u32)
-        .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
-        .map_err(err)?;
+    let mut chart = finger_chart(&root, layout, &view)?;
 
     clip_to_plot(&context, &viewport);
 

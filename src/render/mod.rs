@@ -58,6 +58,22 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     Layout { width: w, height: h, dpr }
 }
 
+/// The finger chart on `root`: the margins and label areas of `layout`, the millimetres of
+/// `view` on both axes.
+fn finger_chart<'a>(
+    root: &'a DrawingArea<CanvasBackend, plotters::coord::Shift>,
+    layout: Layout,
+    view: &ViewBox,
+) -> Result<Chart<'a>, String> {
+    ChartBuilder::on(root)
+        .margin(layout.margin() as u32)
+        .margin_right(layout.margin_right() as u32)
+        .x_label_area_size(layout.x_label_area() as u32)
+        .y_label_area_size(layout.y_label_area() as u32)
+        .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
+        .map_err(|e| e.to_string())
+}
+
 /// The whole canvas as a plotters drawing area, cleared to white.
 fn blank_area(canvas: &HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, plotters::coord::Shift>, String> {
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;

@@ -9,7 +9,7 @@ use web_sys::HtmlCanvasElement;
 
 use super::{
     CLEAN, Chart, INSIDE, REACH, TOUCH, WALL, blank_area, clip_to_plot, clipped_runs, context_of, css, draw_outlined,
-    text_width,
+    finger_chart, text_width,
 };
 use crate::scene::{LegendBox, LegendEntry, Scene, label_decimals, tick_label, wall_label_at, wall_label_text};
 use crate::view::{Layout, ViewBox, Viewport};
@@ -122,13 +122,7 @@ fn paint_static(
 
     let root = blank_area(target)?;
     let label_font = ("sans-serif", 15.0 * dpr).into_font();
-    let mut chart = ChartBuilder::on(&root)
-        .margin(layout.margin() as u32)
-        .margin_right(layout.margin_right() as u32)
-        .x_label_area_size(layout.x_label_area() as u32)
-        .y_label_area_size(layout.y_label_area() as u32)
-        .build_cartesian_2d(view.x_min..view.x_max, view.y_min..view.y_max)
-        .map_err(err)?;
+    let mut chart = finger_chart(&root, layout, &view)?;
     // As many labels as fit (about one per 90 CSS px across, 45 px up), with as many decimals as
     // the spacing plotters chooses for that many needs: 12.000, 12.005 … at a 0.05 mm wide view.
     let x_labels = ((viewport.width / dpr / 90.0) as usize).clamp(3, 12);
