@@ -7,12 +7,14 @@
 //! - [`share`]: the scene as a link (URL query) and as a scene file (flat JSON).
 //! - [`view`]: the view box, the canvas layout, clipping and the world ↔ pixel mapping.
 //! - [`scene`]: what to draw, as plain data.
+//! - [`gesture`]: the canvas's pointer, wheel and key gestures as a pure state machine.
 //! - `app`, `render` (wasm32 only): the Leptos page and the plotters-canvas drawing.
 //!
 //! See ARCHITECTURE.md for the map and its invariants.
 
 pub mod analysis;
 pub mod export;
+pub mod gesture;
 pub use finger_ik_kinematics as kinematics;
 pub mod lessons;
 pub mod scene;

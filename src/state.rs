@@ -360,6 +360,9 @@ pub enum Action {
     LoadShared(crate::share::SharedScene),
     /// The viewer asks for reduced motion (`prefers-reduced-motion: reduce`): no automatic replays.
     SetReducedMotion(bool),
+    /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
+    /// shows the orientation fan there. Changes nothing else (not even the notice).
+    Hover(Option<[f64; 2]>),
 }
 
 /// The narrowest side of the view (mm): the canvas shows 0.01–0.02 mm across, deep enough to see
@@ -447,6 +450,9 @@ pub struct AppState {
     /// The viewer prefers reduced motion: a release or a finished solve shows the final
     /// iteration instead of replaying the iterations (Play still plays them).
     pub reduced_motion: bool,
+    /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
+    /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
+    pub hover: Option<[f64; 2]>,
 }
 
 impl Default for AppState {
@@ -490,6 +496,7 @@ impl Default for AppState {
             solved_from: REPORT_START,
             sequence: None,
             reduced_motion: false,
+            hover: None,
         };
         state.analyse();
         state.solve();
@@ -500,8 +507,12 @@ impl Default for AppState {
 impl AppState {
     /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
     pub fn apply(&mut self, action: Action) {
-        self.notice = None;
+        // Hovering the canvas leaves the notice of a refused input where it is.
+        if !matches!(action, Action::Hover(_)) {
+            self.notice = None;
+        }
         match action {
+            Action::Hover(at) => self.hover = at,
             Action::SelectFinger(finger) => {
                 let model = if finger == Finger::Thumb { ModelKind::Free } else { self.model };
                 self.rebuild(finger, model, self.coupling, finger.default_limits(), "finger");
@@ -1202,6 +1213,7 @@ impl AppState {
 
     /// Recomputes what depends only on the chain and the wall: the workspace and the touch set.
     fn analyse(&mut self) {
+        self.hover = None;
         let ws = Workspace::of(&self.chain);
         self.workspace = ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
         self.touch = touch_intervals(&self.chain, self.wall_y).unwrap_or_default();
