@@ -109,4 +109,7 @@ pub enum Action {
     LoadShared(SharedScene),
     /// The viewer asks for reduced motion (`prefers-reduced-motion: reduce`): no automatic replays.
     SetReducedMotion(bool),
+    /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
+    /// shows the orientation fan there. Changes nothing else (not even the notice).
+    Hover(Option<[f64; 2]>),
 }

@@ -153,6 +153,9 @@ pub struct AppState {
     /// The viewer prefers reduced motion: a release or a finished solve shows the final
     /// iteration instead of replaying the iterations (Play still plays them).
     reduced_motion: bool,
+    /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
+    /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
+    hover: Option<[f64; 2]>,
 }
 
 impl Default for AppState {
@@ -196,6 +199,7 @@ impl Default for AppState {
             solved_from: REPORT_START,
             sequence: None,
             reduced_motion: false,
+            hover: None,
         };
         state.analyse();
         state.solve();
@@ -382,6 +386,12 @@ impl AppState {
     /// iteration instead of replaying the iterations (Play still plays them).
     pub fn reduced_motion(&self) -> bool {
         self.reduced_motion
+    }
+
+    /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
+    /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
+    pub fn hover(&self) -> Option<[f64; 2]> {
+        self.hover
     }
 }
 

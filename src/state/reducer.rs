@@ -17,8 +17,12 @@ pub const SPEED_RANGE: (f64, f64) = (0.5, 60.0);
 impl AppState {
     /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
     pub fn apply(&mut self, action: Action) {
-        self.notice = None;
+        // Hovering the canvas leaves the notice of a refused input where it is.
+        if !matches!(action, Action::Hover(_)) {
+            self.notice = None;
+        }
         match action {
+            Action::Hover(at) => self.hover = at,
             Action::SelectFinger(finger) => {
                 let model = if finger == Finger::Thumb { ModelKind::Free } else { self.model };
                 self.rebuild(finger, model, self.coupling, finger.default_limits(), "finger");

@@ -376,6 +376,7 @@ impl AppState {
 
     /// Recomputes what depends only on the chain and the wall: the workspace and the touch set.
     pub(super) fn analyse(&mut self) {
+        self.hover = None;
         let ws = Workspace::of(&self.chain);
         self.workspace = ws.region.loops.iter().map(|l| l.points.iter().map(|p| [p.x, p.y]).collect()).collect();
         self.touch = touch_intervals(&self.chain, self.wall_y).unwrap_or_default();

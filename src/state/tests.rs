@@ -767,7 +767,7 @@ fn the_wall_sequence_says_how_much_of_its_path_a_clean_pose_can_do() {
 
 /// The pixel of a world point on a typical canvas for a state's view.
 fn pixel_of(s: &AppState, p: [f64; 2]) -> [f64; 2] {
-    crate::scene::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
+    crate::view::Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }.viewport(&s.view).to_pixel(p)
 }
 
 #[wasm_bindgen_test(unsupported = test)]
