@@ -305,7 +305,7 @@ impl Free {
                     continue;
                 };
                 let (lo, hi) = (phis[i.saturating_sub(1)], phis[(i + 1).min(n)]);
-                let (phi, _) = crate::kinematics::search::golden_section_min(&cost, lo, hi, 1e-12);
+                let (phi, _) = crate::kinematics::roots::golden_section_min(&cost, lo, hi, 1e-12);
                 for candidate in [phi, phis[i]] {
                     if let Some(q) = at(candidate) {
                         consider(q);

@@ -43,7 +43,7 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix2, Point2, Vector2, Vector3};
 
-use crate::kinematics::search::golden_section_min;
+use crate::kinematics::roots::golden_section_min;
 use crate::kinematics::{Chain, InputError, JointAngles, Model, Variables};
 
 /// A closed interval [a, b] of the wall line, in mm (a = b for a single touching point).

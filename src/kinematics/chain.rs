@@ -7,8 +7,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
-use super::closed_form::ReachProfile;
-use super::error::InputError;
+use super::error::{InputError, MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM};
+use super::reach_profile::ReachProfile;
+
+use super::joint_limit::JointLimit;
 
 /// The most joints a chain has (MCP, PIP, DIP). The thumb has two (MCP, IP).
 pub const MAX_JOINTS: usize = 3;
@@ -26,26 +28,6 @@ pub type Variables = Vector3<f64>;
 
 /// The report's coupling ratio: θD = 2/3 · θP.
 pub const REPORT_COUPLING: f64 = 2.0 / 3.0;
-
-/// The shortest phalanx a chain accepts (mm). The analyses' tolerances are in millimetres: the
-/// workspace is exact to 10⁻⁵ of its area for every phalanx from 1 to 500 mm, and its tracing
-/// broke down at 10⁻⁴ mm or 10⁵ mm (a negative area, found by the robustness harness).
-/// Human phalanges are about 10 to 50 mm.
-pub const MIN_PHALANX_MM: f64 = 1.0;
-
-/// The longest phalanx a chain accepts (mm); see [`MIN_PHALANX_MM`].
-pub const MAX_PHALANX_MM: f64 = 500.0;
-
-/// The farthest a joint limit may lie from 0 (rad): one full turn. A hinge's range is at most a
-/// turn each way; the analyses sample a limit's range, and a limit of 10¹⁵ rad (accepted once)
-/// made the wall analysis sample for minutes.
-pub const MAX_LIMIT_RAD: f64 = std::f64::consts::TAU;
-
-/// The largest coupling ratio |k| a chain accepts. A finger's DIP follows its PIP at about 2/3
-/// (the report) and at most about 1 (Rijpkema & Girard); 100 is already no finger, and keeps
-/// every Jacobian entry (up to k·L3 per radian) far from overflow, where a ratio like 10³⁰⁰
-/// turned the solvers' arithmetic into infinities.
-pub const MAX_COUPLING_RATIO: f64 = 100.0;
 
 /// The five fingers of the catalogue (Buryanov & Kotiuk, 2010; the report's figure 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -138,40 +120,6 @@ pub fn link_names(n: usize) -> &'static [&'static str] {
 /// Symbols of the joint angles of an `n`-joint chain, as the report writes them.
 pub fn angle_symbols(n: usize) -> &'static [&'static str] {
     if n == 2 { &["θM", "θI"] } else { &["θM", "θP", "θD"] }
-}
-
-/// The range a hinge joint may turn through, in radians (`min ≤ max`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointLimit {
-    /// Lower bound (rad).
-    pub min: f64,
-    /// Upper bound (rad).
-    pub max: f64,
-}
-
-impl JointLimit {
-    /// Puts `angle` inside the limit (the report's "the joint will resist").
-    pub fn clamp(&self, angle: f64) -> f64 {
-        angle.clamp(self.min, self.max)
-    }
-
-    /// Whether `angle` lies inside the limit, allowing `slack` radians either side.
-    pub fn contains(&self, angle: f64, slack: f64) -> bool {
-        angle >= self.min - slack && angle <= self.max + slack
-    }
-
-    fn validate(&self, joint: &'static str) -> Result<(), InputError> {
-        if !self.min.is_finite() || !self.max.is_finite() {
-            return Err(InputError::LimitNotFinite { joint, min: self.min, max: self.max });
-        }
-        if self.min > self.max {
-            return Err(InputError::LimitReversed { joint, min: self.min, max: self.max });
-        }
-        if self.min.abs() > MAX_LIMIT_RAD || self.max.abs() > MAX_LIMIT_RAD {
-            return Err(InputError::LimitBeyondTurn { joint, min: self.min, max: self.max });
-        }
-        Ok(())
-    }
 }
 
 /// How the joints move together.
@@ -349,7 +297,12 @@ impl Chain {
 
     /// The chain with its closed-form reach profile prepared (a few microseconds, once).
     fn with_reach_profile(mut self) -> Chain {
-        self.reach_profile = ReachProfile::of(&self);
+        self.reach_profile = match self.model {
+            Model::Coupled { ratio } => {
+                ReachProfile::new(self.lengths(), ratio, self.variable_limits[1], self.limits[1])
+            }
+            Model::Free => None,
+        };
         self
     }
 

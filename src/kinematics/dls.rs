@@ -37,9 +37,9 @@ use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
 use super::diagnosis::{Diagnosis, SINGULAR_RATIO, singular_ratio};
-use super::error::InputError;
+use super::error::{InputError, validate_target};
 use super::rng::SplitMix64;
-use super::solver::{Iterate, Solution, Status, validate_target};
+use super::solver::{Iterate, Solution, Status};
 
 /// Options of [`Chain::solve_dls`]. Every field has a default (see [`Default`]).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,6 +5,8 @@
 
 use std::fmt;
 
+use nalgebra::Point2;
+
 /// Formats an angle in radians as degrees with one decimal, the way people read limits.
 pub(crate) fn deg(rad: f64) -> String {
     format!("{:.1}°", rad.to_degrees())
@@ -30,13 +32,44 @@ pub(crate) fn num(v: f64) -> Num {
     Num(v)
 }
 
+/// The shortest phalanx a chain accepts (mm). The analyses' tolerances are in millimetres: the
+/// workspace is exact to 10⁻⁵ of its area for every phalanx from 1 to 500 mm, and its tracing
+/// broke down at 10⁻⁴ mm or 10⁵ mm (a negative area, found by the robustness harness).
+/// Human phalanges are about 10 to 50 mm.
+pub const MIN_PHALANX_MM: f64 = 1.0;
+
+/// The longest phalanx a chain accepts (mm); see [`MIN_PHALANX_MM`].
+pub const MAX_PHALANX_MM: f64 = 500.0;
+
+/// The farthest a joint limit may lie from 0 (rad): one full turn. A hinge's range is at most a
+/// turn each way; the analyses sample a limit's range, and a limit of 10¹⁵ rad (accepted once)
+/// made the wall analysis sample for minutes.
+pub const MAX_LIMIT_RAD: f64 = std::f64::consts::TAU;
+
+/// The largest coupling ratio |k| a chain accepts. A finger's DIP follows its PIP at about 2/3
+/// (the report) and at most about 1 (Rijpkema & Girard); 100 is already no finger, and keeps
+/// every Jacobian entry (up to k·L3 per radian) far from overflow, where a ratio like 10³⁰⁰
+/// turned the solvers' arithmetic into infinities.
+pub const MAX_COUPLING_RATIO: f64 = 100.0;
+
 /// The farthest a target may be from M along either axis (mm): its squared distance stays finite.
 pub const MAX_TARGET_MM: f64 = 1e150;
+
+/// Checks a target point: both coordinates finite and within [`MAX_TARGET_MM`] of M.
+pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
+    if !(target.x.is_finite() && target.y.is_finite()) {
+        Err(InputError::TargetNotFinite { x: target.x, y: target.y })
+    } else if target.x.abs().max(target.y.abs()) > MAX_TARGET_MM {
+        Err(InputError::TargetTooFar { x: target.x, y: target.y })
+    } else {
+        Ok(())
+    }
+}
 
 /// Why an input was rejected.
 #[derive(Debug, Clone, PartialEq)]
 pub enum InputError {
-    /// A link (phalanx) length is not a number of millimetres from [`MIN_PHALANX_MM`](super::chain::MIN_PHALANX_MM) to [`MAX_PHALANX_MM`](super::chain::MAX_PHALANX_MM).
+    /// A link (phalanx) length is not a number of millimetres from [`MIN_PHALANX_MM`](MIN_PHALANX_MM) to [`MAX_PHALANX_MM`](MAX_PHALANX_MM).
     LinkLength {
         /// Which phalanx, e.g. "proximal".
         link: &'static str,
@@ -77,7 +110,7 @@ pub enum InputError {
         /// Upper bound (rad).
         max: f64,
     },
-    /// The coupling ratio k of θD = k·θP is NaN, infinite or beyond ±[`MAX_COUPLING_RATIO`](super::chain::MAX_COUPLING_RATIO).
+    /// The coupling ratio k of θD = k·θP is NaN, infinite or beyond ±[`MAX_COUPLING_RATIO`](MAX_COUPLING_RATIO).
     CouplingRatio {
         /// The rejected ratio.
         value: f64,
@@ -249,8 +282,8 @@ impl fmt::Display for InputError {
                     f,
                     "{link} phalanx length {value} mm: a length must be a number from {min} to {max} mm \
                      (human phalanges are about 10 to 50 mm; e.g. 39.8 for the index finger's proximal phalanx)",
-                    min = super::chain::MIN_PHALANX_MM,
-                    max = super::chain::MAX_PHALANX_MM
+                    min = MIN_PHALANX_MM,
+                    max = MAX_PHALANX_MM
                 )
             }
             Self::LinkCount { expected, got } => write!(
@@ -280,7 +313,7 @@ impl fmt::Display for InputError {
                     f,
                     "coupling ratio k = {value}: k in θD = k·θP must be a finite number from −{max} to {max} \
                      (the report uses k = 2/3 ≈ 0.6667)",
-                    max = super::chain::MAX_COUPLING_RATIO
+                    max = MAX_COUPLING_RATIO
                 )
             }
             Self::CouplingRigid { ratio, only, pip, dip } => write!(

@@ -20,6 +20,7 @@
 //! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
 //! | "why not found" | [`Diagnosis`] |
 
+pub mod angle;
 mod chain;
 mod closed_form;
 mod diagnosis;
@@ -27,23 +28,26 @@ mod dls;
 mod error;
 mod fk;
 mod jacobian;
+mod joint_limit;
 mod reach;
+pub mod reach_profile;
 mod rng;
-#[doc(hidden)]
-pub mod search;
+pub mod roots;
 mod slide;
 mod solver;
+pub mod sub_chain;
 mod weakness;
 
 pub use chain::{
-    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, MAX_PHALANX_MM,
-    MIN_PHALANX_MM, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names, link_names,
+    Chain, ChainSpec, Finger, JointAngles, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names,
+    link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
-pub use error::{InputError, MAX_TARGET_MM};
+pub use error::{InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM};
 pub use fk::Pose;
+pub use joint_limit::JointLimit;
 pub use reach::RadialReach;
 pub use rng::SplitMix64;
 pub use slide::{

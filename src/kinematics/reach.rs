@@ -14,7 +14,7 @@ use nalgebra::Vector2;
 use std::f64::consts::PI;
 
 use super::chain::{Chain, JointAngles, Model, Variables};
-use super::search::golden_section_min;
+use super::roots::golden_section_min;
 
 /// The radial extremes of the reachable set: the annulus r_min ≤ |tip| ≤ r_max around M
 /// that contains every reachable tip position.

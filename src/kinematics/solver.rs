@@ -9,7 +9,7 @@ use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
 
 use super::chain::{Chain, JointAngles, Variables};
 use super::diagnosis::Diagnosis;
-use super::error::InputError;
+use super::error::{InputError, validate_target};
 
 /// The report's convergence tolerance: 0.01 mm.
 pub const REPORT_TOLERANCE: f64 = 0.01;
@@ -163,16 +163,6 @@ pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
     let svd = SVD::new(*jacobian, true, true);
     let cutoff = 1e-15 * svd.singular_values.max();
     svd.pseudo_inverse(cutoff).unwrap_or_else(|_| Matrix3x2::zeros())
-}
-
-pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
-    if !(target.x.is_finite() && target.y.is_finite()) {
-        Err(InputError::TargetNotFinite { x: target.x, y: target.y })
-    } else if target.x.abs().max(target.y.abs()) > super::error::MAX_TARGET_MM {
-        Err(InputError::TargetTooFar { x: target.x, y: target.y })
-    } else {
-        Ok(())
-    }
 }
 
 impl Chain {
