@@ -184,8 +184,9 @@ impl ReachProfile {
 
     /// Hands every θP of the interval with g(θP) = `r2` (in units of the longest phalanx,
     /// squared) to `root`, sorted, without duplicates, put onto the interval, each with the
-    /// sub-chain there. The same roots, by the same rules, as [`SubChain::roots_by_cells`].
-    pub fn roots(&self, r2: f64, mut root: impl FnMut(SubPose)) {
+    /// sub-chain there, until `root` returns false. The same roots, by the same rules, as
+    /// [`SubChain::roots_by_cells`].
+    pub fn roots(&self, r2: f64, mut root: impl FnMut(SubPose) -> bool) {
         let sub = &self.sub;
         let tangency = sub.tangency();
         let bound = sub.second_derivative_bound();
@@ -195,34 +196,36 @@ impl ReachProfile {
         // several, a few 10⁻⁸ rad apart: a root with g − r² within rounding between it and
         // the previous one kept is the same root.
         let mut kept: Option<f64> = None;
+        // `found` says whether to go on.
         let mut found = |tp: f64, pose: Option<SubPose>| {
             if let Some(before) = kept
                 && sub.same_root(tp, before, r2)
             {
-                return;
+                return true;
             }
             kept = Some(tp);
             let tp = self.tp_limit.clamp(tp);
             root(match pose {
                 Some(pose) if pose.tp == tp => pose,
                 _ => sub.at(tp),
-            });
+            })
         };
         // Each root lies in exactly one piece where the sign of g − r² changes (a zero
         // counts as positive); a tangency (no sign change) can only sit in a critical cell or
         // at an end of the θP limit, where it is accepted within rounding.
         if let Some(end) = nodes.first()
             && (end.g - r2).abs() <= tangency
+            && !found(end.tp, None)
         {
-            found(end.tp, None);
+            return;
         }
         for piece in self.pieces() {
             let (first, last) = (piece.first(), piece.last());
             let (Some(a), Some(b)) = (nodes.get(first), nodes.get(last)) else { continue };
             let (fa, fb) = (a.g - r2, b.g - r2);
-            if (fa < 0.0) != (fb < 0.0) {
+            let go_on = if (fa < 0.0) != (fb < 0.0) {
                 if piece.critical {
-                    found(bisect(|tp| sub.at(tp).g - r2, a.tp, b.tp, fa, fb, POLISH_WIDTH), None);
+                    found(bisect(|tp| sub.at(tp).g - r2, a.tp, b.tp, fa, fb, POLISH_WIDTH), None)
                 } else {
                     // The two neighbouring nodes between which the sign changes, by bisection
                     // of the node list (g − r² keeps the sign of `fa` at `lo`, not at `hi`).
@@ -236,10 +239,15 @@ impl ReachProfile {
                         }
                     }
                     let pose = sub.root_between(&nodes[lo], &nodes[hi], r2, bound);
-                    found(pose.tp, Some(pose));
+                    found(pose.tp, Some(pose))
                 }
             } else if piece.critical && (piece.mid_g - r2).abs() <= tangency {
-                found(0.5 * (a.tp + b.tp), None);
+                found(0.5 * (a.tp + b.tp), None)
+            } else {
+                true
+            };
+            if !go_on {
+                return;
             }
         }
         if let Some(end) = nodes.last()

@@ -188,6 +188,11 @@ impl SubChain {
         (SubChain { l: [at(0), at(1), at(2)], k }, unit)
     }
 
+    /// The phalanx lengths L1, L2, L3 in units of the longest (L3 = 0 for the thumb).
+    pub fn lengths(&self) -> [f64; 3] {
+        self.l
+    }
+
     /// The coupling ratio k.
     pub fn ratio(&self) -> f64 {
         self.k

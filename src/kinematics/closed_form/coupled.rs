@@ -47,6 +47,7 @@ impl Chain {
             };
             let tp = pose.tp;
             collector.offer_with_tip([theta_m, tp, k * tp], [true, false, false], tip);
+            true
         });
         let (inner, outer) = (profile.inner(), profile.outer());
         collector.finish(|| {
