@@ -13,9 +13,10 @@ use crate::analysis::solid::{
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
-    CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit, MAX_COUPLING_RATIO, Model,
-    REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
-    Solution, Status, Variables, joint_names, slide_cartesian, slide_waypoints,
+    CartesianOptions, Chain, ChainError, ChainSpec, DlsOptions, Finger, InputError, Iterate, JointLimit,
+    MAX_COUPLING_RATIO, Model, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y,
+    ReportOptions, ReportRun, Solution, Status, TargetError, ValueError, Variables, joint_names, slide_cartesian,
+    slide_waypoints,
 };
 use crate::lessons::Lesson;
 use crate::scene::ViewBox;
@@ -513,7 +514,7 @@ impl AppState {
                 // Checked here too: on the free model (and the thumb) the chain does not use k,
                 // but the state keeps it for the coupled model, and links carry it.
                 if !(k.is_finite() && k.abs() <= MAX_COUPLING_RATIO) {
-                    return self.refuse("coupling ratio k", InputError::CouplingRatio { value: k }.to_string());
+                    return self.refuse("coupling ratio k", ChainError::CouplingRatio { value: k }.to_string());
                 }
                 self.rebuild(self.finger, self.model, k, self.limits.clone(), "coupling ratio k");
             }
@@ -763,20 +764,19 @@ impl AppState {
         let view_ok = [view.x_min, view.x_max, view.y_min, view.y_max].iter().all(|v| v.is_finite())
             && view.x_min < view.x_max
             && view.y_min < view.y_max;
-        let checked = spec.build().and_then(|chain| {
+        let checked = spec.build().map_err(InputError::from).and_then(|chain| {
             if !scene.coupling.is_finite() {
-                return Err(InputError::CouplingRatio { value: scene.coupling });
+                return Err(ChainError::CouplingRatio { value: scene.coupling }.into());
             }
             check_wall_line(scene.wall_y)?;
             self.check_target(scene.target)?;
             scene.options.validate()?;
             chain.variables_from(&scene.pose[..chain.dof()], "shared pose")?;
             if let Some((i, &value)) = scene.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Err(InputError::ValueNotFinite {
-                    what: "shared pose",
-                    name: ["θM", "θP", "θD"][i.min(2)],
-                    value,
-                });
+                return Err(ValueError::NotFinite {
+                    what: "shared pose", name: ["θM", "θP", "θD"][i.min(2)], value
+                }
+                .into());
             }
             Ok(chain)
         });
@@ -977,7 +977,7 @@ impl AppState {
             return self.solve_closed_solid(target);
         }
         match self.chain.solve_closed(target, None) {
-            Ok(closed) => {
+            Ok(closed) if !closed.needs_tip_angle() => {
                 let here = self.chain.joint_angles(&self.pose);
                 match closed.nearest(&here).copied() {
                     Some(exact) => {
@@ -1005,7 +1005,7 @@ impl AppState {
                     }
                 }
             }
-            Err(InputError::TipAngleRequired) => {
+            Ok(_) => {
                 self.solution = None;
                 self.shown = 0;
                 self.headline = Some(format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}"));
@@ -1359,9 +1359,9 @@ impl AppState {
 
     fn check_target(&self, target: [f64; 2]) -> Result<(), InputError> {
         if !target.iter().all(|v| v.is_finite()) {
-            Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
+            Err(TargetError::NotFinite { x: target[0], y: target[1] }.into())
         } else if target.iter().any(|v| v.abs() > crate::kinematics::MAX_TARGET_MM) {
-            Err(InputError::TargetTooFar { x: target[0], y: target[1] })
+            Err(TargetError::TooFar { x: target[0], y: target[1] }.into())
         } else {
             Ok(())
         }

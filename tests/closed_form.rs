@@ -4,8 +4,8 @@
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use finger_ik::kinematics::{
-    Chain, ChainSpec, ClosedForm, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Unreachable,
-    Variables, random_reachable_target,
+    Chain, ChainError, ChainSpec, ClosedForm, Finger, JointAngles, JointLimit, Model, SplitMix64, TargetError,
+    Unreachable, Variables, random_reachable_target,
 };
 use nalgebra::Point2;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -412,22 +412,19 @@ fn invalid_input_is_a_typed_error() {
     let free = chain(Finger::Index, Model::Free);
     let coupled = chain(Finger::Index, Model::REPORT_COUPLED);
     let thumb = chain(Finger::Thumb, Model::Free);
-    assert!(matches!(
-        free.solve_closed(Point2::new(f64::NAN, 0.0), Some(0.0)),
-        Err(InputError::TargetNotFinite { .. })
-    ));
-    assert_eq!(free.solve_closed(Point2::new(10.0, 0.0), None), Err(InputError::TipAngleRequired));
+    assert!(matches!(free.solve_closed(Point2::new(f64::NAN, 0.0), Some(0.0)), Err(TargetError::NotFinite { .. })));
+    assert!(free.solve_closed(Point2::new(10.0, 0.0), None).is_ok_and(|form| form.needs_tip_angle()));
     assert!(matches!(
         free.solve_closed(Point2::new(10.0, 0.0), Some(f64::INFINITY)),
-        Err(InputError::TipAngleNotFinite { .. })
+        Err(TargetError::TipAngleNotFinite { .. })
     ));
     assert!(matches!(
         coupled.solve_closed(Point2::new(10.0, 0.0), Some(0.0)),
-        Err(InputError::TipAngleNotApplicable { .. })
+        Err(TargetError::TipAngleNotApplicable { .. })
     ));
     assert!(matches!(
         thumb.solve_closed(Point2::new(10.0, 0.0), Some(0.0)),
-        Err(InputError::TipAngleNotApplicable { .. })
+        Err(TargetError::TipAngleNotApplicable { .. })
     ));
     // A tip angle given with many turns is the same tip angle.
     let q = JointAngles::new(0.1, -0.7, -0.4);
@@ -452,7 +449,7 @@ fn extreme_chains_are_answered() {
     for lengths in [vec![1e-200, 1e-200, 1e-200], vec![1e140, 2e140, 1e140], vec![1.0, 1e-9, 1e9]] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
         spec.lengths = lengths.clone();
-        assert!(matches!(spec.build(), Err(InputError::LinkLength { .. })), "{lengths:?}");
+        assert!(matches!(spec.build(), Err(ChainError::LinkLength { .. })), "{lengths:?}");
     }
     for lengths in [vec![1.0, 1.0, 1.0], vec![250.0, 500.0, 250.0], vec![1.0, 1.0, 500.0], vec![500.0, 1.0, 1.0]] {
         let mut spec = ChainSpec::finger(Finger::Index, Model::REPORT_COUPLED);
@@ -471,7 +468,7 @@ fn extreme_chains_are_answered() {
             matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite() && r_max > 0.0),
             "{far:?}"
         );
-        assert!(matches!(chain.solve_closed(Point2::new(1e300, 1e300), None), Err(InputError::TargetTooFar { .. })));
+        assert!(matches!(chain.solve_closed(Point2::new(1e300, 1e300), None), Err(TargetError::TooFar { .. })));
     }
 }
 
@@ -494,7 +491,7 @@ fn extreme_two_link_chains_are_answered() {
         assert!(contains_pose(&form, &q, 1e-6), "{scale}: {form:?}");
         let far = closed(&thumb, Point2::new(1e149, 0.0), None);
         assert!(matches!(far.reason, Some(Unreachable::BeyondReach { r_max, .. }) if r_max.is_finite()), "{far:?}");
-        assert!(matches!(thumb.solve_closed(Point2::new(1e300, 0.0), None), Err(InputError::TargetTooFar { .. })));
+        assert!(matches!(thumb.solve_closed(Point2::new(1e300, 0.0), None), Err(TargetError::TooFar { .. })));
     }
 }
 

@@ -6,7 +6,9 @@
 use std::f64::consts::PI;
 use wasm_bindgen_test::wasm_bindgen_test;
 
-use finger_ik::kinematics::{Chain, Diagnosis, DlsOptions, Finger, InputError, Model, SplitMix64, Status, Variables};
+use finger_ik::kinematics::{
+    Chain, Diagnosis, DlsOptions, Finger, InputError, Model, OptionsError, SplitMix64, Status, TargetError, Variables,
+};
 use nalgebra::Point2;
 
 /// Every finger with every model tested: free, the report's k = 2/3, and a k that narrows θP.
@@ -381,13 +383,13 @@ fn bad_options_are_rejected_with_the_option_named() {
     let t = Point2::new(40.0, 0.0);
     let bad = DlsOptions { initial_damping: 0.0, ..DlsOptions::default() };
     let err = chain.solve_dls(&start, t, &bad).expect_err("zero damping");
-    assert!(matches!(err, InputError::SolverOption { option: "initial_damping", .. }));
+    assert!(matches!(err, InputError::Options(OptionsError::SolverOption { option: "initial_damping", .. })));
     assert!(err.to_string().contains("initial_damping"));
     let bad = DlsOptions { tolerance: f64::NAN, ..DlsOptions::default() };
-    assert!(matches!(chain.solve_dls(&start, t, &bad), Err(InputError::Tolerance { .. })));
+    assert!(matches!(chain.solve_dls(&start, t, &bad), Err(InputError::Options(OptionsError::Tolerance { .. }))));
     assert!(matches!(
         chain.solve_dls(&start, Point2::new(f64::NAN, 0.0), &DlsOptions::default()),
-        Err(InputError::TargetNotFinite { .. })
+        Err(InputError::Target(TargetError::NotFinite { .. }))
     ));
 }
 
@@ -399,7 +401,7 @@ fn a_very_far_target_gives_a_finite_outcome() {
     // The farthest target a solver answers (MAX_TARGET_MM = 1e150 mm); beyond it, refused.
     assert!(matches!(
         chain.solve_dls(&chain.limit_centre(), Point2::new(0.0, 1e200), &DlsOptions::default()),
-        Err(finger_ik::kinematics::InputError::TargetTooFar { .. })
+        Err(finger_ik::kinematics::InputError::Target(finger_ik::kinematics::TargetError::TooFar { .. }))
     ));
     let target = Point2::new(0.0, 1e149);
     let run = chain.solve_dls(&chain.limit_centre(), target, &DlsOptions::default()).expect("valid");

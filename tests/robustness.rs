@@ -43,10 +43,10 @@ mod native {
     };
     use finger_ik::analysis::workspace::Workspace;
     use finger_ik::kinematics::{
-        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, InputError, JointAngles, JointLimit,
-        MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_START, ReportOptions, ReportRun,
-        STAGNATION_PASSES, Solution, SplitMix64, Status, Variables, joint_jump, pseudo_inverse,
-        random_reachable_target, report_weakness, slide_cartesian, slide_waypoints,
+        CartesianOptions, Chain, ChainSpec, DlsOptions, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO,
+        MAX_PHALANX_MM, MIN_PHALANX_MM, Model, REPORT_START, ReportOptions, ReportRun, STAGNATION_PASSES, Solution,
+        SplitMix64, Status, Variables, joint_jump, pseudo_inverse, random_reachable_target, report_weakness,
+        slide_cartesian, slide_waypoints,
     };
     use finger_ik::scene::Scene;
     use finger_ik::share::SharedScene;
@@ -76,7 +76,7 @@ mod native {
         Check::Ok(format!("{value:?}"))
     }
 
-    fn result<T: Debug>(r: &Result<T, InputError>, names: &'static [&'static str]) -> Check {
+    fn result<T: Debug, E: std::fmt::Display>(r: &Result<T, E>, names: &'static [&'static str]) -> Check {
         match r {
             Ok(v) => ok(v),
             Err(e) => Check::Rejected(e.to_string(), names),

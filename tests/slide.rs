@@ -5,8 +5,9 @@
 use std::f64::consts::PI;
 
 use finger_ik::kinematics::{
-    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model,
-    ReportOptions, SlideFailure, Unreachable, Variables, slide_cartesian, slide_waypoints,
+    CartesianOptions, CartesianRun, Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, OptionsError,
+    ReportOptions, SlideFailure, TargetError, Unreachable, ValueError, Variables, WallError, slide_cartesian,
+    slide_waypoints,
 };
 use nalgebra::{Matrix2, Matrix3, Point2, Vector2};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -308,34 +309,34 @@ fn invalid_input_is_a_typed_error() {
     let start = report_start();
     let targets = wall_targets();
     let options = CartesianOptions::default();
-    assert_eq!(slide_cartesian(&chain, &start, &[], &options), Err(InputError::NoTargets));
+    assert_eq!(slide_cartesian(&chain, &start, &[], &options), Err(InputError::Target(TargetError::NoTargets)));
     assert!(matches!(
         slide_cartesian(&chain, &start, &targets, &CartesianOptions { step: 0.0, ..options }),
-        Err(InputError::StepSize { .. })
+        Err(InputError::Options(OptionsError::StepSize { .. }))
     ));
     assert!(matches!(
         slide_cartesian(&chain, &start, &targets, &CartesianOptions { max_joint_jump: f64::NAN, ..options }),
-        Err(InputError::JointJumpBound { .. })
+        Err(InputError::Options(OptionsError::JointJumpBound { .. }))
     ));
     assert!(matches!(
         slide_cartesian(&chain, &start, &targets, &CartesianOptions { step: 1e-9, ..options }),
-        Err(InputError::PathTooLong { .. })
+        Err(InputError::Options(OptionsError::PathTooLong { .. }))
     ));
     assert!(matches!(
         slide_cartesian(&chain, &start, &[Point2::new(14.0, -17.0)], &options),
-        Err(InputError::OffWall { .. })
+        Err(InputError::Target(TargetError::OffWall { .. }))
     ));
     // The report's start pose is 0.0023 mm off the wall y = −18, but 1 mm off y = −17.
     assert!(matches!(
         slide_cartesian(&chain, &start, &[Point2::new(14.0, -17.0)], &CartesianOptions { wall_y: -17.0, ..options }),
-        Err(InputError::OffWall { .. })
+        Err(InputError::Target(TargetError::OffWall { .. }))
     ));
     assert!(matches!(
         slide_waypoints(&chain, &start, &targets, f64::INFINITY, &ReportOptions::default()),
-        Err(InputError::WallHeight { .. })
+        Err(InputError::Wall(WallError::Height { .. }))
     ));
     assert!(matches!(
         slide_waypoints(&chain, &Variables::new(f64::NAN, 0.0, 0.0), &targets, WALL, &ReportOptions::default()),
-        Err(InputError::ValueNotFinite { .. })
+        Err(InputError::Value(ValueError::NotFinite { .. }))
     ));
 }

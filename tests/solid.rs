@@ -14,7 +14,9 @@ use std::f64::consts::{PI, TAU};
 use finger_ik::analysis::solid::{
     CleanWorkspace, WallVerdict, check_wall_line, clean_orientations, penetrations, solve_dls_solid,
 };
-use finger_ik::kinematics::{Chain, DlsOptions, Finger, InputError, JointAngles, Model, SplitMix64, Status, Variables};
+use finger_ik::kinematics::{
+    Chain, DlsOptions, Finger, InputError, JointAngles, Model, SplitMix64, Status, Variables, WallError,
+};
 use nalgebra::Point2;
 
 const H: f64 = -18.0;
@@ -198,14 +200,14 @@ fn penetrations_are_the_joints_below_the_wall_by_forward_kinematics_written_here
 fn a_wall_at_or_above_m_or_not_finite_is_refused_with_the_rule_and_a_hint() {
     for h in [0.0, 5.0] {
         let e = check_wall_line(h).unwrap_err();
-        assert!(matches!(e, InputError::WallAboveBase { .. }), "{e:?}");
+        assert!(matches!(e, InputError::Wall(WallError::AboveBase { .. })), "{e:?}");
         let text = e.to_string();
         assert!(
             text.contains(&format!("y = {h} mm")) && text.contains("below the MCP joint M") && text.contains("-18"),
             "{text}"
         );
     }
-    assert!(matches!(check_wall_line(f64::NAN), Err(InputError::WallHeight { .. })));
+    assert!(matches!(check_wall_line(f64::NAN), Err(InputError::Wall(WallError::Height { .. }))));
     assert!(CleanWorkspace::new(&Chain::report_index(), 1.0).is_err());
     assert!(check_wall_line(-18.0).is_ok());
 }

@@ -16,7 +16,9 @@ use std::f64::consts::{PI, TAU};
 use finger_ik::analysis::wall::{
     Interval, contact_curves, touch_intervals, touch_intervals_without_penetration, wall_cases,
 };
-use finger_ik::kinematics::{Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64};
+use finger_ik::kinematics::{
+    Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, OptionsError, SplitMix64, WallError,
+};
 use nalgebra::Vector2;
 
 /// How close each computed interval end must be to the end found by bisection (mm): the
@@ -393,12 +395,18 @@ fn a_wall_out_of_reach_or_above_the_base() {
 fn invalid_wall_heights_are_typed_errors() {
     let index = chain(Finger::Index, Model::Free);
     for h in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert!(matches!(touch_intervals(&index, h), Err(InputError::WallHeight { .. })));
-        assert!(matches!(touch_intervals_without_penetration(&index, h), Err(InputError::WallHeight { .. })));
-        assert!(matches!(wall_cases(&index, h), Err(InputError::WallHeight { .. })));
-        assert!(matches!(contact_curves(&index, h, 5), Err(InputError::WallHeight { .. })));
+        assert!(matches!(touch_intervals(&index, h), Err(InputError::Wall(WallError::Height { .. }))));
+        assert!(matches!(
+            touch_intervals_without_penetration(&index, h),
+            Err(InputError::Wall(WallError::Height { .. }))
+        ));
+        assert!(matches!(wall_cases(&index, h), Err(InputError::Wall(WallError::Height { .. }))));
+        assert!(matches!(contact_curves(&index, h, 5), Err(InputError::Wall(WallError::Height { .. }))));
     }
-    assert!(matches!(contact_curves(&index, -18.0, 0), Err(InputError::ContactCurveCount { value: 0 })));
+    assert!(matches!(
+        contact_curves(&index, -18.0, 0),
+        Err(InputError::Options(OptionsError::ContactCurveCount { value: 0 }))
+    ));
     let message = touch_intervals(&index, f64::NAN).expect_err("NaN is rejected").to_string();
     assert!(message.contains("wall height") && message.contains("finite"), "{message}");
 }

@@ -10,7 +10,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use finger_ik::analysis::orientation::{reachable_orientations, region_with_tip_angle};
 use finger_ik::analysis::workspace::{JointRole, Region, Workspace};
 use finger_ik::kinematics::{
-    Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, Variables,
+    Chain, ChainSpec, Finger, InputError, JointAngles, JointLimit, Model, SplitMix64, TargetError, Variables,
 };
 use nalgebra::Point2;
 use proptest::prelude::*;
@@ -383,13 +383,13 @@ fn invalid_points_and_angles_are_typed_errors() {
     let index = Chain::finger(Finger::Index, Model::Free).unwrap();
     let ws = Workspace::of(&index);
     let nan = Point2::new(f64::NAN, 1.0);
-    assert!(matches!(ws.contains(nan), Err(InputError::PointNotFinite { .. })));
+    assert!(matches!(ws.contains(nan), Err(InputError::Target(TargetError::PointNotFinite { .. }))));
     assert!(matches!(
         reachable_orientations(&index, Point2::new(1.0, f64::INFINITY)),
-        Err(InputError::PointNotFinite { .. })
+        Err(InputError::Target(TargetError::PointNotFinite { .. }))
     ));
     let err = region_with_tip_angle(&index, f64::NAN).unwrap_err();
-    assert!(matches!(err, InputError::TipAngleNotFinite { .. }));
+    assert!(matches!(err, InputError::Target(TargetError::TipAngleNotFinite { .. })));
     assert!(err.to_string().contains("tip angle"), "{err}");
 }
 

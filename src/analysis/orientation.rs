@@ -497,7 +497,7 @@ pub fn reachable_orientations(chain: &Chain, p: Point2<f64>) -> Result<Orientati
 pub fn pose_with_tip_angle(chain: &Chain, p: Point2<f64>, phi: f64) -> Result<Option<JointAngles>, InputError> {
     check_point(p)?;
     if !phi.is_finite() {
-        return Err(InputError::TipAngleNotFinite { value: phi });
+        return Err(crate::kinematics::TargetError::TipAngleNotFinite { value: phi }.into());
     }
     if let Some(free) = Free::of(chain) {
         return Ok(free.pose(p, phi, 0.0).or_else(|| free.pose(p, phi, 1e-9)));
@@ -530,7 +530,7 @@ pub struct TipAngleRegion {
 /// ```
 pub fn region_with_tip_angle(chain: &Chain, phi: f64) -> Result<TipAngleRegion, InputError> {
     if !phi.is_finite() {
-        return Err(InputError::TipAngleNotFinite { value: phi });
+        return Err(crate::kinematics::TargetError::TipAngleNotFinite { value: phi }.into());
     }
     let given = phi;
     // Millions of turns are the same direction: reduce such an angle to one turn, so that the

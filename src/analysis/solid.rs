@@ -54,9 +54,9 @@ pub const WALL_CURVE_STEP: f64 = 0.01;
 /// fixed to. A wall at or above M would hold M itself inside the object.
 pub fn check_wall_line(h: f64) -> Result<(), InputError> {
     if !h.is_finite() {
-        Err(InputError::WallHeight { value: h })
+        Err(crate::kinematics::WallError::Height { value: h }.into())
     } else if h >= 0.0 {
-        Err(InputError::WallAboveBase { value: h })
+        Err(crate::kinematics::WallError::AboveBase { value: h }.into())
     } else {
         Ok(())
     }
@@ -402,7 +402,11 @@ impl CleanWorkspace {
     /// The solid wall's verdict on `target`, with the clean pose nearest `near` that reaches it
     /// or, failing that, reaches the nearest clean point.
     pub fn solve(&self, target: Point2<f64>, near: &JointAngles) -> Result<SolidOutcome, InputError> {
-        check_point(target).map_err(|_| InputError::PointNotFinite { what: "target", x: target.x, y: target.y })?;
+        check_point(target).map_err(|_| crate::kinematics::TargetError::PointNotFinite {
+            what: "target",
+            x: target.x,
+            y: target.y,
+        })?;
         if target.y >= self.wall_y
             && let Some(q) = self.nearest_pose(target, near)
         {

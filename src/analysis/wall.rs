@@ -142,7 +142,7 @@ pub struct ContactCurves {
 }
 
 fn check_wall(h: f64) -> Result<(), InputError> {
-    if h.is_finite() { Ok(()) } else { Err(InputError::WallHeight { value: h }) }
+    if h.is_finite() { Ok(()) } else { Err(crate::kinematics::WallError::Height { value: h }.into()) }
 }
 
 /// The x-intervals of the wall line y = `h` that the fingertip touches with every joint inside
@@ -281,7 +281,7 @@ pub fn contact_curves(chain: &Chain, h: f64, distal_count: usize) -> Result<Cont
     let (axes, sheets): ([&'static str; 2], Vec<(Option<f64>, Sheet)>) = match shape(chain) {
         Shape::Free3 => {
             if !(1..=MAX_CONTACT_CURVES).contains(&distal_count) {
-                return Err(InputError::ContactCurveCount { value: distal_count });
+                return Err(crate::kinematics::OptionsError::ContactCurveCount { value: distal_count }.into());
             }
             let values: Vec<f64> = if distal_count == 1 {
                 vec![0.5 * (bx.lo[2] + bx.hi[2])]

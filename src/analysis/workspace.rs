@@ -1279,6 +1279,6 @@ pub(crate) fn check_point(p: Point2<f64>) -> Result<(), InputError> {
     if p.x.is_finite() && p.y.is_finite() {
         Ok(())
     } else {
-        Err(InputError::PointNotFinite { what: "workspace point", x: p.x, y: p.y })
+        Err(crate::kinematics::TargetError::PointNotFinite { what: "workspace point", x: p.x, y: p.y }.into())
     }
 }

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
-use super::error::{InputError, MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM};
+use super::error::{ChainError, MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM, ValueError};
 use super::reach_profile::ReachProfile;
 
 use super::joint_limit::JointLimit;
@@ -173,14 +173,13 @@ impl ChainSpec {
     /// let err = spec.build().unwrap_err();
     /// assert_eq!(err.to_string(), "joint PIP: limit [0.0°, -114.6°] has min above max (swap them?)");
     /// ```
-    pub fn build(&self) -> Result<Chain, InputError> {
+    pub fn build(&self) -> Result<Chain, ChainError> {
         let n = self.lengths.len();
         if !(2..=MAX_JOINTS).contains(&n) {
-            return Err(InputError::LinkCount { expected: if n < 2 { 2 } else { MAX_JOINTS }, got: n });
+            return Err(ChainError::LinkCount { expected: if n < 2 { 2 } else { MAX_JOINTS }, got: n });
         }
         if self.limits.len() != n {
-            return Err(InputError::ValueCount {
-                what: "joint limits",
+            return Err(ChainError::LimitCount {
                 expected: n,
                 got: self.limits.len(),
                 names: joint_names(n).join(","),
@@ -189,7 +188,7 @@ impl ChainSpec {
         let mut lengths = [0.0; MAX_JOINTS];
         for (i, &l) in self.lengths.iter().enumerate() {
             if !(MIN_PHALANX_MM..=MAX_PHALANX_MM).contains(&l) {
-                return Err(InputError::LinkLength { link: link_names(n)[i], value: l });
+                return Err(ChainError::LinkLength { link: link_names(n)[i], value: l });
             }
             lengths[i] = l;
         }
@@ -202,10 +201,10 @@ impl ChainSpec {
         let mut variable_limits = limits;
         if let Model::Coupled { ratio } = self.model {
             if !(ratio.is_finite() && ratio.abs() <= MAX_COUPLING_RATIO) {
-                return Err(InputError::CouplingRatio { value: ratio });
+                return Err(ChainError::CouplingRatio { value: ratio });
             }
             if n != 3 {
-                return Err(InputError::CouplingNeedsThreeJoints { joints: n });
+                return Err(ChainError::CouplingNeedsThreeJoints { joints: n });
             }
             // θP must keep both itself and θD = k·θP inside their limits.
             let (pip, dip) = (limits[1], limits[2]);
@@ -230,12 +229,12 @@ impl ChainSpec {
                 }
             }
             if lo > hi {
-                return Err(InputError::CouplingInfeasible { ratio, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
+                return Err(ChainError::CouplingInfeasible { ratio, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
             }
             if lo == hi && pip.min < pip.max {
                 // Only one θP is left (a negative k against same-signed limits leaves θP = 0):
                 // the coupled finger could not move its PIP at all.
-                return Err(InputError::CouplingRigid {
+                return Err(ChainError::CouplingRigid {
                     ratio,
                     only: lo,
                     pip: (pip.min, pip.max),
@@ -272,7 +271,7 @@ impl Chain {
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// assert_eq!(index.dof(), 2);
     /// ```
-    pub fn finger(finger: Finger, model: Model) -> Result<Chain, InputError> {
+    pub fn finger(finger: Finger, model: Model) -> Result<Chain, ChainError> {
         ChainSpec::finger(finger, model).build()
     }
 
@@ -390,10 +389,10 @@ impl Chain {
     /// Reads the model's variables from a slice, checking their count and finiteness.
     ///
     /// `what` names the values in the error message, e.g. "start pose".
-    pub fn variables_from(&self, values: &[f64], what: &'static str) -> Result<Variables, InputError> {
+    pub fn variables_from(&self, values: &[f64], what: &'static str) -> Result<Variables, ValueError> {
         let symbols = self.variable_symbols();
         if values.len() != symbols.len() {
-            return Err(InputError::ValueCount {
+            return Err(ValueError::Count {
                 what,
                 expected: symbols.len(),
                 got: values.len(),
@@ -403,7 +402,7 @@ impl Chain {
         let mut u = Variables::zeros();
         for (i, &v) in values.iter().enumerate() {
             if !v.is_finite() {
-                return Err(InputError::ValueNotFinite { what, name: symbols[i], value: v });
+                return Err(ValueError::NotFinite { what, name: symbols[i], value: v });
             }
             u[i] = v;
         }

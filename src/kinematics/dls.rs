@@ -37,7 +37,7 @@ use nalgebra::{Cholesky, Matrix2x3, Matrix3, Point2, Vector2, Vector3};
 
 use super::chain::{Chain, Model, Variables};
 use super::diagnosis::{Diagnosis, SINGULAR_RATIO, singular_ratio};
-use super::error::{InputError, validate_target};
+use super::error::{InputError, OptionsError, validate_target};
 use super::rng::SplitMix64;
 use super::solver::{Iterate, Solution, Status};
 
@@ -92,36 +92,36 @@ impl Default for DlsOptions {
 impl DlsOptions {
     /// Checks the options: finite positive tolerance and damping, non-zero caps, finite
     /// non-negative minimum step.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub fn validate(&self) -> Result<(), OptionsError> {
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(InputError::Tolerance { value: self.tolerance });
+            return Err(OptionsError::Tolerance { value: self.tolerance });
         }
         if self.max_iterations == 0 {
-            return Err(InputError::MaxIterations { value: 0 });
+            return Err(OptionsError::MaxIterations { value: 0 });
         }
         if self.max_iterations_per_start == 0 {
-            return Err(InputError::SolverOption {
+            return Err(OptionsError::SolverOption {
                 option: "max_iterations_per_start",
                 value: 0.0,
                 rule: "each start needs at least 1 step (default 100)",
             });
         }
         if self.restarts > MAX_RESTARTS {
-            return Err(InputError::SolverOption {
+            return Err(OptionsError::SolverOption {
                 option: "restarts",
                 value: f64::from(self.restarts),
                 rule: "at most 1000 restarts, each a whole run of up to max_iterations_per_start steps (default 16)",
             });
         }
         if !(self.initial_damping.is_finite() && self.initial_damping > 0.0) {
-            return Err(InputError::SolverOption {
+            return Err(OptionsError::SolverOption {
                 option: "initial_damping",
                 value: self.initial_damping,
                 rule: "the damping factor τ must be a finite number above 0 (default 1e-3)",
             });
         }
         if !(self.min_step.is_finite() && self.min_step >= 0.0) {
-            return Err(InputError::SolverOption {
+            return Err(OptionsError::SolverOption {
                 option: "min_step",
                 value: self.min_step,
                 rule: "the stagnation step must be a finite angle of at least 0 rad (default 1e-12)",

@@ -1,6 +1,6 @@
 //! The range a hinge joint may turn through: a joint limit, checked once when a chain is built.
 
-use super::error::{InputError, MAX_LIMIT_RAD};
+use super::error::{ChainError, MAX_LIMIT_RAD};
 
 /// The range a hinge joint may turn through, in radians (`min ≤ max`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,15 +23,15 @@ impl JointLimit {
     }
 
     /// Checks the limit of the joint named `joint`: finite, min ≤ max, within a turn of 0.
-    pub(crate) fn validate(&self, joint: &'static str) -> Result<(), InputError> {
+    pub(crate) fn validate(&self, joint: &'static str) -> Result<(), ChainError> {
         if !self.min.is_finite() || !self.max.is_finite() {
-            return Err(InputError::LimitNotFinite { joint, min: self.min, max: self.max });
+            return Err(ChainError::LimitNotFinite { joint, min: self.min, max: self.max });
         }
         if self.min > self.max {
-            return Err(InputError::LimitReversed { joint, min: self.min, max: self.max });
+            return Err(ChainError::LimitReversed { joint, min: self.min, max: self.max });
         }
         if self.min.abs() > MAX_LIMIT_RAD || self.max.abs() > MAX_LIMIT_RAD {
-            return Err(InputError::LimitBeyondTurn { joint, min: self.min, max: self.max });
+            return Err(ChainError::LimitBeyondTurn { joint, min: self.min, max: self.max });
         }
         Ok(())
     }

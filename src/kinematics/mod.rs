@@ -45,7 +45,10 @@ pub use chain::{
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
-pub use error::{InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM};
+pub use error::{
+    ChainError, InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM,
+    OptionsError, TargetError, ValueError, WallError,
+};
 pub use fk::Pose;
 pub use joint_limit::JointLimit;
 pub use reach::RadialReach;

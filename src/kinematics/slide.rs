@@ -28,7 +28,7 @@ use nalgebra::Point2;
 
 use super::chain::{Chain, JointAngles, Model, Variables};
 use super::closed_form::{ExactPose, Unreachable, joint_jump};
-use super::error::InputError;
+use super::error::{InputError, OptionsError, TargetError, WallError};
 use super::solver::{REPORT_WALL_Y, ReportOptions, Solution};
 
 /// A start tip this close to the wall (mm) counts as on it (the report's tolerance).
@@ -115,7 +115,7 @@ pub fn slide_waypoints(
 ) -> Result<WaypointRun, InputError> {
     check_wall(wall_y)?;
     if targets.is_empty() {
-        return Err(InputError::NoTargets);
+        return Err(TargetError::NoTargets.into());
     }
     let mut steps = Vec::with_capacity(targets.len());
     let mut from = *start;
@@ -162,8 +162,8 @@ fn departure_point(distance: f64, step: usize, iterate: usize, tip: Point2<f64>)
     Departure { distance, step, iterate, tip }
 }
 
-fn check_wall(wall_y: f64) -> Result<(), InputError> {
-    if wall_y.is_finite() { Ok(()) } else { Err(InputError::WallHeight { value: wall_y }) }
+fn check_wall(wall_y: f64) -> Result<(), WallError> {
+    if wall_y.is_finite() { Ok(()) } else { Err(WallError::Height { value: wall_y }) }
 }
 
 /// Options of true sliding.
@@ -196,10 +196,10 @@ impl CartesianOptions {
     pub fn validate(&self) -> Result<(), InputError> {
         check_wall(self.wall_y)?;
         if !(self.step.is_finite() && self.step > 0.0) {
-            return Err(InputError::StepSize { value: self.step });
+            return Err(OptionsError::StepSize { value: self.step }.into());
         }
         if !(self.max_joint_jump.is_finite() && self.max_joint_jump > 0.0) {
-            return Err(InputError::JointJumpBound { value: self.max_joint_jump });
+            return Err(OptionsError::JointJumpBound { value: self.max_joint_jump }.into());
         }
         Ok(())
     }
@@ -320,7 +320,7 @@ pub fn slide_cartesian(
     options.validate()?;
     chain.variables_from(&start.as_slice()[..chain.dof()], "start pose")?;
     if targets.is_empty() {
-        return Err(InputError::NoTargets);
+        return Err(TargetError::NoTargets.into());
     }
     let h = options.wall_y;
     let start_q = chain.joint_angles(start);
@@ -331,7 +331,7 @@ pub fn slide_cartesian(
     let mut xs = vec![start_tip.x];
     for (i, t) in targets.iter().enumerate() {
         if !(t.x.is_finite() && t.y.is_finite()) {
-            return Err(InputError::TargetNotFinite { x: t.x, y: t.y });
+            return Err(TargetError::NotFinite { x: t.x, y: t.y }.into());
         }
         if (t.y - h).abs() > TARGET_ON_WALL {
             return Err(off_wall(format!("target {}", i + 1), *t, h, TARGET_ON_WALL));
@@ -341,7 +341,7 @@ pub fn slide_cartesian(
     // The path points: the start tip's foot on the wall, then each segment subdivided.
     let steps: f64 = xs.windows(2).map(|p| ((p[1] - p[0]).abs() / options.step).ceil().max(1.0)).sum();
     if steps.is_nan() || steps > MAX_STEPS as f64 {
-        return Err(InputError::PathTooLong { steps, max: MAX_STEPS });
+        return Err(OptionsError::PathTooLong { steps, max: MAX_STEPS }.into());
     }
     let mut points = vec![xs[0]];
     for pair in xs.windows(2) {
@@ -390,7 +390,7 @@ pub fn slide_cartesian(
 }
 
 fn off_wall(what: String, p: Point2<f64>, wall_y: f64, tolerance: f64) -> InputError {
-    InputError::OffWall { what, x: p.x, y: p.y, wall_y, tolerance }
+    TargetError::OffWall { what, x: p.x, y: p.y, wall_y, tolerance }.into()
 }
 
 /// The exact pose at `point` that continues `previous`, or why there is none.

@@ -9,7 +9,7 @@ use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
 
 use super::chain::{Chain, JointAngles, Variables};
 use super::diagnosis::Diagnosis;
-use super::error::{InputError, validate_target};
+use super::error::{InputError, OptionsError, validate_target};
 
 /// The report's convergence tolerance: 0.01 mm.
 pub const REPORT_TOLERANCE: f64 = 0.01;
@@ -38,12 +38,12 @@ impl Default for ReportOptions {
 
 impl ReportOptions {
     /// Checks the options: a finite positive tolerance and at least one iteration.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub fn validate(&self) -> Result<(), OptionsError> {
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(InputError::Tolerance { value: self.tolerance });
+            return Err(OptionsError::Tolerance { value: self.tolerance });
         }
         if self.max_iterations == 0 {
-            return Err(InputError::MaxIterations { value: 0 });
+            return Err(OptionsError::MaxIterations { value: 0 });
         }
         Ok(())
     }

@@ -11,13 +11,14 @@ use finger_ik::analysis::solid::{
 };
 use finger_ik::kinematics::{
     Chain, ClosedForm, DlsOptions, InputError, JointAngles, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
-    REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, Unreachable, Variables, joint_jump,
+    REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, TargetError, Unreachable, Variables, joint_jump,
     random_reachable_target, report_weakness,
 };
 use nalgebra::Point2;
 use serde_json::{Value, json};
 
 use crate::common::{Angles, ChainArgs, Output, angle, angles, joints, number, point, xy};
+use crate::targets::read_targets;
 
 /// The solvers; each knows how to run itself, so adding one is one variant and one arm.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -273,38 +274,6 @@ fn outcome(
     m
 }
 
-/// Reads `[[x,y],…]` from a JSON file, with readable errors for every way it can be wrong.
-pub fn read_targets(path: &std::path::Path) -> Result<Vec<Point2<f64>>, String> {
-    let shown = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("targets file {shown}: cannot read it ({e})"))?;
-    parse_targets(&text).map_err(|e| format!("targets file {shown}: {e}"))
-}
-
-/// Parses `[[x,y],…]` (mm), checking the shape and that every coordinate is finite.
-pub fn parse_targets(text: &str) -> Result<Vec<Point2<f64>>, InputError> {
-    let bad = |problem: String| InputError::TargetList { problem };
-    let value: Value = serde_json::from_str(text).map_err(|e| bad(format!("not valid JSON ({e})")))?;
-    let Value::Array(items) = value else {
-        return Err(bad("the top level is not an array".into()));
-    };
-    let mut out = Vec::with_capacity(items.len());
-    for (i, item) in items.iter().enumerate() {
-        let pair = match item {
-            Value::Array(p) if p.len() == 2 => p,
-            _ => return Err(bad(format!("entry {i} is {item}, not a pair [x, y]"))),
-        };
-        let mut xy = [0.0; 2];
-        for (k, c) in pair.iter().enumerate() {
-            match c.as_f64() {
-                Some(v) if v.is_finite() => xy[k] = v,
-                _ => return Err(bad(format!("entry {i} has {c}, not a finite number of mm"))),
-            }
-        }
-        out.push(Point2::new(xy[0], xy[1]));
-    }
-    Ok(out)
-}
-
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     match v.len() {
@@ -509,6 +478,7 @@ pub fn reason_json(reason: &Unreachable) -> Value {
         Unreachable::WristOutOfReach { wrist, distance, inner, outer } => {
             json!({"wrist": xy(wrist), "distance": distance, "inner": inner, "outer": outer})
         }
+        Unreachable::NeedsTipAngle => json!({}),
     };
     r["kind"] = json!(reason.name());
     r["message"] = json!(reason.to_string());
@@ -593,12 +563,12 @@ fn closed(args: &IkArgs, chain: &Chain, start: &Variables, target: Point2<f64>) 
         return closed_solid(args, clean, chain, start, target);
     }
     let form: ClosedForm = chain.solve_closed(target, args.tip_angle).map_err(|e| match e {
-        finger_ik::kinematics::InputError::TipAngleRequired => {
-            format!("--tip-angle is required with --solver closed and --model free: {e}")
-        }
-        finger_ik::kinematics::InputError::TipAngleNotApplicable { .. } => format!("--tip-angle: {e}"),
+        TargetError::TipAngleNotApplicable { .. } => format!("--tip-angle: {e}"),
         other => other.to_string(),
     })?;
+    if let Some(reason @ Unreachable::NeedsTipAngle) = form.reason {
+        return Err(format!("--tip-angle is required with --solver closed and --model free: {reason}"));
+    }
     let start_q = chain.joint_angles(start);
     let best = form.nearest(&start_q);
     let mut out = args.chain.describe(chain);

@@ -17,6 +17,8 @@ mod report;
 #[cfg(not(target_arch = "wasm32"))]
 mod slide;
 #[cfg(not(target_arch = "wasm32"))]
+mod targets;
+#[cfg(not(target_arch = "wasm32"))]
 mod wall;
 #[cfg(not(target_arch = "wasm32"))]
 mod workspace;

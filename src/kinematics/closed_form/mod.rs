@@ -37,7 +37,7 @@ use std::fmt;
 use nalgebra::Point2;
 
 use crate::chain::{Chain, JointAngles, Model, Variables};
-use crate::error::{InputError, deg, validate_target};
+use crate::error::{TargetError, deg, validate_target};
 use crate::joint_limit::JointLimit;
 
 /// One exact inverse-kinematics solution.
@@ -55,7 +55,9 @@ pub struct ExactPose {
     pub residual: f64,
 }
 
-/// Why the closed form found no pose inside the joint limits.
+/// Why the closed form returns no pose inside the joint limits: the target is out of reach (or
+/// held by a limit), or, for the free 3-joint finger without a tip angle, no single pose is
+/// determined.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Unreachable {
     /// The target is farther from M than the finger reaches (the outer radius r_max, with the
@@ -106,6 +108,10 @@ pub enum Unreachable {
         /// L1 + L2 (mm).
         outer: f64,
     },
+    /// The free 3-joint finger reaches a point along a whole curve of poses (every reachable
+    /// distal phalanx direction gives one), so the closed form needs the tip angle
+    /// φ = θM + θP + θD to pick one.
+    NeedsTipAngle,
 }
 
 impl Unreachable {
@@ -116,6 +122,7 @@ impl Unreachable {
             Self::InsideInnerRadius { .. } => "inside_inner_radius",
             Self::JointLimit { .. } => "joint_limit",
             Self::WristOutOfReach { .. } => "wrist_out_of_reach",
+            Self::NeedsTipAngle => "needs_tip_angle",
         }
     }
 }
@@ -159,6 +166,11 @@ impl fmt::Display for Unreachable {
                  outside the two-link reach [{inner:.4}, {outer:.4}] mm of the proximal and intermediate phalanges",
                 wrist.x, wrist.y
             ),
+            Self::NeedsTipAngle => write!(
+                f,
+                "tip angle: the free 3-joint finger reaches a point with a whole range of distal phalanx \
+                 angles, so the closed form needs one (give φ = θM+θP+θD, e.g. -90deg for a vertical distal phalanx)"
+            ),
         }
     }
 }
@@ -173,6 +185,11 @@ pub struct ClosedForm {
 }
 
 impl ClosedForm {
+    /// Whether the closed form needs a tip angle to pick a pose (the free 3-joint finger).
+    pub fn needs_tip_angle(&self) -> bool {
+        self.reason == Some(Unreachable::NeedsTipAngle)
+    }
+
     /// The solution nearest to `q` in joint space (largest joint difference), if any.
     pub fn nearest(&self, q: &JointAngles) -> Option<&ExactPose> {
         self.solutions.iter().min_by(|a, b| joint_jump(&a.q, q).total_cmp(&joint_jump(&b.q, q)))
@@ -194,9 +211,10 @@ pub(crate) fn length(x: f64, y: f64) -> f64 {
 impl Chain {
     /// All exact solutions for `target` in closed form, or why there is none.
     ///
-    /// `tip_angle` is the distal phalanx direction φ = θM + θP + θD; it is required for the
-    /// free 3-joint finger (which otherwise has a whole curve of solutions) and not allowed for
-    /// the coupled model and the thumb (whose tip angle follows from the target).
+    /// `tip_angle` is the distal phalanx direction φ = θM + θP + θD; the free 3-joint finger
+    /// needs it (without it the outcome is no pose, [`Unreachable::NeedsTipAngle`]: there is a
+    /// whole curve of solutions), and it is not allowed for the coupled model and the thumb
+    /// (whose tip angle follows from the target).
     ///
     /// The report's target (12, −18), coupled index finger: the pose its solver found is one
     /// of the exact solutions.
@@ -207,7 +225,7 @@ impl Chain {
     /// let exact = index.solve_closed(Point2::new(12.0, -18.0), None).unwrap();
     /// assert!(exact.solutions.iter().any(|s| (s.q.x + 0.1439013).abs() < 1e-3 && (s.q.y + 2.03578803).abs() < 1e-3));
     /// ```
-    pub fn solve_closed(&self, target: Point2<f64>, tip_angle: Option<f64>) -> Result<ClosedForm, InputError> {
+    pub fn solve_closed(&self, target: Point2<f64>, tip_angle: Option<f64>) -> Result<ClosedForm, TargetError> {
         validate_target(target)?;
         match (self.model(), self.joint_count(), tip_angle) {
             (Model::Coupled { ratio }, _, None) => Ok(match self.reach_profile() {
@@ -216,9 +234,11 @@ impl Chain {
             }),
             (Model::Free, 2, None) => Ok(self.closed_two_link(target)),
             (Model::Free, 3, Some(phi)) if phi.is_finite() => Ok(self.closed_with_tip_angle(target, phi)),
-            (Model::Free, 3, Some(phi)) => Err(InputError::TipAngleNotFinite { value: phi }),
-            (Model::Free, _, None) => Err(InputError::TipAngleRequired),
-            (model, joints, Some(_)) => Err(InputError::TipAngleNotApplicable { model: model.name(), joints }),
+            (Model::Free, 3, Some(phi)) => Err(TargetError::TipAngleNotFinite { value: phi }),
+            (Model::Free, _, None) => {
+                Ok(ClosedForm { solutions: Vec::new(), reason: Some(Unreachable::NeedsTipAngle) })
+            }
+            (model, joints, Some(_)) => Err(TargetError::TipAngleNotApplicable { model: model.name(), joints }),
         }
     }
 }
