@@ -124,7 +124,7 @@ mod tests {
 
     /// The prepared reach profile (one root per monotone piece, polished by Newton's method
     /// from an interpolated guess) gives exactly what splitting the θP limit into cells at
-    /// every solve gives (the bisection of the original method), for every finger, several
+    /// every solve gives (the bisection of the cell split), for every finger, several
     /// coupling ratios, the default and wide limits, reachable targets and targets anywhere.
     #[test]
     fn the_reach_profile_agrees_with_the_cell_split() {
@@ -182,7 +182,7 @@ mod tests {
         let chain = spec.build().expect("valid");
         assert!(chain.reach_profile().is_none());
         // θP over ±10⁶ rad, where floating point cannot halve a cell down to the critical
-        // width, once made the split run forever; such limits are refused since (±360°).
+        // width, is refused: limits stay within ±360°.
         let mut huge = spec.clone();
         huge.limits[1] = JointLimit { min: -1e6, max: 1e6 };
         assert!(huge.build().is_err());

@@ -25,7 +25,7 @@
 //! through them as a first guess (within about 10⁻⁹ rad) and polishes it by Newton's method kept
 //! inside the bracket, to 10⁻¹⁶ rad (one evaluation of g, two sine-cosine pairs, for most
 //! targets). Then θM is one atan2. The whole solve takes about 0.2 µs. A chain whose g turns
-//! too often to fit the profile (θP limits of many turns) is solved the original way, splitting
+//! too often to fit the profile (θP limits of many turns) is solved by splitting the limit into cells
 //! at every solve, with the roots polished by bisection to 10⁻¹⁵ rad.
 
 mod collect;

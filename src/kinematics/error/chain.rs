@@ -2,7 +2,8 @@
 
 use std::fmt;
 
-use super::{MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM, deg, num};
+use super::bounds::{MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM};
+use super::text::{deg, num};
 
 /// Why a chain specification ([`ChainSpec`](crate::ChainSpec)) was rejected: its phalanx lengths,
 /// joint limits or coupling.

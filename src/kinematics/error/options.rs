@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use super::num;
+use super::text::num;
 
 /// Why a solver or analysis option was rejected.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,7 +2,21 @@
 
 use std::fmt;
 
-use super::num;
+use nalgebra::Point2;
+
+use super::bounds::MAX_TARGET_MM;
+use super::text::num;
+
+/// Checks a target point: both coordinates finite and within [`MAX_TARGET_MM`] of M.
+pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), TargetError> {
+    if !(target.x.is_finite() && target.y.is_finite()) {
+        Err(TargetError::NotFinite { x: target.x, y: target.y })
+    } else if target.x.abs().max(target.y.abs()) > MAX_TARGET_MM {
+        Err(TargetError::TooFar { x: target.x, y: target.y })
+    } else {
+        Ok(())
+    }
+}
 
 /// Why a point to reach or analyse, a tip angle or a path of targets was rejected.
 #[derive(Debug, Clone, PartialEq)]
