@@ -19,6 +19,13 @@
 //! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
 //! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
 //! | "why not found" | [`Diagnosis`] |
+//!
+//! Shared with the analysis: [`roots`] (bisection, Newton kept in a bracket, golden section),
+//! [`angle`] (angles modulo a turn against joint limits), [`sub_chain`] (the coupled finger's
+//! sub-chain w(θP) beyond the MCP joint and the rigorous monotone split of |w|²) and
+//! [`reach_profile`] (that split prepared once per chain). Invalid input is a typed error of
+//! its concern ([`ChainError`], [`ValueError`], [`TargetError`], [`WallError`],
+//! [`OptionsError`]; [`InputError`] holds any of them).
 
 pub mod angle;
 mod chain;

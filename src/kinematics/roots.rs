@@ -5,10 +5,10 @@
 //! wander off, so each one ends after a bounded number of steps whatever f does.
 
 /// The most bracket halvings a bisection makes (2⁻²⁰⁰ of the interval: far past rounding).
-const MAX_HALVINGS: usize = 200;
+pub const MAX_HALVINGS: usize = 200;
 
 /// The most bracket reductions a golden-section search makes (0.618¹²⁰ ≈ 1e-25 of the interval).
-const MAX_GOLDEN_STEPS: usize = 120;
+pub const MAX_GOLDEN_STEPS: usize = 120;
 
 /// A root of `f` in [l, r] by bisection, given `fl` = f(l) and `fr` = f(r) of opposite signs
 /// (a zero counts as a root). Stops when the bracket is at most `width` wide, when floating

@@ -42,10 +42,10 @@ const SAME_ROOT: f64 = 1e-9;
 /// A Newton correction below this (rad) is exact to apply to cosines and sines: for
 /// |s| < 2⁻²⁷, cos s rounds to 1 and sin s to s in double precision, so turning by s is the
 /// rotation (1, s) without any approximation.
-const EXACT_TURN: f64 = 1.0 / 134_217_728.0;
+pub const EXACT_TURN: f64 = 1.0 / 134_217_728.0;
 /// The accuracy (rad) a root of g = r² is polished to by Newton's method, as the bisection's
 /// [`POLISH_WIDTH`].
-const ROOT_ACCURACY: f64 = 1e-16;
+pub const ROOT_ACCURACY: f64 = 1e-16;
 /// At most this many Newton or bisection steps per root (a guard; 2 are usual).
 const MAX_NEWTON_STEPS: usize = 200;
 
@@ -452,5 +452,74 @@ impl SubChain {
     /// [`tangency`](Self::tangency)), judged from g at their midpoint by [`at`](Self::at).
     pub(crate) fn same_root(&self, tp: f64, before: f64, r2: f64) -> bool {
         (tp - before).abs() < SAME_ROOT || (self.at(0.5 * (tp + before)).g - r2).abs() <= self.tangency()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::PI;
+
+    use super::*;
+    use crate::reach_profile::ReachProfile;
+
+    /// The report's index finger: L = 39.8, 22.4, 15.8 mm, θD = 2/3·θP, θP ∈ [−2π/3, 0].
+    fn report_sub_chain() -> (SubChain, f64, JointLimit) {
+        let (sub, unit) = SubChain::of(&[39.8, 22.4, 15.8], 2.0 / 3.0);
+        (sub, unit, JointLimit { min: -2.0 * PI / 3.0, max: 0.0 })
+    }
+
+    #[test]
+    fn a_prepared_pose_is_the_sub_chain_at_its_angle() {
+        let (sub, _, _) = report_sub_chain();
+        for tp in [-2.0, -1.0, -0.3, 0.0, 0.7] {
+            let pose = sub.at(tp);
+            assert!((sub.tip(&pose) - sub.w(tp)).norm() < 1e-15, "{tp}");
+            assert!((pose.g - sub.g(tp)).abs() < 1e-14 && (pose.dg - sub.dg(tp)).abs() < 1e-14, "{tp}");
+            assert!((pose.g - sub.w(tp).norm_squared()).abs() < 1e-14, "{tp}");
+        }
+    }
+
+    /// The runs tile the θP interval, and g keeps the direction each run states.
+    #[test]
+    fn the_monotone_runs_tile_the_interval_and_g_keeps_their_direction() {
+        let (sub, _, limit) = report_sub_chain();
+        let runs = sub.monotone_runs(limit.min, limit.max, usize::MAX).expect("all runs");
+        assert_eq!((runs[0].start, runs[runs.len() - 1].end), (limit.min, limit.max));
+        for pair in runs.windows(2) {
+            assert_eq!(pair[0].end, pair[1].start);
+        }
+        for run in runs.iter().filter(|r| !r.critical) {
+            let samples: Vec<f64> =
+                (0..=50).map(|i| sub.g(run.start + (run.end - run.start) * f64::from(i) / 50.0)).collect();
+            assert!(samples.windows(2).all(|w| (w[1] > w[0]) == run.rising), "{run:?}");
+        }
+        assert!(sub.monotone_runs(limit.min, limit.max, 0).is_none());
+    }
+
+    /// The prepared profile and the cell split find the same roots, and the profile's visitor
+    /// can stop after the first.
+    #[test]
+    fn the_profile_and_the_cell_split_find_the_same_roots() {
+        let (sub, unit, limit) = report_sub_chain();
+        let profile = ReachProfile::new(&[39.8, 22.4, 15.8], 2.0 / 3.0, limit, limit).expect("a profile");
+        for r in [20.0, 40.0, 60.0, 77.0] {
+            let r2 = (r / unit) * (r / unit);
+            let by_cells = sub.roots_by_cells(limit, r2).roots;
+            let mut profiled = Vec::new();
+            profile.roots(r2, |pose| {
+                profiled.push(pose.tp);
+                true
+            });
+            assert_eq!(profiled.len(), by_cells.len(), "r = {r}: {profiled:?} vs {by_cells:?}");
+            for (a, b) in profiled.iter().zip(&by_cells) {
+                assert!((a - b).abs() < 1e-12 && (sub.g(*a) - r2).abs() < 1e-12, "r = {r}: {a} vs {b}");
+            }
+            let mut first = 0;
+            profile.roots(r2, |_| {
+                first += 1;
+                false
+            });
+            assert_eq!(first, by_cells.len().min(1), "r = {r}");
+        }
     }
 }
