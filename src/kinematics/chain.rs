@@ -305,8 +305,11 @@ impl Chain {
         self
     }
 
-    /// The coupled model's prepared reach profile, if any.
-    pub(crate) fn reach_profile(&self) -> Option<&ReachProfile> {
+    /// The coupled model's squared reach |w(θP)|² over the θP limit, split into monotone pieces
+    /// once when the chain was built (see [`crate::reach_profile`]); None for the free model and
+    /// for a coupled chain whose |w|² turns too often to fit (then split it with
+    /// [`SubChain::roots_by_cells`](crate::sub_chain::SubChain::roots_by_cells)).
+    pub fn reach_profile(&self) -> Option<&ReachProfile> {
         self.reach_profile.as_ref()
     }
 
