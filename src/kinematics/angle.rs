@@ -1,4 +1,4 @@
-//! Angles modulo a full turn: which of a + 2πn fit a joint limit, and reducing an angle's turns.
+//! Angles: directions e(a), and angles modulo a full turn (which of a + 2πn fit a joint limit).
 //!
 //! A hinge at angle a is in the same place at a + 2πn for every whole n, so an angle found by
 //! geometry (an atan2, a law of cosines) is one *representative*; whether the joint can take it
@@ -6,7 +6,16 @@
 
 use std::f64::consts::{PI, TAU};
 
+use nalgebra::Vector2;
+
 use super::joint_limit::JointLimit;
+
+/// The unit vector at angle `angle` from the x-axis, e(a) = (cos a, sin a): the direction of a
+/// phalanx whose angles from the palm add up to a.
+pub fn e(angle: f64) -> Vector2<f64> {
+    let (s, c) = angle.sin_cos();
+    Vector2::new(c, s)
+}
 
 /// At most this many 2π-equivalent angles of one joint are kept (limits wider than 2π).
 pub const MAX_TURNS: usize = 4;

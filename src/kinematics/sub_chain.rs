@@ -27,6 +27,7 @@
 
 use nalgebra::Vector2;
 
+use super::angle::e;
 use super::joint_limit::JointLimit;
 use super::roots::{Bracket, NewtonPoint, bisect, newton_in_bracket};
 
@@ -48,12 +49,6 @@ pub const EXACT_TURN: f64 = 1.0 / 134_217_728.0;
 pub const ROOT_ACCURACY: f64 = 1e-16;
 /// At most this many Newton or bisection steps per root (a guard; 2 are usual).
 const MAX_NEWTON_STEPS: usize = 200;
-
-/// The unit vector e(a) = (cos a, sin a).
-pub(crate) fn e(angle: f64) -> Vector2<f64> {
-    let (s, c) = angle.sin_cos();
-    Vector2::new(c, s)
-}
 
 /// The coupled model's sub-chain and its squared length g(θP) = |w(θP)|², in units of the
 /// longest phalanx.

@@ -15,9 +15,8 @@ use nalgebra::{Point2, Vector2};
 
 use super::collect::{Collector, LIMIT_ROUNDING};
 use super::{ClosedForm, Unreachable, length};
-use crate::angle::{first_at_or_above, principal_value, representatives_in};
+use crate::angle::{e, first_at_or_above, principal_value, representatives_in};
 use crate::chain::{Chain, JointAngles};
-use crate::sub_chain::e;
 
 impl Chain {
     /// The two-link law of cosines for a link of length `l1` then one of length `l2` whose
