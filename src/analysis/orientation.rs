@@ -305,7 +305,7 @@ impl Free {
                     continue;
                 };
                 let (lo, hi) = (phis[i.saturating_sub(1)], phis[(i + 1).min(n)]);
-                let (phi, _) = crate::kinematics::search::golden_section_min(&cost, lo, hi, 1e-12);
+                let (phi, _) = crate::kinematics::roots::golden_section_min(&cost, lo, hi, 1e-12);
                 for candidate in [phi, phis[i]] {
                     if let Some(q) = at(candidate) {
                         consider(q);
@@ -497,7 +497,7 @@ pub fn reachable_orientations(chain: &Chain, p: Point2<f64>) -> Result<Orientati
 pub fn pose_with_tip_angle(chain: &Chain, p: Point2<f64>, phi: f64) -> Result<Option<JointAngles>, InputError> {
     check_point(p)?;
     if !phi.is_finite() {
-        return Err(InputError::TipAngleNotFinite { value: phi });
+        return Err(crate::kinematics::TargetError::TipAngleNotFinite { value: phi }.into());
     }
     if let Some(free) = Free::of(chain) {
         return Ok(free.pose(p, phi, 0.0).or_else(|| free.pose(p, phi, 1e-9)));
@@ -530,7 +530,7 @@ pub struct TipAngleRegion {
 /// ```
 pub fn region_with_tip_angle(chain: &Chain, phi: f64) -> Result<TipAngleRegion, InputError> {
     if !phi.is_finite() {
-        return Err(InputError::TipAngleNotFinite { value: phi });
+        return Err(crate::kinematics::TargetError::TipAngleNotFinite { value: phi }.into());
     }
     let given = phi;
     // Millions of turns are the same direction: reduce such an angle to one turn, so that the

@@ -7,8 +7,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
-use super::closed_form::ReachProfile;
-use super::error::InputError;
+use super::error::{ChainError, MAX_COUPLING_RATIO, MAX_PHALANX_MM, MIN_PHALANX_MM, ValueError};
+use super::reach_profile::ReachProfile;
+
+use super::joint_limit::JointLimit;
 
 /// The most joints a chain has (MCP, PIP, DIP). The thumb has two (MCP, IP).
 pub const MAX_JOINTS: usize = 3;
@@ -26,26 +28,6 @@ pub type Variables = Vector3<f64>;
 
 /// The report's coupling ratio: θD = 2/3 · θP.
 pub const REPORT_COUPLING: f64 = 2.0 / 3.0;
-
-/// The shortest phalanx a chain accepts (mm). The analyses' tolerances are in millimetres: the
-/// workspace is exact to 10⁻⁵ of its area for every phalanx from 1 to 500 mm, and its tracing
-/// broke down at 10⁻⁴ mm or 10⁵ mm (a negative area, found by the robustness harness).
-/// Human phalanges are about 10 to 50 mm.
-pub const MIN_PHALANX_MM: f64 = 1.0;
-
-/// The longest phalanx a chain accepts (mm); see [`MIN_PHALANX_MM`].
-pub const MAX_PHALANX_MM: f64 = 500.0;
-
-/// The farthest a joint limit may lie from 0 (rad): one full turn. A hinge's range is at most a
-/// turn each way; the analyses sample a limit's range, and a limit of 10¹⁵ rad (accepted once)
-/// made the wall analysis sample for minutes.
-pub const MAX_LIMIT_RAD: f64 = std::f64::consts::TAU;
-
-/// The largest coupling ratio |k| a chain accepts. A finger's DIP follows its PIP at about 2/3
-/// (the report) and at most about 1 (Rijpkema & Girard); 100 is already no finger, and keeps
-/// every Jacobian entry (up to k·L3 per radian) far from overflow, where a ratio like 10³⁰⁰
-/// turned the solvers' arithmetic into infinities.
-pub const MAX_COUPLING_RATIO: f64 = 100.0;
 
 /// The five fingers of the catalogue (Buryanov & Kotiuk, 2010; the report's figure 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -140,40 +122,6 @@ pub fn angle_symbols(n: usize) -> &'static [&'static str] {
     if n == 2 { &["θM", "θI"] } else { &["θM", "θP", "θD"] }
 }
 
-/// The range a hinge joint may turn through, in radians (`min ≤ max`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointLimit {
-    /// Lower bound (rad).
-    pub min: f64,
-    /// Upper bound (rad).
-    pub max: f64,
-}
-
-impl JointLimit {
-    /// Puts `angle` inside the limit (the report's "the joint will resist").
-    pub fn clamp(&self, angle: f64) -> f64 {
-        angle.clamp(self.min, self.max)
-    }
-
-    /// Whether `angle` lies inside the limit, allowing `slack` radians either side.
-    pub fn contains(&self, angle: f64, slack: f64) -> bool {
-        angle >= self.min - slack && angle <= self.max + slack
-    }
-
-    fn validate(&self, joint: &'static str) -> Result<(), InputError> {
-        if !self.min.is_finite() || !self.max.is_finite() {
-            return Err(InputError::LimitNotFinite { joint, min: self.min, max: self.max });
-        }
-        if self.min > self.max {
-            return Err(InputError::LimitReversed { joint, min: self.min, max: self.max });
-        }
-        if self.min.abs() > MAX_LIMIT_RAD || self.max.abs() > MAX_LIMIT_RAD {
-            return Err(InputError::LimitBeyondTurn { joint, min: self.min, max: self.max });
-        }
-        Ok(())
-    }
-}
-
 /// How the joints move together.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Model {
@@ -225,14 +173,13 @@ impl ChainSpec {
     /// let err = spec.build().unwrap_err();
     /// assert_eq!(err.to_string(), "joint PIP: limit [0.0°, -114.6°] has min above max (swap them?)");
     /// ```
-    pub fn build(&self) -> Result<Chain, InputError> {
+    pub fn build(&self) -> Result<Chain, ChainError> {
         let n = self.lengths.len();
         if !(2..=MAX_JOINTS).contains(&n) {
-            return Err(InputError::LinkCount { expected: if n < 2 { 2 } else { MAX_JOINTS }, got: n });
+            return Err(ChainError::LinkCount { expected: if n < 2 { 2 } else { MAX_JOINTS }, got: n });
         }
         if self.limits.len() != n {
-            return Err(InputError::ValueCount {
-                what: "joint limits",
+            return Err(ChainError::LimitCount {
                 expected: n,
                 got: self.limits.len(),
                 names: joint_names(n).join(","),
@@ -241,7 +188,7 @@ impl ChainSpec {
         let mut lengths = [0.0; MAX_JOINTS];
         for (i, &l) in self.lengths.iter().enumerate() {
             if !(MIN_PHALANX_MM..=MAX_PHALANX_MM).contains(&l) {
-                return Err(InputError::LinkLength { link: link_names(n)[i], value: l });
+                return Err(ChainError::LinkLength { link: link_names(n)[i], value: l });
             }
             lengths[i] = l;
         }
@@ -254,10 +201,10 @@ impl ChainSpec {
         let mut variable_limits = limits;
         if let Model::Coupled { ratio } = self.model {
             if !(ratio.is_finite() && ratio.abs() <= MAX_COUPLING_RATIO) {
-                return Err(InputError::CouplingRatio { value: ratio });
+                return Err(ChainError::CouplingRatio { value: ratio });
             }
             if n != 3 {
-                return Err(InputError::CouplingNeedsThreeJoints { joints: n });
+                return Err(ChainError::CouplingNeedsThreeJoints { joints: n });
             }
             // θP must keep both itself and θD = k·θP inside their limits.
             let (pip, dip) = (limits[1], limits[2]);
@@ -282,12 +229,12 @@ impl ChainSpec {
                 }
             }
             if lo > hi {
-                return Err(InputError::CouplingInfeasible { ratio, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
+                return Err(ChainError::CouplingInfeasible { ratio, pip: (pip.min, pip.max), dip: (dip.min, dip.max) });
             }
             if lo == hi && pip.min < pip.max {
                 // Only one θP is left (a negative k against same-signed limits leaves θP = 0):
                 // the coupled finger could not move its PIP at all.
-                return Err(InputError::CouplingRigid {
+                return Err(ChainError::CouplingRigid {
                     ratio,
                     only: lo,
                     pip: (pip.min, pip.max),
@@ -324,7 +271,7 @@ impl Chain {
     /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
     /// assert_eq!(index.dof(), 2);
     /// ```
-    pub fn finger(finger: Finger, model: Model) -> Result<Chain, InputError> {
+    pub fn finger(finger: Finger, model: Model) -> Result<Chain, ChainError> {
         ChainSpec::finger(finger, model).build()
     }
 
@@ -349,12 +296,20 @@ impl Chain {
 
     /// The chain with its closed-form reach profile prepared (a few microseconds, once).
     fn with_reach_profile(mut self) -> Chain {
-        self.reach_profile = ReachProfile::of(&self);
+        self.reach_profile = match self.model {
+            Model::Coupled { ratio } => {
+                ReachProfile::new(self.lengths(), ratio, self.variable_limits[1], self.limits[1])
+            }
+            Model::Free => None,
+        };
         self
     }
 
-    /// The coupled model's prepared reach profile, if any.
-    pub(crate) fn reach_profile(&self) -> Option<&ReachProfile> {
+    /// The coupled model's squared reach |w(θP)|² over the θP limit, split into monotone pieces
+    /// once when the chain was built (see [`crate::reach_profile`]); None for the free model and
+    /// for a coupled chain whose |w|² turns too often to fit (then split it with
+    /// [`SubChain::roots_by_cells`](crate::sub_chain::SubChain::roots_by_cells)).
+    pub fn reach_profile(&self) -> Option<&ReachProfile> {
         self.reach_profile.as_ref()
     }
 
@@ -437,10 +392,10 @@ impl Chain {
     /// Reads the model's variables from a slice, checking their count and finiteness.
     ///
     /// `what` names the values in the error message, e.g. "start pose".
-    pub fn variables_from(&self, values: &[f64], what: &'static str) -> Result<Variables, InputError> {
+    pub fn variables_from(&self, values: &[f64], what: &'static str) -> Result<Variables, ValueError> {
         let symbols = self.variable_symbols();
         if values.len() != symbols.len() {
-            return Err(InputError::ValueCount {
+            return Err(ValueError::Count {
                 what,
                 expected: symbols.len(),
                 got: values.len(),
@@ -450,7 +405,7 @@ impl Chain {
         let mut u = Variables::zeros();
         for (i, &v) in values.iter().enumerate() {
             if !v.is_finite() {
-                return Err(InputError::ValueNotFinite { what, name: symbols[i], value: v });
+                return Err(ValueError::NotFinite { what, name: symbols[i], value: v });
             }
             u[i] = v;
         }

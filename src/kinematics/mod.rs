@@ -20,7 +20,15 @@
 //! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
 //! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
 //! | "why not found" | [`Diagnosis`] |
+//!
+//! Shared with the analysis: [`roots`] (bisection, Newton kept in a bracket, golden section),
+//! [`angle`] (angles modulo a turn against joint limits), [`sub_chain`] (the coupled finger's
+//! sub-chain w(θP) beyond the MCP joint and the rigorous monotone split of |w|²) and
+//! [`reach_profile`] (that split prepared once per chain). Invalid input is a typed error of
+//! its concern ([`ChainError`], [`ValueError`], [`TargetError`], [`WallError`],
+//! [`OptionsError`]; [`InputError`] holds any of them).
 
+pub mod angle;
 mod chain;
 mod closed_form;
 mod diagnosis;
@@ -28,24 +36,30 @@ mod dls;
 mod error;
 mod fk;
 mod jacobian;
+mod joint_limit;
 mod manipulability;
 mod reach;
+pub mod reach_profile;
 mod rng;
-#[doc(hidden)]
-pub mod search;
+pub mod roots;
 mod slide;
 mod solver;
+pub mod sub_chain;
 mod weakness;
 
 pub use chain::{
-    Chain, ChainSpec, Finger, JointAngles, JointLimit, MAX_COUPLING_RATIO, MAX_JOINTS, MAX_LIMIT_RAD, MAX_PHALANX_MM,
-    MIN_PHALANX_MM, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names, link_names,
+    Chain, ChainSpec, Finger, JointAngles, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names,
+    link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
-pub use error::{InputError, MAX_TARGET_MM};
+pub use error::{
+    ChainError, InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM,
+    OptionsError, TargetError, ValueError, WallError, validate_target,
+};
 pub use fk::Pose;
+pub use joint_limit::JointLimit;
 pub use manipulability::Manipulability;
 pub use reach::RadialReach;
 pub use rng::SplitMix64;

@@ -9,7 +9,7 @@ use nalgebra::{Matrix2x3, Matrix3x2, Point2, SVD, Vector2};
 
 use super::chain::{Chain, JointAngles, Variables};
 use super::diagnosis::Diagnosis;
-use super::error::InputError;
+use super::error::{InputError, OptionsError, validate_target};
 
 /// The report's convergence tolerance: 0.01 mm.
 pub const REPORT_TOLERANCE: f64 = 0.01;
@@ -38,12 +38,12 @@ impl Default for ReportOptions {
 
 impl ReportOptions {
     /// Checks the options: a finite positive tolerance and at least one iteration.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub fn validate(&self) -> Result<(), OptionsError> {
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(InputError::Tolerance { value: self.tolerance });
+            return Err(OptionsError::Tolerance { value: self.tolerance });
         }
         if self.max_iterations == 0 {
-            return Err(InputError::MaxIterations { value: 0 });
+            return Err(OptionsError::MaxIterations { value: 0 });
         }
         Ok(())
     }
@@ -163,16 +163,6 @@ pub fn pseudo_inverse(jacobian: &Matrix2x3<f64>) -> Matrix3x2<f64> {
     let svd = SVD::new(*jacobian, true, true);
     let cutoff = 1e-15 * svd.singular_values.max();
     svd.pseudo_inverse(cutoff).unwrap_or_else(|_| Matrix3x2::zeros())
-}
-
-pub(crate) fn validate_target(target: Point2<f64>) -> Result<(), InputError> {
-    if !(target.x.is_finite() && target.y.is_finite()) {
-        Err(InputError::TargetNotFinite { x: target.x, y: target.y })
-    } else if target.x.abs().max(target.y.abs()) > super::error::MAX_TARGET_MM {
-        Err(InputError::TargetTooFar { x: target.x, y: target.y })
-    } else {
-        Ok(())
-    }
 }
 
 impl Chain {

@@ -1,7 +1,7 @@
 //! The pure update function [`AppState::apply`]: one action in, the next state out.
 
 use crate::kinematics::{
-    ChainSpec, Finger, InputError, JointLimit, MAX_COUPLING_RATIO, ReportOptions, Variables, joint_names,
+    ChainError, ChainSpec, Finger, JointLimit, MAX_COUPLING_RATIO, ReportOptions, Variables, joint_names,
 };
 use crate::view::ViewBox;
 
@@ -34,7 +34,7 @@ impl AppState {
                 // Checked here too: on the free model (and the thumb) the chain does not use k,
                 // but the state keeps it for the coupled model, and links carry it.
                 if !(k.is_finite() && k.abs() <= MAX_COUPLING_RATIO) {
-                    return self.refuse("coupling ratio k", InputError::CouplingRatio { value: k }.to_string());
+                    return self.refuse("coupling ratio k", ChainError::CouplingRatio { value: k }.to_string());
                 }
                 self.rebuild(self.finger, self.model, k, self.limits.clone(), "coupling ratio k");
             }

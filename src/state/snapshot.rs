@@ -1,9 +1,11 @@
 //! The scene as a snapshot ([`SharedScene`]) and its one checker.
 
+use nalgebra::Point2;
+
 use crate::analysis::solid::check_wall_line;
 use crate::kinematics::{
-    Chain, ChainSpec, Finger, InputError, JointLimit, MAX_TARGET_MM, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
-    REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, Variables,
+    Chain, ChainError, ChainSpec, Finger, InputError, JointLimit, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START,
+    REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, TargetError, ValueError, Variables, validate_target,
 };
 use crate::view::ViewBox;
 
@@ -121,20 +123,22 @@ impl SharedScene {
         };
         let chain = spec
             .build()
+            .map_err(InputError::from)
             .and_then(|chain| {
                 if !self.coupling.is_finite() {
-                    return Err(InputError::CouplingRatio { value: self.coupling });
+                    return Err(ChainError::CouplingRatio { value: self.coupling }.into());
                 }
                 check_wall_line(self.wall_y)?;
                 check_target(self.target)?;
                 self.options.validate()?;
                 chain.variables_from(&self.pose[..chain.dof()], "shared pose")?;
                 if let Some((i, &value)) = self.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                    return Err(InputError::ValueNotFinite {
+                    return Err(ValueError::NotFinite {
                         what: "shared pose",
                         name: ["θM", "θP", "θD"][i.min(2)],
                         value,
-                    });
+                    }
+                    .into());
                 }
                 Ok(chain)
             })
@@ -184,13 +188,8 @@ impl AppState {
     }
 }
 
-/// A target the solvers can take: finite, and within [`MAX_TARGET_MM`] of M on each axis.
-pub fn check_target(target: [f64; 2]) -> Result<(), InputError> {
-    if !target.iter().all(|v| v.is_finite()) {
-        Err(InputError::TargetNotFinite { x: target[0], y: target[1] })
-    } else if target.iter().any(|v| v.abs() > MAX_TARGET_MM) {
-        Err(InputError::TargetTooFar { x: target[0], y: target[1] })
-    } else {
-        Ok(())
-    }
+/// A target the solvers can take: finite, and within [`MAX_TARGET_MM`](crate::kinematics::MAX_TARGET_MM) of M on each axis (the
+/// kinematics' own rule, checked here before anything of the state changes).
+pub fn check_target(target: [f64; 2]) -> Result<(), TargetError> {
+    validate_target(Point2::new(target[0], target[1]))
 }

@@ -6,9 +6,8 @@ use crate::analysis::solid::{CleanWorkspace, Penetration, SolidOutcome, WallVerd
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
-    CartesianOptions, Chain, DlsOptions, Finger, InputError, Iterate, REPORT_COUPLING, REPORT_MAX_ITERATIONS,
-    REPORT_START, REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status, Variables, slide_cartesian,
-    slide_waypoints,
+    CartesianOptions, Chain, DlsOptions, Finger, Iterate, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START,
+    REPORT_WALL_Y, ReportOptions, ReportRun, Solution, Status, Variables, slide_cartesian, slide_waypoints,
 };
 
 use super::choices::{ModelKind, SolverChoice, StartPose, WallMode};
@@ -218,7 +217,7 @@ impl AppState {
             return self.solve_closed_solid(target);
         }
         match self.chain.solve_closed(target, None) {
-            Ok(closed) => {
+            Ok(closed) if !closed.needs_tip_angle() => {
                 let here = self.chain.joint_angles(&self.pose);
                 match closed.nearest(&here).copied() {
                     Some(exact) => {
@@ -246,7 +245,7 @@ impl AppState {
                     }
                 }
             }
-            Err(InputError::TipAngleRequired) => {
+            Ok(_) => {
                 self.solution = None;
                 self.shown = 0;
                 self.headline = Some(format!("closed form: {CLOSED_NEEDS_TIP_ANGLE}"));
