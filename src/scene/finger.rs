@@ -3,7 +3,7 @@
 use crate::analysis::solid::penetrations;
 use crate::kinematics::{Chain, JointAngles, joint_names};
 
-use super::labels::label_directions;
+use super::placement::label_directions;
 use super::text::depth_text;
 
 /// A labelled point of the chain.
