@@ -22,9 +22,7 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::Point2;
 
-use super::workspace::{
-    JointRole, JointSegment, Oracle, Region, angle_into, check_point, e, tip_and_velocity, trace, turn,
-};
+use super::workspace::{JointRole, JointSegment, Oracle, Region, angle_into, check_point, e, trace, turn};
 use crate::kinematics::{Chain, InputError, JointAngles, Model};
 
 /// Grid on which the conditions' roots are bracketed (per elbow branch, over one turn of φ).
@@ -590,7 +588,7 @@ pub fn region_with_tip_angle(chain: &Chain, phi: f64) -> Result<TipAngleRegion, 
             }
         }
     }
-    let region = trace(&free.l, &segments, &|pt| free.pose(pt, phi, 0.0).is_some());
+    let region = trace(chain, &segments, &|pt| free.pose(pt, phi, 0.0).is_some());
     Ok(TipAngleRegion { tip_angle: given, region, curves: vec![] })
 }
 
@@ -622,9 +620,7 @@ fn tip_angle_curves(chain: &Chain, phi: f64) -> Vec<Vec<Point2<f64>>> {
     let n0 = ((start - phi) / TAU).floor() as i64;
     let tips = |f: &dyn Fn(f64) -> JointAngles, t0: f64, t1: f64| -> Vec<Point2<f64>> {
         let n = 400;
-        (0..=n)
-            .map(|i| tip_and_velocity(&oracle.l, &f(t0 + (t1 - t0) * i as f64 / n as f64), &JointAngles::zeros()).0)
-            .collect()
+        (0..=n).map(|i| chain.tip(&f(t0 + (t1 - t0) * i as f64 / n as f64))).collect()
     };
     if slope.abs() < 1e-12 {
         // φ = θM: the whole sub-chain curve turned by θM = φ, if φ is inside the MCP limit.

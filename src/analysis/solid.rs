@@ -287,9 +287,8 @@ impl CleanWorkspace {
     /// The boundary of the clean workspace (traced on first use).
     pub fn region(&self) -> &Region {
         self.region.get_or_init(|| {
-            let l = padded(&self.chain);
             let candidates = clean_candidates(&self.chain, self.wall_y);
-            trace_candidates(&l, &candidates, &|p| self.contains(p))
+            trace_candidates(&self.chain, &candidates, &|p| self.contains(p))
         })
     }
 
