@@ -55,7 +55,7 @@ use joint_space::{LimitBox, Segment, Shape, phase_values, shape};
 use pieces::{Piece, base_pieces, distal_on_wall_pieces, joints_outside_wall};
 use sheet::Sheet;
 
-use crate::kinematics::{Chain, InputError, JointAngles, Variables};
+use crate::kinematics::{Chain, InputError, JointAngles, OptionsError, Variables, WallError};
 
 /// A closed interval [a, b] of the wall line, in mm (a = b for a single touching point).
 pub type Interval = [f64; 2];
@@ -149,7 +149,7 @@ pub struct ContactCurves {
 }
 
 fn check_wall(h: f64) -> Result<(), InputError> {
-    if h.is_finite() { Ok(()) } else { Err(InputError::WallHeight { value: h }) }
+    if h.is_finite() { Ok(()) } else { Err(WallError::Height { value: h }.into()) }
 }
 
 /// The x-intervals of the wall line y = `h` that the fingertip touches with every joint inside
@@ -291,7 +291,7 @@ pub fn contact_curves(chain: &Chain, h: f64, distal_count: usize) -> Result<Cont
     let (axes, sheets): ([&'static str; 2], Vec<(Option<f64>, Sheet)>) = match shape(chain) {
         Shape::Free3 => {
             if !(1..=MAX_CONTACT_CURVES).contains(&distal_count) {
-                return Err(InputError::ContactCurveCount { value: distal_count });
+                return Err(OptionsError::ContactCurveCount { value: distal_count }.into());
             }
             let values: Vec<f64> = if distal_count == 1 {
                 vec![0.5 * (bx[2].min + bx[2].max)]

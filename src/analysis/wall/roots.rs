@@ -2,7 +2,7 @@
 //! double roots and close pairs found at local minima of |f|.
 
 use super::ON_WALL;
-use crate::kinematics::search::golden_section_min;
+use crate::kinematics::roots::golden_section_min;
 
 /// Roots are refined until their bracket is this narrow (rad).
 const PARAM_TOL: f64 = 1e-14;

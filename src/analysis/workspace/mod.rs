@@ -43,7 +43,7 @@ pub(crate) use geometry::{angle_into, e, turn};
 pub(crate) use oracle::Oracle;
 pub(crate) use trace::{trace, trace_candidates};
 
-use crate::kinematics::{Chain, InputError, JointAngles, joint_names};
+use crate::kinematics::{Chain, InputError, JointAngles, TargetError, joint_names};
 
 /// What a joint does along one boundary arc; the UI labels the arcs with this.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -291,6 +291,6 @@ pub(crate) fn check_point(p: Point2<f64>) -> Result<(), InputError> {
     if p.x.is_finite() && p.y.is_finite() {
         Ok(())
     } else {
-        Err(InputError::PointNotFinite { what: "workspace point", x: p.x, y: p.y })
+        Err(TargetError::PointNotFinite { what: "workspace point", x: p.x, y: p.y }.into())
     }
 }
