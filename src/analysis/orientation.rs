@@ -22,7 +22,8 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::Point2;
 
-use super::workspace::{JointRole, JointSegment, Oracle, Region, angle_into, check_point, e, trace, turn};
+use super::workspace::{JointRole, JointSegment, Oracle, Region, check_point, e, trace};
+use crate::kinematics::angle::{into_range, one_turn, wrap};
 use crate::kinematics::{Chain, InputError, JointAngles, Model};
 
 /// Grid on which the conditions' roots are bracketed (per elbow branch, over one turn of φ).
@@ -46,11 +47,6 @@ struct Free {
     d: (f64, f64),
 }
 
-/// x − 2π·round(x / 2π): the signed angle difference in [−π, π].
-fn wrap(x: f64) -> f64 {
-    x - TAU * (x / TAU).round()
-}
-
 impl Free {
     fn of(chain: &Chain) -> Option<Free> {
         if chain.model() != Model::Free || chain.joint_count() != 3 {
@@ -61,9 +57,9 @@ impl Free {
         l.copy_from_slice(chain.lengths());
         Some(Free {
             l,
-            m: turn(lim[0].min, lim[0].max),
-            p: turn(lim[1].min, lim[1].max),
-            d: turn(lim[2].min, lim[2].max),
+            m: one_turn(lim[0].min, lim[0].max),
+            p: one_turn(lim[1].min, lim[1].max),
+            d: one_turn(lim[2].min, lim[2].max),
         })
     }
 
@@ -109,9 +105,9 @@ impl Free {
                 continue;
             }
             if let (Some(m), Some(p), Some(d)) = (
-                angle_into(tm, self.m.0, self.m.1, slack),
-                angle_into(tp, self.p.0, self.p.1, slack),
-                angle_into(td, self.d.0, self.d.1, slack),
+                into_range(tm, self.m.0, self.m.1, slack),
+                into_range(tp, self.p.0, self.p.1, slack),
+                into_range(td, self.d.0, self.d.1, slack),
             ) {
                 return Some(JointAngles::new(m, p, d));
             }
@@ -239,9 +235,9 @@ impl Free {
             return None;
         }
         Some(JointAngles::new(
-            angle_into(tm, self.m.0, self.m.1, slack)?,
-            angle_into(tp, self.p.0, self.p.1, slack)?,
-            angle_into(td, self.d.0, self.d.1, slack)?,
+            into_range(tm, self.m.0, self.m.1, slack)?,
+            into_range(tp, self.p.0, self.p.1, slack)?,
+            into_range(td, self.d.0, self.d.1, slack)?,
         ))
     }
 
@@ -473,7 +469,7 @@ pub fn reachable_orientations(chain: &Chain, p: Point2<f64>) -> Result<Orientati
         return Ok(Orientations { ranges: vec![], poses: vec![] });
     }
     oracle.points_at_radius(r, |psi, tp, td| {
-        if let Some(m) = angle_into(theta - psi, a, b, 1e-12) {
+        if let Some(m) = into_range(theta - psi, a, b, 1e-12) {
             let q = JointAngles::new(m, tp, td);
             let phi = normal(m + tp + td);
             if !found.iter().any(|(f, _)| (f - phi).abs() < 1e-9) {
@@ -624,7 +620,7 @@ fn tip_angle_curves(chain: &Chain, phi: f64) -> Vec<Vec<Point2<f64>>> {
     };
     if slope.abs() < 1e-12 {
         // φ = θM: the whole sub-chain curve turned by θM = φ, if φ is inside the MCP limit.
-        if let Some(m) = angle_into(phi, a, b, 0.0) {
+        if let Some(m) = into_range(phi, a, b, 0.0) {
             curves.push(tips(&|t| JointAngles::new(m, t, k * t), lo, hi));
         }
         return curves;

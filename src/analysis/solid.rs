@@ -36,9 +36,9 @@ use nalgebra::{Point2, Vector2};
 use super::orientation::{Orientations, free_clean_reachable, free_nearest_clean, sampled_poses};
 use super::wall::sub_intervals;
 use super::workspace::{
-    Candidate, JointRole, JointSegment, Oracle, Region, angle_into, candidate_segments, check_point, e,
-    trace_candidates, turn,
+    Candidate, JointRole, JointSegment, Oracle, Region, candidate_segments, check_point, e, trace_candidates,
 };
+use crate::kinematics::angle::{into_range, one_turn};
 use crate::kinematics::{
     Chain, ChainSpec, DlsOptions, InputError, Iterate, JointAngles, JointLimit, Model, REPORT_WALL_Y, Solution, Status,
     Variables,
@@ -494,7 +494,7 @@ fn clean_candidates(chain: &Chain, h: f64) -> Vec<Candidate> {
     let reach = chain.total_length() + 1.0;
     let mut out = vec![Candidate::Line { from: Point2::new(-reach, h), to: Point2::new(reach, h) }];
     let lim = chain.variable_limits();
-    let mcp = turn(lim[0].min, lim[0].max);
+    let mcp = one_turn(lim[0].min, lim[0].max);
     let pieces = sub_intervals(|t| l[0] * t.sin() - h, mcp.0, mcp.1, l[0]);
     if chain.model() == Model::Free && chain.joint_count() == 3 {
         out.push(Candidate::Line { from: Point2::new(-reach, h + l[2]), to: Point2::new(reach, h + l[2]) });
@@ -509,8 +509,8 @@ fn clean_candidates(chain: &Chain, h: f64) -> Vec<Candidate> {
         let pip = (nl[1].min, nl[1].max);
         match (chain.model(), chain.joint_count()) {
             (Model::Free, 3) => {
-                let pip = turn(pip.0, pip.1);
-                let dip = turn(nl[2].min, nl[2].max);
+                let pip = one_turn(pip.0, pip.1);
+                let dip = one_turn(nl[2].min, nl[2].max);
                 out.extend(distal_swings(&l, h, (piece[0], piece[1]), pip, dip));
                 for (td, role) in [(dip.0, JointRole::AtMin), (dip.1, JointRole::AtMax)] {
                     let roles = [JointRole::Moving, JointRole::Moving, role];
@@ -537,7 +537,7 @@ fn mcp_for_wall(l: &[f64; 3], h: f64, tp: f64, b: usize, mcp: (f64, f64)) -> Opt
     }
     let a = (h / rho).asin();
     let elevation = if b == 0 { a } else { PI - a };
-    angle_into(elevation - d.y.atan2(d.x), mcp.0, mcp.1, 1e-12)
+    into_range(elevation - d.y.atan2(d.x), mcp.0, mcp.1, 1e-12)
 }
 
 /// Free model, D on the wall and θD turning through the DIP limit (the tip swings about D):
@@ -559,7 +559,7 @@ fn distal_swings(l: &[f64; 3], h: f64, mcp: (f64, f64), pip: (f64, f64), dip: (f
         }
         let dx = (l[1] * l[1] - dy * dy).sqrt();
         for sx in [dx, -dx] {
-            if let Some(tp) = angle_into(dy.atan2(sx) - tm, pip.0, pip.1, 1e-12) {
+            if let Some(tp) = into_range(dy.atan2(sx) - tm, pip.0, pip.1, 1e-12) {
                 swing(tm, tp, [role, JointRole::Held(tp), JointRole::Moving]);
             }
         }
@@ -632,7 +632,7 @@ fn wall_curve(
             if z - a < 1e-12 {
                 continue;
             }
-            // θM is continuous along a run, but `angle_into` may wrap it by a turn: follow it.
+            // θM is continuous along a run, but `into_range` may wrap it by a turn: follow it.
             let first = mcp_for_wall(&l, h, a, b, mcp).unwrap_or(mcp.0);
             let pose = move |t: f64| {
                 let tp = a + (z - a) * t;

@@ -2,9 +2,9 @@
 //! double roots and close pairs found at local minima of |f|.
 
 use super::ON_WALL;
-use crate::kinematics::roots::golden_section_min;
+use crate::kinematics::roots::{bisect, golden_section_min};
 
-/// Roots are refined until their bracket is this narrow (rad).
+/// Roots are refined until their bracket is narrower than this (rad).
 const PARAM_TOL: f64 = 1e-14;
 /// Largest angle step (rad, times the fastest rotation rate) between samples of a root search.
 const SAMPLE_STEP: f64 = 4e-3;
@@ -24,6 +24,9 @@ pub(super) fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: 
     let n = ((span * rate.max(1.0) / SAMPLE_STEP).ceil() as usize).clamp(16, 200_000);
     let ts: Vec<f64> = (0..=n).map(|i| if i == n { hi } else { lo + span * i as f64 / n as f64 }).collect();
     let vs: Vec<f64> = ts.iter().map(|&t| f(t)).collect();
+    // A sign change of f between a and b (values fa, fb), refined to a bracket narrower than
+    // PARAM_TOL.
+    let refine = |a: f64, b: f64, fa: f64, fb: f64| bisect(f, a, b, fa, fb, PARAM_TOL.next_down());
     let mut out = Vec::new();
     for i in 0..=n {
         if vs[i] == 0.0 {
@@ -36,11 +39,11 @@ pub(super) fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: 
                 let sign = vs[other].signum();
                 let (tm, vm) = golden_section_min(&|t| sign * f(t), ts[a], ts[b], PARAM_TOL);
                 if vm < 0.0 {
-                    out.push(if other > i { bisect(f, tm, ts[b]) } else { bisect(f, ts[a], tm) });
+                    out.push(if other > i { refine(tm, ts[b], f(tm), vs[b]) } else { refine(ts[a], tm, vs[a], f(tm)) });
                 }
             }
         } else if i < n && vs[i] * vs[i + 1] < 0.0 {
-            out.push(bisect(f, ts[i], ts[i + 1]));
+            out.push(refine(ts[i], ts[i + 1], vs[i], vs[i + 1]));
         }
     }
     for i in 0..=n {
@@ -58,8 +61,8 @@ pub(super) fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: 
         }
         let (tm, vm) = golden_section_min(&|t| sign * f(t), a, b, PARAM_TOL);
         if vm < 0.0 {
-            out.push(bisect(f, a, tm));
-            out.push(bisect(f, tm, b));
+            out.push(refine(a, tm, f(a), f(tm)));
+            out.push(refine(tm, b, f(tm), f(b)));
         } else if vm <= 1e-12 {
             out.push(tm);
         }
@@ -68,28 +71,6 @@ pub(super) fn roots(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64, rate: f64, slope: 
     out.sort_by(f64::total_cmp);
     out.dedup_by(|b, a| (*b - *a).abs() < 1e-11);
     out
-}
-
-/// A root of `f` in [a, b], where f(a) and f(b) have opposite signs.
-fn bisect(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let mut fa = f(a);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if b - a < PARAM_TOL || m <= a || m >= b {
-            break;
-        }
-        let fm = f(m);
-        if fm == 0.0 {
-            return m;
-        }
-        if (fm < 0.0) == (fa < 0.0) {
-            a = m;
-            fa = fm;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
 }
 
 #[cfg(test)]

@@ -1,7 +1,5 @@
-//! Plane geometry the workspace is built from: unit vectors, angles modulo a full turn, and the
-//! fingertip's velocity along a direction of joint space.
-
-use std::f64::consts::TAU;
+//! Plane geometry the workspace is built from: unit vectors and the fingertip's velocity along
+//! a direction of joint space.
 
 use nalgebra::Vector2;
 
@@ -11,18 +9,6 @@ use crate::kinematics::{Chain, JointAngles};
 pub(crate) fn e(a: f64) -> Vector2<f64> {
     let (s, c) = a.sin_cos();
     Vector2::new(c, s)
-}
-
-/// The representative of `angle` modulo a full turn inside [lo, hi], allowing `slack` radians.
-pub(crate) fn angle_into(angle: f64, lo: f64, hi: f64, slack: f64) -> Option<f64> {
-    let d = (angle - lo + slack).rem_euclid(TAU) - slack;
-    if d <= hi - lo + slack { Some((lo + d).clamp(lo, hi)) } else { None }
-}
-
-/// A joint limit as used by the geometry: a range wider than a full turn is cut to one turn,
-/// which reaches exactly the same directions.
-pub(crate) fn turn(min: f64, max: f64) -> (f64, f64) {
-    (min, max.min(min + TAU))
 }
 
 /// The fingertip's velocity J(q)·dq when the joints move along `dq` (joint space, every joint

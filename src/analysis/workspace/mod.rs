@@ -39,7 +39,7 @@ mod trace;
 use nalgebra::Point2;
 
 pub(crate) use candidates::{Candidate, candidate_segments};
-pub(crate) use geometry::{angle_into, e, turn};
+pub(crate) use geometry::e;
 pub(crate) use oracle::Oracle;
 pub(crate) use trace::{trace, trace_candidates};
 

@@ -7,8 +7,9 @@ use std::f64::consts::PI;
 use nalgebra::{Point2, Vector2};
 
 use super::JointRole;
-use super::geometry::{angle_into, e, turn};
+use super::geometry::e;
 use super::sub_chain::{MonotonePiece, SubCircle, curve_w, monotone_pieces, solve_monotone, sub_circles};
+use crate::kinematics::angle::{into_range, one_turn};
 use crate::kinematics::{Chain, JointAngles, Model};
 
 /// Slack (rad) of the membership test's limit checks, so that a joint held exactly at a
@@ -48,11 +49,11 @@ impl Oracle {
         let mut l = [0.0; 3];
         l[..chain.joint_count()].copy_from_slice(chain.lengths());
         let lim = chain.variable_limits();
-        let mcp = turn(lim[0].min, lim[0].max);
+        let mcp = one_turn(lim[0].min, lim[0].max);
         let reach = match (chain.model(), chain.joint_count()) {
             (Model::Free, 3) => {
-                let pip = turn(lim[1].min, lim[1].max);
-                let dip = turn(lim[2].min, lim[2].max);
+                let pip = one_turn(lim[1].min, lim[1].max);
+                let dip = one_turn(lim[2].min, lim[2].max);
                 Reach::Region { pip, dip, circles: sub_circles(&l, pip, dip) }
             }
             (model, _) => {
@@ -63,7 +64,7 @@ impl Oracle {
                 let (lo, hi) = match model {
                     // The coupled θP range is not periodic in general; keep it as given.
                     Model::Coupled { .. } => (lim[1].min, lim[1].max),
-                    Model::Free => turn(lim[1].min, lim[1].max),
+                    Model::Free => one_turn(lim[1].min, lim[1].max),
                 };
                 Reach::Curve { k, lo, hi, pieces: monotone_pieces(&l, k, lo, hi) }
             }
@@ -123,7 +124,7 @@ impl Oracle {
         for theta_d in [bend, -bend] {
             let theta_p = d.y.atan2(d.x) - (l3 * theta_d.sin()).atan2(l2 + l3 * theta_d.cos());
             if let (Some(tp), Some(td)) =
-                (angle_into(theta_p, pip.0, pip.1, ROUNDING), angle_into(theta_d, dip.0, dip.1, ROUNDING))
+                (into_range(theta_p, pip.0, pip.1, ROUNDING), into_range(theta_d, dip.0, dip.1, ROUNDING))
             {
                 return Some((tp, td));
             }
@@ -147,7 +148,7 @@ impl Oracle {
                     let base = c.base;
                     let delta = cosine.clamp(-1.0, 1.0).acos();
                     for phi in [base + delta, base - delta] {
-                        if let Some(t) = angle_into(phi - c.phase, c.lo, c.hi, ROUNDING) {
+                        if let Some(t) = into_range(phi - c.phase, c.lo, c.hi, ROUNDING) {
                             let w = c.center + c.radius * e(phi);
                             let (p, d) = c.joints(t);
                             if visit(w.y.atan2(w.x), p, d) {
@@ -194,7 +195,7 @@ impl Oracle {
         let (a, b) = self.mcp;
         let mut found = None;
         self.points_at_radius(r, |psi, tp, td| {
-            if let Some(m) = angle_into(theta - psi, a, b, ROUNDING) {
+            if let Some(m) = into_range(theta - psi, a, b, ROUNDING) {
                 found = Some(JointAngles::new(m, tp, td));
                 true
             } else {

@@ -13,6 +13,11 @@ use nalgebra::Vector2;
 
 use super::JointRole;
 use super::geometry::e;
+use crate::kinematics::roots::bisect;
+
+/// The turning points of |w| along the 1-D sub-chain are refined until their bracket is
+/// narrower than 1e-15 rad.
+const TURNING_WIDTH: f64 = 1e-15f64.next_down();
 
 /// A circle in the sub-chain plane traced by one joint while the others are held:
 /// w = center + radius·e(t + phase) for the moving joint's angle t ∈ [lo, hi].
@@ -152,19 +157,7 @@ pub(super) fn monotone_pieces(l: &[f64; 3], k: f64, lo: f64, hi: f64) -> Vec<Mon
             let t = lo + span * i as f64 / n as f64;
             let g = curve_f_g(l, k, t).1;
             if prev_g != 0.0 && g != 0.0 && (prev_g < 0.0) != (g < 0.0) {
-                let (mut a, mut b) = (prev_t, t);
-                for _ in 0..80 {
-                    let mid = 0.5 * (a + b);
-                    if (curve_f_g(l, k, mid).1 < 0.0) == (prev_g < 0.0) {
-                        a = mid
-                    } else {
-                        b = mid
-                    }
-                    if b - a < 1e-15 {
-                        break;
-                    }
-                }
-                breaks.push(0.5 * (a + b));
+                breaks.push(bisect(|t| curve_f_g(l, k, t).1, prev_t, t, prev_g, g, TURNING_WIDTH));
             } else if g == 0.0 && i < n {
                 breaks.push(t);
             }
