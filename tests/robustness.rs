@@ -1035,7 +1035,7 @@ mod native {
 
         // ---- the state ----
         // (At the nightly size this entry found a sequence that froze: a coupling ratio of 10³⁰⁰
-        // after a wall sequence; see tests/robustness_regressions.rs.)
+        // after a wall sequence; see tests/regressions/robustness.rs.)
         h.entry(
             "AppState::apply (random action sequences)",
             0.5,

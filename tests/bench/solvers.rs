@@ -150,7 +150,7 @@ fn solver_table() -> String {
     format!("{{{}}}\n", json.join(", "))
 }
 
-/// The report's own IK runs (tests/report_runs.rs), the report's solver.
+/// The report's own IK runs (tests/kinematics/report_solver/runs.rs), the report's solver.
 fn report_runs_table() {
     use std::f64::consts::PI;
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");

@@ -15,8 +15,7 @@ use finger_ik::kinematics::{
 use nalgebra::Point2;
 use proptest::prelude::*;
 
-#[path = "support/counted.rs"]
-mod counted;
+use crate::counted;
 
 fn lim(min: f64, max: f64) -> JointLimit {
     JointLimit { min, max }

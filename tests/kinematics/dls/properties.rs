@@ -7,8 +7,7 @@ use finger_ik::kinematics::{ChainSpec, DlsOptions, Finger, JointLimit, Model, St
 use nalgebra::Point2;
 use proptest::prelude::*;
 
-#[path = "support/counted.rs"]
-mod counted;
+use crate::counted;
 
 fn tip_of(lengths: &[f64], q: &[f64]) -> Point2<f64> {
     let (mut phi, mut x, mut y) = (0.0, 0.0, 0.0);

@@ -526,3 +526,6 @@ fn report_solver_converges_next_to_an_exact_solution() {
     }
     assert!(converged >= 20, "only {converged} runs converged");
 }
+
+// Property tests (native, proptest).
+mod properties;

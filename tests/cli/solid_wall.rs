@@ -6,16 +6,9 @@
 // A test that unwraps fails loudly, which is what a test should do.
 #![allow(clippy::unwrap_used)]
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn finger(args: &[&str]) -> (i32, Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_finger")).args(args).output().expect("the binary runs");
-    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    (out.status.code().unwrap_or(-1), serde_json::from_str(stdout.trim()).unwrap_or(Value::Null), stderr)
-}
+use super::finger;
 
 /// P, D, E of the coupled index finger (39.8, 22.4, 15.8 mm, θD = 2/3·θP), written out.
 fn index_coupled_points(q: &Value) -> [[f64; 2]; 3] {

@@ -427,7 +427,7 @@ fn nearest_point_is_exact_where_the_boundary_curves_like_a_circle_about_the_targ
     assert!((run.tip - brute_tip).norm() <= 0.01, "{} vs {brute_tip}", run.tip);
 }
 
-/// Regression (found by tests/dls_properties.rs): with k = −1.088…, θP's limit derived from
+/// Regression (found by tests/kinematics/dls/properties.rs): with k = −1.088…, θP's limit derived from
 /// the DIP limit as bound/k gave θD = k·θP one ulp above the DIP limit, so a pose on that
 /// limit (here the target's own pose) was reported with a joint outside its limits.
 #[wasm_bindgen_test(unsupported = test)]
@@ -457,7 +457,7 @@ fn coupled_limits_keep_dip_inside_its_limit_under_rounding() {
     assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
 }
 
-/// Regression (found by tests/dls_properties.rs in about 1 % of its runs, on the coupled model
+/// Regression (found by tests/kinematics/dls/properties.rs in about 1 % of its runs, on the coupled model
 /// and the thumb): under narrow limits the search from the limit corner, from the centre (whose
 /// first long step is clamped onto that corner) and from every restart ended at a constrained
 /// local minimum 0.057 mm off a reachable target, θP held at its lower limit where |M→tip|
@@ -485,3 +485,6 @@ fn a_two_variable_chain_held_in_a_local_minimum_takes_its_exact_pose() {
     assert!((tip_of(&chain, &[run.variables.x, run.variables.y]) - target).norm() < 0.01);
     assert!(chain.within_limits(&run.q, 0.0), "{:?}", run.q);
 }
+
+// Property tests (native, proptest).
+mod properties;

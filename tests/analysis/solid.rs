@@ -4,7 +4,7 @@
 //! joint space (a grid, then a seeded pattern search) for the nearest clean point.
 
 // Native and optimised only: the brute-force searches take minutes unoptimised. `.ci/test`
-// runs this file with `cargo test --release --test solid`.
+// runs this module with `cargo test --release --test analysis -- solid::`.
 #![cfg(all(not(target_arch = "wasm32"), not(debug_assertions)))]
 // A test that unwraps fails loudly, which is what a test should do.
 #![allow(clippy::unwrap_used)]

@@ -2,17 +2,9 @@
 //! shapes, numbers recomputed from the printed data, and readable errors.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn finger(args: &[&str]) -> (i32, Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_finger")).args(args).output().expect("the binary runs");
-    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    let json = serde_json::from_str(&stdout).unwrap_or(Value::Null);
-    (out.status.code().unwrap_or(-1), json, stderr)
-}
+use super::finger;
 
 fn f(v: &Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)

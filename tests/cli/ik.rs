@@ -3,18 +3,11 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use finger_ik::kinematics::{Chain, Finger, Model, report_weakness};
 use serde_json::Value;
 
-fn finger(args: &[&str]) -> (i32, Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_finger")).args(args).output().expect("the binary runs");
-    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    let json = serde_json::from_str(stdout.trim()).unwrap_or(Value::Null);
-    (out.status.code().unwrap_or(-1), json, stderr)
-}
+use super::finger;
 
 fn temp_file(name: &str, text: &str) -> PathBuf {
     let path = std::env::temp_dir().join(format!("finger-ik-{}-{name}", std::process::id()));

@@ -1,0 +1,13 @@
+//! Tests of the analysis (`finger_ik::analysis`), one module per part of it: the exact workspace
+//! and the orientations, the wall contact, the solid wall and `finger report`'s claims.
+//!
+//! `claims` also runs under `wasm-pack test --node`; `solid` runs optimised only (`.ci/test`).
+
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "../support/counted.rs"]
+mod counted;
+
+mod claims;
+mod solid;
+mod wall;
+mod workspace;
