@@ -25,6 +25,11 @@
 //! - `--filter NAME`: run only the criterion benchmarks whose name contains NAME;
 //! - `--solid-only`: print only the solid-wall table.
 
+// Native only (criterion is a native dev-dependency); for wasm32 the benchmark is an empty
+// program, so that `cargo clippy --all-targets --target wasm32-unknown-unknown` builds.
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
