@@ -30,7 +30,8 @@ pub fn start() {
         console_error_panic_hook::hook(info);
         announce_panic(&info.to_string());
     }));
-    // The debug trigger of the panic banner (e2e tests): only this event, sent from the console.
+    // The e2e test build's trigger of the panic banner: only this event, sent by the test.
+    #[cfg(feature = "e2e-panic-trigger")]
     let _ = window_event_listener_untyped("finger-ik-debug-panic", |_| panic!("debug panic requested by the page"));
     leptos::mount::mount_to_body(App);
 }

@@ -9,6 +9,8 @@ import { checkPoseDrawn, canvasPoint, LENGTHS } from './geometry.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const distDir = join(here, '..', '..', 'dist');
+/** The e2e test build (`bash .ci/build --e2e-panic-trigger`): the page plus a trigger that panics on purpose. */
+export const e2eDistDir = join(here, '..', '..', 'dist-e2e');
 export const screenshotDir = join(here, 'screenshots');
 
 const types = {
@@ -19,15 +21,15 @@ const types = {
   '.svg': 'image/svg+xml',
 };
 
-/** Serves dist/ on 127.0.0.1 at a free port, under `prefix` (e.g. '/finger-ik/': anything outside
+/** Serves dist/ (or `dir`) on 127.0.0.1 at a free port, under `prefix` (e.g. '/finger-ik/': anything outside
  * it is a 404, the prefix without its slash redirects, as static hosts do); resolves to { url, close }. */
-export async function serveDist({ prefix = '/' } = {}) {
+export async function serveDist({ prefix = '/', dir = distDir } = {}) {
   const server = createServer(async (req, res) => {
     const pathname = new URL(req.url, 'http://x').pathname;
     if (`${pathname}/` === prefix) return res.writeHead(301, { location: prefix }).end();
     if (!pathname.startsWith(prefix)) return res.writeHead(404).end('not found');
     const path = normalize(decodeURIComponent(pathname.slice(prefix.length - 1))).replace(/^([/\\])+/, '');
-    const file = join(distDir, path === '' ? 'index.html' : path);
+    const file = join(dir, path === '' ? 'index.html' : path);
     try {
       const body = await readFile(file);
       res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' });

@@ -2,7 +2,9 @@
 // instead of a dead page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serveDist, launch, openPage, Lab, shownAngles } from './harness.js';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { serveDist, launch, openPage, Lab, shownAngles, e2eDistDir } from './harness.js';
 import { joints, LENGTHS } from './geometry.js';
 
 let server;
@@ -10,11 +12,15 @@ let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
-test('a panic shows the error banner; "reset scene" brings back a working page with the report\'s scene', async () => {
-  const { page, problems } = await openPage(browser, server.url);
+// The panic is triggered in the e2e test build (dist-e2e/), the only one with the trigger.
+test('a panic shows the error banner; "reset scene" brings back a working page with the report\'s scene', async (t) => {
+  assert.ok(existsSync(join(e2eDistDir, 'pkg')), `no ${e2eDistDir}: build it with bash .ci/build --e2e-panic-trigger`);
+  const e2eServer = await serveDist({ dir: e2eDistDir });
+  t.after(() => e2eServer.close());
+  const { page, problems } = await openPage(browser, e2eServer.url);
   const lab = new Lab(page);
   await lab.select('finger-select', 'little');
-  // The debug-only trigger: an event only code in the page (the console, a test) can send.
+  // The test build's trigger: an event only code in the page (the console, a test) can send.
   await page.evaluate(() => window.dispatchEvent(new Event('finger-ik-debug-panic')));
   const banner = await page.waitForSelector('[data-testid="panic-banner"]', { timeout: 5000 });
   assert.match(await banner.textContent(), /internal error/);
@@ -31,6 +37,16 @@ test('a panic shows the error banner; "reset scene" brings back a working page w
   // And it works: a click on the canvas solves.
   await lab.clickAt([30, -30]);
   assert.match(await lab.status(), /^converged after \d+ iterations/);
+  assert.deepEqual(problems, []);
+});
+
+test('the shipped page has no panic trigger: the test build\'s event does nothing there', async () => {
+  const { page, problems } = await openPage(browser, server.url);
+  const lab = new Lab(page);
+  await page.evaluate(() => window.dispatchEvent(new Event('finger-ik-debug-panic')));
+  await lab.clickAt([30, -30]);
+  assert.match(await lab.status(), /^converged after \d+ iterations/);
+  assert.equal(await page.$('[data-testid="panic-banner"]'), null);
   assert.deepEqual(problems, []);
 });
 
