@@ -1,4 +1,5 @@
 //! Helpers the scene's tests share: forward kinematics written out by hand and a long trace.
+#![cfg(test)]
 
 use crate::state::AppState;
 

@@ -1,4 +1,5 @@
 //! The reducer's tests: each action from the report's scene, natively and under `wasm-pack test --node`.
+#![cfg(test)]
 
 use nalgebra::Point2;
 

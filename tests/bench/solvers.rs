@@ -25,6 +25,11 @@
 //! - `--filter NAME`: run only the criterion benchmarks whose name contains NAME;
 //! - `--solid-only`: print only the solid-wall table.
 
+// Native only (criterion is a native dev-dependency); for wasm32 the benchmark is an empty
+// program, so that `cargo clippy --all-targets --target wasm32-unknown-unknown` builds.
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -150,7 +155,7 @@ fn solver_table() -> String {
     format!("{{{}}}\n", json.join(", "))
 }
 
-/// The report's own IK runs (tests/report_runs.rs), the report's solver.
+/// The report's own IK runs (tests/kinematics/report_solver/runs.rs), the report's solver.
 fn report_runs_table() {
     use std::f64::consts::PI;
     let chain = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("the catalogue index finger is valid");
