@@ -479,7 +479,7 @@ impl Chain {
         // A chain of two variables (the coupled model, the thumb) has at most a few exact poses
         // per target, known in closed form. Under narrow limits the search can end in a
         // constrained local minimum of the distance (a variable held at a limit where the
-        // distance |M→tip| turns back, found by tests/dls_properties.rs in about 1 % of its
+        // distance |M→tip| turns back, found by tests/kinematics/dls/properties.rs in about 1 % of its
         // runs); when the target is reachable, the exact pose nearest the start is the answer.
         if n == 2
             && !budget_spent

@@ -810,7 +810,7 @@ fn a_zoom_about_a_far_point_keeps_the_view_finite_and_near() {
     }
 }
 
-/// Found by tests/share.rs (a latent flake): zoomed out to the index finger's widest view,
+/// Found by tests/state/share.rs (a latent flake): zoomed out to the index finger's widest view,
 /// then the thumb: the view was wider than the thumb's widest, and its link read back with
 /// a notice. The view now shrinks into the new finger's bounds on every rebuild.
 #[wasm_bindgen_test(unsupported = test)]

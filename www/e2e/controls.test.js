@@ -395,7 +395,7 @@ for (const name of engineNames()) {
       // The tip of (40°, −60°, −40°) is reachable with no joint inside the wall: in both regions,
       // away from the finger shown and the labels. The fills are translucent over white: the
       // reachable one 12 % of sky blue (86, 180, 233), the clean one 6 % of violet (105, 0, 255)
-      // (src/render.rs). The median of the 5×5 pixels there (clear of the clean fill's hatching)
+      // (src/render/). The median of the 5×5 pixels there (clear of the clean fill's hatching)
       // must be the nearest of the four blends to the one the switches ask for.
       const point = tip([deg(40), deg(-60), deg(-40)], L);
       const over = (under, colour, alpha) => under.map((u, i) => u + alpha * (colour[i] - u));

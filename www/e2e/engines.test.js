@@ -14,7 +14,7 @@ const names = engineNames();
 const fileUrl = pathToFileURL(join(distDir, 'finger-ik.html')).href;
 const shot = (tab, what) => tab.screenshot(join(screenshotDir, `engines-${tab.engine}-${what}.png`));
 
-/** Link scenes (fields of src/share.rs's KEYS) and what each must show. */
+/** Link scenes (fields of src/share/mod.rs's KEYS) and what each must show. */
 const SCENES = {
   'run 1': { query: 'finger=index&model=coupled&target=12,-18&solver=report&start=report', status: /^converged after 5 iterations/ },
   'run 2': {

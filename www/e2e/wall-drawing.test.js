@@ -16,7 +16,7 @@ after(async () => { await browser?.close(); await server?.close(); });
 // The report's index finger: MP, PD, DE (mm) and the wall y = h.
 const L = LENGTHS.index;
 const H = -18;
-// The canvas's colours for the solid wall (src/render.rs) and the finger's (Okabe–Ito).
+// The canvas's colours for the solid wall (src/render/mod.rs) and the finger's (Okabe–Ito).
 const INSIDE = [195, 0, 60];
 const CLEAN = [105, 0, 255];
 const TOUCH = [105, 0, 90];
@@ -219,7 +219,7 @@ test('the clean workspace is hatched violet where a clean pose reaches, and the 
   // Hatching: violet lines over the pale fills (blue well above green, red above green).
   const hatched = (px) => px.filter(([r, g, b]) => b - g > 45 && r > g).length;
   // (65, 10): in the clean workspace; (20, −50): reachable only inside the wall; (−30, 40): unreachable.
-  // (src/scene.rs's the_clean_overlay_is_the_clean_region_above_the_wall checks the three.)
+  // (src/scene/mod.rs's the_clean_overlay_is_the_clean_region_above_the_wall checks the three.)
   const inClean = hatched(await windowAt(page, [65, 10], 10));
   assert.ok(inClean >= 15, `hatch pixels in the clean workspace: ${inClean}`);
   assert.equal(hatched(await windowAt(page, [20, -50], 10)), 0, 'no hatch where the tip reaches only inside the wall');
