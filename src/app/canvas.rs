@@ -10,6 +10,7 @@ use leptos::prelude::*;
 use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
+use super::toggle::Toggle;
 use super::zoom::ZoomButtons;
 use crate::analysis::workspace::Region;
 use crate::gesture::{self, Gestures, Press, Surface, key_action, wheel_zoom};
@@ -274,24 +275,18 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 {move || state.with(|s| format!("{} {}", s.scene_description(), solid_wall_description(s)))}
             </p>
             <ZoomButtons state/>
-            <label class="toggle">
-                <input
-                    type="checkbox"
-                    data-testid="workspace-toggle"
-                    prop:checked=move || state.with(|s| s.show_workspace())
-                    on:change=move |ev| dispatch(state, Action::ShowWorkspace(event_target_checked(&ev)))
-                />
+            <Toggle state testid="workspace-toggle" checked=AppState::show_workspace action=Action::ShowWorkspace>
                 " show the reachable workspace"
-            </label>
-            <label class="toggle" title="where the tip can go with no joint inside the wall">
-                <input
-                    type="checkbox"
-                    data-testid="show-clean"
-                    prop:checked=move || state.with(|s| s.show_clean())
-                    on:change=move |ev| dispatch(state, Action::ShowClean(event_target_checked(&ev)))
-                />
+            </Toggle>
+            <Toggle
+                state
+                testid="show-clean"
+                checked=AppState::show_clean
+                action=Action::ShowClean
+                title="where the tip can go with no joint inside the wall"
+            >
                 " show the clean workspace"
-            </label>
+            </Toggle>
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>
     }

@@ -3,6 +3,7 @@
 use leptos::prelude::*;
 
 use super::dispatch;
+use super::toggle::Toggle;
 use crate::kinematics::{Finger, joint_names};
 use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
 use crate::syntax::{parse_count, parse_number};
@@ -151,17 +152,17 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
             </fieldset>
             <fieldset>
                 <legend>"Wall"</legend>
-                <label class="toggle solid-wall">
-                    <input
-                        type="checkbox"
-                        data-testid="solid-wall"
-                        prop:checked=move || state.with(|s| s.solid_wall())
-                        on:change=move |ev| dispatch(state, Action::SetSolidWall(event_target_checked(&ev)))
-                    />
+                <Toggle
+                    state
+                    testid="solid-wall"
+                    checked=AppState::solid_wall
+                    action=Action::SetSolidWall
+                    class="solid-wall"
+                >
                     <span>
                         "solid wall: the target stops on its surface; the robust solver and the closed form keep every joint out of the object"
                     </span>
-                </label>
+                </Toggle>
             </fieldset>
             <fieldset>
                 <legend>"Solver"</legend>

@@ -13,6 +13,7 @@ mod readouts;
 mod runs;
 mod share;
 mod shortcuts;
+mod toggle;
 mod zoom;
 
 use std::time::Duration;
