@@ -8,7 +8,7 @@ use nalgebra::{Point2, Vector2};
 
 use super::JointRole;
 use super::geometry::e;
-use super::sub_chain::{MonotonePiece, SubCircle, curve_w, monotone_pieces, solve_monotone, sub_circles};
+use super::sub_chain::{SubCircle, SubCurve, curve_w, sub_circles};
 use crate::kinematics::angle::{into_range, one_turn};
 use crate::kinematics::{Chain, JointAngles, Model};
 
@@ -22,7 +22,7 @@ pub(super) enum Reach {
     /// Free three-joint finger: a 2-D region of the plane, the image of the (θP, θD) box.
     Region { pip: (f64, f64), dip: (f64, f64), circles: Vec<SubCircle> },
     /// Coupled model (θD = k·θP) or the thumb (L3 = 0): a curve w(t), θP = t ∈ [lo, hi].
-    Curve { k: f64, lo: f64, hi: f64, pieces: Vec<MonotonePiece> },
+    Curve { k: f64, lo: f64, hi: f64, curve: SubCurve },
 }
 
 /// The exact membership test of the workspace and the data it needs.
@@ -66,7 +66,7 @@ impl Oracle {
                     Model::Coupled { .. } => (lim[1].min, lim[1].max),
                     Model::Free => one_turn(lim[1].min, lim[1].max),
                 };
-                Reach::Curve { k, lo, hi, pieces: monotone_pieces(&l, k, lo, hi) }
+                Reach::Curve { k, lo, hi, curve: SubCurve::new(chain.lengths(), k, lo, hi) }
             }
         };
         let mut joint_limits = [(0.0, 0.0); 3];
@@ -96,11 +96,11 @@ impl Oracle {
     fn sub_pose_at_origin(&self) -> Option<(f64, f64)> {
         match &self.reach {
             Reach::Region { .. } => self.sub_pose(Vector2::zeros()),
-            Reach::Curve { k, pieces, .. } => {
+            Reach::Curve { k, curve, .. } => {
+                // |w| is smallest at a turning point or an end of the limit.
                 let mut found = None;
-                for piece in pieces {
-                    if piece.f0.min(piece.f1) < 1e-18 {
-                        let t = if piece.f0 <= piece.f1 { piece.t0 } else { piece.t1 };
+                for &t in curve.turning_points() {
+                    if curve_w(&self.l, *k, t).norm_squared() < 1e-18 {
                         found = Some((t, k * t));
                     }
                 }
@@ -159,21 +159,10 @@ impl Oracle {
                 }
                 false
             }
-            Reach::Curve { k, pieces, .. } => {
-                let r2 = r * r;
-                for piece in pieces {
-                    let (lo, hi) = (piece.f0.min(piece.f1), piece.f0.max(piece.f1));
-                    if r2 < lo || r2 > hi {
-                        continue;
-                    }
-                    let t = solve_monotone(&self.l, *k, piece, r2);
-                    let w = curve_w(&self.l, *k, t);
-                    if visit(w.y.atan2(w.x), t, k * t) {
-                        return true;
-                    }
-                }
-                false
-            }
+            Reach::Curve { k, curve, .. } => curve.at_radius(r, |t| {
+                let w = curve_w(&self.l, *k, t);
+                visit(w.y.atan2(w.x), t, k * t)
+            }),
         }
     }
 
@@ -266,12 +255,10 @@ impl Oracle {
                     }
                 }
             }
-            Reach::Curve { k, pieces, .. } => {
-                for piece in pieces {
-                    for t in [piece.t0, piece.t1] {
-                        let (rp, rd) = self.curve_roles(t, *k);
-                        push(t, k * t, rp, rd);
-                    }
+            Reach::Curve { k, curve, .. } => {
+                for &t in curve.turning_points() {
+                    let (rp, rd) = self.curve_roles(t, *k);
+                    push(t, k * t, rp, rd);
                 }
             }
         }

@@ -3,9 +3,9 @@
 //!
 //! Free three-joint finger: w covers a region of the plane, bounded by circles (one joint
 //! turning while the other is held at a limit, straight or folded) — [`SubCircle`].
-//! Coupled model (θD = k·θP) and the thumb: w runs along one curve w(t), θP = t, cut into
-//! pieces on which |w| is monotone — [`MonotonePiece`] — so that the points at a given
-//! distance from M are found by one root per piece.
+//! Coupled model (θD = k·θP) and the thumb: w runs along one curve w(t), θP = t — [`SubCurve`],
+//! on the kinematics package's rigorous split of |w|² into monotone runs, the same split the
+//! closed form solves on.
 
 use std::f64::consts::PI;
 
@@ -13,11 +13,9 @@ use nalgebra::Vector2;
 
 use super::JointRole;
 use super::geometry::e;
-use crate::kinematics::roots::bisect;
-
-/// The turning points of |w| along the 1-D sub-chain are refined until their bracket is
-/// narrower than 1e-15 rad.
-const TURNING_WIDTH: f64 = 1e-15f64.next_down();
+use crate::kinematics::JointLimit;
+use crate::kinematics::reach_profile::ReachProfile;
+use crate::kinematics::sub_chain::SubChain;
 
 /// A circle in the sub-chain plane traced by one joint while the others are held:
 /// w = center + radius·e(t + phase) for the moving joint's angle t ∈ [lo, hi].
@@ -51,19 +49,6 @@ impl SubCircle {
     pub(super) fn joints(&self, t: f64) -> (f64, f64) {
         if self.moving == 1 { (t, self.held) } else { (self.held, t) }
     }
-}
-
-/// A piece of the 1-D sub-chain curve on which |w|² is monotone.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct MonotonePiece {
-    /// Where the piece starts (θP, rad).
-    pub(super) t0: f64,
-    /// Where it ends (θP, rad).
-    pub(super) t1: f64,
-    /// |w|² at `t0` (mm²).
-    pub(super) f0: f64,
-    /// |w|² at `t1` (mm²).
-    pub(super) f1: f64,
 }
 
 /// The candidate circles of the free sub-chain: the four edges of its (θP, θD) box and the
@@ -134,70 +119,77 @@ pub(super) fn curve_w(l: &[f64; 3], k: f64, t: f64) -> Vector2<f64> {
     Vector2::new(l[0], 0.0) + l[1] * e(t) + l[2] * e((1.0 + k) * t)
 }
 
-/// |w(t)|² and its derivative 2 w·w'.
-pub(super) fn curve_f_g(l: &[f64; 3], k: f64, t: f64) -> (f64, f64) {
-    let m = 1.0 + k;
-    let w = curve_w(l, k, t);
-    let (s1, c1) = t.sin_cos();
-    let (s2, c2) = (m * t).sin_cos();
-    let dw = Vector2::new(-l[1] * s1 - l[2] * m * s2, l[1] * c1 + l[2] * m * c2);
-    (w.norm_squared(), 2.0 * w.dot(&dw))
+/// The 1-D sub-chain of the coupled model (θD = k·θP) or the thumb (L3 = 0, k = 0): w(θP) for
+/// θP in its limit, with the poses where |w| is extremal.
+#[derive(Clone, PartialEq)]
+pub(super) struct SubCurve {
+    /// The sub-chain in units of the longest phalanx, `unit` mm.
+    sub: SubChain,
+    unit: f64,
+    /// The θP limit.
+    limit: JointLimit,
+    /// The split prepared once, when |w|² has few enough monotone runs.
+    profile: Option<ReachProfile>,
+    /// The ends of the θP limit and every θP between where |w| turns (rad), in order.
+    turning: Vec<f64>,
 }
 
-/// Splits [lo, hi] where d|w|²/dt changes sign, so that |w| is monotone on each piece.
-pub(super) fn monotone_pieces(l: &[f64; 3], k: f64, lo: f64, hi: f64) -> Vec<MonotonePiece> {
-    let span = hi - lo;
-    let freq = 1.0f64.max((1.0 + k).abs()).max(k.abs());
-    let n = ((span * freq * 40.0).ceil() as usize).clamp(64, 8192);
-    let mut breaks = vec![lo];
-    if span > 0.0 {
-        let mut prev_t = lo;
-        let mut prev_g = curve_f_g(l, k, lo).1;
-        for i in 1..=n {
-            let t = lo + span * i as f64 / n as f64;
-            let g = curve_f_g(l, k, t).1;
-            if prev_g != 0.0 && g != 0.0 && (prev_g < 0.0) != (g < 0.0) {
-                breaks.push(bisect(|t| curve_f_g(l, k, t).1, prev_t, t, prev_g, g, TURNING_WIDTH));
-            } else if g == 0.0 && i < n {
-                breaks.push(t);
-            }
-            if g != 0.0 {
-                prev_g = g;
-            }
-            prev_t = t;
-        }
+impl std::fmt::Debug for SubCurve {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SubCurve")
+            .field("sub", &self.sub)
+            .field("limit", &self.limit)
+            .field("turning", &self.turning)
+            .finish()
     }
-    breaks.push(hi);
-    breaks
-        .windows(2)
-        .filter(|w| w[1] > w[0] || span == 0.0)
-        .map(|w| MonotonePiece { t0: w[0], t1: w[1], f0: curve_f_g(l, k, w[0]).0, f1: curve_f_g(l, k, w[1]).0 })
-        .collect()
 }
 
-/// The t on a monotone piece where |w(t)|² = r2 (safeguarded Newton).
-pub(super) fn solve_monotone(l: &[f64; 3], k: f64, piece: &MonotonePiece, r2: f64) -> f64 {
-    let increasing = piece.f1 >= piece.f0;
-    let (mut a, mut b) = (piece.t0, piece.t1);
-    let mut t =
-        if piece.f1 != piece.f0 { a + (b - a) * ((r2 - piece.f0) / (piece.f1 - piece.f0)).clamp(0.0, 1.0) } else { a };
-    for _ in 0..60 {
-        let (f, g) = curve_f_g(l, k, t);
-        let h = f - r2;
-        if h == 0.0 {
-            return t;
+impl SubCurve {
+    /// The sub-chain of phalanx lengths `lengths` (mm) with θD = `k`·θP, θP in [lo, hi].
+    pub(super) fn new(lengths: &[f64], k: f64, lo: f64, hi: f64) -> SubCurve {
+        let (sub, unit) = SubChain::of(lengths, k);
+        let limit = JointLimit { min: lo, max: hi };
+        let mut turning = vec![lo];
+        let mut after_critical = true;
+        for run in sub.monotone_runs(lo, hi, usize::MAX).unwrap_or_default() {
+            // A critical run is a tiny cell around a turning point; between two monotone runs
+            // the turning point is their common end.
+            if run.critical {
+                turning.push(0.5 * (run.start + run.end));
+            } else if !after_critical {
+                turning.push(run.start);
+            }
+            after_critical = run.critical;
         }
-        if (h < 0.0) == increasing {
-            a = t
-        } else {
-            b = t
-        }
-        let newton = t - h / g;
-        let next = if g != 0.0 && newton > a && newton < b { newton } else { 0.5 * (a + b) };
-        if (next - t).abs() < 1e-15 || b - a < 1e-15 {
-            return next;
-        }
-        t = next;
+        turning.push(hi);
+        turning.dedup();
+        let profile = ReachProfile::new(lengths, k, limit, limit);
+        SubCurve { sub, unit, limit, profile, turning }
     }
-    t
+
+    /// The ends of the θP limit and the θP between where |w| turns.
+    pub(super) fn turning_points(&self) -> &[f64] {
+        &self.turning
+    }
+
+    /// Calls `visit(θP)` for every θP with |w(θP)| = `r` (mm), in order; stops when `visit`
+    /// returns true, and says whether it did.
+    pub(super) fn at_radius(&self, r: f64, mut visit: impl FnMut(f64) -> bool) -> bool {
+        let r2 = (r / self.unit) * (r / self.unit);
+        let mut stopped = false;
+        match &self.profile {
+            Some(profile) => profile.roots(r2, |pose| {
+                stopped = visit(pose.tp);
+                !stopped
+            }),
+            None => {
+                for tp in self.sub.roots_by_cells(self.limit, r2).roots {
+                    if visit(tp) {
+                        return true;
+                    }
+                }
+            }
+        }
+        stopped
+    }
 }
