@@ -22,7 +22,7 @@ pub(super) enum Reach {
     /// Free three-joint finger: a 2-D region of the plane, the image of the (θP, θD) box.
     Region { pip: (f64, f64), dip: (f64, f64), circles: Vec<SubCircle> },
     /// Coupled model (θD = k·θP) or the thumb (L3 = 0): a curve w(t), θP = t ∈ [lo, hi].
-    Curve { k: f64, lo: f64, hi: f64, curve: SubCurve },
+    Curve { k: f64, lo: f64, hi: f64, curve: Box<SubCurve> },
 }
 
 /// The exact membership test of the workspace and the data it needs.
@@ -66,7 +66,7 @@ impl Oracle {
                     Model::Coupled { .. } => (lim[1].min, lim[1].max),
                     Model::Free => one_turn(lim[1].min, lim[1].max),
                 };
-                Reach::Curve { k, lo, hi, curve: SubCurve::new(chain.lengths(), k, lo, hi) }
+                Reach::Curve { k, lo, hi, curve: Box::new(SubCurve::new(chain.lengths(), k, lo, hi)) }
             }
         };
         let mut joint_limits = [(0.0, 0.0); 3];
