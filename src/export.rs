@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use crate::analysis::solid::{Penetration, penetrations};
+use crate::analysis::penetration::{Penetration, penetrations};
 use crate::kinematics::{Iterate, Solution, joint_names};
 use crate::state::AppState;
 

@@ -5,6 +5,7 @@
 
 pub mod claims;
 pub mod orientation;
+pub mod penetration;
 pub mod report;
 pub mod solid;
 pub mod wall;

@@ -379,7 +379,7 @@ impl Free {
 /// inside its limit and none inside the wall y < `h` (P, D and the tip E on or above the wall
 /// line). Free model: exact, the ends of the ranges in closed form (see `Free::clean_roots`);
 /// coupled model and thumb: the finitely many poses of [`reachable_orientations`] that are clean.
-/// `h` is not checked here (see [`super::solid::check_wall_line`]).
+/// `h` is not checked here (see [`super::penetration::check_wall_line`]).
 pub(crate) fn clean_orientations(chain: &Chain, p: Point2<f64>, h: f64) -> Result<Orientations, InputError> {
     check_point(p)?;
     if let Some(free) = Free::of(chain) {
@@ -387,7 +387,7 @@ pub(crate) fn clean_orientations(chain: &Chain, p: Point2<f64>, h: f64) -> Resul
     }
     let all = reachable_orientations(chain, p)?;
     let (ranges, poses) =
-        all.ranges.into_iter().zip(all.poses).filter(|(_, q)| super::solid::is_clean(chain, q, h)).unzip();
+        all.ranges.into_iter().zip(all.poses).filter(|(_, q)| super::penetration::is_clean(chain, q, h)).unzip();
     Ok(Orientations { ranges, poses })
 }
 

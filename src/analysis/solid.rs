@@ -1,7 +1,7 @@
 //! The wall as a solid object: the object O = {y ≤ h} is something the finger touches, never
 //! something it passes through.
 //!
-//! - [`penetrations`]: which joints of a pose lie inside the wall, and how deep;
+//! - which joints of a pose lie inside the wall, and how deep: [`super::penetration`];
 //! - a pose is *clean* when P, D and the tip E are all on or above the wall line (the thumb:
 //!   its IP joint and the tip). M sits at the origin above the wall (h < 0), and the half-plane
 //!   is convex, so then no phalanx enters the object either;
@@ -34,6 +34,7 @@ use std::sync::OnceLock;
 use nalgebra::{Point2, Vector2};
 
 use super::orientation::{Orientations, free_clean_reachable, free_nearest_clean, sampled_poses};
+use super::penetration::{Penetration, check_wall_line, is_clean, penetrations};
 use super::wall::sub_intervals;
 use super::workspace::{
     Candidate, JointRole, JointSegment, Oracle, Region, candidate_segments, check_point, e, trace_candidates,
@@ -44,65 +45,8 @@ use crate::kinematics::{
     Variables,
 };
 
-/// How far below the wall line a joint may be and still count as on it (mm): rounding only.
-pub const ON_WALL: f64 = 1e-9;
-
 /// The longest joint-space step (rad) along a curve on which D slides along the wall.
 pub const WALL_CURVE_STEP: f64 = 0.01;
-
-/// Checks a wall line y = h: finite, and below the MCP joint M (h < 0), which the finger is
-/// fixed to. A wall at or above M would hold M itself inside the object.
-pub fn check_wall_line(h: f64) -> Result<(), InputError> {
-    if !h.is_finite() {
-        Err(crate::kinematics::WallError::Height { value: h }.into())
-    } else if h >= 0.0 {
-        Err(crate::kinematics::WallError::AboveBase { value: h }.into())
-    } else {
-        Ok(())
-    }
-}
-
-/// A joint inside the wall.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Penetration {
-    /// The joint's label on the canvas: "P", "D" or "E" (the thumb: "I" or "E").
-    pub joint: &'static str,
-    /// How far below the wall line it is (mm, > 0).
-    pub depth: f64,
-}
-
-/// The canvas labels of the joints that can enter the wall: every point after M.
-fn labels(chain: &Chain) -> &'static [&'static str] {
-    if chain.joint_count() == 2 { &["I", "E"] } else { &["P", "D", "E"] }
-}
-
-/// Every joint of pose `q` below the wall line y = `h` (by more than [`ON_WALL`]), palm first.
-///
-/// ```
-/// use finger_ik::analysis::solid::penetrations;
-/// use finger_ik::kinematics::{Chain, JointAngles};
-/// let index = Chain::report_index();
-/// // Straight down: P at y = −39.8, D at −62.2, E at −78.
-/// let down = penetrations(&index, &JointAngles::new(-std::f64::consts::FRAC_PI_2, 0.0, 0.0), -18.0);
-/// assert_eq!(down.iter().map(|p| p.joint).collect::<Vec<_>>(), ["P", "D", "E"]);
-/// assert!((down[0].depth - 21.8).abs() < 1e-9);
-/// ```
-pub fn penetrations(chain: &Chain, q: &JointAngles, h: f64) -> Vec<Penetration> {
-    chain
-        .pose(q)
-        .points
-        .iter()
-        .skip(1)
-        .zip(labels(chain))
-        .filter(|(p, _)| p.y < h - ON_WALL)
-        .map(|(p, &joint)| Penetration { joint, depth: h - p.y })
-        .collect()
-}
-
-/// Whether no joint of `q` is inside the wall y < `h` (allowing [`ON_WALL`]).
-pub fn is_clean(chain: &Chain, q: &JointAngles, h: f64) -> bool {
-    chain.pose(q).points.iter().all(|p| p.y >= h - ON_WALL)
-}
 
 /// The distal-phalanx angles φ with which a clean pose puts the tip at `p`: free model, exact
 /// closed intervals (their ends in closed form); coupled model and thumb, the finitely many
@@ -116,7 +60,7 @@ pub fn is_clean(chain: &Chain, q: &JointAngles, h: f64) -> bool {
 /// let index = Chain::finger(Finger::Index, Model::Free).unwrap();
 /// // On the wall at x = 40 the distal phalanx may point anywhere from flat to steeply down.
 /// let o = clean_orientations(&index, Point2::new(40.0, -18.0), -18.0).unwrap();
-/// assert!(!o.ranges.is_empty() && o.poses.iter().all(|q| finger_ik::analysis::solid::is_clean(&index, q, -18.0)));
+/// assert!(!o.ranges.is_empty() && o.poses.iter().all(|q| finger_ik::analysis::penetration::is_clean(&index, q, -18.0)));
 /// ```
 pub fn clean_orientations(chain: &Chain, p: Point2<f64>, h: f64) -> Result<Orientations, InputError> {
     check_wall_line(h)?;

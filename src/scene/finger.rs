@@ -1,6 +1,6 @@
 //! The finger and its ghosts: the labelled joints of a pose, each with its depth inside the wall.
 
-use crate::analysis::solid::penetrations;
+use crate::analysis::penetration::penetrations;
 use crate::kinematics::{Chain, JointAngles, joint_names};
 
 use super::placement::label_directions;

@@ -1,7 +1,7 @@
 //! The solid wall in words: the `inside-wall` readout and the canvas's description for screen
 //! readers (the joints inside the wall, the clean touch intervals, where the finger must enter).
 
-use crate::analysis::solid::penetrations;
+use crate::analysis::penetration::penetrations;
 use crate::state::AppState;
 
 use super::wall::must_enter_of_state;

@@ -1,6 +1,6 @@
 //! Reading a scene's fields one by one: each bad one is a notice and keeps its default.
 
-use crate::analysis::solid::check_wall_line;
+use crate::analysis::penetration::check_wall_line;
 use crate::kinematics::{ChainSpec, Finger, JointLimit, Model, REPORT_COUPLING, joint_names};
 use crate::state::{
     CLOSED_NEEDS_TIP_ANGLE, ModelKind, Notice, SharedScene, SolverChoice, StartPose, WallMode, check_shared_view,

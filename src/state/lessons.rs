@@ -9,11 +9,11 @@
 use nalgebra::Point2;
 
 use super::{
-    Action, AppState, Lesson, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, deepest_along,
-    penetration_words,
+    Action, AppState, Lesson, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, penetration_words,
 };
 use crate::analysis::claims::Claim;
-use crate::analysis::solid::{CleanWorkspace, WallVerdict, penetrations};
+use crate::analysis::penetration::{deepest_along, penetrations};
+use crate::analysis::solid::{CleanWorkspace, WallVerdict};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{Chain, REPORT_START, REPORT_WALL_Y, ReportOptions, slide_waypoints};

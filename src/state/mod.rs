@@ -30,11 +30,12 @@ pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
 pub use reducer::SPEED_RANGE;
 pub use snapshot::{SharedScene, check_target};
-pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START, deepest_along};
+pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};
 pub use text::{CLOSED_NEEDS_TIP_ANGLE, clean_path_words, grouped, mm, penetration_words};
 pub use view_ops::{MAX_VIEW_REACHES, MIN_VIEW_MM, SHARED_VIEW_SLACK, check_shared_view};
 
-use crate::analysis::solid::{CleanWorkspace, Penetration, SolidOutcome, penetrations};
+use crate::analysis::penetration::{Penetration, penetrations};
+use crate::analysis::solid::{CleanWorkspace, SolidOutcome};
 use crate::kinematics::{
     Chain, Finger, JointLimit, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y,
     ReportOptions, ReportRun, Solution, Variables,

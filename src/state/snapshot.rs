@@ -2,7 +2,7 @@
 
 use nalgebra::Point2;
 
-use crate::analysis::solid::check_wall_line;
+use crate::analysis::penetration::check_wall_line;
 use crate::kinematics::{
     Chain, ChainError, ChainSpec, Finger, InputError, JointLimit, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_START,
     REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, TargetError, ValueError, Variables, validate_target,

@@ -2,7 +2,8 @@
 
 use nalgebra::Point2;
 
-use crate::analysis::solid::{CleanWorkspace, Penetration, SolidOutcome, WallVerdict, penetrations, solve_dls_solid};
+use crate::analysis::penetration::{deepest_along, penetrations};
+use crate::analysis::solid::{CleanWorkspace, SolidOutcome, WallVerdict, solve_dls_solid};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{
@@ -25,26 +26,6 @@ pub const DRAG_PASSES_PER_FRAME: u64 = 1_000;
 
 /// The report's pose for its target (12, −18), where its wall sequence starts.
 pub const WALL_SEQUENCE_START: Variables = Variables::new(-0.1439013, -2.03578803, 0.0);
-
-/// For each joint that enters the wall in any of the poses `qs`, its largest depth (mm), palm first.
-pub fn deepest_along<'a>(
-    chain: &Chain,
-    qs: impl Iterator<Item = &'a crate::kinematics::JointAngles>,
-    wall_y: f64,
-) -> Vec<Penetration> {
-    let mut deepest: Vec<Penetration> = Vec::new();
-    for q in qs {
-        for p in penetrations(chain, q, wall_y) {
-            match deepest.iter_mut().find(|d| d.joint == p.joint) {
-                Some(d) => d.depth = d.depth.max(p.depth),
-                None => deepest.push(p),
-            }
-        }
-    }
-    let order = |j: &str| ["P", "D", "I", "E"].iter().position(|k| *k == j);
-    deepest.sort_by_key(|p| order(p.joint));
-    deepest
-}
 
 impl AppState {
     /// Solves for the current target from the chosen start and shows the final iteration.
@@ -274,7 +255,7 @@ impl AppState {
                     (
                         c.solutions
                             .iter()
-                            .filter(|x| crate::analysis::solid::is_clean(&self.chain, &x.q, self.wall_y))
+                            .filter(|x| crate::analysis::penetration::is_clean(&self.chain, &x.q, self.wall_y))
                             .count(),
                         c.solutions.len(),
                     )

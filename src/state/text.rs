@@ -1,6 +1,7 @@
 //! The state in words: the status line, the canvas description and the words they are made of.
 
-use crate::analysis::solid::{Penetration, SolidOutcome, WallVerdict, penetrations};
+use crate::analysis::penetration::{Penetration, penetrations};
+use crate::analysis::solid::{SolidOutcome, WallVerdict};
 use crate::kinematics::{Solution, Status, Variables};
 
 use super::choices::{ModelKind, SolverChoice};

@@ -11,9 +11,8 @@
 
 use std::f64::consts::{PI, TAU};
 
-use finger_ik::analysis::solid::{
-    CleanWorkspace, WallVerdict, check_wall_line, clean_orientations, penetrations, solve_dls_solid,
-};
+use finger_ik::analysis::penetration::{check_wall_line, penetrations};
+use finger_ik::analysis::solid::{CleanWorkspace, WallVerdict, clean_orientations, solve_dls_solid};
 use finger_ik::kinematics::{
     Chain, DlsOptions, Finger, InputError, JointAngles, Model, SplitMix64, Status, Variables, WallError,
 };

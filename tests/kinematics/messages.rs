@@ -216,7 +216,8 @@ fn robustness_messages() {
 /// The solid wall's refusals: a wall line at or above M, or not finite.
 #[wasm_bindgen_test(unsupported = test)]
 fn solid_wall_messages() {
-    use finger_ik::analysis::solid::{CleanWorkspace, check_wall_line};
+    use finger_ik::analysis::penetration::check_wall_line;
+    use finger_ik::analysis::solid::CleanWorkspace;
     let message = |h: f64| check_wall_line(h).expect_err("refused").to_string();
     assert_eq!(
         message(0.0),

@@ -6,9 +6,8 @@
 use std::time::Instant;
 
 use clap::{ArgGroup, Args, ValueEnum};
-use finger_ik::analysis::solid::{
-    CleanWorkspace, SolidOutcome, WallVerdict, check_wall_line, penetrations, solve_dls_solid,
-};
+use finger_ik::analysis::penetration::{check_wall_line, penetrations};
+use finger_ik::analysis::solid::{CleanWorkspace, SolidOutcome, WallVerdict, solve_dls_solid};
 use finger_ik::kinematics::{
     Chain, ClosedForm, DlsOptions, InputError, JointAngles, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE,
     REPORT_WALL_Y, ReportOptions, Solution, SplitMix64, Status, TargetError, Unreachable, Variables, joint_jump,
