@@ -151,9 +151,9 @@ fn joint_angles_are_kept_inside_their_limits() {
 }
 
 /// The report's run far from its reach, (−30, −85) from its start, never settles (it
-/// wanders without repeating a pass, until it stagnates after about 1.1·10⁶ passes; the
-/// run to (90, −30) used before falls into a short cycle, now detected at once); with a
-/// cap of 10⁹ it becomes a pending run that the frames advance and Cancel stops.
+/// wanders without repeating a pass, until it stagnates after about 1.1·10⁶ passes, unlike the
+/// run to (90, −30), which falls into a short cycle that is detected at once); with a cap of
+/// 10⁹ it becomes a pending run that the frames advance and Cancel stops.
 fn a_long_run() -> AppState {
     let mut s = solid_off();
     s.apply(Action::SetMaxIterations(1_000_000_000));
@@ -810,9 +810,9 @@ fn a_zoom_about_a_far_point_keeps_the_view_finite_and_near() {
     }
 }
 
-/// Found by tests/state/share.rs (a latent flake): zoomed out to the index finger's widest view,
-/// then the thumb: the view was wider than the thumb's widest, and its link read back with
-/// a notice. The view now shrinks into the new finger's bounds on every rebuild.
+/// Zoomed out to the index finger's widest view, then the thumb: the view shrinks into the
+/// thumb's bounds (every rebuild keeps the view within the new finger's widest), so its link
+/// reads back without a notice (a case tests/state/share.rs's round trips found).
 #[wasm_bindgen_test(unsupported = test)]
 fn a_shorter_finger_shrinks_a_wide_view_into_its_bounds() {
     let mut s = AppState::default();
