@@ -8,9 +8,11 @@
 
 use nalgebra::Point2;
 
-use super::{
-    Action, AppState, Lesson, ModelKind, StartPose, WALL_SEQUENCE_START, WallMode, clean_path_words, penetration_words,
-};
+use super::AppState;
+use super::actions::Action;
+use super::choices::{Lesson, ModelKind, StartPose, WallMode};
+use super::solving::WALL_SEQUENCE_START;
+use super::text::{clean_path_words, penetration_words};
 use crate::analysis::claims::Claim;
 use crate::analysis::penetration::{deepest_along, penetrations};
 use crate::analysis::solid::{CleanWorkspace, WallVerdict};

@@ -5,14 +5,14 @@
 //! never applied half-way: the state keeps its last good values and carries a [`Notice`] that
 //! names the input, the rule and a hint.
 //!
-//! The folder, bottom to top (a file uses only those above it in this list, and `mod.rs`):
+//! The folder, bottom to top (a file uses only `mod.rs` and the files before it in this list):
 //! - `choices`: every menu's options, with the names links and test ids use;
-//! - `actions`: what the user can do;
-//! - `lessons`: the report's experiments as data, a script of actions each;
-//! - `snapshot`: the scene as plain data ([`SharedScene`]) and its one checker;
-//! - `view_ops`: zoom and pan within the finger's widest view;
-//! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `text`: the status line and the canvas description;
+//! - `view_ops`: zoom and pan within the finger's widest view, and the rule for a shared view;
+//! - `snapshot`: the scene as plain data ([`SharedScene`]) and its one checker;
+//! - `actions`: what the user can do;
+//! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
+//! - `lessons`: the report's experiments as data, a script of steps each;
 //! - `reducer`: [`AppState::apply`], which runs all of the above.
 
 mod actions;

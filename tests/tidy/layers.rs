@@ -35,7 +35,7 @@ fn parse_layers(markdown: &str) -> Option<Layers> {
 }
 
 /// The identifiers and punctuation of `text` with the line (from 1) of each; comments are skipped.
-fn tokens(text: &str) -> Vec<(usize, String)> {
+pub(super) fn tokens(text: &str) -> Vec<(usize, String)> {
     let mut tokens = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let mut chars = code(line).char_indices().peekable();
@@ -63,7 +63,7 @@ fn tokens(text: &str) -> Vec<(usize, String)> {
 
 /// The first segments of the path or `{…}` group at `tokens[at]`, the names a path from the
 /// crate root reaches: `x` in `x::y`, and `x`, `y` in `{x::a, y}`.
-fn first_segments(tokens: &[(usize, String)], at: usize) -> Vec<(usize, String)> {
+pub(super) fn first_segments(tokens: &[(usize, String)], at: usize) -> Vec<(usize, String)> {
     let is_name = |t: &str| t.chars().next().is_some_and(|c| c.is_alphabetic() || c == '_');
     match tokens.get(at) {
         Some((line, t)) if is_name(t) => vec![(*line, t.clone())],
@@ -91,7 +91,7 @@ fn first_segments(tokens: &[(usize, String)], at: usize) -> Vec<(usize, String)>
 /// The crate-root names a file `depth` modules deep refers to, with their lines: after
 /// `root::` (`crate`, or `finger_ik` for a binary) and after a chain of `super::` that
 /// climbs to the root.
-fn root_references(text: &str, root_name: &str, depth: usize) -> Vec<(usize, String)> {
+pub(super) fn root_references(text: &str, root_name: &str, depth: usize) -> Vec<(usize, String)> {
     let tokens = tokens(text);
     let mut references = Vec::new();
     for i in 0..tokens.len() {

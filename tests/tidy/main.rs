@@ -6,12 +6,14 @@
 //! - `doc_lines`: every Rust source file starts with a `//!` line saying what it is for.
 //! - `layers`: no top-level module of `src/` imports one above it in the layer order written in
 //!   ARCHITECTURE.md, and the CLI uses only the modules listed there for it.
+//! - `cycles`: inside each module folder, the files use each other one way only.
 //! - `size`: no source file in `src/` has more than 600 lines of code.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
+mod cycles;
 mod doc_lines;
 mod layers;
 mod purity;
