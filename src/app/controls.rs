@@ -20,6 +20,9 @@ fn number(text: &str) -> Option<f64> {
 pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::share::Restored>>) -> impl IntoView {
     let joint_count = Memo::new(move |_| state.with(|s| s.chain().joint_count()));
     let dof = Memo::new(move |_| state.with(|s| s.chain().dof()));
+    // The typed fields show their own setting only: a memo wakes them when that changes, not at
+    // every tick of a replay or move of the pointer, which would overwrite what is being typed.
+    let typed_settings = Memo::new(move |_| state.with(|s| (s.coupling(), s.options())));
     view! {
         <aside class="controls" aria-label="Controls">
             <super::lessons::LessonList state/>
@@ -68,7 +71,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         max="100"
                         data-testid="coupling"
                         disabled=move || state.with(|s| s.model() == ModelKind::Free)
-                        prop:value=move || state.with(|s| format!("{:.4}", s.coupling()))
+                        prop:value=move || format!("{:.4}", typed_settings.get().0)
                         on:change=move |ev| match parse_number(&event_target_value(&ev), "coupling ratio k") {
                             Ok(k) => dispatch(state, Action::SetCoupling(k)),
                             Err(e) => dispatch(state, Action::Unreadable(e)),
@@ -215,7 +218,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         step="0.001"
                         min="0"
                         data-testid="tolerance"
-                        prop:value=move || state.with(|s| s.options().tolerance.to_string())
+                        prop:value=move || typed_settings.get().1.tolerance.to_string()
                         on:change=move |ev| {
                             match parse_number(&event_target_value(&ev), "tolerance") {
                                 Ok(t) => dispatch(state, Action::SetTolerance(t)),
@@ -231,7 +234,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         step="1"
                         min="1"
                         data-testid="max-iterations"
-                        prop:value=move || state.with(|s| s.options().max_iterations.to_string())
+                        prop:value=move || typed_settings.get().1.max_iterations.to_string()
                         on:change=move |ev| {
                             match parse_count(&event_target_value(&ev), "max iterations") {
                                 Ok(n) => dispatch(state, Action::SetMaxIterations(n)),

@@ -53,6 +53,12 @@ fn announce_panic(message: &str) {
 
 /// Applies an action to the state (the only way components change it).
 pub(crate) fn dispatch(state: RwSignal<AppState>, action: Action) {
+    // A hover that changes nothing (the pointer leaving a canvas with no fan shown) wakes nothing.
+    if let Action::Hover(at) = action
+        && state.with_untracked(|s| s.hover() == at)
+    {
+        return;
+    }
     state.update(|s| s.apply(action));
 }
 

@@ -195,6 +195,28 @@ for (const name of engineNames()) {
       noProblems();
     });
 
+    test('a value typed during a replay is kept as typed: the ticks do not overwrite the field', async () => {
+      // Run (2) capped at 300 passes: 301 iterations to replay, at 60 it/s about 5 s of ticks.
+      await open('target=7,-6&iter=300');
+      await set('speed', 60);
+      await set('scrubber', 0);
+      await tab.click('[data-testid="play"]');
+      await until((r) => r.playing, 'the replay');
+      // One key a frame or two, so that ticks fall between the keys.
+      await tab.type('[data-testid="tolerance"]', '0');
+      for (const key of '.001') {
+        await tab.eval(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok()))));
+        await tab.key(key);
+      }
+      const typed = await tab.eval(() => document.querySelector('[data-testid="tolerance"]').value);
+      const s = await lab();
+      assert.ok(s.playing, 'the replay was still running while the keys were typed');
+      assert.equal(typed, '0.001', 'the field holds what was typed');
+      await tab.key('Tab');
+      await until((r) => r.search.includes('tol=0.001'), 'tolerance 0.001 in the scene');
+      noProblems();
+    });
+
     test('the iteration cap typed in: 3 stops run (1) after 3 passes, short of the tolerance', async () => {
       await open('');
       await tab.type('[data-testid="max-iterations"]', '3');
