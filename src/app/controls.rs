@@ -11,6 +11,19 @@ use crate::syntax::{parse_count, parse_number};
 /// Slider range of a joint limit, in degrees.
 const LIMIT_RANGE_DEG: (f64, f64) = (-180.0, 180.0);
 
+/// The coupling ratio as its field shows it.
+fn coupling_text(k: f64) -> String {
+    format!("{k:.4}")
+}
+
+/// After a typed field's action: when the state refused the value, the field shows again the
+/// setting the state kept (the field's memo does not wake, since that setting did not change).
+fn show_kept_if_refused(state: RwSignal<AppState>, ev: &leptos::ev::Event, kept: fn(&AppState) -> String) {
+    if state.with_untracked(|s| s.notice().is_some_and(|n| n.refused)) {
+        event_target::<web_sys::HtmlInputElement>(ev).set_value(&state.with_untracked(kept));
+    }
+}
+
 /// Reads a number typed into a field; `None` when it is not one.
 fn number(text: &str) -> Option<f64> {
     text.trim().parse::<f64>().ok()
@@ -71,10 +84,13 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         max="100"
                         data-testid="coupling"
                         disabled=move || state.with(|s| s.model() == ModelKind::Free)
-                        prop:value=move || format!("{:.4}", typed_settings.get().0)
-                        on:change=move |ev| match parse_number(&event_target_value(&ev), "coupling ratio k") {
-                            Ok(k) => dispatch(state, Action::SetCoupling(k)),
-                            Err(e) => dispatch(state, Action::Unreadable(e)),
+                        prop:value=move || coupling_text(typed_settings.get().0)
+                        on:change=move |ev| {
+                            match parse_number(&event_target_value(&ev), "coupling ratio k") {
+                                Ok(k) => dispatch(state, Action::SetCoupling(k)),
+                                Err(e) => dispatch(state, Action::Unreadable(e)),
+                            }
+                            show_kept_if_refused(state, &ev, |s| coupling_text(s.coupling()));
                         }
                     />
                 </label>
@@ -224,6 +240,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                 Ok(t) => dispatch(state, Action::SetTolerance(t)),
                                 Err(e) => dispatch(state, Action::Unreadable(e)),
                             }
+                            show_kept_if_refused(state, &ev, |s| s.options().tolerance.to_string());
                         }
                     />
                 </label>
@@ -240,6 +257,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                 Ok(n) => dispatch(state, Action::SetMaxIterations(n)),
                                 Err(e) => dispatch(state, Action::Unreadable(e)),
                             }
+                            show_kept_if_refused(state, &ev, |s| s.options().max_iterations.to_string());
                         }
                     />
                 </label>
