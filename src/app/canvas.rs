@@ -10,7 +10,7 @@ use leptos::prelude::*;
 use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
-use super::toggle::Toggle;
+use super::toggle::toggle;
 use super::zoom::ZoomButtons;
 use crate::analysis::workspace::Region;
 use crate::gesture::{self, Gestures, Press, Surface, key_action, wheel_zoom};
@@ -275,18 +275,24 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 {move || state.with(|s| format!("{} {}", s.scene_description(), solid_wall_description(s)))}
             </p>
             <ZoomButtons state/>
-            <Toggle state testid="workspace-toggle" checked=AppState::show_workspace action=Action::ShowWorkspace>
-                " show the reachable workspace"
-            </Toggle>
-            <Toggle
-                state
-                testid="show-clean"
-                checked=AppState::show_clean
-                action=Action::ShowClean
-                title="where the tip can go with no joint inside the wall"
-            >
-                " show the clean workspace"
-            </Toggle>
+            {toggle(
+                state,
+                "workspace-toggle",
+                AppState::show_workspace,
+                Action::ShowWorkspace,
+                "toggle",
+                None,
+                " show the reachable workspace".into_any(),
+            )}
+            {toggle(
+                state,
+                "show-clean",
+                AppState::show_clean,
+                Action::ShowClean,
+                "toggle",
+                Some("where the tip can go with no joint inside the wall"),
+                " show the clean workspace".into_any(),
+            )}
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>
     }

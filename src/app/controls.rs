@@ -3,7 +3,7 @@
 use leptos::prelude::*;
 
 use super::dispatch;
-use super::toggle::Toggle;
+use super::toggle::toggle;
 use crate::kinematics::{Finger, joint_names};
 use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
 use crate::syntax::{parse_count, parse_number};
@@ -171,17 +171,20 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
             </fieldset>
             <fieldset>
                 <legend>"Wall"</legend>
-                <Toggle
-                    state
-                    testid="solid-wall"
-                    checked=AppState::solid_wall
-                    action=Action::SetSolidWall
-                    class="solid-wall"
-                >
-                    <span>
-                        "solid wall: the target stops on its surface; the robust solver and the closed form keep every joint out of the object"
-                    </span>
-                </Toggle>
+                {toggle(
+                    state,
+                    "solid-wall",
+                    AppState::solid_wall,
+                    Action::SetSolidWall,
+                    "toggle solid-wall",
+                    None,
+                    view! {
+                        <span>
+                            "solid wall: the target stops on its surface; the robust solver and the closed form keep every joint out of the object"
+                        </span>
+                    }
+                    .into_any(),
+                )}
             </fieldset>
             <fieldset>
                 <legend>"Solver"</legend>

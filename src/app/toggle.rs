@@ -6,18 +6,16 @@ use super::dispatch;
 use crate::state::{Action, AppState};
 
 /// A labelled checkbox: `checked` reads the flag from the state, `action` is what a change
-/// dispatches; `class` is added to the label's `toggle` class, `title` is its tooltip.
-#[component]
-pub fn Toggle(
+/// dispatches; `class` is the label's class, `title` its tooltip, `text` what it says.
+pub fn toggle(
     state: RwSignal<AppState>,
     testid: &'static str,
     checked: fn(&AppState) -> bool,
     action: fn(bool) -> Action,
-    #[prop(optional)] class: Option<&'static str>,
-    #[prop(optional)] title: Option<&'static str>,
-    children: Children,
+    class: &'static str,
+    title: Option<&'static str>,
+    text: AnyView,
 ) -> impl IntoView {
-    let class = class.map_or_else(|| "toggle".to_string(), |c| format!("toggle {c}"));
     view! {
         <label class=class title=title>
             <input
@@ -26,7 +24,7 @@ pub fn Toggle(
                 prop:checked=move || state.with(checked)
                 on:change=move |ev| dispatch(state, action(event_target_checked(&ev)))
             />
-            {children()}
+            {text}
         </label>
     }
 }
