@@ -38,6 +38,10 @@ test('a link reproduces the scene exactly in a fresh browser', async () => {
   await lab.setInput('limit-pip-min', -100);
   await lab.clickAt([35, -25]);
   await lab.click('zoom-in');
+  // Scrub once the solve has ended and its replay is paused: a replay still playing would go on
+  // from iteration 2 and leave it.
+  await page.waitForFunction(() => /converged/.test(document.querySelector('[data-testid="status"]').textContent));
+  await lab.showLast();
   await lab.setInput('scrubber', 2);
   await settled(page, 'shown=2');
   const link = page.url();
