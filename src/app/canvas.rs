@@ -54,6 +54,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     let (resized, set_resized) = signal(0_u32);
     let resize = window_event_listener(ev::resize, move |_| set_resized.update(|n| *n = n.wrapping_add(1)));
     on_cleanup(move || resize.remove());
+    // And when the layout changes the canvas's box without a window resize.
+    canvas.on_load(move |element| {
+        super::layout::watch_size(&element, move || set_resized.update(|n| *n = n.wrapping_add(1)))
+    });
     // How many frames were drawn: `data-frame` on the canvas, for the frame-time benchmark.
     let frames = StoredValue::new(0u64);
     // The canvas's size, measured when not dragging: reading the CSS box forces a layout of the

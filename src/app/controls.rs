@@ -3,9 +3,12 @@
 use leptos::prelude::*;
 
 use super::dispatch;
+use super::layout::notice_here;
 use super::toggle::toggle;
 use crate::kinematics::{Finger, joint_names};
-use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
+use crate::state::{
+    Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, NoticeControl, SolverChoice, StartPose,
+};
 use crate::syntax::{parse_count, parse_number};
 
 /// Slider range of a joint limit, in degrees.
@@ -59,6 +62,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                             .collect_view()}
                     </select>
                 </label>
+                {notice_here(state, NoticeControl::Finger)}
                 <label>
                     "model "
                     <select
@@ -75,6 +79,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         </option>
                     </select>
                 </label>
+                {notice_here(state, NoticeControl::Model)}
                 <label>
                     "k "
                     <input
@@ -94,6 +99,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         }
                     />
                 </label>
+                {notice_here(state, NoticeControl::Coupling)}
             </fieldset>
             <fieldset>
                 <legend>"Joint limits (°)"</legend>
@@ -127,6 +133,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                         />
                                         <output>{move || format!("{:.0}°", value())}</output>
                                     </label>
+                                    {notice_here(state, NoticeControl::Limit { joint: j, bound })}
                                 }
                             };
                             view! { <div class="limit">{slider(Bound::Min)}{slider(Bound::Max)}</div> }
@@ -164,6 +171,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                     />
                                     <output>{move || format!("{:.1}°", value())}</output>
                                 </label>
+                                {notice_here(state, NoticeControl::JointAngle(j))}
                             }
                         })
                         .collect_view()
@@ -216,6 +224,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         </option>
                     </select>
                 </label>
+                {notice_here(state, NoticeControl::Solver)}
                 <label>
                     "start "
                     <select
@@ -247,6 +256,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         }
                     />
                 </label>
+                {notice_here(state, NoticeControl::Tolerance)}
                 <label>
                     "max iterations "
                     <input
@@ -264,6 +274,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         }
                     />
                 </label>
+                {notice_here(state, NoticeControl::MaxIterations)}
             </fieldset>
             <super::share::Share state restored/>
         </aside>

@@ -14,7 +14,7 @@ use crate::state::{Action, AppState};
 pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
     let open = Memo::new(move |_| state.with(|s| s.lesson()));
     view! {
-        <nav class="lessons" aria-label="Lessons from the report">
+        <nav class="lessons" id="lessons" aria-label="Lessons from the report">
             <h2>"Lessons from the report"</h2>
             <ol>
                 {Lesson::ALL
@@ -45,6 +45,21 @@ pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
 pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
     let claims = StoredValue::new(None::<Result<Vec<Claim>, String>>);
     let open = Memo::new(move |_| state.with(|s| s.lesson()));
+    // A card that opens past the bottom of the window is scrolled up into it (the controls'
+    // column on a projector, the page on a phone); it scrolls inside itself from there.
+    let card = NodeRef::<leptos::html::Section>::new();
+    Effect::new(move |_| {
+        if open.get().is_some() {
+            request_animation_frame(move || {
+                if let Some(el) = card.get_untracked()
+                    && el.get_bounding_client_rect().bottom()
+                        > window().inner_height().ok().and_then(|h| h.as_f64()).unwrap_or(f64::INFINITY)
+                {
+                    el.scroll_into_view_with_bool(false);
+                }
+            });
+        }
+    });
     move || {
         let lesson = open.get()?;
         if claims.with_value(Option::is_none) {
@@ -56,7 +71,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
             None => (Vec::new(), None),
         });
         Some(view! {
-            <section class="lesson panel" data-testid="lesson-card" aria-labelledby="lesson-title">
+            <section node_ref=card class="lesson panel" data-testid="lesson-card" aria-labelledby="lesson-title">
                 <div class="lesson-head">
                     <h2 id="lesson-title">{lesson.title()}</h2>
                     <button data-testid="lesson-close" aria-label="close the lesson" on:click=move |_| dispatch(state, Action::CloseLesson)>

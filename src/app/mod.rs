@@ -7,6 +7,7 @@ mod error_plot;
 mod help;
 mod iteration_table;
 mod jacobian;
+mod layout;
 mod lessons;
 mod playback;
 mod readouts;
@@ -109,22 +110,28 @@ fn App() -> impl IntoView {
                     <p class="subtitle">
                         "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
                     </p>
+                    <layout::LessonsJump/>
                     <help::Help open=help_open/>
                 </div>
             </header>
             <div class="lab">
                 <section class="stage">
-                    <share::ReadNotices restored/>
-                    <canvas::FingerCanvas state on_drawn=move || {
-                        if !drawn_once.get_value() {
-                            drawn_once.set_value(true);
-                            // The e2e hook: the page is mounted and has drawn once.
-                            if let Some(body) = document().body() {
-                                let _ = body.set_attribute("data-ready", "true");
+                    // What stays in view together (the style sheet sizes the canvas to leave room
+                    // for the rest): the canvas, the playback row, the status line and the notice.
+                    <div class="stage-top">
+                        <share::ReadNotices restored/>
+                        <canvas::FingerCanvas state on_drawn=move || {
+                            if !drawn_once.get_value() {
+                                drawn_once.set_value(true);
+                                // The e2e hook: the page is mounted and has drawn once.
+                                if let Some(body) = document().body() {
+                                    let _ = body.set_attribute("data-ready", "true");
+                                }
                             }
-                        }
-                    }/>
-                    <playback::Playback state/>
+                        }/>
+                        <playback::Playback state/>
+                        <readouts::StatusLine state/>
+                    </div>
                     <runs::Runs state/>
                     <readouts::Readouts state/>
                     <div class="panels">

@@ -7,9 +7,10 @@ use crate::kinematics::angle_symbols;
 use crate::scene::inside_wall_readout;
 use crate::state::AppState;
 
+/// The status line and the notice of the last refused input: what must stay in view under the
+/// canvas (the page's layout keeps them there).
 #[component]
-pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
-    let tip = move || state.with(|s| s.chain().tip(&s.chain().joint_angles(&s.pose())));
+pub fn StatusLine(state: RwSignal<AppState>) -> impl IntoView {
     // What screen readers hear: the status line of the solve's final pose, once it has settled
     // (the visible line names the joints inside the wall for each replayed iteration). It holds
     // still while the target is dragged and says only "solving…" while a long solve counts its
@@ -32,6 +33,15 @@ pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
         <p class="notice" data-testid="notice" role="alert">
             {move || state.with(|s| s.notice().map(|n| format!("{}: {}", n.input, n.message)))}
         </p>
+    }
+}
+
+/// The numbers of the pose shown: target, tip, joint angles, the joints inside the wall and the
+/// distance to the target.
+#[component]
+pub fn Readouts(state: RwSignal<AppState>) -> impl IntoView {
+    let tip = move || state.with(|s| s.chain().tip(&s.chain().joint_angles(&s.pose())));
+    view! {
         <dl class="readouts">
             <dt>"target"</dt>
             <dd data-testid="target">

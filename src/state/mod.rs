@@ -18,6 +18,7 @@
 mod actions;
 mod choices;
 pub mod lessons;
+mod notice_place;
 mod reducer;
 mod snapshot;
 mod solving;
@@ -28,6 +29,7 @@ mod view_ops;
 
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
+pub use notice_place::NoticeControl;
 pub use reducer::SPEED_RANGE;
 pub use snapshot::{SharedScene, check_target};
 pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};

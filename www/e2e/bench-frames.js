@@ -11,14 +11,14 @@
 // Prints median and p95 of each, and as a control the input delay of a blank page. Also the time from navigation to the first drawn frame.
 // Run after `bash .ci/build`:  node www/e2e/bench-frames.js   (NO_OVERLAY=1 hides the workspace;
 // SOLVER=robust or SOLVER=closed drags with that solver instead of the report's; the solid wall
-// is on, as by default, unless SOLID=0)
+// is on, as by default, unless SOLID=0; WIDTH=1920 HEIGHT=1080 sizes the window, 1280×800 by default)
 import { serveDist, launch, pagePoint } from './harness.js';
 
 const STEPS = 200;
 const server = await serveDist();
 const browser = await launch();
 try {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const context = await browser.newContext({ viewport: { width: Number(process.env.WIDTH ?? 1280), height: Number(process.env.HEIGHT ?? 800) } });
   const page = await context.newPage();
   const t0 = Date.now();
   await page.goto(server.url);

@@ -1,0 +1,36 @@
+// The README's screenshots of each view size (node readme-screenshots.js, after bash .ci/build):
+// the lesson "IK run (1)" at iteration 3 of 5, what is in view without scrolling, saved over
+// www/screenshot*.png. Look at each before committing it.
+import { join } from 'node:path';
+import { serveDist, launch, openPage, Lab } from './harness.js';
+
+const www = join(import.meta.dirname, '..');
+const SHOTS = [
+  ['screenshot.png', { width: 1280, height: 720, deviceScaleFactor: 1 }],
+  ['screenshot-1366x768.png', { width: 1366, height: 768, deviceScaleFactor: 1 }],
+  ['screenshot-1920x1080.png', { width: 1920, height: 1080, deviceScaleFactor: 1 }],
+  ['screenshot-phone.png', { width: 390, height: 844, deviceScaleFactor: 2 }],
+];
+
+const server = await serveDist();
+const browser = await launch();
+try {
+  for (const [file, size] of SHOTS) {
+    const { page, context, problems } = await openPage(browser, server.url, size);
+    const lab = new Lab(page);
+    await lab.click('lesson-run1');
+    await page.waitForSelector('[data-testid="lesson-card"]');
+    await lab.showLast();
+    await lab.setInput('scrubber', 3);
+    await page.waitForFunction(() => /iteration 3 of 5/.test(document.querySelector('[data-testid="iteration"]').textContent));
+    // Back to the top of the page (the phone scrolled to the lesson button).
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({ path: join(www, file) });
+    if (problems.length) throw new Error(`${file}: ${problems.join('; ')}`);
+    console.log(`wrote www/${file}`);
+    await context.close();
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
