@@ -93,6 +93,31 @@ pub fn parse_angle(text: &str, what: &str) -> Result<f64, SyntaxError> {
     if v.is_finite() { Ok(v) } else { Err(error(what, text, "must be a finite angle (e.g. -0.52 or -30deg)")) }
 }
 
+/// An angle typed where degrees are the unit (a limit's field): degrees, with or without a
+/// `deg`/`°` suffix, or radians with a `rad` suffix, e.g. `-120`, `-120deg`, `-2.0944rad`.
+///
+/// ```
+/// use finger_ik::syntax::parse_degrees;
+/// assert_eq!(parse_degrees("-120", "PIP min"), Ok((-120f64).to_radians()));
+/// assert_eq!(parse_degrees(" -2.0944rad ", "PIP min"), Ok(-2.0944));
+/// assert_eq!(parse_degrees("10°", "IP max"), Ok(10f64.to_radians()));
+/// assert!(parse_degrees("-2π/3", "PIP min").is_err());
+/// ```
+pub fn parse_degrees(text: &str, what: &str) -> Result<f64, SyntaxError> {
+    let t = text.trim();
+    let (number, radians) = match t.strip_suffix("rad") {
+        Some(n) => (n, true),
+        None => (t.strip_suffix("deg").or_else(|| t.strip_suffix('°')).unwrap_or(t), false),
+    };
+    let hint = "is not an angle (write degrees like -120, or radians with rad like -2.0944rad)";
+    if number.trim().is_empty() {
+        return Err(error(what, text, "is empty (write degrees like -120, or radians with rad like -2.0944rad)"));
+    }
+    let v = number.trim().parse::<f64>().map_err(|_| error(what, text, hint))?;
+    let v = if radians { v } else { v.to_radians() };
+    if v.is_finite() { Ok(v) } else { Err(error(what, text, "must be a finite angle (e.g. -120 or -2.0944rad)")) }
+}
+
 /// A comma-separated list, each item read by `item`, e.g. `-0.52,0`.
 pub fn parse_list(
     text: &str,

@@ -44,7 +44,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             c.as_ref().filter(|(chain, p, _)| *p == at && chain == s.chain()).map(|(_, _, fan)| fan.clone())
         });
         cached.unwrap_or_else(|| {
-            let fan = Fan::at(s.chain(), at);
+            let fan = Fan::hovered(s.chain(), at);
             fan_cache.set_value(Some((s.chain().clone(), at, fan.clone())));
             fan
         })
@@ -116,7 +116,12 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             };
             layout.set_value(Some(size));
             match render::draw(&element, &scene, size) {
-                Ok(vp) => {
+                Ok((vp, tip_letter)) => {
+                    // Where the tip's letter E is centred (device px), for the tests.
+                    if let Some(e) = tip_letter {
+                        let [x, y] = vp.to_pixel(e);
+                        let _ = element.set_attribute("data-tip-label", &format!("{x},{y}"));
+                    }
                     // The mapping, for tests and tools: view box (mm) then plot rectangle (device px).
                     let v = vp.view;
                     let _ = element.set_attribute(
@@ -271,6 +276,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 on:wheel=on_wheel
                 on:keydown=on_key
             ></canvas>
+            // What the hovered point shows in words: its fan's directions, or why the tip cannot reach it.
+            <p class="visually-hidden" data-testid="hover-note" aria-live="polite">
+                {move || state.with(|s| fan_of(s).map(|f| f.label.replace('\n', " ")).unwrap_or_default())}
+            </p>
             <p id="canvas-description" class="visually-hidden" data-testid="canvas-description">
                 {move || state.with(|s| format!("{} {}", s.scene_description(), solid_wall_description(s)))}
             </p>

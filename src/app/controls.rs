@@ -6,7 +6,7 @@ use super::dispatch;
 use super::toggle::toggle;
 use crate::kinematics::{Finger, joint_names};
 use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
-use crate::syntax::{parse_count, parse_number};
+use crate::syntax::{parse_count, parse_degrees, parse_number};
 
 /// Slider range of a joint limit, in degrees.
 const LIMIT_RANGE_DEG: (f64, f64) = (-180.0, 180.0);
@@ -18,10 +18,23 @@ fn coupling_text(k: f64) -> String {
 
 /// After a typed field's action: when the state refused the value, the field shows again the
 /// setting the state kept (the field's memo does not wake, since that setting did not change).
-fn show_kept_if_refused(state: RwSignal<AppState>, ev: &leptos::ev::Event, kept: fn(&AppState) -> String) {
+fn show_kept_if_refused(state: RwSignal<AppState>, ev: &leptos::ev::Event, kept: impl Fn(&AppState) -> String) {
     if state.with_untracked(|s| s.notice().is_some_and(|n| n.refused)) {
         event_target::<web_sys::HtmlInputElement>(ev).set_value(&state.with_untracked(kept));
     }
+}
+
+/// A limit in degrees as its entry shows it: up to four decimals, no trailing zeros ("-120",
+/// "-120.0003" for -2.0944 rad).
+fn degrees_text(rad: f64) -> String {
+    let text = format!("{:.4}", rad.to_degrees());
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" { "0".to_string() } else { text.to_string() }
+}
+
+/// The state's limit `bound` of joint `j` (rad; 0 past the chain's joints).
+fn limit_of(s: &AppState, j: usize, bound: Bound) -> f64 {
+    s.limits().get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max })
 }
 
 /// Reads a number typed into a field; `None` when it is not one.
@@ -32,10 +45,13 @@ fn number(text: &str) -> Option<f64> {
 #[component]
 pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::share::Restored>>) -> impl IntoView {
     let joint_count = Memo::new(move |_| state.with(|s| s.chain().joint_count()));
-    let dof = Memo::new(move |_| state.with(|s| s.chain().dof()));
+    // The angle sliders are keyed on their symbols, not their count: the coupled index finger
+    // and the thumb both have two variables, (θM, θP) and (θM, θI).
+    let symbols = Memo::new(move |_| state.with(|s| s.chain().variable_symbols()));
     // The typed fields show their own setting only: a memo wakes them when that changes, not at
     // every tick of a replay or move of the pointer, which would overwrite what is being typed.
     let typed_settings = Memo::new(move |_| state.with(|s| (s.coupling(), s.options())));
+    let typed_limits = Memo::new(move |_| state.with(|s| s.limits().to_vec()));
     view! {
         <aside class="controls" aria-label="Controls">
             <super::lessons::LessonList state/>
@@ -102,11 +118,37 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         .map(|j| {
                             let name = joint_names(joint_count.get_untracked())[j];
                             let slider = move |bound: Bound| {
-                                let label = format!("{name} {}", if bound == Bound::Min { "min" } else { "max" });
-                                let value = move || {
-                                    state.with(|s| {
-                                        s.limits().get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max }).to_degrees()
-                                    })
+                                let side = if bound == Bound::Min { "min" } else { "max" };
+                                let label = format!("{name} {side}");
+                                let value = move || state.with(|s| limit_of(s, j, bound).to_degrees());
+                                let testid = format!("limit-{}-{side}", name.to_ascii_lowercase());
+                                // The exact entry beside the slider: degrees, or radians with rad
+                                // (−2π/3 as -120 or -2.0944rad); a bad one names the input and is refused.
+                                let entry = {
+                                    let label = label.clone();
+                                    view! {
+                                        <input
+                                            type="text"
+                                            class="limit-entry"
+                                            inputmode="decimal"
+                                            size="8"
+                                            aria-label=format!("{label} (degrees, or radians with rad)")
+                                            title="degrees, e.g. -120, or radians with rad, e.g. -2.0944rad"
+                                            data-testid=format!("{testid}-entry")
+                                            prop:value=move || {
+                                                typed_limits.with(|l| {
+                                                    degrees_text(l.get(j).map_or(0.0, |l| if bound == Bound::Min { l.min } else { l.max }))
+                                                })
+                                            }
+                                            on:change=move |ev| {
+                                                match parse_degrees(&event_target_value(&ev), &label) {
+                                                    Ok(value) => dispatch(state, Action::SetLimit { joint: j, bound, value }),
+                                                    Err(e) => dispatch(state, Action::Unreadable(e)),
+                                                }
+                                                show_kept_if_refused(state, &ev, move |s| degrees_text(limit_of(s, j, bound)));
+                                            }
+                                        />
+                                    }
                                 };
                                 view! {
                                     <label class="slider">
@@ -117,7 +159,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                             max=LIMIT_RANGE_DEG.1
                                             step="1"
                                             aria-label=label.clone()
-                                            data-testid=format!("limit-{}-{}", name.to_ascii_lowercase(), if bound == Bound::Min { "min" } else { "max" })
+                                            data-testid=testid.clone()
                                             prop:value=move || value().round().to_string()
                                             on:input=move |ev| {
                                                 if let Some(d) = number(&event_target_value(&ev)) {
@@ -126,6 +168,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                             }
                                         />
                                         <output>{move || format!("{:.0}°", value())}</output>
+                                        {entry}
                                     </label>
                                 }
                             };
@@ -137,9 +180,11 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
             <fieldset>
                 <legend>"Joint angles (°) — forward kinematics"</legend>
                 {move || {
-                    (0..dof.get())
-                        .map(|j| {
-                            let symbol = state.with_untracked(|s| s.chain().variable_symbols()[j]);
+                    symbols
+                        .get()
+                        .iter()
+                        .enumerate()
+                        .map(|(j, &symbol)| {
                             let limit = move || state.with(|s| s.chain().variable_limits()[j.min(s.chain().dof() - 1)]);
                             let value = move || state.with(|s| s.pose()[j].to_degrees());
                             view! {

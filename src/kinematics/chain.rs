@@ -117,9 +117,18 @@ pub fn link_names(n: usize) -> &'static [&'static str] {
     if n == 2 { &["proximal", "distal"] } else { &["proximal", "intermediate", "distal"] }
 }
 
-/// Symbols of the joint angles of an `n`-joint chain, as the report writes them.
+/// Symbols of the joint angles of an `n`-joint chain, as the report writes them: θ and the
+/// joint's letter (see [`point_letters`]).
 pub fn angle_symbols(n: usize) -> &'static [&'static str] {
     if n == 2 { &["θM", "θI"] } else { &["θM", "θP", "θD"] }
+}
+
+/// The letters of the points of an `n`-joint chain as the canvas labels them: each joint's
+/// (the first letter of its name after [`joint_names`]' M…: MCP → M, PIP → P, DIP → D, the
+/// thumb's IP → I), then the tip E. The names, the letters and the angle symbols are written
+/// only here, side by side, and a test checks that they agree.
+pub fn point_letters(n: usize) -> &'static [&'static str] {
+    if n == 2 { &["M", "I", "E"] } else { &["M", "P", "D", "E"] }
 }
 
 /// How the joints move together.
@@ -420,5 +429,23 @@ mod tests {
     #[test]
     fn the_report_index_chain_is_the_validated_catalogue_one() {
         assert_eq!(Ok(Chain::report_index()), Chain::finger(Finger::Index, Model::REPORT_COUPLED));
+    }
+
+    /// One set of names per chain: joint i's letter is the first letter of its name (the thumb's
+    /// IP: I), its angle's symbol is θ and that letter, and the points end at the tip E.
+    #[test]
+    fn the_joint_names_letters_and_angle_symbols_agree() {
+        for n in [2, 3] {
+            let (names, letters, symbols) = (joint_names(n), point_letters(n), angle_symbols(n));
+            assert_eq!((names.len(), letters.len(), symbols.len()), (n, n + 1, n));
+            for i in 0..n {
+                let letter = if names[i] == "IP" { "I" } else { &names[i][..1] };
+                assert_eq!(letters[i], letter, "{n} joints: {}", names[i]);
+                assert_eq!(symbols[i], format!("θ{letter}"));
+            }
+            assert_eq!(letters[n], "E");
+        }
+        assert_eq!(joint_names(2), ["MCP", "IP"]);
+        assert_eq!(angle_symbols(2), ["θM", "θI"]);
     }
 }

@@ -49,7 +49,7 @@ mod weakness;
 
 pub use chain::{
     Chain, ChainSpec, Finger, JointAngles, MAX_JOINTS, Model, REPORT_COUPLING, Variables, angle_symbols, joint_names,
-    link_names,
+    link_names, point_letters,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};

@@ -10,7 +10,10 @@ use super::{
     CLEAN, Chart, ELLIPSE, FAN, INSIDE, LINK_COLOURS, PATH, TARGET, TOUCH, clip_to_plot, clipped_runs, context_of, css,
     draw_outlined, finger_chart, text_width,
 };
-use crate::scene::{BoxedLabel, BoxedMark, CanvasLabels, MARKED_ITERATES, Scene, legend};
+use crate::scene::{
+    BoxedLabel, BoxedMark, CanvasLabels, FAN_LABEL_PX, MARKED_ITERATES, NUMBER_PX, Scene, TARGET_CROSS_PX, legend,
+    letter_drawn,
+};
 use crate::view::{Layout, Viewport};
 
 /// Draws a boxed label (see [`CanvasLabels`]) with a white box behind it, so it reads on the
@@ -33,8 +36,8 @@ fn boxed_text(context: &web_sys::CanvasRenderingContext2d, label: &BoxedLabel) {
 }
 
 /// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
-/// world ↔ pixel mapping used.
-pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
+/// world ↔ pixel mapping used and where the tip's letter went (mm).
+pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<(Viewport, Option<[f64; 2]>), String> {
     let viewport = layout.viewport(&scene.view);
     let view = viewport.view;
     let dpr = layout.dpr;
@@ -98,10 +101,10 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     chart
         .draw_series(recent.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), PATH.filled())))
         .map_err(err)?;
-    let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
-    for (i, at) in &labels.numbers {
+    let number_font = ("sans-serif", NUMBER_PX * dpr).into_font().color(&RGBColor(150, 90, 0));
+    for (text, at) in &labels.numbers {
         chart
-            .draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone())))
+            .draw_series(std::iter::once(Text::new(text.clone(), (at[0], at[1]), number_font.clone())))
             .map_err(err)?;
     }
 
@@ -165,23 +168,30 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // The target on top of the finger, so that a tip on it shows the cross over its dot.
     if let Some(t) = scene.target.filter(|t| inside(*t)) {
         chart
-            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
+            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(TARGET_CROSS_PX), TARGET.stroke_width(px(3.0)))))
             .map_err(err)?;
     }
     // The joint labels, centred where the scene put them. A joint inside the wall says so in
     // crimson on a white box, "D 6.1 mm inside", its letter where the plain label would be and
     // the rest running on away from the joint.
-    let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Center));
-    chart
-        .draw_series(
-            scene
-                .joints
-                .iter()
-                .zip(&labels.joints)
-                .filter(|(j, at)| j.depth.is_none() && inside(**at))
-                .map(|(j, at)| Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone())),
-        )
-        .map_err(err)?;
+    // The tip's letter is drawn inside the wall too, in crimson on a white box, at the tip.
+    let joint_font = ("sans-serif", 20.0 * dpr).into_font();
+    let centred = Pos::new(HPos::Center, VPos::Center);
+    for (i, (j, at)) in scene.joints.iter().zip(&labels.joints).enumerate() {
+        if !letter_drawn(scene, i) || !inside(*at) {
+            continue;
+        }
+        let colour = if j.depth.is_some() {
+            let [x, y] = viewport.to_pixel(*at);
+            context.set_fill_style_str(&css(WHITE, 0.85));
+            context.fill_rect(x - 8.0 * dpr, y - 10.0 * dpr, 16.0 * dpr, 20.0 * dpr);
+            INSIDE
+        } else {
+            BLACK
+        };
+        let text = Text::new(j.label.to_string(), (at[0], at[1]), joint_font.clone().color(&colour).pos(centred));
+        chart.draw_series(std::iter::once(text)).map_err(err)?;
+    }
 
     // The stretch of the wall sequence's path where the finger must enter the object: a dashed
     // crimson bracket just above the wall line, over the tip's path along it.
@@ -214,19 +224,29 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             }
         }
         if inside(fan.at) {
-            chart
-                .draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled())))
-                .map_err(err)?;
-            let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
-            // The label goes on the tip's side of the point, away from the phalanges drawn.
+            // A point the tip cannot reach: a dark ring and dark words, none of the fan's colour.
+            let (colour, dot) = if fan.ranges.is_empty() {
+                (RGBColor(40, 44, 52), RGBColor(40, 44, 52).stroke_width(px(2.0)))
+            } else {
+                (FAN, FAN.filled())
+            };
+            chart.draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), dot))).map_err(err)?;
+            let fan_font = ("sans-serif", FAN_LABEL_PX * dpr).into_font().color(&colour);
+            // The label goes beside the point, clear of the joint letters (the scene placed it);
+            // at a point the tip cannot reach it says why.
             if let Some(at) = labels.fan {
+                let line = 1.15 * FAN_LABEL_PX * mm_per_css_px;
+                let lines = fan.label.lines().enumerate();
                 chart
-                    .draw_series(std::iter::once(Text::new(fan.label.clone(), (at[0], at[1]), fan_font)))
+                    .draw_series(
+                        lines
+                            .map(|(i, l)| Text::new(l.to_string(), (at[0], at[1] - i as f64 * line), fan_font.clone())),
+                    )
                     .map_err(err)?;
             }
         }
     }
     root.present().map_err(err)?;
     context.restore();
-    Ok(viewport)
+    Ok((viewport, labels.joints.last().copied()))
 }

@@ -1,7 +1,7 @@
 //! The finger and its ghosts: the labelled joints of a pose, each with its depth inside the wall.
 
 use crate::analysis::penetration::penetrations;
-use crate::kinematics::{Chain, JointAngles, joint_names};
+use crate::kinematics::{Chain, JointAngles, point_letters};
 
 use super::placement::label_directions;
 use super::text::depth_text;
@@ -9,7 +9,7 @@ use super::text::depth_text;
 /// A labelled point of the chain.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
-    /// "M", "P", "D" or "E" (the thumb: "M", "I", "E").
+    /// "M", "P", "D" or "E" (the thumb: "M", "I", "E"; see [`point_letters`]).
     pub label: &'static str,
     /// Position in mm.
     pub at: [f64; 2],
@@ -35,8 +35,7 @@ pub const MAX_GHOSTS: usize = 8;
 /// The joints of pose `q`, labelled, each with its depth inside the wall y = `wall_y` (the
 /// core's [`penetrations`], so the canvas flags exactly what the solid wall counts as inside).
 pub(super) fn labelled(chain: &Chain, q: &JointAngles, wall_y: f64) -> Vec<Joint> {
-    let labels: &[&str] = if chain.joint_count() == 2 { &["M", "I", "E"] } else { &["M", "P", "D", "E"] };
-    debug_assert_eq!(joint_names(chain.joint_count()).len() + 1, labels.len());
+    let labels = point_letters(chain.joint_count());
     let points: Vec<[f64; 2]> = chain.pose(q).points.iter().map(|p| [p.x, p.y]).collect();
     let outward = label_directions(&points);
     let inside = penetrations(chain, q, wall_y);

@@ -23,8 +23,9 @@ pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
 pub use placement::{
-    BoxedLabel, BoxedMark, CanvasLabels, LegendBox, LegendEntry, MARKED_ITERATES, Measure, Placer, legend,
-    wall_label_at, wall_label_text,
+    BoxedLabel, BoxedMark, CanvasLabels, FAN_LABEL_PX, LegendBox, LegendEntry, MARKED_ITERATES, Measure,
+    NUMBER_CLUSTER_PX, NUMBER_PX, Placer, TARGET_CROSS_PX, TIP_LETTER_PX, legend, letter_drawn, wall_label_at,
+    wall_label_text,
 };
 pub use table::{IterationRow, TABLE_HALF_WINDOW, TableWindow};
 pub use text::{Inside, depth_text, inside_wall, inside_wall_readout, solid_wall_description};

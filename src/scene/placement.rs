@@ -219,9 +219,11 @@ pub struct BoxedLabel {
 /// Every label of the finger canvas but the wall's and the legend (drawn with the static layer).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CanvasLabels {
-    /// The numbers of the latest iterates of the tip path that do not overprint an earlier one:
-    /// (pass, the text's anchor in mm).
-    pub numbers: Vec<(usize, [f64; 2])>,
+    /// The numbers of the latest iterates of the tip path, one label per cluster of dots closer
+    /// than [`NUMBER_CLUSTER_PX`] ("3", "4, 5", "6–9"), each beside its dot and clear of the
+    /// target's cross, the ellipse's outline, the joint letters and the other numbers: (text,
+    /// its top-left corner in mm).
+    pub numbers: Vec<(String, [f64; 2])>,
     /// The centre of each joint's letter (mm), one per joint, palm first.
     pub joints: Vec<[f64; 2]>,
     /// The top-left corner of "manipulability ellipse" (mm), where there is room.
@@ -230,9 +232,22 @@ pub struct CanvasLabels {
     pub palm: Option<[f64; 2]>,
     /// The solid wall's labels, in drawing order.
     pub boxed: Vec<BoxedLabel>,
-    /// The fan's label (mm), when its point is in view.
+    /// The fan's label (its top-left corner, mm), when its point is in view: beside the point,
+    /// clear of every joint letter.
     pub fan: Option<[f64; 2]>,
 }
+
+/// The iteration numbers' font size (CSS px).
+pub const NUMBER_PX: f64 = 13.0;
+/// The fan's label's font size (CSS px).
+pub const FAN_LABEL_PX: f64 = 16.0;
+/// Dots of the tip path closer than this (CSS px) share one number label.
+pub const NUMBER_CLUSTER_PX: f64 = 10.0;
+/// How far the tip's letter sits from the tip (CSS px): close enough that it reads as the tip's
+/// (within 16 px), clear of the tip's 6 px dot.
+pub const TIP_LETTER_PX: f64 = 15.0;
+/// The half size of the target's cross (CSS px), as the canvas draws it.
+pub const TARGET_CROSS_PX: f64 = 9.0;
 
 /// The labels' font sizes in CSS px: a joint's letter, a joint's "inside" warning, the bars'
 /// labels and the wall's label.
@@ -248,13 +263,24 @@ impl CanvasLabels {
         let view = viewport.view;
         let mm_per_css_px = viewport.mm_per_css_px(dpr);
         let joints = joint_letters(scene, &view, mm_per_css_px);
+
         let roomy = viewport.width / dpr > 480.0;
         let ellipse =
             scene.ellipse.as_ref().and_then(|e| ellipse_label(e, &joints, &view, mm_per_css_px)).filter(|_| roomy);
         let palm = Some(palm_label(scene)).filter(|p| view.contains(*p));
         let boxed = boxed_labels(scene, viewport, dpr, &joints, legend_frame, measure);
-        let fan = scene.fan.as_ref().filter(|f| view.contains(f.at)).map(|f| fan_label(f, &view));
-        CanvasLabels { numbers: iteration_numbers(&scene.tip_path, &view), joints, ellipse, palm, boxed, fan }
+        // The numbers after the solid wall's warnings, which matter more: clear of their boxes.
+        let warnings: Vec<[f64; 4]> = boxed
+            .iter()
+            .map(|b| {
+                let pad = 0.2 * b.size;
+                [b.at[0] - pad, b.at[1] - pad, b.width + 2.0 * pad, 1.15 * b.size + 2.0 * pad]
+            })
+            .collect();
+        let numbers = iteration_numbers(scene, viewport, dpr, &joints, &warnings, measure);
+        let fan =
+            scene.fan.as_ref().filter(|f| view.contains(f.at)).map(|f| fan_label(f, viewport, dpr, &joints, measure));
+        CanvasLabels { numbers, joints, ellipse, palm, boxed, fan }
     }
 }
 
@@ -263,48 +289,175 @@ fn offset(view: &ViewBox) -> f64 {
     0.012 * (view.x_max - view.x_min)
 }
 
+/// The passes of a cluster of dots as its label says them: "3", "4, 5", "6–9" (consecutive), or
+/// the first two and "…" (a run that cycles back to the same points).
+fn passes_text(passes: &[usize]) -> String {
+    match passes {
+        [] => String::new(),
+        [a] => a.to_string(),
+        [a, b] => format!("{a}, {b}"),
+        [a, .., z] if z - a + 1 == passes.len() => format!("{a}–{z}"),
+        [a, b, ..] => format!("{a}, {b}, …"),
+    }
+}
+
+/// A box of `size` beside a point: its near edge `gap` away from the point towards the unit
+/// direction `d` (device px, y down), the box's top-left corner and size.
+fn beside([x, y]: [f64; 2], d: [f64; 2], gap: f64, [w, h]: [f64; 2]) -> [f64; 4] {
+    let (cx, cy) = (x + d[0] * (gap + 0.5 * w), y + d[1] * (gap + 0.5 * h));
+    [cx - 0.5 * w, cy - 0.5 * h, w, h]
+}
+
+/// Sixteen unit directions (device px, y down), the one nearest `first` first and then outwards
+/// from it on both sides.
+fn directions(first: [f64; 2]) -> Vec<[f64; 2]> {
+    let a0 = first[1].atan2(first[0]);
+    let step = std::f64::consts::TAU / 16.0;
+    (0..16)
+        .map(|k| {
+            let turn = if k % 2 == 0 { (k / 2) as f64 } else { -(((k + 1) / 2) as f64) };
+            let a = a0 + turn * step;
+            [a.cos(), a.sin()]
+        })
+        .collect()
+}
+
+/// The plot with the marks a number must never cover (device px): the target's cross (a box
+/// 1.5 px beyond its arms) and the ellipse's outline.
+fn target_and_ellipse(scene: &Scene, viewport: &Viewport, dpr: f64) -> Placer {
+    let mut placer = Placer::new(viewport);
+    if let Some(t) = scene.target {
+        let [x, y] = viewport.to_pixel(t);
+        let r = (TARGET_CROSS_PX + 1.5) * dpr;
+        placer.take([x - r, y - r, 2.0 * r, 2.0 * r]);
+    }
+    if let Some(e) = &scene.ellipse {
+        for pair in e.outline(72).windows(2) {
+            placer.avoid([viewport.to_pixel(pair[0]), viewport.to_pixel(pair[1])]);
+        }
+    }
+    placer
+}
+
+/// Whether the letter of point `i` of the scene is drawn: a clean joint's, and the tip's always
+/// (inside the wall too, where the other joints say so in a boxed warning instead).
+pub fn letter_drawn(scene: &Scene, i: usize) -> bool {
+    i + 1 == scene.joints.len() || scene.joints.get(i).is_some_and(|j| j.depth.is_none())
+}
+
+/// Marks the joint letters drawn (a 20 px square each, device px) as taken.
+fn take_letters(placer: &mut Placer, scene: &Scene, viewport: &Viewport, dpr: f64, letters: &[[f64; 2]]) {
+    let half = JOINT_LETTER_PX / 2.0 * dpr;
+    for (i, at) in letters.iter().enumerate() {
+        if letter_drawn(scene, i) {
+            let [x, y] = viewport.to_pixel(*at);
+            placer.take([x - half, y - half, 2.0 * half, 2.0 * half]);
+        }
+    }
+}
+
 /// The numbers of the latest [`MARKED_ITERATES`] points of the tip path, like the report's
-/// figure 15, skipping those that would overprint an earlier one (a run that cycles revisits
-/// the same points) and those out of view.
-fn iteration_numbers(tip_path: &[[f64; 2]], view: &ViewBox) -> Vec<(usize, [f64; 2])> {
-    let offset = offset(view);
-    let marked = tip_path.len().saturating_sub(MARKED_ITERATES);
-    let mut labelled: Vec<[f64; 2]> = Vec::new();
+/// figure 15: dots closer than [`NUMBER_CLUSTER_PX`] share a label (a converging run's last
+/// passes, a run that cycles through the same points), and each label takes the free spot
+/// nearest its dot, up-right first, clear of the target's cross, the ellipse's outline, the
+/// joint letters, the solid wall's `warnings` (device px), the path's dots and the labels
+/// placed before it. A label with no such spot
+/// (a crowded phone) takes one clear of the cross and the ellipse at least, else is left out.
+fn iteration_numbers(
+    scene: &Scene,
+    viewport: &Viewport,
+    dpr: f64,
+    letters: &[[f64; 2]],
+    warnings: &[[f64; 4]],
+    measure: &mut Measure,
+) -> Vec<(String, [f64; 2])> {
+    let view = viewport.view;
+    let marked = scene.tip_path.len().saturating_sub(MARKED_ITERATES);
+    let mut clusters: Vec<([f64; 2], Vec<usize>)> = Vec::new();
+    for (i, &p) in scene.tip_path.iter().enumerate().skip(marked) {
+        if !view.contains(p) {
+            continue;
+        }
+        let px = viewport.to_pixel(p);
+        // The nearest cluster within reach (not the first: run (1)'s pass 5 is 1 px from 4, and
+        // within reach of 3 as well).
+        let d = |q: &[f64; 2]| (px[0] - q[0]).hypot(px[1] - q[1]);
+        let nearest = clusters
+            .iter_mut()
+            .filter(|(q, _)| d(q) < NUMBER_CLUSTER_PX * dpr)
+            .min_by(|a, b| d(&a.0).total_cmp(&d(&b.0)));
+        match nearest {
+            Some((_, passes)) => passes.push(i),
+            None => clusters.push((px, vec![i])),
+        }
+    }
+    let mut hard = target_and_ellipse(scene, viewport, dpr);
+    let mut placer = hard.clone();
+    take_letters(&mut placer, scene, viewport, dpr, letters);
+    for &w in warnings {
+        placer.take(w);
+    }
+    let dot = 4.0 * dpr;
+    for (at, _) in &clusters {
+        placer.take([at[0] - dot, at[1] - dot, 2.0 * dot, 2.0 * dot]);
+    }
+    let (size, gaps) = (NUMBER_PX * dpr, [4.0, 10.0, 18.0, 28.0, 40.0]);
     let mut numbers = Vec::new();
-    for (i, &p) in tip_path.iter().enumerate().skip(marked) {
-        let far = labelled.iter().all(|q| (p[0] - q[0]).hypot(p[1] - q[1]) > 2.5 * offset);
-        let at = [p[0] + offset, p[1] + offset];
-        if far && view.contains(at) {
-            numbers.push((i, at));
-            labelled.push(p);
+    for (at, passes) in clusters {
+        let text = passes_text(&passes);
+        let wh = [measure(&text, size), 1.15 * size];
+        let candidates: Vec<[f64; 4]> = gaps
+            .iter()
+            .flat_map(|&g| directions([1.0, -1.0]).into_iter().map(move |d| beside(at, d, g * dpr, wh)))
+            .collect();
+        // Kept 1.5 CSS px further off than the placer's own margin: the outline's stroke is 2 px wide.
+        let pad = |r: &[f64; 4]| [r[0] - 1.5 * dpr, r[1] - 1.5 * dpr, r[2] + 3.0 * dpr, r[3] + 3.0 * dpr];
+        let spot =
+            candidates.iter().find(|r| placer.free(&pad(r))).or_else(|| candidates.iter().find(|r| hard.free(&pad(r))));
+        if let Some(&r) = spot {
+            placer.take(r);
+            hard.take(r);
+            numbers.push((text, viewport.to_world([r[0], r[1]])));
         }
     }
     numbers
 }
 
-/// How far the manipulability ellipse reaches from the tip (mm): its longer semi-axis.
-fn ellipse_reach(scene: &Scene) -> f64 {
-    scene.ellipse.as_ref().map_or(0.0, |e| e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max))
+/// Where the joint letters go: centred 16 CSS px out from each joint along its label's
+/// direction (clear of its 6 px dot for a 20 px letter, away from the links); the tip's
+/// [`TIP_LETTER_PX`] from the tip, so it reads as the tip's in every scene: along its direction
+/// turned to the nearest axis (clear of the target's diagonal cross), else along another axis
+/// where that one would sit on a link or another letter.
+fn joint_letters(scene: &Scene, view: &ViewBox, mm_per_css_px: f64) -> Vec<[f64; 2]> {
+    let near = 16.0 * mm_per_css_px;
+    let mut letters: Vec<[f64; 2]> =
+        scene.joints.iter().map(|j| [j.at[0] + near * j.outward[0], j.at[1] + near * j.outward[1]]).collect();
+    let Some((tip, before)) = scene.joints.split_last() else { return letters };
+    let snap = |d: [f64; 2]| if d[0].abs() >= d[1].abs() { [d[0].signum(), 0.0] } else { [0.0, d[1].signum()] };
+    let first = snap(tip.outward);
+    let axes = [first, [-first[1], first[0]], [first[1], -first[0]], [-first[0], -first[1]]];
+    let gap = TIP_LETTER_PX * mm_per_css_px;
+    let at = |d: [f64; 2]| [tip.at[0] + gap * d[0], tip.at[1] + gap * d[1]];
+    let links: Vec<[[f64; 2]; 2]> = scene.joints.windows(2).map(|p| [p[0].at, p[1].at]).collect();
+    let clear = |c: [f64; 2]| {
+        view.contains(c)
+            && links.iter().all(|l| distance_to_segment(c, *l) > 10.0 * mm_per_css_px)
+            && letters[..before.len()]
+                .iter()
+                .all(|o| (o[0] - c[0]).abs().max((o[1] - c[1]).abs()) > 20.0 * mm_per_css_px)
+    };
+    let chosen = axes.iter().map(|&d| at(d)).find(|&c| clear(c)).unwrap_or(at(first));
+    if let Some(last) = letters.last_mut() {
+        *last = chosen;
+    }
+    letters
 }
 
-/// Where the joint letters go: centred 16 CSS px out from each joint along its label's
-/// direction (clear of its 6 px dot for a 20 px letter, away from the links); the tip's also
-/// beyond the target it touches and the manipulability ellipse around it, unless that takes it
-/// out of view (zoomed in far).
-fn joint_letters(scene: &Scene, view: &ViewBox, mm_per_css_px: f64) -> Vec<[f64; 2]> {
-    let ellipse_reach = ellipse_reach(scene);
-    let tip_index = scene.joints.len().saturating_sub(1);
-    scene
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(i, j)| {
-            let near = 16.0 * mm_per_css_px;
-            let at = |gap: f64| [j.at[0] + gap * j.outward[0], j.at[1] + gap * j.outward[1]];
-            let beyond = at(near + ellipse_reach);
-            if i == tip_index && view.contains(beyond) { beyond } else { at(near) }
-        })
-        .collect()
+/// The distance from `p` to the segment a–b.
+fn distance_to_segment(p: [f64; 2], [a, b]: [[f64; 2]; 2]) -> f64 {
+    let (d, e) = ([b[0] - a[0], b[1] - a[1]], [p[0] - a[0], p[1] - a[1]]);
+    let t = ((e[0] * d[0] + e[1] * d[1]) / (d[0] * d[0] + d[1] * d[1]).max(1e-300)).clamp(0.0, 1.0);
+    (e[0] - t * d[0]).hypot(e[1] - t * d[1])
 }
 
 /// Where "manipulability ellipse" goes (its top-left corner, mm): below the ellipse, else below
@@ -338,16 +491,55 @@ fn palm_label(scene: &Scene) -> [f64; 2] {
     [-0.95 * palm, 0.14 * palm]
 }
 
-/// The fan's label (its anchor, mm): on the tip's side of the point, away from the phalanges
-/// drawn, kept in view.
-fn fan_label(fan: &Fan, view: &ViewBox) -> [f64; 2] {
-    let offset = offset(view);
+/// The fan's label (its top-left corner, mm; one or more lines): beside the point, on the tip's side first (away
+/// from the phalanges drawn), in the first spot in the plot clear of every joint letter (the
+/// letters' 20 px squares); else the first in the plot.
+fn fan_label(fan: &Fan, viewport: &Viewport, dpr: f64, letters: &[[f64; 2]], measure: &mut Measure) -> [f64; 2] {
     let mid = fan.ranges.iter().map(|r| 0.5 * (r[0] + r[1])).sum::<f64>() / fan.ranges.len().max(1) as f64;
-    let (cx, cy) = (mid.cos(), mid.sin());
-    let text_width = 0.95 * offset * fan.label.chars().count() as f64;
-    let x = fan.at[0] + 2.5 * offset * cx - if cx < 0.0 { text_width } else { 0.0 };
-    let y = fan.at[1] + 2.5 * offset * cy + if cy > 0.0 { 2.0 * offset } else { 0.0 };
-    [x.clamp(view.x_min, view.x_max), y.clamp(view.y_min, view.y_max)]
+    let first = if fan.ranges.is_empty() { [1.0, -1.0] } else { [mid.cos(), -mid.sin()] };
+    let mut placer = Placer::new(viewport);
+    let half = JOINT_LETTER_PX / 2.0 * dpr;
+    for at in letters {
+        let [x, y] = viewport.to_pixel(*at);
+        placer.take([x - half, y - half, 2.0 * half, 2.0 * half]);
+    }
+    let size = FAN_LABEL_PX * dpr;
+    let lines = fan.label.lines().count().max(1) as f64;
+    let wh = [fan.label.lines().map(|l| measure(l, size)).fold(0.0, f64::max), 1.15 * size * lines];
+    let at = viewport.to_pixel(fan.at);
+    let mut candidates: Vec<[f64; 4]> = [8.0, 20.0, 36.0, 56.0]
+        .iter()
+        .flat_map(|&g| directions(first).into_iter().map(move |d| beside(at, d, g * dpr, wh)))
+        .collect();
+    // A wide label (a reason on a phone): also slid along above or below the point, and each
+    // spot moved sideways into the plot.
+    for g in [8.0, 20.0, 36.0, 56.0, 80.0] {
+        for f in [0.0, 0.25, 0.5, 0.75, 1.0] {
+            let left = at[0] - f * wh[0];
+            candidates.push([left, at[1] - g * dpr - wh[1], wh[0], wh[1]]);
+            candidates.push([left, at[1] + g * dpr, wh[0], wh[1]]);
+        }
+    }
+    let (lo, hi) = (viewport.left + 3.0, viewport.left + viewport.width - wh[0] - 3.0);
+    let inside: Vec<[f64; 4]> =
+        candidates.iter().filter(|_| lo <= hi).map(|r| [r[0].clamp(lo, hi), r[1], r[2], r[3]]).collect();
+    candidates.extend(inside);
+    // Last, any height of the plot, nearest the point first (4 px steps up and down from it), at
+    // the plot's left or right edge.
+    let (top, bottom) = (viewport.top + 3.0, viewport.top + viewport.height - wh[1] - 3.0);
+    let centred = at[1] - 0.5 * wh[1];
+    for k in 0..(viewport.height / (4.0 * dpr)).ceil() as usize {
+        for y in [centred - k as f64 * 4.0 * dpr, centred + (k + 1) as f64 * 4.0 * dpr] {
+            if (top..=bottom).contains(&y) {
+                candidates.extend([[lo, y, wh[0], wh[1]], [hi, y, wh[0], wh[1]]]);
+            }
+        }
+    }
+    let spot = placer.first_free(&candidates).unwrap_or_else(|| {
+        // A label wider than the plot: at its left edge, beside the point.
+        [viewport.left + 2.0 * dpr, at[1] + 8.0 * dpr, wh[0], wh[1]]
+    });
+    viewport.to_world([spot[0], spot[1]])
 }
 
 /// The solid wall's labels, each in a free spot: clear of the finger's links, the joint
@@ -368,11 +560,7 @@ fn boxed_labels(
     }
     let half_letter = JOINT_LETTER_PX / 2.0 * dpr;
     let around = |[x, y]: [f64; 2]| [x - half_letter, y - half_letter, 2.0 * half_letter, 2.0 * half_letter];
-    for (j, at) in scene.joints.iter().zip(letters) {
-        if j.depth.is_none() {
-            placer.take(around(pixel(*at)));
-        }
-    }
+    take_letters(&mut placer, scene, viewport, dpr, letters);
     if let Some(t) = scene.target {
         placer.take(around(pixel(t)));
     }
@@ -457,8 +645,9 @@ fn boxed_labels(
 mod tests {
     use super::*;
     use crate::kinematics::{Finger, Model};
-    use crate::scene::Scene;
-    use crate::state::{Action, AppState, WallMode};
+    use crate::scene::testing::long_trace_state;
+    use crate::scene::{Ellipse, Fan, Joint, Scene};
+    use crate::state::{Action, AppState, Lesson, WallMode};
     use crate::view::Layout;
 
     fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -550,13 +739,6 @@ mod tests {
         scene.joints.windows(2).map(|pair| [viewport.to_pixel(pair[0].at), viewport.to_pixel(pair[1].at)]).collect()
     }
 
-    /// The distance from `p` to the segment a–b.
-    fn distance_to_segment(p: [f64; 2], [a, b]: [[f64; 2]; 2]) -> f64 {
-        let (d, e) = ([b[0] - a[0], b[1] - a[1]], [p[0] - a[0], p[1] - a[1]]);
-        let t = ((e[0] * d[0] + e[1] * d[1]) / (d[0] * d[0] + d[1] * d[1]).max(1e-300)).clamp(0.0, 1.0);
-        (e[0] - t * d[0]).hypot(e[1] - t * d[1])
-    }
-
     #[test]
     fn the_boxed_labels_lie_in_the_plot_clear_of_each_other_the_links_the_letters_and_the_legend() {
         for (what, state) in scenes() {
@@ -598,7 +780,8 @@ mod tests {
                     for link in &links {
                         assert!(bounds.clip_segment(link[0], link[1]).is_none(), "{what} at {dpr}: {label} on a link");
                     }
-                    for (j, at) in scene.joints.iter().zip(&labels.joints).filter(|(j, _)| j.depth.is_none()) {
+                    let drawn = |(i, _): &(usize, (&Joint, &[f64; 2]))| letter_drawn(&scene, *i);
+                    for (_, (j, at)) in scene.joints.iter().zip(&labels.joints).enumerate().filter(drawn) {
                         assert!(
                             !overlap(r, &letter_box(&viewport, *at, dpr)),
                             "{what} at {dpr}: {label} on {}",
@@ -612,7 +795,7 @@ mod tests {
     }
 
     #[test]
-    fn the_joint_letters_sit_16_px_out_clear_of_the_links_and_the_tips_beyond_the_ellipse() {
+    fn the_joint_letters_sit_16_px_out_clear_of_the_links_and_the_tips_at_the_tip() {
         for (what, state) in scenes() {
             let scene = Scene::of_state(&state, false);
             for layout in LAYOUTS {
@@ -620,21 +803,23 @@ mod tests {
                 let (viewport, labels, _) = place(&scene, &layout);
                 assert_eq!(labels.joints.len(), scene.joints.len());
                 let links = links_px(&scene, &viewport);
-                for (j, at) in scene.joints.iter().zip(&labels.joints) {
+                let tip = scene.joints.len() - 1;
+                for (i, (j, at)) in scene.joints.iter().zip(&labels.joints).enumerate() {
                     let (p, c) = (viewport.to_pixel(j.at), viewport.to_pixel(*at));
-                    // At least 16 CSS px from its own dot (the letters once sat on their dots on a phone).
-                    assert!((p[0] - c[0]).hypot(p[1] - c[1]) >= 16.0 * dpr - 1e-6, "{what}: {} on its dot", j.label);
+                    let d = (p[0] - c[0]).hypot(p[1] - c[1]) / dpr;
+                    // Off its own dot (the letters once sat on their dots on a phone): 16 CSS px out,
+                    // the tip's within 16 px of the tip (it once floated 20–25 mm away).
+                    if i == tip {
+                        assert!((12.0..=16.0).contains(&d), "{what}: E {d:.1} CSS px from the tip");
+                    } else {
+                        assert!(d >= 16.0 - 1e-9, "{what}: {} on its dot", j.label);
+                    }
                     for link in &links {
                         let d = distance_to_segment(c, *link) / dpr;
                         assert!(d > 10.0, "{what} at {dpr}: {}'s letter {d:.1} CSS px from a link", j.label);
                     }
                 }
-                // The tip's letter is beyond the ellipse around it (it overprinted the target and
-                // the ellipse), and the ellipse's own label, where there is room, clear of every letter.
-                let e = scene.ellipse.as_ref().expect("the state shows the ellipse");
-                let reach = e.semi_axes.iter().map(|a| a[0].hypot(a[1])).fold(0.0, f64::max);
-                let tip = labels.joints.last().expect("a tip");
-                assert!((tip[0] - e.centre[0]).hypot(tip[1] - e.centre[1]) > reach, "{what}: E inside the ellipse");
+                // The ellipse's own label, where there is room, clear of every letter.
                 if viewport.width / dpr > 480.0 {
                     let at = labels.ellipse.expect("room for the ellipse's label");
                     let [x, y] = viewport.to_pixel(at);
@@ -648,6 +833,83 @@ mod tests {
                     }
                 } else {
                     assert_eq!(labels.ellipse, None, "{what}: no room on a phone");
+                }
+            }
+        }
+    }
+
+    /// The report's scenes as its lessons open them, each with every iteration of its run: run
+    /// (1), run (2) (where E was printed beside M) and the wall sequence.
+    fn lesson_scenes() -> Vec<(String, Scene)> {
+        let mut scenes = Vec::new();
+        for lesson in [Lesson::RunOne, Lesson::RunTwo, Lesson::WallSequence] {
+            let mut state = AppState::default();
+            state.apply(Action::OpenLesson(lesson));
+            state.apply(Action::Advance { passes: 1_000_000 });
+            let n = state.solution().map_or(0, |s| s.trace.len());
+            assert!(n > 1, "{lesson:?}: a run");
+            for k in 0..n {
+                state.apply(Action::ShowIteration(k));
+                scenes.push((format!("{lesson:?} at pass {k}"), Scene::of_state(&state, false)));
+            }
+        }
+        scenes
+    }
+
+    /// The distance in CSS px from the tip's letter to the tip, on `layout`.
+    fn tip_letter_px(scene: &Scene, layout: &Layout) -> f64 {
+        let (viewport, labels, _) = place(scene, layout);
+        let tip = viewport.to_pixel(scene.joints.last().expect("a tip").at);
+        let e = viewport.to_pixel(*labels.joints.last().expect("a letter per point"));
+        (tip[0] - e[0]).hypot(tip[1] - e[1]) / layout.dpr
+    }
+
+    #[test]
+    fn the_tips_letter_is_within_16_px_of_the_tip_in_the_reports_scenes() {
+        for (what, scene) in lesson_scenes() {
+            for layout in LAYOUTS {
+                let d = tip_letter_px(&scene, &layout);
+                assert!((12.0..=16.0).contains(&d), "{what} at {}: E {d:.1} CSS px from the tip", layout.dpr);
+            }
+        }
+    }
+
+    /// Random poses (seeded), fingers, models, targets and zooms: E is always at the tip, and
+    /// clear of its dot.
+    #[test]
+    fn the_tips_letter_is_within_16_px_of_the_tip_in_random_poses() {
+        let mut rng = crate::kinematics::SplitMix64::new(16);
+        for finger in Finger::ALL {
+            for model in [Model::Free, Model::REPORT_COUPLED] {
+                let Ok(chain) = crate::kinematics::Chain::finger(finger, model) else { continue };
+                for _ in 0..150 {
+                    let u = crate::kinematics::Variables::new(
+                        rng.uniform(-1.2, 1.2),
+                        rng.uniform(-2.2, 0.2),
+                        rng.uniform(-2.2, 0.2),
+                    );
+                    let q = chain.joint_angles(&chain.clamp(&u));
+                    let target = [rng.uniform(-20.0, 80.0), rng.uniform(-60.0, 60.0)];
+                    let mut scene = Scene::new(&chain, &q, -18.0, Some(target), None);
+                    scene.ellipse = Some(Ellipse::at(&chain, &chain.clamp(&u), crate::scene::ELLIPSE_SCALE_RAD));
+                    let tip = scene.joints.last().expect("a tip").at;
+                    // Zoomed in around the tip up to 20 × (the letter must stay in view).
+                    let zoom = rng.uniform(1.0, 20.0);
+                    let (w, h) =
+                        ((scene.view.x_max - scene.view.x_min) / zoom, (scene.view.y_max - scene.view.y_min) / zoom);
+                    scene.view = ViewBox {
+                        x_min: tip[0] - w / 2.0,
+                        x_max: tip[0] + w / 2.0,
+                        y_min: tip[1] - h / 2.0,
+                        y_max: tip[1] + h / 2.0,
+                    };
+                    for layout in LAYOUTS {
+                        let d = tip_letter_px(&scene, &layout);
+                        assert!(
+                            (12.0..=16.0).contains(&d),
+                            "{finger:?} {model:?} {q:?} ×{zoom:.1}: E {d:.1} CSS px from the tip"
+                        );
+                    }
                 }
             }
         }
@@ -716,30 +978,163 @@ mod tests {
         assert_eq!(LegendBox::of(&[], &phone, 3.0, &mut measure).frame, [0.0; 4]);
     }
 
+    /// The passes a number's text names ("3", "4, 5", "6–9"); None for a cycle's "…".
+    fn passes_of(text: &str) -> Option<Vec<usize>> {
+        if text.ends_with('…') {
+            return None;
+        }
+        if let Some((a, z)) = text.split_once('–') {
+            let (a, z): (usize, usize) = (a.parse().ok()?, z.parse().ok()?);
+            return Some((a..=z).collect());
+        }
+        text.split(", ").map(|n| n.parse().ok()).collect()
+    }
+
+    /// The target's cross as drawn (its arms reach 9 CSS px along each axis from the target).
+    fn cross_box(viewport: &Viewport, t: [f64; 2], dpr: f64) -> [f64; 4] {
+        let [x, y] = viewport.to_pixel(t);
+        let r = TARGET_CROSS_PX * dpr;
+        [x - r, y - r, 2.0 * r, 2.0 * r]
+    }
+
+    /// Runs (1) and (2) at every pass shown, on both layouts: every number's box (13 px text as
+    /// measured) clear of the target's cross box and of the ellipse's outline (its 2 px stroke
+    /// and a pixel on each side), the numbers clear of each other, and every pass drawn named
+    /// by one label (run (1)'s passes 3–5 hid under the cross and the ellipse).
     #[test]
-    fn the_iteration_numbers_never_overprint_and_the_fan_label_stays_in_view() {
-        let mut state = AppState::default();
-        let scene = Scene::of_state(&state, false);
-        let (viewport, labels, _) = place(&scene, &LAYOUTS[0]);
-        let offset = 0.012 * (viewport.view.x_max - viewport.view.x_min);
-        assert!(labels.numbers.len() >= 2, "{:?}", labels.numbers);
-        assert_eq!(labels.numbers[0].0, 0, "the start is numbered");
-        for (i, (_, a)) in labels.numbers.iter().enumerate() {
-            assert!(viewport.view.contains(*a));
-            for (_, b) in &labels.numbers[i + 1..] {
-                assert!((a[0] - b[0]).hypot(a[1] - b[1]) > 2.5 * offset, "{a:?} and {b:?} overprint");
+    fn the_iteration_numbers_are_never_covered_by_the_target_or_the_ellipse() {
+        for lesson in [Lesson::RunOne, Lesson::RunTwo] {
+            let mut state = AppState::default();
+            state.apply(Action::OpenLesson(lesson));
+            state.apply(Action::Advance { passes: 1_000_000 });
+            let n = state.solution().map_or(0, |s| s.trace.len());
+            for k in 0..n {
+                state.apply(Action::ShowIteration(k));
+                let scene = Scene::of_state(&state, false);
+                for layout in LAYOUTS {
+                    let dpr = layout.dpr;
+                    let (viewport, labels, _) = place(&scene, &layout);
+                    let what = format!("{lesson:?} at pass {k}, dpr {dpr}");
+                    let boxes: Vec<[f64; 4]> = labels
+                        .numbers
+                        .iter()
+                        .map(|(text, at)| {
+                            let [x, y] = viewport.to_pixel(*at);
+                            [x, y, measure(text, NUMBER_PX * dpr), 1.15 * NUMBER_PX * dpr]
+                        })
+                        .collect();
+                    let cross = cross_box(&viewport, scene.target.expect("a target"), dpr);
+                    let e = scene.ellipse.as_ref().expect("the ellipse");
+                    let outline: Vec<[f64; 2]> = e.outline(72).iter().map(|p| viewport.to_pixel(*p)).collect();
+                    for (i, b) in boxes.iter().enumerate() {
+                        let text = &labels.numbers[i].0;
+                        assert!(!overlap(b, &cross), "{what}: {text} {b:?} on the target's cross {cross:?}");
+                        let grown = ViewBox {
+                            x_min: b[0] - 2.0 * dpr,
+                            x_max: b[0] + b[2] + 2.0 * dpr,
+                            y_min: b[1] - 2.0 * dpr,
+                            y_max: b[1] + b[3] + 2.0 * dpr,
+                        };
+                        for pair in outline.windows(2) {
+                            assert!(
+                                grown.clip_segment(pair[0], pair[1]).is_none(),
+                                "{what}: {text} on the ellipse's outline"
+                            );
+                        }
+                        for (other, c) in labels.numbers.iter().zip(&boxes).skip(i + 1) {
+                            assert!(!overlap(b, c), "{what}: {text} on {}", other.0);
+                        }
+                    }
+                    // Every pass shown is named once.
+                    let mut named: Vec<usize> =
+                        labels.numbers.iter().flat_map(|(t, _)| passes_of(t).expect("no cycle")).collect();
+                    named.sort_unstable();
+                    assert_eq!(named, (0..=k).collect::<Vec<_>>(), "{what}: {:?}", labels.numbers);
+                }
             }
         }
-        // A cycling run revisits its points: each point is numbered once.
-        let cycling: Vec<[f64; 2]> = (0..50).map(|i| [10.0 + f64::from(i % 2), -10.0]).collect();
-        assert_eq!(iteration_numbers(&cycling, &viewport.view).len(), 1);
-        // The fan's label, at points near each edge of the view, stays in it.
-        state.apply(Action::SelectModel(crate::state::ModelKind::Free));
-        let view = viewport.view;
-        for p in [[view.x_max - 0.5, -20.0], [view.x_min + 30.0, 30.0], [40.0, -30.0]] {
-            let Some(fan) = Fan::at(state.chain(), p) else { continue };
-            let at = fan_label(&fan, &view);
-            assert!(view.contains(at), "{p:?}: {at:?}");
+        // Run (1)'s last passes: 4 and 5 are a few device px apart and share a label.
+        let mut state = AppState::default();
+        state.apply(Action::ShowIteration(usize::MAX));
+        let (_, labels, _) = place(&Scene::of_state(&state, false), &LAYOUTS[0]);
+        let texts: Vec<&str> = labels.numbers.iter().map(|(t, _)| t.as_str()).collect();
+        assert_eq!(texts, ["0", "1", "2", "3", "4, 5"]);
+    }
+
+    #[test]
+    fn a_cycling_run_numbers_each_point_once_and_the_texts_say_the_passes() {
+        let state = long_trace_state(1);
+        let mut scene = Scene::of_state(&state, false);
+        // A run that cycles between two points 1 mm apart (about 3 CSS px here): one label for all.
+        scene.tip_path = (0..50).map(|i| [30.0 + f64::from(i % 2), 10.0]).collect();
+        let (_, labels, _) = place(&scene, &LAYOUTS[0]);
+        let texts: Vec<&str> = labels.numbers.iter().map(|(t, _)| t.as_str()).collect();
+        assert_eq!(texts, ["0–49"]);
+        // Between two points 20 mm apart: one label each, saying the passes there.
+        scene.tip_path = (0..50).map(|i| [30.0 + 20.0 * f64::from(i % 2), 10.0]).collect();
+        let (_, labels, _) = place(&scene, &LAYOUTS[0]);
+        let texts: Vec<&str> = labels.numbers.iter().map(|(t, _)| t.as_str()).collect();
+        assert_eq!(texts, ["0, 2, …", "1, 3, …"]);
+        assert_eq!(passes_text(&[3]), "3");
+        assert_eq!(passes_text(&[4, 5]), "4, 5");
+        assert_eq!(passes_text(&[6, 7, 8, 9]), "6–9");
+        assert_eq!(passes_text(&[0, 2, 4]), "0, 2, …");
+    }
+
+    /// The fan's label ("φ ∈ […]", or why a point is not reachable) over a grid of hover points
+    /// across the view, on the coupled and the free finger and both layouts: in the plot and off
+    /// every joint letter (it once landed on D).
+    #[test]
+    fn the_fan_label_never_covers_a_joint_letter() {
+        for free in [false, true] {
+            let mut state = AppState::default();
+            if free {
+                state.apply(Action::SelectModel(crate::state::ModelKind::Free));
+            }
+            let base = Scene::of_state(&state, false);
+            let view = base.view;
+            let mut checked = 0;
+            for ix in 0..=24 {
+                for iy in 0..=24 {
+                    let p = [
+                        view.x_min + (view.x_max - view.x_min) * f64::from(ix) / 24.0,
+                        view.y_min + (view.y_max - view.y_min) * f64::from(iy) / 24.0,
+                    ];
+                    let mut scene = base.clone();
+                    scene.fan = Fan::hovered(state.chain(), p);
+                    let Some(fan) = scene.fan.clone() else { continue };
+                    for layout in LAYOUTS {
+                        let dpr = layout.dpr;
+                        let (viewport, labels, _) = place(&scene, &layout);
+                        let Some(at) = labels.fan else { continue };
+                        let [x, y] = viewport.to_pixel(at);
+                        let (lines, size) = (fan.label.lines(), FAN_LABEL_PX * dpr);
+                        let height = 1.15 * size * fan.label.lines().count() as f64;
+                        let b = [x, y, lines.map(|l| measure(l, size)).fold(0.0, f64::max), height];
+                        let plot = [viewport.left, viewport.top, viewport.width, viewport.height];
+                        // A label wider than the plot (a long "not reachable" on a phone) cannot fit.
+                        if b[2] < plot[2] - 8.0 * dpr {
+                            assert!(
+                                b[0] >= plot[0] && b[0] + b[2] <= plot[0] + plot[2],
+                                "{p:?} at {dpr}: {:?} leaves the plot",
+                                fan.label
+                            );
+                        }
+                        for (j, letter) in scene.joints.iter().zip(&labels.joints) {
+                            assert!(
+                                !overlap(&b, &letter_box(&viewport, *letter, dpr)),
+                                "{p:?} at {dpr}: {:?} on {} box {b:?} plot {plot:?} point {:?} letters {:?}",
+                                fan.label,
+                                j.label,
+                                viewport.to_pixel(p),
+                                labels.joints.iter().map(|l| viewport.to_pixel(*l)).collect::<Vec<_>>()
+                            );
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+            assert!(checked > 500, "{checked} hover points checked");
         }
     }
 }

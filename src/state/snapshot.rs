@@ -135,7 +135,7 @@ impl SharedScene {
                 if let Some((i, &value)) = self.pose.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                     return Err(ValueError::NotFinite {
                         what: "shared pose",
-                        name: ["θM", "θP", "θD"][i.min(2)],
+                        name: crate::kinematics::angle_symbols(chain.joint_count()).get(i).copied().unwrap_or("θ"),
                         value,
                     }
                     .into());

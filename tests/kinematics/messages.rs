@@ -3,7 +3,7 @@
 //! Every rejection is produced through the public API, so these also test the validation.
 
 use finger_ik::kinematics::{Chain, ChainSpec, Finger, JointLimit, Model, ReportOptions, Variables};
-use finger_ik::syntax::{parse_angle, parse_point, parse_points};
+use finger_ik::syntax::{parse_angle, parse_degrees, parse_point, parse_points};
 use nalgebra::Point2;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -126,6 +126,22 @@ fn syntax_messages() {
         "--q \"-30 degrees\": is not an angle (write radians like -0.52, or degrees like -30deg)"
     );
     assert_eq!(err(parse_angle("1e999deg", "--q")), "--q \"1e999deg\": must be a finite angle (e.g. -0.52 or -30deg)");
+    // A limit's field: degrees unless it says rad.
+    assert_eq!(
+        err(parse_degrees("-2π/3", "PIP min")),
+        "PIP min \"-2π/3\": is not an angle (write degrees like -120, or radians with rad like -2.0944rad)"
+    );
+    assert_eq!(
+        err(parse_degrees(" ", "MCP max")),
+        "MCP max \" \": is empty (write degrees like -120, or radians with rad like -2.0944rad)"
+    );
+    assert_eq!(
+        err(parse_degrees("1e999", "IP max")),
+        "IP max \"1e999\": must be a finite angle (e.g. -120 or -2.0944rad)"
+    );
+    assert_eq!(parse_degrees("-120", "PIP min"), Ok(-2.0 * std::f64::consts::PI / 3.0), "−2π/3 exactly");
+    assert_eq!(parse_degrees("-2.0944rad", "PIP min"), Ok(-2.0944));
+    assert_eq!(parse_degrees("-120deg", "PIP min"), parse_degrees("-120°", "PIP min"));
     assert_eq!(
         parse_point("1,2,3", "--target").expect_err("three").to_string(),
         "--target \"1,2,3\": needs exactly two numbers x,y in mm, got 3 (e.g. 12,-18)"

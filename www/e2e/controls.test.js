@@ -316,6 +316,37 @@ for (const name of engineNames()) {
       noProblems();
     });
 
+    test('the exact limit entries: −2π/3 typed as -120 or -2.0944rad is set exactly; a bad entry is refused and the kept value shown', async () => {
+      await open('model=free');
+      const entry = '[data-testid="limit-pip-min-entry"]';
+      const value = () => tab.eval((sel) => document.querySelector(sel).value, entry);
+      const lim = (r) => (new URLSearchParams(r.search).get('lim') ?? '').split(',').map(Number);
+      const commit = async (text) => { await tab.type(entry, text); await tab.key('Tab'); };
+      // Degrees first (off the slider's 1° grid), then radians with rad, then −120° = −2π/3.
+      await commit('-90.5');
+      await until((r) => near(lim(r)[2], deg(-90.5), 1e-12), 'PIP min = −90.5° in the link');
+      await commit('-2.0944rad');
+      let s = await until((r) => near(lim(r)[2], -2.0944, 1e-12), 'PIP min = −2.0944 rad in the link');
+      assert.equal(await value(), ((-2.0944 * 180) / Math.PI).toFixed(4), 'the entry shows the limit in degrees, to 4 decimals');
+      await commit('-120');
+      s = await until((r) => near(lim(r)[2], -2 * Math.PI / 3, 1e-15), 'PIP min = −2π/3 in the link');
+      assert.equal(await value(), '-120');
+      assert.equal(await tab.eval(() => document.querySelector('[data-testid="limit-pip-min"]').value), '-120', 'the slider follows');
+      assert.equal(await tab.eval(() => document.querySelector('[data-testid="angle-1"]').min), '-120.0', 'the θP slider spans the limit');
+      // A bad entry: refused with a message naming the input, the rule and a hint; the limit is kept and shown again.
+      await commit('-2π/3');
+      s = await until((r) => (r.notice ?? '').includes('PIP min'), 'a notice for the bad entry');
+      assert.match(s.notice, /PIP min "-2π\/3": is not an angle \(write degrees like -120, or radians with rad like -2\.0944rad\)/, s.notice);
+      assert.ok(near(lim(s)[2], -2 * Math.PI / 3, 1e-15), `the limit kept: ${lim(s)[2]}`);
+      await tab.waitFor((sel) => document.querySelector(sel).value === '-120', entry);
+      // A reversed one (min above the max 0°): refused by the rule min ≤ max, the kept value shown again.
+      await commit('10');
+      s = await until((r) => /PIP min/.test(r.notice ?? '') && /min above max/.test(r.notice ?? ''), 'a notice for min above max');
+      assert.ok(near(lim(s)[2], -2 * Math.PI / 3, 1e-15));
+      await tab.waitFor((sel) => document.querySelector(sel).value === '-120', entry);
+      noProblems();
+    });
+
     test('the scrubber and the step buttons: the counter and the drawn finger follow, and no other iteration is drawn', async () => {
       const s0 = await open('');
       const n = s0.trace.length - 1;
