@@ -301,9 +301,13 @@ fn passes_text(passes: &[usize]) -> String {
     }
 }
 
-/// A box of `size` beside a point: its near edge `gap` away from the point towards the unit
-/// direction `d` (device px, y down), the box's top-left corner and size.
+/// A box of `size` beside a point towards the direction `d` (device px, y down): `d` scaled
+/// so that its larger component is 1, the box's centre is the point moved by that times the
+/// gap plus half the box (a diagonal puts the box's near corner `gap` off both ways). The
+/// box's top-left corner and size.
 fn beside([x, y]: [f64; 2], d: [f64; 2], gap: f64, [w, h]: [f64; 2]) -> [f64; 4] {
+    let n = d[0].abs().max(d[1].abs()).max(1e-12);
+    let d = [d[0] / n, d[1] / n];
     let (cx, cy) = (x + d[0] * (gap + 0.5 * w), y + d[1] * (gap + 0.5 * h));
     [cx - 0.5 * w, cy - 0.5 * h, w, h]
 }
