@@ -130,10 +130,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                                         <input
                                             type="text"
                                             class="limit-entry"
-                                            inputmode="decimal"
-                                            size="8"
                                             aria-label=format!("{label} (degrees, or radians with rad)")
-                                            title="degrees, e.g. -120, or radians with rad, e.g. -2.0944rad"
                                             data-testid=format!("{testid}-entry")
                                             prop:value=move || {
                                                 typed_limits.with(|l| {
