@@ -10,13 +10,14 @@ use leptos::prelude::*;
 use web_sys::{KeyboardEvent, PointerEvent, WheelEvent};
 
 use super::dispatch;
+use super::present::{PRESENT_SCALE, dark_scheme, mark_body};
 use super::toggle::toggle;
 use super::zoom::ZoomButtons;
 use crate::analysis::workspace::Region;
 use crate::gesture::{self, Gestures, Press, Surface, key_action, wheel_zoom};
 use crate::kinematics::Chain;
 use crate::render;
-use crate::scene::{Fan, Scene, solid_wall_description};
+use crate::scene::{Fan, Look, Scene, solid_wall_description};
 use crate::state::{Action, AppState};
 use crate::view::{Layout, Viewport};
 
@@ -59,6 +60,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
     // The canvas's size, measured when not dragging: reading the CSS box forces a layout of the
     // page, which would cost every drag move a few milliseconds.
     let layout = StoredValue::new(None::<Layout>);
+    // The viewer's dark scheme, which the palette follows outside presentation mode.
+    let dark = dark_scheme();
 
     // The clean workspace's boundary, traced off the drawing path: the chain and wall line it was
     // traced for, and the region. A cheap trace (the coupled finger, ~2 ms) is done in the frame
@@ -109,13 +112,22 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             })
         });
         scene.fan = state.with(fan_of);
+        // Presentation mode: the body's class first (the canvas's box changes with it), then
+        // every size of the drawing 1.75× (a larger dpr to draw with; pointers map through
+        // the screen's own, kept in `layout`).
+        let presenting = state.with(AppState::presenting);
+        mark_body(presenting);
+        let look = Look::of(presenting, dark.get());
         if let Some(element) = canvas.get() {
             let size = match layout.get_value() {
                 Some(cached) if state.with_untracked(|s| s.dragging()) => cached,
                 _ => render::fit_canvas(&element),
             };
             layout.set_value(Some(size));
-            match render::draw(&element, &scene, size) {
+            let scale = if presenting { PRESENT_SCALE } else { 1.0 };
+            let drawn = Layout { dpr: size.dpr * scale, ..size };
+            let _ = element.set_attribute("data-look", &format!("{look:?}").to_lowercase());
+            match render::draw(&element, &scene, drawn, look.palette()) {
                 Ok(vp) => {
                     // The mapping, for tests and tools: view box (mm) then plot rectangle (device px).
                     let v = vp.view;

@@ -7,14 +7,15 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 /// The page's keys (handled by the window listener in `shortcuts.rs`).
-const KEYS: [(&str, &str); 8] = [
+const KEYS: [(&str, &str); 9] = [
     ("Space", "play or pause the iterations"),
     ("← / →", "previous / next iteration"),
     ("Home / End", "first / last iteration"),
     ("+ / −", "zoom in / out about the centre of the view"),
     ("0", "fit the finger's whole reach"),
+    ("p", "enter or leave presentation mode (the canvas fills the window, larger and in high contrast)"),
     ("?", "open this help"),
-    ("Esc", "close this help"),
+    ("Esc", "close this help; leave presentation mode"),
     ("Tab / Shift+Tab", "next / previous control (the focus ring shows where you are)"),
 ];
 

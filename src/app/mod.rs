@@ -9,6 +9,7 @@ mod iteration_table;
 mod jacobian;
 mod lessons;
 mod playback;
+mod present;
 mod readouts;
 mod runs;
 mod share;
@@ -110,6 +111,7 @@ fn App() -> impl IntoView {
                         "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
                     </p>
                     <help::Help open=help_open/>
+                    <present::PresentToggle state/>
                 </div>
             </header>
             <div class="lab">
@@ -135,6 +137,7 @@ fn App() -> impl IntoView {
                 </section>
                 <controls::Controls state restored/>
             </div>
+            <present::PresentOverlay state/>
         </main>
     }
 }

@@ -1,5 +1,5 @@
-//! The page's keyboard shortcuts: one keydown listener on the window that plays, steps, zooms and
-//! opens the help overlay. It leaves alone keys typed into fields, keys a focused button uses
+//! The page's keyboard shortcuts: one keydown listener on the window that plays, steps, zooms,
+//! enters and leaves presentation mode and opens the help overlay. It leaves alone keys typed into fields, keys a focused button uses
 //! (Space, Enter) and the keys the focused canvas handles itself (arrows nudge the target), and
 //! follows the viewer's `prefers-reduced-motion` setting into the state.
 
@@ -21,6 +21,10 @@ enum Shortcut {
     First,
     Last,
     Help,
+    /// Enter or leave presentation mode.
+    Present,
+    /// Leave presentation mode (Esc); nothing outside it.
+    LeavePresentation,
 }
 
 fn shortcut(key: &str, on_button: bool) -> Option<Shortcut> {
@@ -34,6 +38,8 @@ fn shortcut(key: &str, on_button: bool) -> Option<Shortcut> {
         "-" | "−" => Shortcut::Zoom(1.0 / ZOOM_STEP),
         "0" => Shortcut::Act(Action::FitView),
         "?" => Shortcut::Help,
+        "p" | "P" => Shortcut::Present,
+        "Escape" | "Esc" => Shortcut::LeavePresentation,
         _ => return None,
     })
 }
@@ -56,6 +62,10 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
             Some(_) => return,
         };
         let Some(action) = shortcut(&ev.key(), on_button) else { return };
+        let presenting = state.with_untracked(AppState::presenting);
+        if matches!(action, Shortcut::LeavePresentation) && !presenting {
+            return;
+        }
         if ev.repeat() && matches!(action, Shortcut::PlayPause | Shortcut::Help) {
             return ev.prevent_default();
         }
@@ -75,6 +85,8 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
                 dispatch(state, Action::ShowIteration(usize::MAX));
             }
             Shortcut::Help => help_open.set(true),
+            Shortcut::Present => dispatch(state, Action::Present(!presenting)),
+            Shortcut::LeavePresentation => dispatch(state, Action::Present(false)),
         }
     });
     on_cleanup(move || handle.remove());

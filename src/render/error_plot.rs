@@ -14,7 +14,7 @@ pub fn draw_error_plot(canvas: &HtmlCanvasElement, plot: &ErrorPlot) -> Result<[
     let dpr = layout.dpr;
     let px = |v: f64| (v * dpr).round() as u32;
     let err = |e: DrawingAreaErrorKind<_>| e.to_string();
-    let root = blank_area(canvas)?;
+    let root = blank_area(canvas, WHITE)?;
     let font = ("sans-serif", 13.0 * dpr).into_font();
     if plot.points.is_empty() {
         // No solve (forward-kinematics mode): say so instead of drawing empty axes.

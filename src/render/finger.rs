@@ -6,24 +6,21 @@ use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 use super::static_layer::draw_static;
-use super::{
-    CLEAN, Chart, ELLIPSE, FAN, INSIDE, LINK_COLOURS, PATH, TARGET, TOUCH, clip_to_plot, clipped_runs, context_of, css,
-    draw_outlined, finger_chart, text_width,
-};
-use crate::scene::{BoxedLabel, BoxedMark, CanvasLabels, MARKED_ITERATES, Scene, legend};
+use super::{Chart, clip_to_plot, clipped_runs, context_of, css, draw_outlined, finger_chart, rgb, text_width};
+use crate::scene::{BoxedLabel, BoxedMark, CanvasLabels, MARKED_ITERATES, Palette, Scene, legend};
 use crate::view::{Layout, Viewport};
 
-/// Draws a boxed label (see [`CanvasLabels`]) with a white box behind it, so it reads on the
-/// wall's shading and over the overlays on a projector.
-fn boxed_text(context: &web_sys::CanvasRenderingContext2d, label: &BoxedLabel) {
-    let colour = match label.mark {
-        BoxedMark::Inside => INSIDE,
-        BoxedMark::Clean => CLEAN,
-        BoxedMark::Touch => TOUCH,
-    };
+/// Draws a boxed label (see [`CanvasLabels`]) with a box of the canvas's colour behind it, so
+/// it reads on the wall's shading and over the overlays on a projector.
+fn boxed_text(context: &web_sys::CanvasRenderingContext2d, label: &BoxedLabel, palette: &Palette) {
+    let colour = rgb(match label.mark {
+        BoxedMark::Inside => palette.inside,
+        BoxedMark::Clean => palette.clean,
+        BoxedMark::Touch => palette.touch,
+    });
     let (size, [x, y], width) = (label.size, label.at, label.width);
     let (h, pad) = (1.15 * size, 0.2 * size);
-    context.set_fill_style_str(&css(WHITE, 0.85));
+    context.set_fill_style_str(&css(rgb(palette.label_box), 0.85));
     context.fill_rect(x - pad, y - pad, width + 2.0 * pad, h + 2.0 * pad);
     context.set_fill_style_str(&css(colour, 1.0));
     context.set_font(&format!("{size}px sans-serif"));
@@ -32,9 +29,11 @@ fn boxed_text(context: &web_sys::CanvasRenderingContext2d, label: &BoxedLabel) {
     let _ = context.fill_text(&label.text, x, y + 0.08 * size);
 }
 
-/// Draws the scene on a canvas already sized to `layout` (see [`fit_canvas`]) and returns the
-/// world ↔ pixel mapping used.
-pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result<Viewport, String> {
+/// Draws the scene in `palette` on a canvas already sized to `layout` (see
+/// [`fit_canvas`](super::fit_canvas)) and returns the world ↔ pixel mapping used. Every size
+/// (text, lines, dots, margins) is so many `layout.dpr` device pixels: presentation mode draws
+/// with a larger `dpr` than the screen's to enlarge them all alike.
+pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout, palette: &Palette) -> Result<Viewport, String> {
     let viewport = layout.viewport(&scene.view);
     let view = viewport.view;
     let dpr = layout.dpr;
@@ -48,7 +47,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // What a drag leaves as it is comes from the static layer, copied whole (white included);
     // the chart here only maps millimetres to pixels for the rest.
     let context = context_of(canvas)?;
-    let legend_box = draw_static(&context, scene, &legend, &viewport, layout)?;
+    let legend_box = draw_static(&context, scene, &legend, &viewport, layout, palette)?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
     let root = backend.into_drawing_area();
     let mut chart = finger_chart(&root, layout, &view)?;
@@ -72,7 +71,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
         let points: Vec<[f64; 2]> = ghost.iter().map(|j| j.at).collect();
         for run in runs(&points) {
             chart
-                .draw_series(LineSeries::new(run, RGBColor(120, 130, 150).mix(0.35).stroke_width(px(3.0))))
+                .draw_series(LineSeries::new(run, rgb(palette.ghost).mix(0.35).stroke_width(px(3.0))))
                 .map_err(err)?;
         }
     }
@@ -83,7 +82,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
             ghost_inside
                 .iter()
                 .filter(|p| inside(**p))
-                .map(|p| Circle::new((p[0], p[1]), px(5.0), INSIDE.mix(0.75).stroke_width(px(2.0)))),
+                .map(|p| Circle::new((p[0], p[1]), px(5.0), rgb(palette.inside).mix(0.75).stroke_width(px(2.0)))),
         )
         .map_err(err)?;
 
@@ -93,12 +92,12 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     let marked = scene.tip_path.len().saturating_sub(MARKED_ITERATES);
     let recent = &scene.tip_path[marked..];
     for run in runs(recent) {
-        chart.draw_series(LineSeries::new(run, PATH.stroke_width(px(2.0)))).map_err(err)?;
+        chart.draw_series(LineSeries::new(run, rgb(palette.path).stroke_width(px(2.0)))).map_err(err)?;
     }
     chart
-        .draw_series(recent.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), PATH.filled())))
+        .draw_series(recent.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), rgb(palette.path).filled())))
         .map_err(err)?;
-    let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(150, 90, 0));
+    let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&rgb(palette.path_numbers));
     for (i, at) in &labels.numbers {
         chart
             .draw_series(std::iter::once(Text::new(i.to_string(), (at[0], at[1]), number_font.clone())))
@@ -109,8 +108,8 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // Its label only where there is room (the Jacobian panel explains it on small screens too):
     // below the ellipse, else below and to its left, else above it, wherever no joint's label is.
     if let Some(e) = &scene.ellipse {
-        outlined(&mut chart, &e.outline(72), ELLIPSE, 0.10, 2.0)?;
-        let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&ELLIPSE);
+        outlined(&mut chart, &e.outline(72), rgb(palette.ellipse), 0.10, 2.0)?;
+        let tip_font = ("sans-serif", 13.0 * dpr).into_font().color(&rgb(palette.ellipse));
         chart
             .draw_series(
                 labels.ellipse.map(|at| Text::new("manipulability ellipse".to_string(), (at[0], at[1]), tip_font)),
@@ -125,10 +124,10 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     chart
         .draw_series(std::iter::once(Rectangle::new(
             [(-palm, 0.18 * palm), (0.0, -0.18 * palm)],
-            RGBColor(222, 205, 190).filled(),
+            rgb(palette.palm).filled(),
         )))
         .map_err(err)?;
-    let palm_font = ("sans-serif", 13.0 * dpr).into_font().color(&RGBColor(120, 95, 75));
+    let palm_font = ("sans-serif", 13.0 * dpr).into_font().color(&rgb(palette.palm_text));
     // Plotters pins a point outside the plot to its edge: the label only when its spot is in view.
     if let Some(palm_label) = labels.palm {
         chart
@@ -138,18 +137,19 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
 
     // The finger: one coloured segment per phalanx, joints as dots, labelled M, P, D, E.
     for (i, pair) in scene.joints.windows(2).enumerate() {
-        let colour = LINK_COLOURS[i % LINK_COLOURS.len()];
+        let colour = rgb(palette.links[i % palette.links.len()]);
         for run in runs(&[pair[0].at, pair[1].at]) {
             chart.draw_series(LineSeries::new(run, colour.stroke_width(px(7.0)))).map_err(err)?;
         }
     }
-    // Joints as black dots; a joint inside the wall as a larger crimson dot in a crimson ring.
+    let (ink, inside_colour) = (rgb(palette.ink), rgb(palette.inside));
+    // Joints as dots in ink; a joint inside the wall as a larger crimson dot in a crimson ring.
     chart
         .draw_series(scene.joints.iter().filter(|j| inside(j.at)).map(|j| {
             Circle::new(
                 (j.at[0], j.at[1]),
                 px(if j.depth.is_some() { 8.0 } else { 6.0 }),
-                if j.depth.is_some() { INSIDE.filled() } else { BLACK.filled() },
+                if j.depth.is_some() { inside_colour.filled() } else { ink.filled() },
             )
         }))
         .map_err(err)?;
@@ -159,19 +159,19 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
                 .joints
                 .iter()
                 .filter(|j| j.depth.is_some() && inside(j.at))
-                .map(|j| Circle::new((j.at[0], j.at[1]), px(13.0), INSIDE.stroke_width(px(2.5)))),
+                .map(|j| Circle::new((j.at[0], j.at[1]), px(13.0), inside_colour.stroke_width(px(2.5)))),
         )
         .map_err(err)?;
     // The target on top of the finger, so that a tip on it shows the cross over its dot.
     if let Some(t) = scene.target.filter(|t| inside(*t)) {
         chart
-            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), TARGET.stroke_width(px(3.0)))))
+            .draw_series(std::iter::once(Cross::new((t[0], t[1]), px(9.0), rgb(palette.target).stroke_width(px(3.0)))))
             .map_err(err)?;
     }
     // The joint labels, centred where the scene put them. A joint inside the wall says so in
     // crimson on a white box, "D 6.1 mm inside", its letter where the plain label would be and
     // the rest running on away from the joint.
-    let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&BLACK).pos(Pos::new(HPos::Center, VPos::Center));
+    let joint_font = ("sans-serif", 20.0 * dpr).into_font().color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
     chart
         .draw_series(
             scene
@@ -190,12 +190,12 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     for m in &scene.must_enter {
         for run in runs(&[[m[0], bracket_y], [m[1], bracket_y]]) {
             chart
-                .draw_series(DashedLineSeries::new(run, px(7.0), px(3.0), INSIDE.stroke_width(px(5.0))))
+                .draw_series(DashedLineSeries::new(run, px(7.0), px(3.0), inside_colour.stroke_width(px(5.0))))
                 .map_err(err)?;
         }
         for x in *m {
             for run in runs(&[[x, scene.wall_y], [x, below(-15.0)]]) {
-                chart.draw_series(LineSeries::new(run, INSIDE.stroke_width(px(3.0)))).map_err(err)?;
+                chart.draw_series(LineSeries::new(run, inside_colour.stroke_width(px(3.0)))).map_err(err)?;
             }
         }
     }
@@ -203,21 +203,21 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout) -> Result
     // The solid wall's labels, on white boxes over everything, each in a free spot: clear of the
     // finger's links, the joint labels, the target, the legend, the wall's label and each other.
     for label in &labels.boxed {
-        boxed_text(&context, label);
+        boxed_text(&context, label, palette);
     }
 
     // The orientations of the distal phalanx with which the tip reaches the hovered point.
     if let Some(fan) = &scene.fan {
         for [d, e] in &fan.segments {
             for run in runs(&[*d, *e]) {
-                chart.draw_series(LineSeries::new(run, FAN.mix(0.45).stroke_width(px(3.0)))).map_err(err)?;
+                chart.draw_series(LineSeries::new(run, rgb(palette.fan).mix(0.45).stroke_width(px(3.0)))).map_err(err)?;
             }
         }
         if inside(fan.at) {
             chart
-                .draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), FAN.filled())))
+                .draw_series(std::iter::once(Circle::new((fan.at[0], fan.at[1]), px(4.0), rgb(palette.fan).filled())))
                 .map_err(err)?;
-            let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&FAN);
+            let fan_font = ("sans-serif", 16.0 * dpr).into_font().color(&rgb(palette.fan));
             // The label goes on the tip's side of the point, away from the phalanges drawn.
             if let Some(at) = labels.fan {
                 chart

@@ -15,31 +15,19 @@ mod static_layer;
 pub use error_plot::draw_error_plot;
 pub use finger::draw;
 
+use crate::scene::Rgb;
 use crate::view::{Layout, ViewBox, Viewport};
 
-/// Okabe–Ito colours (distinguishable with colour-blindness): proximal, intermediate, distal.
-const LINK_COLOURS: [RGBColor; 3] = [RGBColor(0, 114, 178), RGBColor(213, 94, 0), RGBColor(0, 158, 115)];
-const WALL: RGBColor = RGBColor(120, 120, 120);
-/// Where the tip touches the wall at all (a joint may be inside): a plum no other mark uses.
-/// The four solid-wall colours were chosen to stay at least ΔE 18 (CIELAB) from every other
-/// colour of the canvas for normal, protan, deutan and tritan vision (`www/e2e/wall-drawing.test.js`).
-pub const TOUCH: RGBColor = RGBColor(105, 0, 90);
-/// Where the tip touches the wall with no joint inside, and the clean workspace it bounds: a violet.
-pub const CLEAN: RGBColor = RGBColor(105, 0, 255);
-/// A joint inside the wall (its dot, ring and depth), and the stretch of the wall sequence's
-/// path where the finger must enter the object: the one warning colour, a crimson.
-pub const INSIDE: RGBColor = RGBColor(195, 0, 60);
-const TARGET: RGBColor = RGBColor(204, 121, 167);
-const PATH: RGBColor = RGBColor(230, 159, 0);
-const REACH: RGBColor = RGBColor(86, 180, 233);
-/// The manipulability ellipse at the tip.
-pub const ELLIPSE: RGBColor = RGBColor(150, 110, 20);
+/// A palette colour (see [`crate::scene::Palette`], where every colour of the finger canvas
+/// is written and tested) as plotters takes it.
+fn rgb(c: Rgb) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}
+
 /// The error-vs-iteration line (e2e tests look for this colour).
 pub const ERROR_LINE: RGBColor = RGBColor(0, 114, 178);
 /// The marker of the iteration shown on the error plot (e2e tests look for this colour).
 pub const ERROR_MARKER: RGBColor = RGBColor(213, 94, 0);
-/// The orientation fan at a hovered point (a purple no other element uses).
-pub const FAN: RGBColor = RGBColor(117, 63, 176);
 
 /// The finger chart: millimetres on both axes, drawn on the canvas.
 type Chart<'a> = ChartContext<'a, CanvasBackend, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -74,11 +62,14 @@ fn finger_chart<'a>(
         .map_err(|e| e.to_string())
 }
 
-/// The whole canvas as a plotters drawing area, cleared to white.
-fn blank_area(canvas: &HtmlCanvasElement) -> Result<DrawingArea<CanvasBackend, plotters::coord::Shift>, String> {
+/// The whole canvas as a plotters drawing area, cleared to `background`.
+fn blank_area(
+    canvas: &HtmlCanvasElement,
+    background: RGBColor,
+) -> Result<DrawingArea<CanvasBackend, plotters::coord::Shift>, String> {
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D canvas context")?;
     let root = backend.into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    root.fill(&background).map_err(|e| e.to_string())?;
     Ok(root)
 }
 

@@ -7,11 +7,8 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use super::{
-    CLEAN, Chart, INSIDE, REACH, TOUCH, WALL, blank_area, clip_to_plot, clipped_runs, context_of, css, draw_outlined,
-    finger_chart, text_width,
-};
-use crate::scene::{LegendBox, LegendEntry, Scene, label_decimals, tick_label, wall_label_at, wall_label_text};
+use super::{Chart, blank_area, clip_to_plot, clipped_runs, context_of, css, draw_outlined, finger_chart, rgb, text_width};
+use crate::scene::{LegendBox, LegendEntry, Palette, Scene, label_decimals, tick_label, wall_label_at, wall_label_text};
 use crate::view::{Layout, ViewBox, Viewport};
 
 /// What the static layer was drawn for.
@@ -25,10 +22,11 @@ struct StaticKey {
     legend: Vec<LegendEntry>,
     viewport: Viewport,
     size: (f64, f64),
+    palette: Palette,
 }
 
 impl StaticKey {
-    fn of(scene: &Scene, legend: &[LegendEntry], viewport: &Viewport, layout: Layout) -> StaticKey {
+    fn of(scene: &Scene, legend: &[LegendEntry], viewport: &Viewport, layout: Layout, palette: &Palette) -> StaticKey {
         StaticKey {
             workspace: scene.workspace.clone(),
             clean: scene.clean.clone(),
@@ -38,11 +36,13 @@ impl StaticKey {
             legend: legend.to_vec(),
             viewport: *viewport,
             size: (layout.width, layout.height),
+            palette: *palette,
         }
     }
 
-    fn fits(&self, scene: &Scene, legend: &[LegendEntry], viewport: &Viewport, layout: Layout) -> bool {
+    fn fits(&self, scene: &Scene, legend: &[LegendEntry], viewport: &Viewport, layout: Layout, palette: &Palette) -> bool {
         self.size == (layout.width, layout.height)
+            && self.palette == *palette
             && self.viewport == *viewport
             && self.wall_y == scene.wall_y
             && self.legend == legend
@@ -75,10 +75,11 @@ pub(super) fn draw_static(
     legend: &[LegendEntry],
     viewport: &Viewport,
     layout: Layout,
+    palette: &Palette,
 ) -> Result<[f64; 4], String> {
     LAYER.with(|cell| {
         let mut layer = cell.borrow_mut();
-        if !layer.as_ref().is_some_and(|l| l.key.fits(scene, legend, viewport, layout)) {
+        if !layer.as_ref().is_some_and(|l| l.key.fits(scene, legend, viewport, layout, palette)) {
             let canvas = match layer.take() {
                 Some(old) => old.canvas,
                 None => web_sys::window()
@@ -91,8 +92,8 @@ pub(super) fn draw_static(
             let _ = canvas.set_attribute("data-layer", "static");
             canvas.set_width(layout.width as u32);
             canvas.set_height(layout.height as u32);
-            let legend_box = paint_static(&canvas, scene, legend, layout)?;
-            *layer = Some(StaticLayer { key: StaticKey::of(scene, legend, viewport, layout), canvas, legend_box });
+            let legend_box = paint_static(&canvas, scene, legend, layout, palette)?;
+            *layer = Some(StaticLayer { key: StaticKey::of(scene, legend, viewport, layout, palette), canvas, legend_box });
         }
         let Some(l) = layer.as_ref() else { return Ok([0.0; 4]) };
         context.set_global_composite_operation("copy").map_err(|_| "copying the static layer failed".to_string())?;
@@ -111,6 +112,7 @@ fn paint_static(
     scene: &Scene,
     legend: &[LegendEntry],
     layout: Layout,
+    palette: &Palette,
 ) -> Result<[f64; 4], String> {
     let viewport = layout.viewport(&scene.view);
     let view = viewport.view;
@@ -120,8 +122,9 @@ fn paint_static(
     // Text has a size in pixels whatever the zoom: millimetres per CSS pixel turn it into the plot's units.
     let mm_per_css_px = viewport.mm_per_css_px(dpr);
 
-    let root = blank_area(target)?;
-    let label_font = ("sans-serif", 15.0 * dpr).into_font();
+    let root = blank_area(target, rgb(palette.background))?;
+    let text_colour = rgb(palette.text);
+    let label_font = ("sans-serif", 15.0 * dpr).into_font().color(&text_colour);
     let mut chart = finger_chart(&root, layout, &view)?;
     // As many labels as fit (about one per 90 CSS px across, 45 px up), with as many decimals as
     // the spacing plotters chooses for that many needs: 12.000, 12.005 … at a 0.05 mm wide view.
@@ -144,8 +147,9 @@ fn paint_static(
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .max_light_lines(1)
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(205, 205, 205))
+        .light_line_style(rgb(palette.grid[0]))
+        .bold_line_style(rgb(palette.grid[1]))
+        .axis_style(text_colour)
         .draw()
         .map_err(err)?;
 
@@ -162,7 +166,7 @@ fn paint_static(
 
     // The reachable workspace of the tip (overlay).
     for boundary in &scene.workspace {
-        outlined(&mut chart, boundary, REACH, 0.12, 1.5)?;
+        outlined(&mut chart, boundary, rgb(palette.reach), 0.12, 1.5)?;
     }
 
     // The wall O = {y ≤ h}: shaded below its edge line; the part the tip can touch in green.
@@ -170,7 +174,7 @@ fn paint_static(
         chart
             .draw_series(std::iter::once(Rectangle::new(
                 [(view.x_min, view.y_min), (view.x_max, scene.wall_y.min(view.y_max))],
-                WALL.mix(0.25).filled(),
+                rgb(palette.wall).mix(0.25).filled(),
             )))
             .map_err(err)?;
     }
@@ -178,7 +182,7 @@ fn paint_static(
         chart
             .draw_series(LineSeries::new(
                 [(view.x_min, scene.wall_y), (view.x_max, scene.wall_y)],
-                WALL.stroke_width(px(2.0)),
+                rgb(palette.wall).stroke_width(px(2.0)),
             ))
             .map_err(err)?;
     }
@@ -189,25 +193,25 @@ fn paint_static(
     let plain_y = below(9.0);
     for t in &scene.touch {
         for run in runs(&[[t[0], plain_y], [t[1], plain_y]]) {
-            chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(4.0)))).map_err(err)?;
+            chart.draw_series(LineSeries::new(run, rgb(palette.touch).stroke_width(px(4.0)))).map_err(err)?;
         }
         for x in *t {
             for run in runs(&[[x, below(-6.0)], [x, below(15.0)]]) {
-                chart.draw_series(LineSeries::new(run, TOUCH.stroke_width(px(3.0)))).map_err(err)?;
+                chart.draw_series(LineSeries::new(run, rgb(palette.touch).stroke_width(px(3.0)))).map_err(err)?;
             }
         }
     }
     for t in &scene.clean_touch {
         for run in runs(&[[t[0], scene.wall_y], [t[1], scene.wall_y]]) {
-            chart.draw_series(LineSeries::new(run, CLEAN.stroke_width(px(6.0)))).map_err(err)?;
+            chart.draw_series(LineSeries::new(run, rgb(palette.clean).stroke_width(px(6.0)))).map_err(err)?;
         }
         for x in *t {
             for run in runs(&[[x, below(-11.0)], [x, below(11.0)]]) {
-                chart.draw_series(LineSeries::new(run, CLEAN.stroke_width(px(3.0)))).map_err(err)?;
+                chart.draw_series(LineSeries::new(run, rgb(palette.clean).stroke_width(px(3.0)))).map_err(err)?;
             }
         }
     }
-    let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&RGBColor(70, 70, 70));
+    let wall_font = ("sans-serif", 15.0 * dpr).into_font().color(&rgb(palette.wall_text));
     // The wall's label in the bottom-left corner of the object, away from the finger and the
     // touch bar on the wall line; just under the line when the object shows only as a thin band.
     let wall_label = wall_label_at(scene.wall_y, &view, mm_per_css_px);
@@ -223,9 +227,9 @@ fn paint_static(
 
     // The clean workspace (overlay) and the legend of the overlays.
     if !scene.clean.is_empty() {
-        paint_clean(&context, &scene.clean, &viewport, dpr);
+        paint_clean(&context, &scene.clean, &viewport, dpr, rgb(palette.clean));
     }
-    let legend_box = paint_legend(&context, legend, &viewport, dpr);
+    let legend_box = paint_legend(&context, legend, &viewport, dpr, palette);
     root.present().map_err(err)?;
     context.restore();
     Ok(legend_box)
@@ -238,26 +242,28 @@ fn paint_legend(
     legend: &[LegendEntry],
     viewport: &Viewport,
     dpr: f64,
+    palette: &Palette,
 ) -> [f64; 4] {
+    let (reach, clean, inside) = (rgb(palette.reach), rgb(palette.clean), rgb(palette.inside));
     let placed = LegendBox::of(legend, viewport, dpr, &mut |text, size| text_width(context, text, size));
     if legend.is_empty() {
         return placed.frame;
     }
     let LegendBox { frame: legend_box, origin: [lx, ly], row, font: small } = placed;
-    context.set_fill_style_str(&css(WHITE, 0.85));
+    context.set_fill_style_str(&css(rgb(palette.label_box), 0.85));
     context.fill_rect(legend_box[0], legend_box[1], legend_box[2], legend_box[3]);
     for (i, &entry) in legend.iter().enumerate() {
         let (sx, sy, sw, sh) = (lx, ly + i as f64 * row + 3.0 * dpr, 24.0 * dpr, 12.0 * dpr);
         match entry {
             LegendEntry::Reachable => {
-                context.set_fill_style_str(&css(REACH, 0.25));
+                context.set_fill_style_str(&css(reach, 0.25));
                 context.fill_rect(sx, sy, sw, sh);
-                context.set_stroke_style_str(&css(REACH, 1.0));
+                context.set_stroke_style_str(&css(reach, 1.0));
                 context.set_line_width(1.5 * dpr);
                 context.stroke_rect(sx, sy, sw, sh);
             }
             LegendEntry::Clean => {
-                context.set_fill_style_str(&css(CLEAN, 0.08));
+                context.set_fill_style_str(&css(clean, 0.08));
                 context.fill_rect(sx, sy, sw, sh);
                 context.begin_path();
                 for k in 0..4 {
@@ -265,11 +271,11 @@ fn paint_legend(
                     context.move_to(x, sy + sh);
                     context.line_to((x + sh).min(sx + sw), sy + sh - ((sx + sw) - x).min(sh));
                 }
-                context.set_stroke_style_str(&css(CLEAN, 0.6));
+                context.set_stroke_style_str(&css(clean, 0.6));
                 context.set_line_width(dpr);
                 context.stroke();
                 let _ = context.set_line_dash(&js_sys::Array::of2(&(5.0 * dpr).into(), &(3.0 * dpr).into()));
-                context.set_stroke_style_str(&css(CLEAN, 0.9));
+                context.set_stroke_style_str(&css(clean, 0.9));
                 context.set_line_width(2.0 * dpr);
                 context.stroke_rect(sx, sy, sw, sh);
                 let _ = context.set_line_dash(&js_sys::Array::new());
@@ -277,12 +283,12 @@ fn paint_legend(
             LegendEntry::GhostInside => {
                 context.begin_path();
                 let _ = context.arc(sx + sw / 2.0, sy + sh / 2.0, 5.0 * dpr, 0.0, std::f64::consts::TAU);
-                context.set_stroke_style_str(&css(INSIDE, 0.75));
+                context.set_stroke_style_str(&css(inside, 0.75));
                 context.set_line_width(2.0 * dpr);
                 context.stroke();
             }
         }
-        context.set_fill_style_str(&css(RGBColor(40, 40, 40), 1.0));
+        context.set_fill_style_str(&css(rgb(palette.text), 1.0));
         context.set_font(&format!("{small}px sans-serif"));
         context.set_text_baseline("middle");
         context.set_text_align("left");
@@ -298,6 +304,7 @@ fn paint_clean(
     loops: &[Vec<[f64; 2]>],
     viewport: &Viewport,
     dpr: f64,
+    clean: RGBColor,
 ) -> Option<[f64; 4]> {
     let view = viewport.view;
     let (w, h) = (view.x_max - view.x_min, view.y_max - view.y_min);
@@ -318,9 +325,9 @@ fn paint_clean(
         }
         context.close_path();
     }
-    context.set_fill_style_str(&css(CLEAN, 0.06));
+    context.set_fill_style_str(&css(clean, 0.06));
     context.fill();
-    context.set_stroke_style_str(&css(CLEAN, 0.9));
+    context.set_stroke_style_str(&css(clean, 0.9));
     context.set_line_width(2.0 * dpr);
     let dash = js_sys::Array::of2(&(8.0 * dpr).into(), &(5.0 * dpr).into());
     let _ = context.set_line_dash(&dash);
@@ -337,7 +344,7 @@ fn paint_clean(
         context.line_to(x0 + d - viewport.height, y0 + viewport.height);
         d += gap;
     }
-    context.set_stroke_style_str(&css(CLEAN, 0.32));
+    context.set_stroke_style_str(&css(clean, 0.32));
     context.set_line_width(dpr);
     context.stroke();
     context.restore();

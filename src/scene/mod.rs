@@ -3,13 +3,14 @@
 //! Pure: the page builds a [`Scene`] from the kinematics and hands it to the renderer, so what
 //! is drawn is tested natively; only `render` knows plotters. One file per part of the page:
 //! the finger and its ghosts, the fan, the wall's marks and its words, where the labels go, the
-//! axes' ticks, the iteration table, the error plot and the Jacobian panel.
+//! axes' ticks, the iteration table, the error plot, the Jacobian panel and the canvas's palettes.
 
 mod axes;
 mod error_plot;
 mod fan;
 mod finger;
 mod jacobian;
+mod palette;
 mod placement;
 mod table;
 #[cfg(test)]
@@ -22,6 +23,7 @@ pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_ti
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
+pub use palette::{DARK, DEFAULT, Look, PRESENTATION, Palette, Rgb};
 pub use placement::{
     BoxedLabel, BoxedMark, CanvasLabels, LegendBox, LegendEntry, MARKED_ITERATES, Measure, Placer, legend,
     wall_label_at, wall_label_text,

@@ -252,6 +252,13 @@ pub(super) fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut V
             Err(_) => bad(notices, source, "shown", v, "must be a whole iteration number from 0", "e.g. 5"),
         }
     }
+    if let Some(v) = get("present") {
+        match v {
+            "1" | "true" => scene.present = true,
+            "0" | "false" | "" => scene.present = false,
+            _ => bad(notices, source, "present", v, "is not a yes or no", "1 for presentation mode, 0 for the page"),
+        }
+    }
     let reach = scene.finger.phalanx_lengths().iter().sum::<f64>();
     scene.view = ViewBox::fit_reach(
         &ChainSpec::finger(scene.finger, Model::Free)

@@ -4,7 +4,8 @@
 //! Pure (no DOM): compiled natively and for wasm, so both codecs are tested natively. A
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
-//! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`). [`AppState::shared`] takes it from a state, and
+//! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`); a link
+//! also carries presentation mode (`present=1`), a scene file does not. [`AppState::shared`] takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
 //!
@@ -36,9 +37,9 @@ use query::{percent_decode, percent_encode};
 pub const MAX_SHARED_LEN: usize = 8 * 1024;
 
 /// The keys of a link and of a scene file, in the order they are written.
-pub(crate) const KEYS: [&str; 16] = [
+pub(crate) const KEYS: [&str; 17] = [
     "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
-    "shown", "view",
+    "shown", "view", "present",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.
@@ -75,6 +76,7 @@ impl SharedScene {
             ("seq", self.sequence.map(|m| m.name().to_string())),
             ("shown", self.shown.map(|n| n.to_string())),
             ("view", Some(numbers(&[v.x_min, v.x_max, v.y_min, v.y_max]))),
+            ("present", self.present.then(|| "1".to_string())),
         ]
     }
 
@@ -99,7 +101,8 @@ impl SharedScene {
     /// The scene as a flat JSON object (numbers and lists of numbers as JSON numbers).
     pub fn to_json(&self) -> String {
         let mut out = String::from("{\"format\":\"finger-ik-scene/1\"");
-        for (key, value) in self.fields() {
+        // Presentation mode is how this page shows the scene, not the scene: a file leaves it out.
+        for (key, value) in self.fields().into_iter().filter(|(key, _)| *key != "present") {
             let _ = write!(out, ",\"{key}\":");
             match (key, value) {
                 (_, None) if key == "fk" => out.push_str("false"),

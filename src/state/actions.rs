@@ -109,6 +109,9 @@ pub enum Action {
     LoadShared(SharedScene),
     /// The viewer asks for reduced motion (`prefers-reduced-motion: reduce`): no automatic replays.
     SetReducedMotion(bool),
+    /// Enter (true) or leave (false) presentation mode: the canvas fills the window, larger and
+    /// in high contrast, with the status and the lesson's claim over it. Changes nothing else.
+    Present(bool),
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),

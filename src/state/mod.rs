@@ -154,6 +154,9 @@ pub struct AppState {
     /// The viewer prefers reduced motion: a release or a finished solve shows the final
     /// iteration instead of replaying the iterations (Play still plays them).
     reduced_motion: bool,
+    /// Presentation mode: the canvas fills the window, larger and in high contrast (a display
+    /// setting: the link keeps it, a scene file does not).
+    presenting: bool,
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
@@ -200,6 +203,7 @@ impl Default for AppState {
             solved_from: REPORT_START,
             sequence: None,
             reduced_motion: false,
+            presenting: false,
             hover: None,
         };
         state.analyse();
@@ -387,6 +391,11 @@ impl AppState {
     /// iteration instead of replaying the iterations (Play still plays them).
     pub fn reduced_motion(&self) -> bool {
         self.reduced_motion
+    }
+
+    /// Whether the page is in presentation mode.
+    pub fn presenting(&self) -> bool {
+        self.presenting
     }
 
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation

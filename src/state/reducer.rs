@@ -17,8 +17,9 @@ pub const SPEED_RANGE: (f64, f64) = (0.5, 60.0);
 impl AppState {
     /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
     pub fn apply(&mut self, action: Action) {
-        // Hovering the canvas leaves the notice of a refused input where it is.
-        if !matches!(action, Action::Hover(_)) {
+        // Hovering the canvas or entering presentation mode leaves the notice of a refused
+        // input where it is.
+        if !matches!(action, Action::Hover(_) | Action::Present(_)) {
             self.notice = None;
         }
         match action {
@@ -172,7 +173,10 @@ impl AppState {
                 self.pan_by(by);
             }
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
-            Action::Reset => *self = AppState { reduced_motion: self.reduced_motion, ..AppState::default() },
+            Action::Reset => {
+                *self =
+                    AppState { reduced_motion: self.reduced_motion, presenting: self.presenting, ..AppState::default() }
+            }
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
             Action::ShowClean(shown) => self.show_clean = shown,
             Action::SetSolidWall(solid) => {
@@ -245,6 +249,7 @@ impl AppState {
                     self.playing = false;
                 }
             }
+            Action::Present(on) => self.presenting = on,
         }
     }
 

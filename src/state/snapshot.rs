@@ -50,6 +50,10 @@ pub struct SharedScene {
     pub shown: Option<usize>,
     /// The region of the plane shown (mm).
     pub view: ViewBox,
+    /// Presentation mode (`present=1` in a link). A display setting, not part of the scene's
+    /// physics: a scene file does not carry it, and loading a scene leaves the mode as it is
+    /// unless the scene asks for it.
+    pub present: bool,
 }
 
 impl Default for SharedScene {
@@ -80,6 +84,7 @@ impl SharedScene {
             sequence: None,
             shown: None,
             view: ViewBox::fit_reach(&crate::kinematics::Chain::report_index()),
+            present: false,
         }
     }
 }
@@ -108,6 +113,7 @@ impl AppState {
             sequence: self.sequence,
             shown: (!at_end).then_some(self.shown),
             view: self.view,
+            present: self.presenting,
         }
     }
 }
@@ -185,6 +191,7 @@ impl AppState {
             self.show(n);
         }
         self.view = scene.view;
+        self.presenting |= scene.present;
     }
 }
 
