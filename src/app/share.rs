@@ -47,7 +47,9 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
         let saved = storage().and_then(|s| s.get_item(SCENE_KEY).ok().flatten())?;
         ("saved scene", saved)
     };
-    let (scene, mut notices) = SharedScene::from_query(&text);
+    let (mut scene, mut notices) = SharedScene::from_query(&text);
+    // Presentation mode comes from a link only: the scene kept in the browser opens on the page.
+    scene.present &= source == "link";
     dispatch(state, Action::LoadShared(scene));
     if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
         notices.push(refused);

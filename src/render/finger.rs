@@ -70,9 +70,7 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout, palette: 
     for ghost in &scene.ghosts {
         let points: Vec<[f64; 2]> = ghost.iter().map(|j| j.at).collect();
         for run in runs(&points) {
-            chart
-                .draw_series(LineSeries::new(run, rgb(palette.ghost).mix(0.35).stroke_width(px(3.0))))
-                .map_err(err)?;
+            chart.draw_series(LineSeries::new(run, rgb(palette.ghost).mix(0.35).stroke_width(px(3.0)))).map_err(err)?;
         }
     }
     let ghost_inside: Vec<[f64; 2]> =
@@ -95,7 +93,12 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout, palette: 
         chart.draw_series(LineSeries::new(run, rgb(palette.path).stroke_width(px(2.0)))).map_err(err)?;
     }
     chart
-        .draw_series(recent.iter().filter(|p| inside(**p)).map(|p| Circle::new((p[0], p[1]), px(3.5), rgb(palette.path).filled())))
+        .draw_series(
+            recent
+                .iter()
+                .filter(|p| inside(**p))
+                .map(|p| Circle::new((p[0], p[1]), px(3.5), rgb(palette.path).filled())),
+        )
         .map_err(err)?;
     let number_font = ("sans-serif", 13.0 * dpr).into_font().color(&rgb(palette.path_numbers));
     for (i, at) in &labels.numbers {
@@ -210,7 +213,9 @@ pub fn draw(canvas: &HtmlCanvasElement, scene: &Scene, layout: Layout, palette: 
     if let Some(fan) = &scene.fan {
         for [d, e] in &fan.segments {
             for run in runs(&[*d, *e]) {
-                chart.draw_series(LineSeries::new(run, rgb(palette.fan).mix(0.45).stroke_width(px(3.0)))).map_err(err)?;
+                chart
+                    .draw_series(LineSeries::new(run, rgb(palette.fan).mix(0.45).stroke_width(px(3.0))))
+                    .map_err(err)?;
             }
         }
         if inside(fan.at) {

@@ -7,8 +7,12 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use super::{Chart, blank_area, clip_to_plot, clipped_runs, context_of, css, draw_outlined, finger_chart, rgb, text_width};
-use crate::scene::{LegendBox, LegendEntry, Palette, Scene, label_decimals, tick_label, wall_label_at, wall_label_text};
+use super::{
+    Chart, blank_area, clip_to_plot, clipped_runs, context_of, css, draw_outlined, finger_chart, rgb, text_width,
+};
+use crate::scene::{
+    LegendBox, LegendEntry, Palette, Scene, label_decimals, tick_label, wall_label_at, wall_label_text,
+};
 use crate::view::{Layout, ViewBox, Viewport};
 
 /// What the static layer was drawn for.
@@ -40,7 +44,14 @@ impl StaticKey {
         }
     }
 
-    fn fits(&self, scene: &Scene, legend: &[LegendEntry], viewport: &Viewport, layout: Layout, palette: &Palette) -> bool {
+    fn fits(
+        &self,
+        scene: &Scene,
+        legend: &[LegendEntry],
+        viewport: &Viewport,
+        layout: Layout,
+        palette: &Palette,
+    ) -> bool {
         self.size == (layout.width, layout.height)
             && self.palette == *palette
             && self.viewport == *viewport
@@ -93,7 +104,8 @@ pub(super) fn draw_static(
             canvas.set_width(layout.width as u32);
             canvas.set_height(layout.height as u32);
             let legend_box = paint_static(&canvas, scene, legend, layout, palette)?;
-            *layer = Some(StaticLayer { key: StaticKey::of(scene, legend, viewport, layout, palette), canvas, legend_box });
+            *layer =
+                Some(StaticLayer { key: StaticKey::of(scene, legend, viewport, layout, palette), canvas, legend_box });
         }
         let Some(l) = layer.as_ref() else { return Ok([0.0; 4]) };
         context.set_global_composite_operation("copy").map_err(|_| "copying the static layer failed".to_string())?;

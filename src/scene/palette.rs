@@ -227,9 +227,18 @@ mod tests {
     /// Machado, Oliveira & Fernandes (2009), severity 1: protanopia, deuteranopia, tritanopia
     /// (the matrices `www/e2e/harness.js` uses).
     const CVD: [(&str, [[f64; 3]; 3]); 3] = [
-        ("protanopia", [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]]),
-        ("deuteranopia", [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]]),
-        ("tritanopia", [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]]),
+        (
+            "protanopia",
+            [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+        ),
+        (
+            "deuteranopia",
+            [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+        ),
+        (
+            "tritanopia",
+            [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+        ),
     ];
 
     /// Two marks must differ by at least this ΔE*ab: a just-noticeable difference is about 2.3,
@@ -245,7 +254,10 @@ mod tests {
         assert!((delta_e([255, 255, 255], [0, 0, 0], None) - 100.0).abs() < 0.01);
         let red = lab([255, 0, 0], None);
         // sRGB red is L* 53.24, a* 80.09, b* 67.20 (Lindbloom's calculator).
-        assert!((red[0] - 53.24).abs() < 0.1 && (red[1] - 80.09).abs() < 0.3 && (red[2] - 67.20).abs() < 0.3, "{red:?}");
+        assert!(
+            (red[0] - 53.24).abs() < 0.1 && (red[1] - 80.09).abs() < 0.3 && (red[2] - 67.20).abs() < 0.3,
+            "{red:?}"
+        );
     }
 
     #[test]
@@ -283,7 +295,8 @@ mod tests {
         let mut clashes = Vec::new();
         for look in LOOKS {
             let p = look.palette();
-            let wall_marks = [("wall line", p.wall), ("touch bar", p.touch), ("clean bar", p.clean), ("inside", p.inside)];
+            let wall_marks =
+                [("wall line", p.wall), ("touch bar", p.touch), ("clean bar", p.clean), ("inside", p.inside)];
             let links = [("proximal", p.links[0]), ("intermediate", p.links[1]), ("distal", p.links[2])];
             for (who, m) in &CVD {
                 for (i, (a, ca)) in links.iter().enumerate() {

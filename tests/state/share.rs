@@ -113,6 +113,49 @@ fn the_solid_wall_setting_travels_in_the_link_and_the_file() {
     assert!(!file.solid_wall && notices.is_empty(), "{notices:?}");
 }
 
+/// Presentation mode is a display setting: a link carries it as `present=1` (and only when on),
+/// a scene file never does, and loading a scene without it leaves the mode as it was.
+#[wasm_bindgen_test(unsupported = test)]
+fn presentation_mode_travels_in_the_link_but_not_in_the_file() {
+    let mut state = AppState::default();
+    assert!(!state.presenting());
+    assert!(!state.shared().to_query().contains("present"), "off: not written");
+    state.apply(Action::SetTarget([30.0, 10.0]));
+    state.apply(Action::Present(true));
+    assert!(state.presenting());
+    let scene = state.shared();
+    let query = scene.to_query();
+    assert!(query.ends_with("&present=1"), "{query}");
+    assert_eq!(SharedScene::from_query(&query), (scene.clone(), vec![]));
+    let json = scene.to_json();
+    assert!(!json.contains("present"), "{json}");
+    let (file, notices) = SharedScene::from_json(&json);
+    assert!(notices.is_empty() && !file.present && file.target == [30.0, 10.0], "{notices:?}");
+    // A fresh page given the link opens in presentation mode, with the link's scene.
+    let mut page = AppState::default();
+    page.apply(Action::LoadShared(SharedScene::from_query(&query).0));
+    assert!(page.presenting() && page.target() == [30.0, 10.0] && page.notice().is_none());
+    // The file loaded while presenting keeps the mode; reset keeps it too; Present(false) leaves.
+    page.apply(Action::LoadShared(file));
+    assert!(page.presenting());
+    page.apply(Action::Reset);
+    assert!(page.presenting());
+    page.apply(Action::Present(false));
+    assert!(!page.presenting() && !page.shared().to_query().contains("present"));
+    // Entering presentation mode keeps the notice of a refused input on screen.
+    page.apply(Action::SetTarget([f64::NAN, 0.0]));
+    let refused = page.notice().cloned();
+    assert!(refused.is_some());
+    page.apply(Action::Present(true));
+    assert_eq!(page.notice().cloned(), refused);
+    // A bad value is a notice naming the field, the rule and a hint; the page stays as it is.
+    let (bad, notices) = SharedScene::from_query("finger=ring&present=yes");
+    assert_eq!(notices.len(), 1, "{notices:?}");
+    well_formed(&notices[0].message, "present");
+    assert!(!bad.present && bad.finger == Finger::Ring);
+    assert!(SharedScene::from_query("present=0").0 == SharedScene::from_query("").0);
+}
+
 /// A wall line at or above M, or not finite: a message that names the input, the rule and a
 /// hint, and every other field of the scene kept.
 #[wasm_bindgen_test(unsupported = test)]
