@@ -1,7 +1,8 @@
 //! The page's keyboard shortcuts: one keydown listener on the window that plays, steps, zooms,
-//! enters and leaves presentation mode and opens the help overlay. It leaves alone keys typed into fields, keys a focused button uses
-//! (Space, Enter) and the keys the focused canvas handles itself (arrows nudge the target), and
-//! follows the viewer's `prefers-reduced-motion` setting into the state.
+//! enters and leaves presentation mode (p, Esc) and opens the help overlay. It leaves alone keys
+//! typed into fields, keys a focused button uses (Space, Enter) and the keys the focused canvas
+//! handles itself (arrows nudge the target), and follows the viewer's `prefers-reduced-motion`
+//! setting into the state.
 
 use leptos::ev;
 use leptos::prelude::*;

@@ -5,7 +5,8 @@
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
 //! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`); a link
-//! also carries presentation mode (`present=1`), a scene file does not. [`AppState::shared`] takes it from a state, and
+//! also carries presentation mode (`present=1`), a scene file does not. [`AppState::shared`]
+//! takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
 //!
