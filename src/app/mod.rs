@@ -10,6 +10,7 @@ mod jacobian;
 mod layout;
 mod lessons;
 mod playback;
+mod present;
 mod readouts;
 mod runs;
 mod share;
@@ -112,6 +113,7 @@ fn App() -> impl IntoView {
                     </p>
                     <layout::LessonsJump/>
                     <help::Help open=help_open/>
+                    <present::PresentToggle state/>
                 </div>
             </header>
             <div class="lab">
@@ -142,6 +144,7 @@ fn App() -> impl IntoView {
                 </section>
                 <controls::Controls state restored/>
             </div>
+            <present::PresentOverlay state/>
         </main>
     }
 }

@@ -1,7 +1,8 @@
-//! The page's keyboard shortcuts: one keydown listener on the window that plays, steps, zooms and
-//! opens the help overlay. It leaves alone keys typed into fields, keys a focused button uses
-//! (Space, Enter) and the keys the focused canvas handles itself (arrows nudge the target), and
-//! follows the viewer's `prefers-reduced-motion` setting into the state.
+//! The page's keyboard shortcuts: one keydown listener on the window that plays, steps, zooms,
+//! enters and leaves presentation mode (p, Esc) and opens the help overlay. It leaves alone keys
+//! typed into fields, keys a focused button uses (Space, Enter) and the keys the focused canvas
+//! handles itself (arrows nudge the target), and follows the viewer's `prefers-reduced-motion`
+//! setting into the state.
 
 use leptos::ev;
 use leptos::prelude::*;
@@ -21,6 +22,10 @@ enum Shortcut {
     First,
     Last,
     Help,
+    /// Enter or leave presentation mode.
+    Present,
+    /// Leave presentation mode (Esc); nothing outside it.
+    LeavePresentation,
 }
 
 fn shortcut(key: &str, on_button: bool) -> Option<Shortcut> {
@@ -34,6 +39,8 @@ fn shortcut(key: &str, on_button: bool) -> Option<Shortcut> {
         "-" | "−" => Shortcut::Zoom(1.0 / ZOOM_STEP),
         "0" => Shortcut::Act(Action::FitView),
         "?" => Shortcut::Help,
+        "p" | "P" => Shortcut::Present,
+        "Escape" | "Esc" => Shortcut::LeavePresentation,
         _ => return None,
     })
 }
@@ -56,6 +63,10 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
             Some(_) => return,
         };
         let Some(action) = shortcut(&ev.key(), on_button) else { return };
+        let presenting = state.with_untracked(AppState::presenting);
+        if matches!(action, Shortcut::LeavePresentation) && !presenting {
+            return;
+        }
         if ev.repeat() && matches!(action, Shortcut::PlayPause | Shortcut::Help) {
             return ev.prevent_default();
         }
@@ -75,6 +86,8 @@ pub(crate) fn install(state: RwSignal<AppState>, help_open: RwSignal<bool>) {
                 dispatch(state, Action::ShowIteration(usize::MAX));
             }
             Shortcut::Help => help_open.set(true),
+            Shortcut::Present => dispatch(state, Action::Present(!presenting)),
+            Shortcut::LeavePresentation => dispatch(state, Action::Present(false)),
         }
     });
     on_cleanup(move || handle.remove());
