@@ -14,6 +14,7 @@ mod runs;
 mod share;
 mod shortcuts;
 mod toggle;
+mod undo;
 mod zoom;
 
 use std::time::Duration;
@@ -109,12 +110,14 @@ fn App() -> impl IntoView {
                     <p class="subtitle">
                         "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
                     </p>
+                    <undo::UndoRedo state/>
                     <help::Help open=help_open/>
                 </div>
             </header>
             <div class="lab">
                 <section class="stage">
                     <share::ReadNotices restored/>
+                    <undo::SwitchNotice state/>
                     <canvas::FingerCanvas state on_drawn=move || {
                         if !drawn_once.get_value() {
                             drawn_once.set_value(true);

@@ -32,6 +32,8 @@ pub struct Restored {
     pub source: &'static str,
     /// The fields that could not be read (each fell back to its default).
     pub notices: Vec<Notice>,
+    /// The name of a scene file that was not opened (the scene on the page is kept as it was).
+    pub kept: Option<String>,
 }
 
 /// Loads the scene of the page's link, or else the one kept in the browser, into the state.
@@ -52,7 +54,7 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
     if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
         notices.push(refused);
     }
-    Some(Restored { source, notices })
+    Some(Restored { source, notices, kept: None })
 }
 
 /// Keeps the URL and the browser's storage in step with the scene, a moment after it last
@@ -97,10 +99,16 @@ pub fn ReadNotices(restored: RwSignal<Option<Restored>>) -> impl IntoView {
         Some(view! {
             <div class="read-notices" role="alert" data-testid="read-notices">
                 <p>
-                    {format!(
-                        "The {} could not be read in full; these fields use the report's defaults instead:",
-                        r.source
-                    )}
+                    {match &r.kept {
+                        Some(name) => format!(
+                            "The {} could not be read, so “{name}” was not opened: your scene is kept as it was.",
+                            r.source
+                        ),
+                        None => format!(
+                            "The {} could not be read in full; these fields use the report's defaults instead:",
+                            r.source
+                        ),
+                    }}
                 </p>
                 <ul>
                     {r.notices.into_iter().map(|n| view! { <li>{n.message}</li> }).collect_view()}
@@ -165,43 +173,48 @@ fn link_with(query: &str) -> String {
     format!("{base}?{query}")
 }
 
-/// Reads a scene file the user picked and loads it; its problems go to `restored`.
+/// Reads a scene file the user picked and loads it, all or nothing: a file that is not a whole
+/// scene leaves the scene as it was, and its problems go to `restored`.
 fn open_scene_file(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>, input: web_sys::HtmlInputElement) {
     let Some(file) = input.files().and_then(|files| files.get(0)) else { return };
     // The same file can be chosen again later.
     input.set_value("");
+    let name = file.name();
+    let kept = move |notices: Vec<Notice>| {
+        restored.set(Some(Restored { source: "scene file", notices, kept: Some(name.clone()) }));
+    };
     if file.size() > crate::share::MAX_SHARED_LEN as f64 {
-        let notice = Notice {
+        return kept(vec![Notice {
             refused: true,
             input: "scene file".into(),
             message: format!(
-                "scene file {:?}: {} bytes is more than a scene file can be ({} bytes); choose a file saved by \"scene (JSON)\"",
-                file.name(),
+                "scene file: {} bytes is more than a scene file can be ({} bytes; choose a file saved by \"scene (JSON)\")",
                 file.size(),
                 crate::share::MAX_SHARED_LEN
             ),
-        };
-        restored.set(Some(Restored { source: "scene file", notices: vec![notice] }));
-        return;
+        }]);
     }
+    let text = file.text();
     leptos::task::spawn_local(async move {
-        let text = wasm_bindgen_futures::JsFuture::from(file.text()).await.ok().and_then(|t| t.as_string());
-        let (scene, mut notices) = match text {
-            Some(text) => SharedScene::from_json(&text),
-            None => (
-                SharedScene::default(),
-                vec![Notice {
-                    input: "scene file".into(),
-                    message: "the browser could not read the file".into(),
-                    refused: true,
-                }],
-            ),
-        };
-        dispatch(state, Action::LoadShared(scene));
-        if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
-            notices.push(refused);
+        let text = wasm_bindgen_futures::JsFuture::from(text).await.ok().and_then(|t| t.as_string());
+        let read = text.ok_or_else(|| {
+            vec![Notice {
+                input: "scene file".into(),
+                message: "scene file: the browser could not read it (choose the file again)".into(),
+                refused: true,
+            }]
+        });
+        match read.and_then(|text| SharedScene::open_file(&text)) {
+            Ok(scene) => {
+                dispatch(state, Action::LoadShared(scene));
+                let refused = state.with_untracked(|s| s.notice().cloned());
+                match refused {
+                    Some(notice) if notice.refused => kept(vec![notice]),
+                    _ => restored.set(None),
+                }
+            }
+            Err(notices) => kept(notices),
         }
-        restored.set(Some(Restored { source: "scene file", notices }));
     });
 }
 

@@ -18,7 +18,8 @@
 //! escaped.
 //!
 //! `query` and `json` are the two text forms; `decode` reads their fields one by one through
-//! the snapshot's own rules ([`crate::state::SharedScene`]).
+//! the snapshot's own rules ([`crate::state::SharedScene`]); `open` reads a file the user opens,
+//! all or nothing ([`SharedScene::open_file`]), so a bad file keeps the scene on the page.
 
 use std::fmt::Write as _;
 
@@ -26,7 +27,10 @@ use crate::state::{Notice, SharedScene};
 
 mod decode;
 mod json;
+mod open;
 mod query;
+
+pub use open::SCENE_FORMAT;
 
 use decode::{decode, too_long};
 use json::{json_string, parse_flat_object};
@@ -98,7 +102,7 @@ impl SharedScene {
 
     /// The scene as a flat JSON object (numbers and lists of numbers as JSON numbers).
     pub fn to_json(&self) -> String {
-        let mut out = String::from("{\"format\":\"finger-ik-scene/1\"");
+        let mut out = format!("{{\"format\":\"{SCENE_FORMAT}\"");
         for (key, value) in self.fields() {
             let _ = write!(out, ",\"{key}\":");
             match (key, value) {

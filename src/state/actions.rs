@@ -109,6 +109,13 @@ pub enum Action {
     LoadShared(SharedScene),
     /// The viewer asks for reduced motion (`prefers-reduced-motion: reduce`): no automatic replays.
     SetReducedMotion(bool),
+    /// Go back one step of the scene (Ctrl+Z): the scene before the last scene-changing action.
+    Undo,
+    /// Bring back the step undone last (Ctrl+Shift+Z, Ctrl+Y).
+    Redo,
+    /// Back to the scene before the last lesson or wall sequence that switched the finger or
+    /// model ([`AppState::switched`](super::AppState::switched) says which).
+    BackToScene,
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),

@@ -13,10 +13,12 @@
 //! - `actions`: what the user can do;
 //! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `lessons`: the report's experiments as data, a script of steps each;
-//! - `reducer`: [`AppState::apply`], which runs all of the above.
+//! - `reducer`: one action's update of the state, which runs all of the above;
+//! - `history`: [`AppState::apply`]: the update, and undo and redo of the scene-changing steps.
 
 mod actions;
 mod choices;
+mod history;
 pub mod lessons;
 mod reducer;
 mod snapshot;
@@ -28,6 +30,7 @@ mod view_ops;
 
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
+pub use history::UNDO_STEPS;
 pub use reducer::SPEED_RANGE;
 pub use snapshot::{SharedScene, check_target};
 pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};
@@ -157,6 +160,11 @@ pub struct AppState {
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
+    /// The model of the four-joint fingers, kept while the thumb (free only) is chosen, so that
+    /// index → thumb → index comes back with the model it left.
+    four_joint_model: ModelKind,
+    /// The scenes undo and redo go back and forth to.
+    history: history::History,
 }
 
 impl Default for AppState {
@@ -201,6 +209,8 @@ impl Default for AppState {
             sequence: None,
             reduced_motion: false,
             hover: None,
+            four_joint_model: ModelKind::Coupled,
+            history: history::History::default(),
         };
         state.analyse();
         state.solve();

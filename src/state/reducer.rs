@@ -15,16 +15,24 @@ use super::{AppState, Notice};
 pub const SPEED_RANGE: (f64, f64) = (0.5, 60.0);
 
 impl AppState {
-    /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
-    pub fn apply(&mut self, action: Action) {
+    /// Updates the state by one action (the history aside: [`AppState::apply`] keeps it).
+    /// Invalid input leaves every field as it was and sets `notice`.
+    pub(super) fn update(&mut self, action: Action) {
         // Hovering the canvas leaves the notice of a refused input where it is.
         if !matches!(action, Action::Hover(_)) {
             self.notice = None;
         }
         match action {
             Action::Hover(at) => self.hover = at,
+            // The history's own actions: `apply` does them (history.rs), never this update.
+            Action::Undo | Action::Redo | Action::BackToScene => {}
             Action::SelectFinger(finger) => {
-                let model = if finger == Finger::Thumb { ModelKind::Free } else { self.model };
+                // The thumb has the free model only; back from it, a finger takes the model it left.
+                let model = match (finger, self.finger) {
+                    (Finger::Thumb, _) => ModelKind::Free,
+                    (_, Finger::Thumb) => self.four_joint_model,
+                    _ => self.model,
+                };
                 self.rebuild(finger, model, self.coupling, finger.default_limits(), "finger");
             }
             Action::SelectModel(model) => {
@@ -86,7 +94,7 @@ impl AppState {
                 }
                 self.move_target(target);
             }
-            Action::SnapTargetToWall(x) => self.apply(Action::SetTarget([x, self.wall_y])),
+            Action::SnapTargetToWall(x) => self.update(Action::SetTarget([x, self.wall_y])),
             Action::SetTolerance(tolerance) => {
                 self.set_options(ReportOptions { tolerance, ..self.options }, "tolerance");
             }

@@ -1,4 +1,6 @@
 //! Tests of the app-model layer above the analysis: the page's state and the shared scene
 //! (`finger_ik::state`, `finger_ik::share`), natively and under `wasm-pack test --node`.
 
+mod history;
+mod open_file;
 mod share;

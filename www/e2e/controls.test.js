@@ -504,6 +504,24 @@ for (const name of engineNames()) {
       noProblems();
     });
 
+    test('undo brings back the scene reset replaced, by its button and by Ctrl+Z; redo resets again', async () => {
+      const undoText = () => tab.eval(() => document.querySelector('[data-testid="undo"]').textContent.trim());
+      await open('finger=ring&model=free&target=30,10');
+      const ring = (r) => r.search.includes('finger=ring') && r.search.includes('model=free') && r.search.includes('target=30,10');
+      const index = (r) => r.search.includes('finger=index') && r.search.includes('target=12,-18');
+      await tab.click('[data-testid="reset-scene"]');
+      await until(index, 'the report\'s scene');
+      assert.equal(await undoText(), '↶ undo reset');
+      await tab.click('[data-testid="undo"]');
+      await until(ring, 'the ring finger\'s scene again, by the button');
+      assert.deepEqual(await tab.eval(() => ['finger-select', 'model-select'].map((id) => document.querySelector(`[data-testid="${id}"]`).value)), ['ring', 'free']);
+      await tab.click('[data-testid="redo"]');
+      await until(index, 'the reset again, by redo');
+      await tab.key('Control+z');
+      await until(ring, 'the ring finger\'s scene again, by Ctrl+Z');
+      noProblems();
+    });
+
     test('the exports: CSV and JSON carry every pass with the table\'s angles; the scene file opens the scene again', async () => {
       const s = await open('');
       await tab.eval(captureDownloads);
