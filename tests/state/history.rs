@@ -205,7 +205,7 @@ fn playback_view_and_hover_are_not_steps() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn at_least_twenty_steps_are_undone_and_the_oldest_beyond_the_bound_dropped() {
-    assert!(UNDO_STEPS >= 20);
+    const { assert!(UNDO_STEPS >= 20, "the issue asks for at least 20 steps") };
     let mut state = AppState::default();
     let mut links = vec![link(&state)];
     // Two joint sliders in turn: each move is a step of its own (no solve, so this is quick).
