@@ -54,6 +54,7 @@ pub fn restore(state: RwSignal<AppState>) -> Option<Restored> {
     if let Some(refused) = state.with_untracked(|s| s.notice().cloned()) {
         notices.push(refused);
     }
+    dispatch(state, Action::StartHistory);
     Some(Restored { source, notices, kept: None })
 }
 

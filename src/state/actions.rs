@@ -113,6 +113,9 @@ pub enum Action {
     Undo,
     /// Bring back the step undone last (Ctrl+Shift+Z, Ctrl+Y).
     Redo,
+    /// The page has opened its first scene (from its link or the browser's storage): the history
+    /// starts here, with nothing to undo.
+    StartHistory,
     /// Back to the scene before the last lesson or wall sequence that switched the finger or
     /// model ([`AppState::switched`](super::AppState::switched) says which).
     BackToScene,

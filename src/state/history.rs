@@ -128,6 +128,10 @@ impl AppState {
             Action::Undo => return self.undo(),
             Action::Redo => return self.redo(),
             Action::BackToScene => return self.back_to_scene(),
+            Action::StartHistory => {
+                self.history = History::default();
+                return;
+            }
             _ => {}
         }
         let name = step_name(&action);

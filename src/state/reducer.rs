@@ -25,7 +25,7 @@ impl AppState {
         match action {
             Action::Hover(at) => self.hover = at,
             // The history's own actions: `apply` does them (history.rs), never this update.
-            Action::Undo | Action::Redo | Action::BackToScene => {}
+            Action::Undo | Action::Redo | Action::BackToScene | Action::StartHistory => {}
             Action::SelectFinger(finger) => {
                 // The thumb has the free model only; back from it, a finger takes the model it left.
                 let model = match (finger, self.finger) {

@@ -158,6 +158,9 @@ impl AppState {
             Ok(chain) => chain,
             Err(message) => return self.refuse("shared scene", message),
         };
+        // The analyses depend on the chain and the wall only: an undo of a target, a solver or
+        // a pose keeps them.
+        let analysed = chain == self.chain && scene.wall_y == self.wall_y;
         self.finger = scene.finger;
         self.model = scene.model;
         self.coupling = scene.coupling;
@@ -171,7 +174,9 @@ impl AppState {
         self.solid_wall = scene.solid_wall;
         self.playing = false;
         self.dragging = false;
-        self.analyse();
+        if !analysed {
+            self.analyse();
+        }
         let pose = self.chain.clamp(&Variables::from_column_slice(&scene.pose));
         if let Some(mode) = scene.sequence {
             self.run_wall_sequence(mode);

@@ -231,6 +231,17 @@ fn at_least_twenty_steps_are_undone_and_the_oldest_beyond_the_bound_dropped() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
+fn the_scene_the_page_opens_with_is_where_the_history_starts() {
+    let mut state = AppState::default();
+    state.apply(Action::LoadShared(changed().shared()));
+    assert_eq!(state.undo_step(), Some("opened scene"));
+    let opened = link(&state);
+    state.apply(Action::StartHistory);
+    assert_eq!((state.undo_step(), state.redo_step()), (None, None));
+    assert_eq!(link(&state), opened, "the scene stays");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
 fn a_new_step_clears_what_redo_would_bring_back() {
     let mut state = AppState::default();
     state.apply(Action::SetTarget([20.0, -10.0]));
