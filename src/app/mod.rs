@@ -16,6 +16,7 @@ mod runs;
 mod share;
 mod shortcuts;
 mod toggle;
+mod undo;
 mod zoom;
 
 use std::time::Duration;
@@ -112,6 +113,7 @@ fn App() -> impl IntoView {
                         "Drag the target or click the wall line, and watch the solver move the finger, iteration by iteration."
                     </p>
                     <layout::LessonsJump/>
+                    <undo::UndoRedo state/>
                     <help::Help open=help_open/>
                     <present::PresentToggle state/>
                 </div>
@@ -122,6 +124,7 @@ fn App() -> impl IntoView {
                     // for the rest): the canvas, the playback row, the status line and the notice.
                     <div class="stage-top">
                         <share::ReadNotices restored/>
+                        <undo::SwitchNotice state/>
                         <canvas::FingerCanvas state on_drawn=move || {
                             if !drawn_once.get_value() {
                                 drawn_once.set_value(true);

@@ -112,6 +112,16 @@ pub enum Action {
     /// Enter (true) or leave (false) presentation mode: the canvas fills the window, larger and
     /// in high contrast, with the status and the lesson's claim over it. Changes nothing else.
     Present(bool),
+    /// Go back one step of the scene (Ctrl+Z): the scene before the last scene-changing action.
+    Undo,
+    /// Bring back the step undone last (Ctrl+Shift+Z, Ctrl+Y).
+    Redo,
+    /// The page has opened its first scene (from its link or the browser's storage): the history
+    /// starts here, with nothing to undo.
+    StartHistory,
+    /// Back to the scene before the last lesson or wall sequence that switched the finger or
+    /// model ([`AppState::switched`](super::AppState::switched) says which).
+    BackToScene,
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),

@@ -13,10 +13,12 @@
 //! - `actions`: what the user can do;
 //! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `lessons`: the report's experiments as data, a script of steps each;
-//! - `reducer`: [`AppState::apply`], which runs all of the above.
+//! - `reducer`: one action's update of the state, which runs all of the above;
+//! - `history`: [`AppState::apply`]: the update, and undo and redo of the scene-changing steps.
 
 mod actions;
 mod choices;
+mod history;
 pub mod lessons;
 mod notice_place;
 mod reducer;
@@ -29,6 +31,7 @@ mod view_ops;
 
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
+pub use history::UNDO_STEPS;
 pub use notice_place::NoticeControl;
 pub use reducer::SPEED_RANGE;
 pub use snapshot::{SharedScene, check_target};
@@ -162,6 +165,11 @@ pub struct AppState {
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
+    /// The model of the four-joint fingers, kept while the thumb (free only) is chosen, so that
+    /// index → thumb → index comes back with the model it left.
+    four_joint_model: ModelKind,
+    /// The scenes undo and redo go back and forth to.
+    history: history::History,
 }
 
 impl Default for AppState {
@@ -207,6 +215,8 @@ impl Default for AppState {
             reduced_motion: false,
             presenting: false,
             hover: None,
+            four_joint_model: ModelKind::Coupled,
+            history: history::History::default(),
         };
         state.analyse();
         state.solve();
