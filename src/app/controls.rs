@@ -216,7 +216,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         </option>
                     </select>
                 </label>
-                <label>
+                <label title=move || state.with(AppState::start_title)>
                     "start "
                     <select
                         data-testid="start"
@@ -226,8 +226,9 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                             dispatch(state, Action::SelectStart(start));
                         }
                     >
-                        <option value="report">"report's (−30°, 0°)"</option>
-                        <option value="current">"current pose"</option>
+                        // Each names the pose the chosen solver's trace really begins at.
+                        <option value="report">{move || state.with(|s| s.start_label(StartPose::ReportGuess))}</option>
+                        <option value="current">{move || state.with(|s| s.start_label(StartPose::Current))}</option>
                     </select>
                 </label>
                 <label>

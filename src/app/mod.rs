@@ -74,15 +74,29 @@ fn App() -> impl IntoView {
     shortcuts::install(state, help_open);
     shortcuts::follow_reduced_motion(state);
 
-    // The animation clock: while playing, one iteration every 1/speed seconds.
-    let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.speed(), s.shown())));
+    // The animation clock: while playing, `per_tick` iterations every `period` seconds, at the
+    // state's playback rate. Each tick is booked for its own deadline, one period after the
+    // last one's (not after the frame that drew it), so drawing does not slow the rate down;
+    // a page that falls more than a period behind starts counting afresh instead of racing.
+    let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.playback_rate(), s.shown())));
+    let deadline = StoredValue::new(None::<f64>);
     Effect::new(move |_| {
-        let (playing, speed, _) = clock.get();
-        if playing {
-            let delay = Duration::from_secs_f64(1.0 / speed);
-            if let Ok(handle) = set_timeout_with_handle(move || dispatch(state, Action::Tick), delay) {
-                on_cleanup(move || handle.clear());
-            }
+        let (playing, rate, _) = clock.get();
+        if !playing {
+            deadline.set_value(None);
+            return;
+        }
+        let (per_tick, period) = crate::state::tick_plan(rate);
+        let now = js_sys::Date::now();
+        let period_ms = 1000.0 * period;
+        let next = match deadline.get_value() {
+            Some(due) if due + period_ms >= now => due + period_ms,
+            _ => now + period_ms,
+        };
+        deadline.set_value(Some(next));
+        let delay = Duration::from_secs_f64(((next - now) / 1000.0).max(0.0));
+        if let Ok(handle) = set_timeout_with_handle(move || dispatch(state, Action::TickBy(per_tick)), delay) {
+            on_cleanup(move || handle.clear());
         }
     });
 

@@ -1,14 +1,22 @@
-//! Playback of the iterations: step back, play/pause, step forward, a scrubber and the speed.
+//! Playback of the iterations: step back, play/pause, step forward, a scrubber (with where the
+//! passes start to repeat), "jump to where it gets stuck", and the speed: a logarithmic slider
+//! and "auto".
 
 use leptos::prelude::*;
 
 use super::dispatch;
-use crate::state::{Action, AppState, SPEED_RANGE};
+use super::toggle::toggle;
+use crate::state::{Action, AppState, SPEED_SLIDER_STEPS, rate_words, slider_of_speed, speed_of_slider};
 
 #[component]
 pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
     let last = Memo::new(move |_| state.with(|s| s.trace_len().saturating_sub(1)));
     let playing = Memo::new(move |_| state.with(|s| s.playing()));
+    let rate = Memo::new(move |_| state.with(AppState::playback_rate));
+    // Where the run gets stuck, or why it does not (a scan of the trace: once per solve).
+    let stuck = Memo::new(move |_| state.with(AppState::stuck_from));
+    let note = Memo::new(move |_| state.with(AppState::scrubber_note));
+    let repeat_mark = Memo::new(move |_| state.with(|s| s.solution().and_then(|x| x.repeats_from)));
     view! {
         <div class="playback" role="group" aria-label="Iterations">
             <button data-testid="step-back" aria-label="step back to the previous iteration" on:click=move |_| dispatch(state, Action::StepBack)>
@@ -30,6 +38,8 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                 step="1"
                 data-testid="scrubber"
                 aria-label="iteration shown"
+                list="scrubber-marks"
+                aria-describedby="repeat-note"
                 max=move || last.get().to_string()
                 prop:value=move || state.with(|s| s.shown().to_string())
                 on:input=move |ev| {
@@ -38,27 +48,57 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                     }
                 }
             />
+            // A tick on the scrubber where the passes start to repeat.
+            <datalist id="scrubber-marks">
+                {move || repeat_mark.get().map(|r| view! { <option value=r.to_string() label=format!("repeats from {r}")></option> })}
+            </datalist>
             <span class="counter" data-testid="iteration">
                 {move || state.with(|s| format!("iteration {} of {}", s.shown(), s.trace_len().saturating_sub(1)))}
             </span>
+            <span class="repeat-note" id="repeat-note" data-testid="repeat-note" hidden=move || note.get().is_none()>
+                {move || note.get().unwrap_or_default()}
+            </span>
+            <button
+                data-testid="jump-to-stuck"
+                // Not `disabled`: a click on a run that does not get stuck says why (a notice),
+                // and the tooltip shows either way.
+                aria-disabled=move || if stuck.get().is_err() { "true" } else { "false" }
+                title=move || match stuck.get() {
+                    Ok(pass) => format!("show pass {pass}, where the run stops getting nearer to the target"),
+                    Err(why) => format!("nothing to jump to: {why}"),
+                }
+                on:click=move |_| dispatch(state, Action::JumpToStuck)
+            >
+                "⤓ where it gets stuck"
+            </button>
             <label class="speed">
                 "speed "
                 <input
                     type="range"
-                    min=SPEED_RANGE.0
-                    max=SPEED_RANGE.1
-                    step="0.5"
+                    min="0"
+                    max=SPEED_SLIDER_STEPS
+                    step="1"
                     data-testid="speed"
-                    aria-label="iterations per second"
-                    prop:value=move || state.with(|s| s.speed().to_string())
+                    aria-label="iterations per second (logarithmic)"
+                    aria-valuetext=move || rate_words(rate.get())
+                    prop:value=move || slider_of_speed(rate.get()).round().to_string()
                     on:input=move |ev| {
                         if let Ok(v) = event_target_value(&ev).parse::<f64>() {
-                            dispatch(state, Action::SetSpeed(v));
+                            dispatch(state, Action::SetSpeed(speed_of_slider(v)));
                         }
                     }
                 />
-                <output>{move || state.with(|s| format!("{} it/s", s.speed()))}</output>
+                <output data-testid="speed-rate" data-rate=move || rate.get().to_string()>{move || rate_words(rate.get())}</output>
             </label>
+            {toggle(
+                state,
+                "speed-auto",
+                AppState::auto_speed,
+                Action::SetAutoSpeed,
+                "speed-auto",
+                Some("play any run in about ten seconds: its passes ÷ 10 s, between 0.5 and 200 iterations per second"),
+                "auto".into_any(),
+            )}
         </div>
     }
 }

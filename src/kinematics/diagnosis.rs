@@ -83,6 +83,21 @@ pub enum Diagnosis {
     /// The nearest reachable point lies on a fold of the workspace: a singular pose strictly
     /// inside the limits, where the reachable set ends without any joint at a limit.
     SingularFold,
+    /// The iteration cap came while the run was still closing in: its last pass is the
+    /// nearest to the target of the whole trace (by more than [`CLOSING_GAIN`] of the best
+    /// distance before it), so the trace shows no stall, and a higher cap may well reach the
+    /// target. (Which joints sit on a limit at that pass says nothing about where the run goes.)
+    CappedClosingIn {
+        /// The passes the run made (its trace's entries, the start pose included).
+        passes: u64,
+        /// The distance to the target at the pass before the last (mm).
+        before: f64,
+        /// The distance to the target at the last pass (mm), the nearest yet.
+        last: f64,
+    },
+    /// The iteration cap came at the start pose, before any step: one pass shows nothing
+    /// about where the run would go.
+    CappedBeforeStep,
     /// The iteration cap came while the steps were still moving the pose.
     NotSettled {
         /// The length of the last step in joint space (rad).
@@ -99,6 +114,8 @@ impl Diagnosis {
             Self::HeldAtLimit { .. } => "held_at_limit",
             Self::StuckSingular { .. } => "stuck_singular",
             Self::SingularFold => "singular_fold",
+            Self::CappedClosingIn { .. } => "capped_closing_in",
+            Self::CappedBeforeStep => "capped_before_step",
             Self::NotSettled { .. } => "not_settled",
         }
     }
@@ -144,6 +161,15 @@ impl fmt::Display for Diagnosis {
                 "the nearest reachable point is on a fold of the workspace: a singular pose inside \
                  the limits, beyond which no pose reaches"
             ),
+            Self::CappedClosingIn { passes, before, last } => write!(
+                f,
+                "stopped at the cap after {passes} passes, still closing in: the last pass brought the tip from \
+                 {before:.3} mm to {last:.3} mm of the target, the nearest yet (a higher iteration cap may reach it)"
+            ),
+            Self::CappedBeforeStep => write!(
+                f,
+                "stopped at the cap after 1 pass, before any step: too few passes to tell whether the tip gets closer"
+            ),
             Self::NotSettled { last_step } => write!(
                 f,
                 "not settled: the iteration cap came while the pose was still moving (last step {last_step:.2e} rad)"
@@ -151,6 +177,12 @@ impl fmt::Display for Diagnosis {
         }
     }
 }
+
+/// How much nearer than every earlier pass a capped run's last pass must be, as a fraction of
+/// the best distance before it, for the run to count as still closing in
+/// ([`Diagnosis::CappedClosingIn`]): one part in a million, far above the rounding with which
+/// a run held at a limit wobbles (about 1e-15), far below what a Newton step gains.
+pub const CLOSING_GAIN: f64 = 1e-6;
 
 /// A variable this close to a limit (rad) counts as held there.
 pub(crate) const HELD_SLACK: f64 = 1e-9;
@@ -230,6 +262,34 @@ impl Chain {
             return Diagnosis::HeldAtLimit { joints: held };
         }
         radial.unwrap_or(Diagnosis::NotSettled { last_step })
+    }
+
+    /// Why the report's solver stopped short at the iteration cap (not at a fixed point or a
+    /// cycle), told only from what the capped `trace` shows: beyond r_max whatever the trace;
+    /// [`Diagnosis::CappedBeforeStep`] when the cap left only the start pose;
+    /// [`Diagnosis::CappedClosingIn`] when the last pass is the nearest yet; otherwise the tip
+    /// came no nearer in its last pass, and the final pose says why
+    /// ([`diagnose_report`](Self::diagnose_report)).
+    pub(crate) fn diagnose_capped(
+        &self,
+        trace: &[super::solver::Iterate],
+        target: Point2<f64>,
+        last_step: f64,
+    ) -> Option<Diagnosis> {
+        let (last, earlier) = trace.split_last()?;
+        if let Some(outside @ Diagnosis::OutsideReach { .. }) = self.radial_diagnosis(target) {
+            return Some(outside);
+        }
+        let distance = |it: &super::solver::Iterate| it.error.x.hypot(it.error.y);
+        let Some(before) = earlier.last() else {
+            return Some(Diagnosis::CappedBeforeStep);
+        };
+        let best_before = earlier.iter().map(distance).fold(f64::INFINITY, f64::min);
+        let now = distance(last);
+        if now < best_before * (1.0 - CLOSING_GAIN) {
+            return Some(Diagnosis::CappedClosingIn { passes: trace.len() as u64, before: distance(before), last: now });
+        }
+        Some(self.diagnose_report(&last.variables, target, last_step))
     }
 
     /// The target against the radial reach of the chain: [`Diagnosis::OutsideReach`] beyond

@@ -252,6 +252,44 @@ impl Chain {
         u
     }
 
+    /// A start `u` (inside the limits) as the robust solver takes it: a singular start (the
+    /// straight finger) is a saddle of the distance where the gradient can vanish although the
+    /// target is far, so it is moved [`SINGULAR_NUDGE`] of the way towards `centre`. Returns the
+    /// pose, its tip and Jacobian, and whether it was moved. A start with every link in line
+    /// (all joints but the first at 0) is singular without computing its Jacobian; any other
+    /// start is judged by its Jacobian.
+    #[inline(always)]
+    fn nudge_off_singular(&self, u: Variables, centre: &Variables) -> (Variables, Point2<f64>, Matrix2x3<f64>, bool) {
+        let straight = self.is_straight(&u);
+        let (tip, jac) = if straight { (Point2::origin(), Matrix2x3::zeros()) } else { self.tip_and_jacobian(&u) };
+        if straight || singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
+            let moved = u + SINGULAR_NUDGE * (centre - u);
+            let (tip, jac) = self.tip_and_jacobian(&moved);
+            (moved, tip, jac, true)
+        } else {
+            (u, tip, jac, false)
+        }
+    }
+
+    /// The pose the robust solver's first run really starts from when asked to start at
+    /// `start`: clamped into the limits and, when singular (the report's straight start),
+    /// moved a fifth of the way towards the centre of the limit box (see the [module](self)
+    /// notes). It is the first pose of [`Chain::solve_dls`]'s trace, and what a page says the
+    /// robust solver starts from.
+    ///
+    /// The report's start (−30°, 0°) on its coupled index finger becomes (−24°, −12°), θD = −8°:
+    /// ```
+    /// use finger_ik_kinematics::{Chain, Finger, Model, Variables};
+    /// let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).unwrap();
+    /// let u = index.dls_start(&Variables::new(-30f64.to_radians(), 0.0, 0.0));
+    /// let q = index.joint_angles(&u);
+    /// assert!((q.x.to_degrees() + 24.0).abs() < 1e-9 && (q.y.to_degrees() + 12.0).abs() < 1e-9);
+    /// assert!((q.z.to_degrees() + 8.0).abs() < 1e-9);
+    /// ```
+    pub fn dls_start(&self, start: &Variables) -> Variables {
+        self.nudge_off_singular(self.clamp(start), &self.limit_centre()).0
+    }
+
     /// Robust inverse kinematics by damped least squares with the limits inside the step,
     /// adaptive damping and deterministic restarts (see the [module](self) notes).
     ///
@@ -320,19 +358,10 @@ impl Chain {
                     u
                 }
             };
-            // A singular start (the straight finger) is a saddle of the distance where the
-            // gradient can vanish although the target is far: step a little way inside. A
-            // start with every link in line (all joints but the first at 0) is singular
-            // without computing its Jacobian; any other start is judged by its Jacobian.
-            let straight = self.is_straight(&u);
-            let (mut tip, mut jac) =
-                if straight { (Point2::origin(), Matrix2x3::zeros()) } else { self.tip_and_jacobian(&u) };
-            let mut tau = options.initial_damping;
-            if straight || singular_ratio(&jac) < SINGULAR_NUDGE_RATIO {
-                u += SINGULAR_NUDGE * (centre - u);
-                (tip, jac) = self.tip_and_jacobian(&u);
-                tau = tau.max(SINGULAR_START_DAMPING);
-            }
+            let (nudged, mut tip, mut jac, singular) = self.nudge_off_singular(u, &centre);
+            u = nudged;
+            let tau =
+                if singular { options.initial_damping.max(SINGULAR_START_DAMPING) } else { options.initial_damping };
             let mut e = target - tip;
             let mut cost = e.norm_squared();
             if options.record_trace {

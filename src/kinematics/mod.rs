@@ -52,7 +52,7 @@ pub use chain::{
     link_names,
 };
 pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
-pub use diagnosis::{Diagnosis, HeldJoint, LimitSide};
+pub use diagnosis::{CLOSING_GAIN, Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
 pub use error::{
     ChainError, InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM,
@@ -69,7 +69,7 @@ pub use slide::{
 };
 pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
-    STAGNATION_PASSES, Solution, Status, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
+    STAGNATION_GAIN, STAGNATION_PASSES, Solution, Status, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
 };
 pub use weakness::{
     WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked,

@@ -217,7 +217,12 @@ impl Chain {
                 (None, Some(before)) => (last.variables - before.variables).norm(),
                 _ => 0.0,
             };
-            self.diagnose_report(&last.variables, target, last_step)
+            // A cap that came while the loop still moved is judged by the trace it left; a
+            // fixed point, a cycle and a stagnated run by their final pose.
+            let capped = (status == Status::IterationLimit && repeats_from.is_none())
+                .then(|| self.diagnose_capped(&trace, target, last_step))
+                .flatten();
+            capped.unwrap_or_else(|| self.diagnose_report(&last.variables, target, last_step))
         });
         Solution {
             status,

@@ -117,7 +117,7 @@ pub struct WeaknessTally {
     pub stuck_singular: usize,
     /// Failures with joints held at limits, not singular.
     pub held_at_limit: usize,
-    /// Failures still moving at the iteration cap.
+    /// Failures still moving (or still closing in) at the iteration cap.
     pub not_settled: usize,
     /// Any other diagnosis (none is expected: the targets are reachable).
     pub other: usize,
@@ -156,7 +156,9 @@ pub fn report_weakness(chain: &Chain, n: usize, seed: u64) -> Result<WeaknessTal
             (Status::Converged, _) => tally.converged += 1,
             (_, Some(Diagnosis::StuckSingular { .. })) => tally.stuck_singular += 1,
             (_, Some(Diagnosis::HeldAtLimit { .. })) => tally.held_at_limit += 1,
-            (_, Some(Diagnosis::NotSettled { .. })) => tally.not_settled += 1,
+            (_, Some(Diagnosis::NotSettled { .. } | Diagnosis::CappedClosingIn { .. } | Diagnosis::CappedBeforeStep)) => {
+                tally.not_settled += 1
+            }
             _ => tally.other += 1,
         }
     }

@@ -56,8 +56,16 @@ pub enum Action {
     StepBack,
     /// One animation tick while playing: the next iteration, stopping at the last.
     Tick,
-    /// Set the animation speed (iterations per second).
+    /// Set the animation speed (iterations per second); turns "auto" off.
     SetSpeed(f64),
+    /// Let the speed follow the run ("auto": its passes in about ten seconds), or not.
+    SetAutoSpeed(bool),
+    /// Several animation ticks at once while playing (a fast speed shows several iterations
+    /// per frame): this many iterations further, stopping at the last.
+    TickBy(usize),
+    /// Stop playing and show the pass where the run gets stuck ([`AppState::stuck_from`](super::AppState::stuck_from));
+    /// refused, with why, when it does not get stuck.
+    JumpToStuck,
     /// Show iteration `n` of the current trace (clamped to the trace).
     ShowIteration(usize),
     /// Back to the report's defaults.

@@ -8,6 +8,8 @@
 //! The folder, bottom to top (a file uses only `mod.rs` and the files before it in this list):
 //! - `choices`: every menu's options, with the names links and test ids use;
 //! - `text`: the status line and the canvas description;
+//! - `playback`: the speed (logarithmic slider, auto), the clock's plan, where a run gets stuck;
+//! - `starts`: where each solver really starts, and the start menu's words for it;
 //! - `view_ops`: zoom and pan within the finger's widest view, and the rule for a shared view;
 //! - `snapshot`: the scene as plain data ([`SharedScene`]) and its one checker;
 //! - `actions`: what the user can do;
@@ -18,9 +20,13 @@
 mod actions;
 mod choices;
 pub mod lessons;
+mod playback;
+#[cfg(test)]
+mod playback_tests;
 mod reducer;
 mod snapshot;
 mod solving;
+mod starts;
 #[cfg(test)]
 mod tests;
 mod text;
@@ -28,7 +34,10 @@ mod view_ops;
 
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
-pub use reducer::SPEED_RANGE;
+pub use playback::{
+    AUTO_SECONDS, MIN_TICK_SECONDS, SPEED_RANGE, SPEED_SLIDER_STEPS, auto_rate, rate_words, slider_of_speed,
+    speed_of_slider, tick_plan,
+};
 pub use snapshot::{SharedScene, check_target};
 pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};
 pub use text::{CLOSED_NEEDS_TIP_ANGLE, clean_path_words, grouped, mm, penetration_words};
@@ -109,8 +118,11 @@ pub struct AppState {
     /// Whether the target is being dragged: the panels below the canvas wait for the release
     /// (the canvas itself follows every move).
     dragging: bool,
-    /// Animation speed (iterations per second).
+    /// Animation speed (iterations per second) set on the slider.
     speed: f64,
+    /// Whether "auto" sets the speed instead: the run's passes in about ten seconds
+    /// ([`AppState::playback_rate`]).
+    auto_speed: bool,
     /// The last refused input, if any.
     notice: Option<Notice>,
     /// The reachable workspace of the tip for the current chain: boundary loops (mm).
@@ -182,6 +194,7 @@ impl Default for AppState {
             playing: false,
             dragging: false,
             speed: 2.0,
+            auto_speed: false,
             notice: None,
             workspace: Vec::new(),
             touch: Vec::new(),
@@ -292,9 +305,15 @@ impl AppState {
         self.dragging
     }
 
-    /// Animation speed (iterations per second).
+    /// Animation speed (iterations per second) set on the slider.
     pub fn speed(&self) -> f64 {
         self.speed
+    }
+
+    /// Whether "auto" sets the speed instead: the run's passes in about ten seconds
+    /// ([`AppState::playback_rate`]).
+    pub fn auto_speed(&self) -> bool {
+        self.auto_speed
     }
 
     /// The last refused input, if any.

@@ -7,12 +7,10 @@ use crate::view::ViewBox;
 
 use super::actions::Action;
 use super::choices::{Bound, ModelKind, SolverChoice};
+use super::playback::SPEED_RANGE;
 use super::snapshot::check_target;
 use super::text::{CLOSED_NEEDS_TIP_ANGLE, grouped, trace_gap_words};
 use super::{AppState, Notice};
-
-/// The slowest and fastest animation speeds, in iterations per second.
-pub const SPEED_RANGE: (f64, f64) = (0.5, 60.0);
 
 impl AppState {
     /// Applies one action. Invalid input leaves every field as it was and sets `notice`.
@@ -135,17 +133,27 @@ impl AppState {
                 self.playing = false;
                 self.show(self.shown.saturating_sub(1));
             }
-            Action::Tick => {
+            Action::Tick => self.apply(Action::TickBy(1)),
+            Action::TickBy(n) => {
                 if self.playing {
-                    self.show(self.shown + 1);
+                    self.show(self.shown.saturating_add(n));
                     if self.shown + 1 >= self.trace_len() {
                         self.playing = false;
                     }
                 }
             }
+            Action::JumpToStuck => match self.stuck_from() {
+                Ok(pass) => {
+                    self.playing = false;
+                    self.show(pass);
+                }
+                Err(why) => self.refuse("jump to where it gets stuck", why),
+            },
+            Action::SetAutoSpeed(auto) => self.auto_speed = auto,
             Action::SetSpeed(speed) => {
                 if speed.is_finite() && (SPEED_RANGE.0..=SPEED_RANGE.1).contains(&speed) {
                     self.speed = speed;
+                    self.auto_speed = false;
                 } else {
                     self.refuse(
                         "speed",

@@ -30,12 +30,9 @@ pub const WALL_SEQUENCE_START: Variables = Variables::new(-0.1439013, -2.0357880
 impl AppState {
     /// Solves for the current target from the chosen start and shows the final iteration.
     pub(super) fn solve(&mut self) {
-        let start = match self.start {
-            StartPose::Current => self.pose,
-            StartPose::ReportGuess => REPORT_START,
-        };
+        // (What the start menu names: `first_pose` there takes the same start.)
+        let start = self.asked_start(self.start);
         let target = Point2::new(self.target[0], self.target[1]);
-        let start = self.chain.clamp(&start);
         self.solved_from = self.pose;
         self.pending = None;
         self.replay_when_solved = false;

@@ -149,7 +149,14 @@ impl AppState {
                     .filter(|r| s.trace.len() - r >= 2)
                     .map(|r| format!(" (the passes go round a cycle of {} from iteration {r})", s.trace.len() - r))
                     .unwrap_or_default();
-                format!("not found after {} iterations{why}{kept}{cycle}", grouped(s.iterations))
+                // A fixed point: say from which pass on the passes are all the same pose.
+                let fixed = s
+                    .repeats_from
+                    .filter(|r| s.trace.len() - r == 1)
+                    .and_then(|_| self.repeat_words())
+                    .map(|w| format!("; {w}"))
+                    .unwrap_or_default();
+                format!("not found after {} iterations{why}{fixed}{kept}{cycle}", grouped(s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
             Status::Stagnated => {
