@@ -76,8 +76,9 @@ fn App() -> impl IntoView {
 
     // The animation clock: while playing, `per_tick` iterations every `period` seconds, at the
     // state's playback rate. Each tick is booked for its own deadline, one period after the
-    // last one's (not after the frame that drew it), so drawing does not slow the rate down;
-    // a page that falls more than a period behind starts counting afresh instead of racing.
+    // last one's (not after the frame that drew it), and a tick that fires late shows the
+    // iterations of the periods it missed as well: a slow page shows fewer frames, never a
+    // slower rate, so "auto" still plays a run in about ten seconds.
     let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.playback_rate(), s.shown())));
     let deadline = StoredValue::new(None::<f64>);
     Effect::new(move |_| {
@@ -87,15 +88,17 @@ fn App() -> impl IntoView {
             return;
         }
         let (per_tick, period) = crate::state::tick_plan(rate);
-        let now = js_sys::Date::now();
         let period_ms = 1000.0 * period;
-        let next = match deadline.get_value() {
-            Some(due) if due + period_ms >= now => due + period_ms,
-            _ => now + period_ms,
-        };
+        let now = js_sys::Date::now();
+        let next = deadline.get_value().map_or(now, |due| due) + period_ms;
         deadline.set_value(Some(next));
         let delay = Duration::from_secs_f64(((next - now) / 1000.0).max(0.0));
-        if let Ok(handle) = set_timeout_with_handle(move || dispatch(state, Action::TickBy(per_tick)), delay) {
+        let tick = move || {
+            let missed = ((js_sys::Date::now() - next) / period_ms).floor().max(0.0);
+            deadline.set_value(Some(next + missed * period_ms));
+            dispatch(state, Action::TickBy(per_tick.saturating_mul(1 + missed as usize)));
+        };
+        if let Ok(handle) = set_timeout_with_handle(tick, delay) {
             on_cleanup(move || handle.clear());
         }
     });

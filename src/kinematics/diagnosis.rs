@@ -265,31 +265,31 @@ impl Chain {
     }
 
     /// Why the report's solver stopped short at the iteration cap (not at a fixed point or a
-    /// cycle), told only from what the capped `trace` shows: beyond r_max whatever the trace;
+    /// cycle) at the variables `u`, told only from what the capped trace shows, given as the
+    /// distance to the target of each of its passes (mm): beyond r_max whatever the trace;
     /// [`Diagnosis::CappedBeforeStep`] when the cap left only the start pose;
     /// [`Diagnosis::CappedClosingIn`] when the last pass is the nearest yet; otherwise the tip
     /// came no nearer in its last pass, and the final pose says why
-    /// ([`diagnose_report`](Self::diagnose_report)).
+    /// ([`diagnose_report`](Self::diagnose_report)). `None` for an empty trace.
     pub(crate) fn diagnose_capped(
         &self,
-        trace: &[super::solver::Iterate],
+        u: &Variables,
+        distances: &[f64],
         target: Point2<f64>,
         last_step: f64,
     ) -> Option<Diagnosis> {
-        let (last, earlier) = trace.split_last()?;
+        let (&now, earlier) = distances.split_last()?;
         if let Some(outside @ Diagnosis::OutsideReach { .. }) = self.radial_diagnosis(target) {
             return Some(outside);
         }
-        let distance = |it: &super::solver::Iterate| it.error.x.hypot(it.error.y);
-        let Some(before) = earlier.last() else {
+        let Some(&before) = earlier.last() else {
             return Some(Diagnosis::CappedBeforeStep);
         };
-        let best_before = earlier.iter().map(distance).fold(f64::INFINITY, f64::min);
-        let now = distance(last);
+        let best_before = earlier.iter().copied().fold(f64::INFINITY, f64::min);
         if now < best_before * (1.0 - CLOSING_GAIN) {
-            return Some(Diagnosis::CappedClosingIn { passes: trace.len() as u64, before: distance(before), last: now });
+            return Some(Diagnosis::CappedClosingIn { passes: distances.len() as u64, before, last: now });
         }
-        Some(self.diagnose_report(&last.variables, target, last_step))
+        Some(self.diagnose_report(u, target, last_step))
     }
 
     /// The target against the radial reach of the chain: [`Diagnosis::OutsideReach`] beyond

@@ -257,8 +257,8 @@ impl Chain {
     /// target is far, so it is moved [`SINGULAR_NUDGE`] of the way towards `centre`. Returns the
     /// pose, its tip and Jacobian, and whether it was moved. A start with every link in line
     /// (all joints but the first at 0) is singular without computing its Jacobian; any other
-    /// start is judged by its Jacobian.
-    #[inline(always)]
+    /// start is judged by its Jacobian. (Once per start: not worth inlining.)
+    #[inline(never)]
     fn nudge_off_singular(&self, u: Variables, centre: &Variables) -> (Variables, Point2<f64>, Matrix2x3<f64>, bool) {
         let straight = self.is_straight(&u);
         let (tip, jac) = if straight { (Point2::origin(), Matrix2x3::zeros()) } else { self.tip_and_jacobian(&u) };

@@ -220,7 +220,10 @@ impl Chain {
             // A cap that came while the loop still moved is judged by the trace it left; a
             // fixed point, a cycle and a stagnated run by their final pose.
             let capped = (status == Status::IterationLimit && repeats_from.is_none())
-                .then(|| self.diagnose_capped(&trace, target, last_step))
+                .then(|| {
+                    let distances: Vec<f64> = trace.iter().map(|it| it.error.x.hypot(it.error.y)).collect();
+                    self.diagnose_capped(&last.variables, &distances, target, last_step)
+                })
                 .flatten();
             capped.unwrap_or_else(|| self.diagnose_report(&last.variables, target, last_step))
         });

@@ -490,3 +490,26 @@ fn a_two_variable_chain_held_in_a_local_minimum_takes_its_exact_pose() {
 
 // Property tests (native, proptest).
 mod properties;
+
+/// The robust solver's real start (issue 16: the page named the report's (−30°, 0°) while the
+/// trace began elsewhere): from the straight finger it moves a fifth of the way to the centre
+/// of the limit box, here θM −30° → −24° (centre 0°), θP 0° → −12° (centre −60°), θD = ⅔θP = −8°,
+/// and its trace begins exactly at `dls_start`.
+#[wasm_bindgen_test(unsupported = test)]
+fn the_robust_solver_starts_where_dls_start_says() {
+    let index = Chain::finger(Finger::Index, Model::REPORT_COUPLED).expect("valid");
+    let report = Variables::new(-PI / 6.0, 0.0, 0.0);
+    let start = index.dls_start(&report);
+    let q = index.joint_angles(&start);
+    for (got, want) in [(q.x, -24.0), (q.y, -12.0), (q.z, -8.0)] {
+        assert!((got.to_degrees() - want).abs() < 1e-9, "{}° against {want}°", got.to_degrees());
+    }
+    let options = DlsOptions { record_trace: true, ..DlsOptions::default() };
+    let run = index.solve_dls(&report, Point2::new(12.0, -18.0), &options).expect("valid");
+    assert_eq!(run.trace[0].variables, start);
+    // A bent start is no singularity: it is taken as it is (clamped into the limits).
+    let bent = Variables::new(0.2, -1.0, 0.0);
+    assert_eq!(index.dls_start(&bent), bent);
+    let run = index.solve_dls(&bent, Point2::new(12.0, -18.0), &options).expect("valid");
+    assert_eq!(run.trace[0].variables, bent);
+}

@@ -125,7 +125,7 @@ test('shortcuts: space plays, arrows step, Home/End, + − 0 zoom; not while typ
   const paused = await iteration(page);
   // A tick booked before the pause would land within one period (1/speed s): wait two periods
   // on the page's own clock, and two frames more, and the counter has not moved.
-  const period = 1000 / Number(await page.inputValue('[data-testid="speed"]'));
+  const period = 1000 / Number(await page.getAttribute('[data-testid="speed-rate"]', 'data-rate'));
   await pageHadItsChance(page, { ms: 2 * period });
   assert.deepEqual(await iteration(page), paused, 'Space paused the replay');
 
@@ -303,7 +303,7 @@ test('reduced motion: no automatic replay and no transitions; Play still plays',
   const { page, problems, context } = await openPage(browser, server.url, PROJECTOR);
   const lab = new Lab(page);
   // Without the preference a release replays from iteration 0 (slowly here: 0.5 iterations/s).
-  await lab.setInput('speed', 0.5);
+  await lab.setInput('speed', 0); // the logarithmic slider's slowest, 0.5 iterations/s
   await lab.drag([12, -18], [20, -30]);
   assert.match(await lab.text('play'), /pause/);
   assert.equal((await iteration(page))[0], 0);
@@ -317,7 +317,7 @@ test('reduced motion: no automatic replay and no transitions; Play still plays',
   await page.waitForSelector('body[data-ready="true"]');
   assert.equal(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches), true);
   // Slowly (0.5 iterations/s): a replay, had one started, would still be at iteration 0 or 1.
-  await lab.setInput('speed', 0.5);
+  await lab.setInput('speed', 0); // the logarithmic slider's slowest, 0.5 iterations/s
   await lab.drag([12, -18], [20, -30]);
   // The solve is done (nothing pending) and two frames have been drawn since.
   await page.waitForFunction(() => !document.querySelector('[data-testid="status"]').textContent.startsWith('solving'));

@@ -89,7 +89,8 @@ test('play animates the iterations and the step buttons move one at a time', asy
   await lab.click('step-forward');
   assert.equal(await lab.iteration(), 'iteration 4 of 5');
   // Full speed, then play from the start: the counter runs up to the last iteration by itself.
-  await lab.setInput('speed', 60);
+  // (The speed slider is logarithmic: its last position is the fastest, 200 iterations/s.)
+  await lab.setInput('speed', await page.getAttribute('[data-testid="speed"]', 'max'));
   await lab.setInput('scrubber', 0);
   assert.equal(await lab.iteration(), 'iteration 0 of 5');
   // Iteration 0 is the report's start: the straight finger at −30°, tip (67.55, −39.00).

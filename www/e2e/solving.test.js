@@ -26,7 +26,7 @@ async function pressAt(page, mm) {
 /** Plays the trace at the fastest speed until the last iteration is shown. */
 async function playToTheEnd(page) {
   await page.$eval('[data-testid="speed"]', (el) => {
-    el.value = '60';
+    el.value = el.max; // the logarithmic slider's fastest, 200 iterations/s
     el.dispatchEvent(new Event('input', { bubbles: true }));
   });
   await page.click('[data-testid="play"]');

@@ -114,3 +114,59 @@ fn the_report_solver_fails_on_reachable_targets_stuck_at_the_straight_finger() {
     // The weakness is real: a large share of these reachable targets is lost.
     assert!(tally.stuck_share() > 0.2, "{tally:?}");
 }
+
+/// The report's run (1) from (−π/6, 0) to (12, −18) with the iteration cap `cap`.
+fn run_1_capped(cap: u64) -> finger_ik::kinematics::Solution {
+    let options = ReportOptions { max_iterations: cap, ..ReportOptions::default() };
+    index_coupled().solve_report(&REPORT_START, Point2::new(12.0, -18.0), &options).expect("valid")
+}
+
+/// Bug (issue 16): capped at 3, run (1) was diagnosed "held at a joint limit … the tip gets no
+/// closer", although uncapped it converges at pass 5 (the report). Its capped trace shows the
+/// tip still closing in, and the diagnosis says so.
+#[wasm_bindgen_test(unsupported = test)]
+fn run_1_capped_at_3_is_still_closing_in_not_held() {
+    assert_eq!((run_1_capped(10_000).status, run_1_capped(10_000).iterations), (Status::Converged, 5));
+    let run = run_1_capped(3);
+    assert_eq!((run.status, run.trace.len()), (Status::IterationLimit, 3));
+    let d = run.diagnosis.clone().expect("a failed run says why");
+    // The distances of its passes, from forward kinematics here: each nearer than the last.
+    let target = Point2::new(12.0, -18.0);
+    let chain = index_coupled();
+    let distance: Vec<f64> = run.trace.iter().map(|it| (target - chain.tip(&chain.joint_angles(&it.variables))).norm()).collect();
+    assert!(distance[2] < distance[1] && distance[1] < distance[0], "{distance:?}");
+    match &d {
+        Diagnosis::CappedClosingIn { passes, before, last } => {
+            assert_eq!(*passes, 3);
+            assert!((before - distance[1]).abs() < 1e-9 && (last - distance[2]).abs() < 1e-9, "{d:?}");
+        }
+        other => panic!("capped at 3, run (1) is closing in, not {other:?}"),
+    }
+    assert_eq!(d.name(), "capped_closing_in");
+    let words = d.message();
+    assert!(words.starts_with("stopped at the cap after 3 passes, still closing in"), "{words}");
+    assert!(!words.contains("held") && !words.contains("stuck"), "{words}");
+    // Every cap before run (1) converges: still closing in (each of its passes is nearer).
+    for cap in 2..=5 {
+        assert_eq!(run_1_capped(cap).diagnosis.map(|d| d.name()), Some("capped_closing_in"), "cap {cap}");
+    }
+    // A cap of 1 leaves the start pose only: nothing to tell from.
+    assert_eq!(run_1_capped(1).diagnosis, Some(Diagnosis::CappedBeforeStep));
+}
+
+/// Run (2) capped at 20, before its fixed point: its trace shows the tip going away from the
+/// target pass after pass, PIP on its lower limit, so the stall diagnosis stands.
+#[wasm_bindgen_test(unsupported = test)]
+fn run_2_capped_before_its_fixed_point_is_still_held() {
+    let chain = index_coupled();
+    let options = ReportOptions { max_iterations: 20, ..ReportOptions::default() };
+    let run = chain.solve_report(&Variables::new(-PI / 6.0, -PI / 4.0, 0.0), Point2::new(7.0, -6.0), &options).expect("valid");
+    assert_eq!((run.status, run.repeats_from), (Status::IterationLimit, None));
+    let target = Point2::new(7.0, -6.0);
+    let distance = |i: usize| (target - chain.tip(&chain.joint_angles(&run.trace[i].variables))).norm();
+    let last = run.trace.len() - 1;
+    assert!(distance(last) > distance(last - 1), "the last pass is farther than the one before");
+    assert_eq!(run.variables.y, -2.0 * PI / 3.0, "PIP on its lower limit −120°");
+    let d = run.diagnosis.expect("says why");
+    assert!(matches!(&d, Diagnosis::HeldAtLimit { joints } if joints.iter().any(|j| j.joint == "PIP")), "{d:?}");
+}
