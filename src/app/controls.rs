@@ -5,7 +5,7 @@ use leptos::prelude::*;
 use super::dispatch;
 use super::toggle::toggle;
 use crate::kinematics::{Finger, joint_names};
-use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, SolverChoice, StartPose};
+use crate::state::{Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, START_TITLE, SolverChoice, StartPose};
 use crate::syntax::{parse_count, parse_number};
 
 /// Slider range of a joint limit, in degrees.
@@ -216,7 +216,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                         </option>
                     </select>
                 </label>
-                <label title=move || state.with(AppState::start_title)>
+                <label title=START_TITLE>
                     "start "
                     <select
                         data-testid="start"

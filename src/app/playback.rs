@@ -16,7 +16,6 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
     // Where the run gets stuck, or why it does not (a scan of the trace: once per solve).
     let stuck = Memo::new(move |_| state.with(AppState::stuck_from));
     let note = Memo::new(move |_| state.with(AppState::scrubber_note));
-    let repeat_mark = Memo::new(move |_| state.with(|s| s.solution().and_then(|x| x.repeats_from)));
     view! {
         <div class="playback" role="group" aria-label="Iterations">
             <button data-testid="step-back" aria-label="step back to the previous iteration" on:click=move |_| dispatch(state, Action::StepBack)>
@@ -38,7 +37,6 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                 step="1"
                 data-testid="scrubber"
                 aria-label="iteration shown"
-                list="scrubber-marks"
                 aria-describedby="repeat-note"
                 max=move || last.get().to_string()
                 prop:value=move || state.with(|s| s.shown().to_string())
@@ -48,18 +46,17 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                     }
                 }
             />
-            // A tick on the scrubber where the passes start to repeat.
-            <datalist id="scrubber-marks">
-                {move || repeat_mark.get().map(|r| view! { <option value=r.to_string() label=format!("repeats from {r}")></option> })}
-            </datalist>
             <span class="counter" data-testid="iteration">
                 {move || state.with(|s| format!("iteration {} of {}", s.shown(), s.trace_len().saturating_sub(1)))}
             </span>
-            <span class="repeat-note" id="repeat-note" data-testid="repeat-note" hidden=move || note.get().is_none()>
+            // What the scrubber's range leaves out: the passes that repeat (empty, and hidden by
+            // the stylesheet, when the trace has every pass).
+            <span class="repeat-note" id="repeat-note" data-testid="repeat-note">
                 {move || note.get().unwrap_or_default()}
             </span>
             <button
                 data-testid="jump-to-stuck"
+                aria-label="jump to where it gets stuck"
                 // Not `disabled`: a click on a run that does not get stuck says why (a notice),
                 // and the tooltip shows either way.
                 aria-disabled=move || if stuck.get().is_err() { "true" } else { "false" }
@@ -69,10 +66,10 @@ pub fn Playback(state: RwSignal<AppState>) -> impl IntoView {
                 }
                 on:click=move |_| dispatch(state, Action::JumpToStuck)
             >
-                "⤓ where it gets stuck"
+                "⤓ stuck"
             </button>
+            // (The output's unit names the slider, which keeps the row on one line on a projector.)
             <label class="speed">
-                "speed "
                 <input
                     type="range"
                     min="0"

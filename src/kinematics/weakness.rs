@@ -156,9 +156,10 @@ pub fn report_weakness(chain: &Chain, n: usize, seed: u64) -> Result<WeaknessTal
             (Status::Converged, _) => tally.converged += 1,
             (_, Some(Diagnosis::StuckSingular { .. })) => tally.stuck_singular += 1,
             (_, Some(Diagnosis::HeldAtLimit { .. })) => tally.held_at_limit += 1,
-            (_, Some(Diagnosis::NotSettled { .. } | Diagnosis::CappedClosingIn { .. } | Diagnosis::CappedBeforeStep)) => {
-                tally.not_settled += 1
-            }
+            (
+                _,
+                Some(Diagnosis::NotSettled { .. } | Diagnosis::CappedClosingIn { .. } | Diagnosis::CappedBeforeStep),
+            ) => tally.not_settled += 1,
             _ => tally.other += 1,
         }
     }

@@ -40,6 +40,7 @@ pub use playback::{
 };
 pub use snapshot::{SharedScene, check_target};
 pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};
+pub use starts::START_TITLE;
 pub use text::{CLOSED_NEEDS_TIP_ANGLE, clean_path_words, grouped, mm, penetration_words};
 pub use view_ops::{MAX_VIEW_REACHES, MIN_VIEW_MM, SHARED_VIEW_SLACK, check_shared_view};
 

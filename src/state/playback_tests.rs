@@ -137,7 +137,10 @@ fn a_capped_run_1_is_still_closing_in_not_held() {
     assert_eq!(s.solution().map(|x| (x.status, x.iterations)), Some((Status::Converged, 5)));
     s.apply(Action::SetMaxIterations(3));
     let line = s.status_line();
-    assert!(line.starts_with("not found after 3 iterations — stopped at the cap after 3 passes, still closing in"), "{line}");
+    assert!(
+        line.starts_with("not found after 3 iterations — stopped at the cap after 3 passes, still closing in"),
+        "{line}"
+    );
     assert!(!line.contains("held") && !line.contains("stuck"), "{line}");
     assert_eq!(s.scrubber_note(), None, "nothing repeats");
     // Nothing to jump to: the click says why and changes nothing else.
@@ -186,7 +189,7 @@ fn the_start_menu_names_the_start_each_solver_really_uses() {
     // The robust solver moves the straight finger a fifth of the way to the centre of the
     // limit box: θM −30° + (0° − −30°)/5 = −24°, θP 0° + (−60° − 0°)/5 = −12°, θD = ⅔·θP = −8°.
     s.apply(Action::SelectSolver(SolverChoice::Robust));
-    assert_eq!(s.start_label(StartPose::ReportGuess), "report's, moved off the singularity: (−24°, −12°, −8°)");
+    assert_eq!(s.start_label(StartPose::ReportGuess), "(−24°, −12°, −8°): the report's moved off the singularity");
     let first = s.solution().expect("solved").trace[0].q;
     let want = [-24.0, -12.0, -8.0];
     for (i, w) in want.iter().enumerate() {

@@ -6,6 +6,9 @@ use crate::kinematics::{Chain, REPORT_START, Variables};
 use super::AppState;
 use super::choices::{SolverChoice, StartPose};
 
+/// Why the start menu's poses are what they are, for its tooltip.
+pub const START_TITLE: &str = "where the solver's trace begins: the report's solver starts exactly at the pose chosen (clamped into the limits); the robust solver first moves a singular start (the straight finger) a fifth of the way towards the centre of the limit box, and the menu names that pose (θM, θP, θD); the closed form takes no start";
+
 /// Angles in degrees for a label, e.g. "(−24°, −12°, −8°)": to 0.1°, without a trailing ".0",
 /// with a true minus sign.
 pub fn degrees_words(angles: &[f64]) -> String {
@@ -51,13 +54,14 @@ impl AppState {
 
     /// The start menu's words for `start` with the chosen solver: the pose its trace begins at.
     /// "report's (−30°, 0°)" for the report's solver; for the robust solver, which moves the
-    /// straight finger off its singularity, e.g. "report's, moved off the singularity:
-    /// (−24°, −12°, −8°)" (the joint angles θM, θP, θD); the closed form uses no start.
+    /// straight finger off its singularity, e.g. "(−24°, −12°, −8°): the report's moved off the
+    /// singularity" (the joint angles θM, θP, θD); the closed form uses no start.
     pub fn start_label(&self, start: StartPose) -> String {
         let (name, asked) = match start {
             StartPose::ReportGuess => ("report's", self.asked_start(start)),
             StartPose::Current => ("current pose", self.asked_start(start)),
         };
+        // (The pose comes first when it is not the one asked for: a narrow menu cuts the end off.)
         let Some(first) = self.first_pose(start) else {
             return format!("{name} (unused: the closed form solves exactly)");
         };
@@ -69,16 +73,8 @@ impl AppState {
                 StartPose::Current => name.to_string(),
             }
         } else {
-            format!("{name}, moved off the singularity: {}", degrees_words(&joint_angles_of(&self.chain, &first)))
-        }
-    }
-
-    /// Why the start menu's pose is what it is, for its tooltip.
-    pub fn start_title(&self) -> String {
-        match self.solver {
-            SolverChoice::Report => "the report's solver starts exactly at the pose chosen (clamped into the limits)".into(),
-            SolverChoice::Robust => "the robust solver moves a singular start (the straight finger) a fifth of the way towards the centre of the limit box, and its trace starts there; the angles are θM, θP, θD".into(),
-            SolverChoice::Closed => "the closed form takes no start: it shows the exact pose nearest the current one".into(),
+            let pose = degrees_words(&joint_angles_of(&self.chain, &first));
+            format!("{pose}: the {name} moved off the singularity")
         }
     }
 }

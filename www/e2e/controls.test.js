@@ -80,6 +80,8 @@ for (const name of engineNames()) {
 
     const lab = () => tab.eval(readLab);
     const set = (id, value, event = 'input') => tab.eval(setControl, { id, value, event });
+    /** The speed slider's position for `rate` iterations/s: logarithmic over 0.5–200 it/s in 100 steps. */
+    const speedAt = (rate) => Math.round((100 * Math.log(rate / 0.5)) / Math.log(200 / 0.5));
     /** Opens a scene from its link query: a link sets every field it names and the rest to the
      * report's scene (an empty query would restore the scene kept in the browser instead). */
     async function open(query = '') {
@@ -196,9 +198,11 @@ for (const name of engineNames()) {
     });
 
     test('a value typed during a replay is kept as typed: the ticks do not overwrite the field', async () => {
-      // Run (2) capped at 300 passes: 301 iterations to replay, at 60 it/s about 5 s of ticks.
+      // Run (2) from the report's guess, capped at 300 passes: a fixed point from pass 47, so 48
+      // iterations to replay; at 5 it/s (the clock keeps its rate however busy the machine)
+      // about 10 s of ticks, one every 200 ms, so some fall between the keys below.
       await open('target=7,-6&iter=300');
-      await set('speed', 60);
+      await set('speed', speedAt(5));
       await set('scrubber', 0);
       await tab.click('[data-testid="play"]');
       await until((r) => r.playing, 'the replay');
@@ -342,7 +346,7 @@ for (const name of engineNames()) {
       /** The intervals (ms) between the first `count` changes of the counter's text after play. */
       const intervals = async (speed, count) => {
         await set('scrubber', 0);
-        await set('speed', speed);
+        await set('speed', speedAt(speed));
         await until((r) => r.iteration.startsWith('iteration 0 ') && r.search.length > 0, 'iteration 0');
         await tab.eval(() => {
           window.__ticks = [];

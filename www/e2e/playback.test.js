@@ -63,9 +63,9 @@ test('run (2): the status and the scrubber say from which pass on it repeats, an
   assert.match(await lab.status(), new RegExp(`^not found after 10 000 iterations — held at a joint limit.*; from pass ${from} on, every pass repeats the same pose`));
   assert.equal(await lab.text('repeat-note'),
     `passes 0–${from} shown of 10 000; from pass ${from} on, every pass repeats the same pose (passes ${from}–9 999)`);
-  assert.equal(await page.$eval('[data-testid="repeat-note"]', (el) => el.hidden), false);
-  // The scrubber's mark at the first repeated pass.
-  assert.deepEqual(await page.$$eval('#scrubber-marks option', (os) => os.map((o) => Number(o.value))), [from]);
+  assert.ok(await page.isVisible('[data-testid="repeat-note"]'));
+  // The note is the scrubber's description.
+  assert.equal(await page.getAttribute('[data-testid="scrubber"]', 'aria-describedby'), 'repeat-note');
   // From an early pass, while playing: the jump stops the replay on the repeat's first pass.
   await lab.setInput('scrubber', 5);
   await lab.click('play');
@@ -94,6 +94,7 @@ test('run (1) capped at 3 is "still closing in", and has no stall to jump to', a
   assert.equal(await page.getAttribute('[data-testid="jump-to-stuck"]', 'aria-disabled'), 'true');
   assert.match(await page.getAttribute('[data-testid="jump-to-stuck"]', 'title'), /still closing in/);
   assert.equal(await lab.text('repeat-note'), '');
+  assert.equal(await page.isVisible('[data-testid="repeat-note"]'), false);
   // (aria-disabled, not disabled: a click still reaches it and says why.)
   await page.$eval('[data-testid="jump-to-stuck"]', (el) => el.click());
   assert.match(await lab.text('notice'), /still closing in/);
@@ -114,6 +115,13 @@ test('the start menu names the robust solver\'s real start, and its trace begins
   want.push(K * want[1]);
   const text = await visible();
   assert.match(text, /moved off the singularity/);
+  // The angles lead the label, within the width the closed menu shows (less its arrow).
+  const [shownWidth, room] = await page.$eval('[data-testid="start"]', (el) => {
+    const ctx = document.createElement('canvas').getContext('2d');
+    ctx.font = getComputedStyle(el).font;
+    return [ctx.measureText(el.selectedOptions[0].textContent.split(':')[0]).width, el.clientWidth - 28];
+  });
+  assert.ok(shownWidth <= room, `the angles take ${shownWidth} px of the menu's ${room} px`);
   const named = [...text.matchAll(/(−?\d+(?:\.\d)?)°/g)].map((m) => Number(m[1].replace('−', '-')));
   assert.deepEqual(named, want.map((v) => Math.round(v * 10) / 10));
   // The first pass (the table shows the rows about the iteration shown).

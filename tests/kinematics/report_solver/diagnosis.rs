@@ -133,7 +133,8 @@ fn run_1_capped_at_3_is_still_closing_in_not_held() {
     // The distances of its passes, from forward kinematics here: each nearer than the last.
     let target = Point2::new(12.0, -18.0);
     let chain = index_coupled();
-    let distance: Vec<f64> = run.trace.iter().map(|it| (target - chain.tip(&chain.joint_angles(&it.variables))).norm()).collect();
+    let distance: Vec<f64> =
+        run.trace.iter().map(|it| (target - chain.tip(&chain.joint_angles(&it.variables))).norm()).collect();
     assert!(distance[2] < distance[1] && distance[1] < distance[0], "{distance:?}");
     match &d {
         Diagnosis::CappedClosingIn { passes, before, last } => {
@@ -160,7 +161,9 @@ fn run_1_capped_at_3_is_still_closing_in_not_held() {
 fn run_2_capped_before_its_fixed_point_is_still_held() {
     let chain = index_coupled();
     let options = ReportOptions { max_iterations: 20, ..ReportOptions::default() };
-    let run = chain.solve_report(&Variables::new(-PI / 6.0, -PI / 4.0, 0.0), Point2::new(7.0, -6.0), &options).expect("valid");
+    let run = chain
+        .solve_report(&Variables::new(-PI / 6.0, -PI / 4.0, 0.0), Point2::new(7.0, -6.0), &options)
+        .expect("valid");
     assert_eq!((run.status, run.repeats_from), (Status::IterationLimit, None));
     let target = Point2::new(7.0, -6.0);
     let distance = |i: usize| (target - chain.tip(&chain.joint_angles(&run.trace[i].variables))).norm();
