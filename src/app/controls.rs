@@ -7,7 +7,7 @@ use super::layout::notice_here;
 use super::toggle::toggle;
 use crate::kinematics::{Finger, joint_names};
 use crate::state::{
-    Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, NoticeControl, SolverChoice, StartPose,
+    Action, AppState, Bound, CLOSED_NEEDS_TIP_ANGLE, ModelKind, NoticeControl, START_TITLE, SolverChoice, StartPose,
 };
 use crate::syntax::{parse_count, parse_degrees, parse_number};
 
@@ -267,7 +267,7 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                     </select>
                 </label>
                 {notice_here(state, NoticeControl::Solver)}
-                <label>
+                <label title=START_TITLE>
                     "start "
                     <select
                         data-testid="start"
@@ -277,8 +277,9 @@ pub fn Controls(state: RwSignal<AppState>, restored: RwSignal<Option<super::shar
                             dispatch(state, Action::SelectStart(start));
                         }
                     >
-                        <option value="report">"report's (−30°, 0°)"</option>
-                        <option value="current">"current pose"</option>
+                        // Each names the pose the chosen solver's trace really begins at.
+                        <option value="report">{move || state.with(|s| s.start_label(StartPose::ReportGuess))}</option>
+                        <option value="current">{move || state.with(|s| s.start_label(StartPose::Current))}</option>
                     </select>
                 </label>
                 <label>

@@ -77,15 +77,32 @@ fn App() -> impl IntoView {
     shortcuts::install(state, help_open);
     shortcuts::follow_reduced_motion(state);
 
-    // The animation clock: while playing, one iteration every 1/speed seconds.
-    let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.speed(), s.shown())));
+    // The animation clock: while playing, `per_tick` iterations every `period` seconds, at the
+    // state's playback rate. Each tick is booked for its own deadline, one period after the
+    // last one's (not after the frame that drew it), and a tick that fires late shows the
+    // iterations of the periods it missed as well: a slow page shows fewer frames, never a
+    // slower rate, so "auto" still plays a run in about ten seconds.
+    let clock = Memo::new(move |_| state.with(|s| (s.playing(), s.playback_rate(), s.shown())));
+    let deadline = StoredValue::new(None::<f64>);
     Effect::new(move |_| {
-        let (playing, speed, _) = clock.get();
-        if playing {
-            let delay = Duration::from_secs_f64(1.0 / speed);
-            if let Ok(handle) = set_timeout_with_handle(move || dispatch(state, Action::Tick), delay) {
-                on_cleanup(move || handle.clear());
-            }
+        let (playing, rate, _) = clock.get();
+        if !playing {
+            deadline.set_value(None);
+            return;
+        }
+        let (per_tick, period) = crate::state::tick_plan(rate);
+        let period_ms = 1000.0 * period;
+        let now = js_sys::Date::now();
+        let next = deadline.get_value().map_or(now, |due| due) + period_ms;
+        deadline.set_value(Some(next));
+        let delay = Duration::from_secs_f64(((next - now) / 1000.0).max(0.0));
+        let tick = move || {
+            let missed = ((js_sys::Date::now() - next) / period_ms).floor().max(0.0);
+            deadline.set_value(Some(next + missed * period_ms));
+            dispatch(state, Action::TickBy(per_tick.saturating_mul(1 + missed as usize)));
+        };
+        if let Ok(handle) = set_timeout_with_handle(tick, delay) {
+            on_cleanup(move || handle.clear());
         }
     });
 

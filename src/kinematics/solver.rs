@@ -217,7 +217,15 @@ impl Chain {
                 (None, Some(before)) => (last.variables - before.variables).norm(),
                 _ => 0.0,
             };
-            self.diagnose_report(&last.variables, target, last_step)
+            // A cap that came while the loop still moved is judged by the trace it left; a
+            // fixed point, a cycle and a stagnated run by their final pose.
+            let capped = (status == Status::IterationLimit && repeats_from.is_none())
+                .then(|| {
+                    let distances: Vec<f64> = trace.iter().map(|it| it.error.x.hypot(it.error.y)).collect();
+                    self.diagnose_capped(&last.variables, &distances, target, last_step)
+                })
+                .flatten();
+            capped.unwrap_or_else(|| self.diagnose_report(&last.variables, target, last_step))
         });
         Solution {
             status,

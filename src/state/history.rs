@@ -103,7 +103,10 @@ fn joins_of(action: &Action) -> Option<Joins> {
 /// What the page does by itself (the clock, a long solve's frames, the pointer passing over the
 /// canvas, a system setting): it does not end a slider's step.
 fn automatic(action: &Action) -> bool {
-    matches!(action, Action::Tick | Action::Advance { .. } | Action::Hover(_) | Action::SetReducedMotion(_))
+    matches!(
+        action,
+        Action::Tick | Action::TickBy(_) | Action::Advance { .. } | Action::Hover(_) | Action::SetReducedMotion(_)
+    )
 }
 
 /// Two scenes are one step apart only if more than the iteration shown differs (a re-solve of
