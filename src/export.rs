@@ -104,6 +104,34 @@ pub fn file_name(state: &AppState, what: &str, extension: &str) -> String {
     format!("finger-ik-{}-{}-{what}.{extension}", state.finger().name(), state.chain().model().name())
 }
 
+/// The caption under a picture or a video frame of the canvas, so that it reads without the
+/// page: the scene's facts, then the status line the page shows, e.g.
+/// `["index finger · coupled model · solver: report (Newton + pinv) · target x = 12.000 mm, y = −18.000 mm · iteration 3 of 5",
+/// "status: converged after 5 iterations (tip 0.0000 mm from the target)"]`.
+pub fn caption(state: &AppState) -> [String; 2] {
+    let [x, y] = state.target();
+    let iteration = match state.solution().filter(|s| !s.trace.is_empty()) {
+        Some(_) => format!("iteration {} of {}", state.shown(), state.trace_len().saturating_sub(1)),
+        None => "no iterations (forward kinematics)".to_string(),
+    };
+    [
+        format!(
+            "{} finger · {} model · solver: {} · target x = {} mm, y = {} mm · {iteration}",
+            state.finger().name(),
+            state.chain().model().name(),
+            state.solver().label(),
+            signed(x),
+            signed(y),
+        ),
+        format!("status: {}", state.status_line()),
+    ]
+}
+
+/// A number with three decimals and a true minus sign (−), as a printed caption reads.
+fn signed(v: f64) -> String {
+    format!("{v:.3}").replace('-', "\u{2212}")
+}
+
 /// At most this many tips of the trace are written into [`tips_json`].
 pub const TRACE_JSON_MAX: usize = 2_000;
 
@@ -149,7 +177,7 @@ pub fn inside_wall_json(inside: &[Penetration]) -> String {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
-    use crate::state::Action;
+    use crate::state::{Action, SolverChoice};
 
     #[test]
     fn the_csv_of_run_1_has_one_row_per_pass_and_rereads_to_the_trace() {
@@ -174,6 +202,45 @@ mod tests {
         let mut unsolved = s.clone();
         unsolved.set_solution_shown(None, 0);
         assert_eq!(trace_json(&unsolved), None);
+    }
+
+    #[test]
+    fn the_caption_names_finger_model_solver_target_status_and_iteration() {
+        // The report's run (1): the index finger, coupled, its solver, the target (12, −18) mm.
+        let mut s = AppState::default();
+        let last = s.solution().expect("run (1) is solved").trace.len() - 1;
+        s.apply(Action::ShowIteration(2));
+        let [facts, status] = caption(&s);
+        assert_eq!(
+            facts,
+            format!(
+                "index finger · coupled model · solver: report (Newton + pinv) · target x = 12.000 mm, y = \u{2212}18.000 mm · iteration 2 of {last}"
+            )
+        );
+        // The status is the page's own line, and run (1) converges.
+        assert_eq!(status, format!("status: {}", s.status_line()));
+        assert!(status.starts_with("status: converged after"), "{status}");
+
+        // The thumb (a free chain) with the robust solver on a target typed here.
+        s.apply(Action::SelectFinger(crate::kinematics::Finger::Thumb));
+        s.apply(Action::SelectSolver(SolverChoice::Robust));
+        s.apply(Action::SetTarget([30.0, -12.5]));
+        let last = s.solution().expect("solved").trace.len() - 1;
+        s.apply(Action::ShowIteration(1));
+        let [facts, status] = caption(&s);
+        assert_eq!(
+            facts,
+            format!(
+                "thumb finger · free model · solver: robust (damped LSQ) · target x = 30.000 mm, y = \u{2212}12.500 mm · iteration 1 of {last}"
+            )
+        );
+        assert_eq!(status, format!("status: {}", s.status_line()));
+
+        // Forward kinematics: no run, and the caption says so.
+        s.apply(Action::SetJointAngle { joint: 0, value: -0.5 });
+        assert!(s.solution().is_none());
+        assert!(caption(&s)[0].ends_with("· no iterations (forward kinematics)"), "{:?}", caption(&s));
+        assert!(caption(&s)[1].starts_with("status: forward kinematics"), "{:?}", caption(&s));
     }
 
     #[test]
