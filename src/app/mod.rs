@@ -4,6 +4,7 @@
 mod canvas;
 mod controls;
 mod error_plot;
+mod exports;
 mod help;
 mod iteration_table;
 mod jacobian;

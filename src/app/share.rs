@@ -18,6 +18,10 @@ use crate::state::{Action, AppState, Notice, SharedScene};
 /// Where the last scene is kept in the browser. Written once, here: the page's `<body>` carries
 /// it as `data-scene-key`, where www/main.js's "reset scene" reads it to clear the scene.
 pub const SCENE_KEY: &str = "finger-ik.scene";
+/// What "copy link" says on a page opened from a file (file://), whose link names a file on this disk.
+const LOCAL_LINK: &str = "This link works only on this computer: the page is opened from a file (file://), so the link \
+     names a file on this disk, which no one else has. To share the scene, save the scene file and send it; \
+     \"open scene…\" opens it in any copy of the page.";
 /// How long the scene must stay unchanged before the URL and the storage follow it.
 const SAVE_DELAY: Duration = Duration::from_millis(250);
 
@@ -120,7 +124,12 @@ fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|_| "the browser refused to make the file")?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| "the browser refused a link to the file")?;
+    download_blob(name, &blob)
+}
+
+/// Downloads `blob` as a file named `name`.
+pub(super) fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|_| "the browser refused a link to the file")?;
     let clicked = click_link(name, &url);
     // The download reads the Blob after this returns: free it a little later.
     set_timeout(
@@ -133,7 +142,7 @@ fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
 }
 
 /// Clicks a temporary `<a download>` to `href`.
-fn click_link(name: &str, href: &str) -> Result<(), String> {
+pub(super) fn click_link(name: &str, href: &str) -> Result<(), String> {
     let document = document();
     let link = document
         .create_element("a")
@@ -144,18 +153,6 @@ fn click_link(name: &str, href: &str) -> Result<(), String> {
     link.set_download(name);
     link.click();
     Ok(())
-}
-
-/// The chain canvas as a PNG file.
-fn download_png(name: &str) -> Result<(), String> {
-    let canvas = document()
-        .query_selector("[data-testid=canvas]")
-        .ok()
-        .flatten()
-        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
-        .ok_or("no canvas to save")?;
-    let url = canvas.to_data_url_with_type("image/png").map_err(|_| "the browser refused to encode the canvas")?;
-    click_link(name, &url)
 }
 
 /// The page's address without its query and fragment, with `query` as the new query.
@@ -212,6 +209,11 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
     let copy_link = move |_| {
         let href = link_with(&state.with_untracked(|s| s.shared().to_query()));
         set_link.set(Some(href.clone()));
+        // A file:// link names a file on this disk: nothing to copy for anyone else.
+        if window().location().protocol().is_ok_and(|p| p == "file:") {
+            set_message.set(Some(LOCAL_LINK.into()));
+            return;
+        }
         let promise = window().navigator().clipboard().write_text(&href);
         leptos::task::spawn_local(async move {
             set_message.set(Some(match wasm_bindgen_futures::JsFuture::from(promise).await {
@@ -226,6 +228,10 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
             Ok(()) => Some(format!("saved {what}")),
             Err(e) => Some(format!("could not save {what}: {e}")),
         });
+    };
+    let save_scene = move || {
+        let (name, text) = state.with_untracked(|s| (export::file_name(s, "scene", "json"), s.shared().to_json()));
+        report(download_text(&name, "application/json", &text), &name);
     };
     let trace = move |csv: bool| {
         let (name, text) = state.with_untracked(|s| {
@@ -251,10 +257,7 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                 <button
                     data-testid="export-scene"
                     aria-label="scene (JSON): save the scene as a file"
-                    on:click=move |_| {
-                        let (name, text) = state.with_untracked(|s| (export::file_name(s, "scene", "json"), s.shared().to_json()));
-                        report(download_text(&name, "application/json", &text), &name);
-                    }
+                    on:click=move |_| save_scene()
                 >
                     "scene (JSON)"
                 </button>
@@ -289,17 +292,8 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                     <input type="text" readonly data-testid="share-link" prop:value=move || link.get().unwrap_or_default()/>
                 </label>
             </Show>
+            <super::exports::Exports state message=set_message/>
             <div class="share-row">
-                <button
-                    data-testid="export-png"
-                    aria-label="picture (PNG): save the canvas"
-                    on:click=move |_| {
-                        let name = state.with_untracked(|s| export::file_name(s, "canvas", "png"));
-                        report(download_png(&name), &name);
-                    }
-                >
-                    "picture (PNG)"
-                </button>
                 <button
                     data-testid="export-csv"
                     aria-label="trace (CSV): save the iterations"
@@ -317,7 +311,19 @@ pub fn Share(state: RwSignal<AppState>, restored: RwSignal<Option<Restored>>) ->
                     "trace (JSON)"
                 </button>
             </div>
-            <p class="note" data-testid="share-message" role="status">{move || message.get()}</p>
+            <p class="note" data-testid="share-message" role="status">
+                {move || message.get()}
+                <Show when=move || message.get().as_deref() == Some(LOCAL_LINK)>
+                    " "
+                    <button
+                        data-testid="share-save-scene"
+                        aria-label="save the scene file to send instead of the link"
+                        on:click=move |_| save_scene()
+                    >
+                        "save the scene file"
+                    </button>
+                </Show>
+            </p>
         </fieldset>
     }
 }

@@ -10,10 +10,12 @@ use web_sys::HtmlCanvasElement;
 
 mod error_plot;
 mod finger;
+mod picture;
 mod static_layer;
 
 pub use error_plot::draw_error_plot;
 pub use finger::draw;
+pub use picture::Picture;
 
 use crate::view::{Layout, ViewBox, Viewport};
 

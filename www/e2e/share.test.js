@@ -1,4 +1,4 @@
-// Share and export: the canvas as PNG, the iteration trace as CSV and JSON. The files are read
+// Share and export: the iteration trace as CSV and JSON (the PNG and the video: exports.test.js). The files are read
 // back and checked against the page's own readouts, against identities (error = target − tip)
 // and against forward kinematics written in the test (geometry.js).
 import { test, before, after } from 'node:test';
@@ -53,18 +53,6 @@ test('the trace as CSV and JSON: one row per iteration, the last one the tip sho
   assert.equal(data.trace.length, rows.length);
   data.trace.forEach((it, i) => assert.deepEqual([it.pass, ...it.q_rad, ...it.tip_mm], rows[i].slice(0, 6)));
   assert.match(await page.textContent('[data-testid="share-message"]'), /^saved finger-ik-index-coupled-trace\.json$/);
-  assert.deepEqual(problems, []);
-});
-
-test('the canvas as a PNG picture of the canvas\'s own size', async () => {
-  const { page, problems } = await openPage(browser, server.url);
-  const png = await download(page, 'export-png');
-  assert.equal(png.name, 'finger-ik-index-coupled-canvas.png');
-  assert.deepEqual([...png.bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'the PNG signature');
-  const [w, h] = [png.bytes.readUInt32BE(16), png.bytes.readUInt32BE(20)];
-  const size = await page.$eval('[data-testid="canvas"]', (c) => [c.width, c.height]);
-  assert.deepEqual([w, h], size);
-  assert.ok(png.bytes.length > 10000, `${png.bytes.length} bytes: a drawn canvas, not a blank one`);
   assert.deepEqual(problems, []);
 });
 
