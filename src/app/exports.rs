@@ -1,6 +1,7 @@
 //! Exports a teacher can use: the canvas as a PNG at 2× or 3× with a caption strip, and the
 //! iterations of the current run as a video (WebM through the browser's `MediaRecorder` on the
-//! picture's `captureStream()`, or an animated GIF where there is none), at the playback speed,
+//! picture's `captureStream()`, or an animated GIF where there is none), at the playback speed
+//! and the canvas's CSS size,
 //! with a progress bar and Cancel.
 //!
 //! Every picture is drawn afresh from a copy of the state (the same scene → plotters path as
@@ -70,8 +71,19 @@ fn can_record_video() -> bool {
 
 /// Where the frames go.
 enum Sink {
-    /// A `MediaRecorder` on the picture's stream; each frame is pushed by `requestFrame`.
-    WebM { recorder: web_sys::MediaRecorder, track: wasm_bindgen::JsValue, mime: String },
+    /// A `MediaRecorder` on the picture's stream; frames are pushed by `requestFrame`.
+    WebM {
+        recorder: web_sys::MediaRecorder,
+        track: wasm_bindgen::JsValue,
+        mime: String,
+        /// The recorded data so far, and the handler that collects it (kept alive with the job).
+        chunks: Rc<RefCell<js_sys::Array>>,
+        on_data: Closure<dyn FnMut(web_sys::BlobEvent)>,
+        /// Set by the recorder's `start` event: frames pushed before it are lost (Chromium
+        /// takes up to a second to start on a busy machine).
+        started: Rc<std::cell::Cell<bool>>,
+        on_start: Closure<dyn FnMut()>,
+    },
     /// An animated GIF, each frame shown for `delay` hundredths of a second.
     Gif { encoder: gif::Encoder<Vec<u8>>, delay: u16 },
 }
@@ -120,14 +132,14 @@ fn call0(object: &wasm_bindgen::JsValue, name: &str) -> Result<(), String> {
 }
 
 /// Starts recording `state`'s iterations (the caller checked there are some).
-fn start(state: &AppState, scale: u32, ui: Ui) -> Result<(), String> {
+fn start(state: &AppState, ui: Ui) -> Result<(), String> {
     let mut copy = state.clone();
     let last = copy.trace_len().saturating_sub(1);
     let rate = playback_rate(state);
     let video = can_record_video();
-    // A GIF is encoded in the page: at the canvas's CSS size, to keep each frame quick.
-    let scale = if video { f64::from(scale) } else { 1.0 };
-    let mut picture = Picture::new(page_canvas_css()?, scale)?;
+    // At the canvas's CSS size: a GIF is encoded in the page, and Chromium's software WebM
+    // encoder records nothing from a canvas of about 1700 × 1000 px (a 2× picture).
+    let mut picture = Picture::new(page_canvas_css()?, 1.0)?;
     // One strip height for every frame: the first caption's lines and one more.
     copy.apply(Action::ShowIteration(0));
     let lines = picture.lines_of(&export::caption(&copy))?;
@@ -148,7 +160,9 @@ fn start(state: &AppState, scale: u32, ui: Ui) -> Result<(), String> {
     let canvas = job.picture.canvas().clone();
     let (w, h) = (canvas.width(), canvas.height());
     if video {
-        let stream = canvas.capture_stream_with_frame_request_rate(0.0).map_err(|_| "the browser refused to stream the picture")?;
+        let stream = canvas
+            .capture_stream_with_frame_request_rate(0.0)
+            .map_err(|_| "the browser refused to stream the picture")?;
         let track = stream.get_video_tracks().get(0);
         let mime = ["video/webm;codecs=vp8", "video/webm;codecs=vp9", "video/webm"]
             .into_iter()
@@ -158,10 +172,23 @@ fn start(state: &AppState, scale: u32, ui: Ui) -> Result<(), String> {
         options.set_mime_type(mime);
         let recorder = web_sys::MediaRecorder::new_with_media_stream_and_media_recorder_options(&stream, &options)
             .map_err(|_| "the browser refused to record the picture")?;
-        recorder.start().map_err(|_| "the browser refused to start recording")?;
-        call0(&track, "requestFrame")?;
+        // The recorder may hand over data at any time: it is collected from the start.
+        let chunks = Rc::new(RefCell::new(js_sys::Array::new()));
+        let kept = chunks.clone();
+        let on_data = Closure::<dyn FnMut(web_sys::BlobEvent)>::new(move |ev: web_sys::BlobEvent| {
+            if let Some(blob) = ev.data() {
+                kept.borrow().push(&blob);
+            }
+        });
+        recorder.set_ondataavailable(Some(on_data.as_ref().unchecked_ref()));
+        let started = Rc::new(std::cell::Cell::new(false));
+        let flag = started.clone();
+        let on_start = Closure::<dyn FnMut()>::new(move || flag.set(true));
+        recorder.set_onstart(Some(on_start.as_ref().unchecked_ref()));
+        // Data every second, so that a long run is not held in the encoder until the end.
+        recorder.start_with_time_slice(1000).map_err(|_| "the browser refused to start recording")?;
         job.name = export::file_name(state, "iterations", "webm");
-        job.sink = Sink::WebM { recorder, track, mime: mime.to_string() };
+        job.sink = Sink::WebM { recorder, track, mime: mime.to_string(), chunks, on_data, started, on_start };
     } else {
         let (gw, gh) = (u16::try_from(w), u16::try_from(h));
         let (Ok(gw), Ok(gh)) = (gw, gh) else { return Err(format!("{w} × {h} px is too large for a GIF")) };
@@ -204,13 +231,21 @@ fn gif_frame(job: &mut Job) -> Result<(), String> {
     encoder.write_frame(&frame).map_err(|e| e.to_string())
 }
 
+/// Stops a recording with no handlers left: what was recorded is dropped, nothing is saved.
+fn discard(sink: &Sink) {
+    if let Sink::WebM { recorder, track, .. } = sink {
+        recorder.set_ondataavailable(None);
+        recorder.set_onstart(None);
+        recorder.set_onstop(None);
+        let _ = recorder.stop();
+        let _ = call0(track, "stop");
+    }
+}
+
 /// One animation frame of a job: paints the next iteration when it is due, or finishes.
 fn step(job: Rc<RefCell<Job>>, ui: Ui) {
     if ui.cancel.get_untracked() {
-        if let Sink::WebM { recorder, .. } = &job.borrow().sink {
-            // Stopped with no handler: the recording is dropped, nothing is saved.
-            let _ = recorder.stop();
-        }
+        discard(&job.borrow().sink);
         ui.progress.set(None);
         ui.message.set(Some("animation cancelled: nothing was saved".into()));
         return;
@@ -220,9 +255,7 @@ fn step(job: Rc<RefCell<Job>>, ui: Ui) {
         Ok(true) => request_animation_frame(move || step(job, ui)),
         Ok(false) => finish(job, ui),
         Err(e) => {
-            if let Sink::WebM { recorder, .. } = &job.borrow().sink {
-                let _ = recorder.stop();
-            }
+            discard(&job.borrow().sink);
             ui.progress.set(None);
             ui.message.set(Some(format!("could not make the animation: {e}")));
         }
@@ -233,18 +266,23 @@ fn step(job: Rc<RefCell<Job>>, ui: Ui) {
 fn advance(job: &mut Job, ui: Ui) -> Result<bool, String> {
     let now = js_sys::Date::now();
     match &job.sink {
-        Sink::WebM { track, .. } => {
-            if now - job.painted_at < job.hold_ms {
+        Sink::WebM { track, started, .. } => {
+            // The first iteration's time starts with the recording.
+            if !started.get() {
+                job.painted_at = now;
                 return Ok(true);
             }
-            // The last iteration's own frame, pushed again when its time is up, so it lasts too.
+            // The picture is pushed at every animation frame, held or new: a busy encoder drops
+            // frames, and each iteration must still reach the file (the last one lasts too).
             let track = track.clone();
-            if job.next > job.last {
-                call0(&track, "requestFrame")?;
-                return Ok(false);
+            if now - job.painted_at >= job.hold_ms {
+                if job.next > job.last {
+                    call0(&track, "requestFrame")?;
+                    return Ok(false);
+                }
+                job.paint_next()?;
+                job.painted_at = now;
             }
-            job.paint_next()?;
-            job.painted_at = now;
             call0(&track, "requestFrame")?;
         }
         Sink::Gif { .. } => {
@@ -281,18 +319,11 @@ fn finish(job: Rc<RefCell<Job>>, ui: Ui) {
                 Err(e) => format!("could not save {}: {e}", job.name),
             }));
         }
-        Sink::WebM { recorder, mime, .. } => {
-            let chunks = Rc::new(RefCell::new(js_sys::Array::new()));
-            let kept = chunks.clone();
-            let on_data = Closure::<dyn FnMut(web_sys::BlobEvent)>::new(move |ev: web_sys::BlobEvent| {
-                if let Some(blob) = ev.data() {
-                    kept.borrow().push(&blob);
-                }
-            });
-            recorder.set_ondataavailable(Some(on_data.as_ref().unchecked_ref()));
+        Sink::WebM { recorder, mime, chunks, on_data, track, on_start, .. } => {
             let name = job.name.clone();
             let on_stop = Closure::once_into_js(move || {
-                drop(on_data);
+                drop((on_data, on_start));
+                let _ = call0(&track, "stop");
                 // A Cancel pressed while the recorder was closing still discards the file.
                 if ui.cancel.get_untracked() {
                     ui.message.set(Some("animation cancelled: nothing was saved".into()));
@@ -325,7 +356,8 @@ pub fn Exports(state: RwSignal<AppState>, message: WriteSignal<Option<String>>) 
     let scale = RwSignal::new(SCALES[0]);
     let saved = RwSignal::new(None::<([u32; 2], String)>);
     let ui = Ui { progress: RwSignal::new(None), cancel: RwSignal::new(false), message };
-    let solved = Memo::new(move |_| state.with(|s| s.solution().is_some_and(|x| !x.trace.is_empty()) && s.pending().is_none()));
+    let solved =
+        Memo::new(move |_| state.with(|s| s.solution().is_some_and(|x| !x.trace.is_empty()) && s.pending().is_none()));
     let video = can_record_video();
     let kind = if video { "WebM" } else { "GIF" };
     let save_picture = move |_| {
@@ -339,7 +371,7 @@ pub fn Exports(state: RwSignal<AppState>, message: WriteSignal<Option<String>>) 
         }));
     };
     let save_video = move |_| {
-        let result = state.with_untracked(|s| start(s, scale.get_untracked(), ui));
+        let result = state.with_untracked(|s| start(s, ui));
         if let Err(e) = result {
             message.set(Some(format!("could not make the animation: {e}")));
         }
@@ -350,7 +382,7 @@ pub fn Exports(state: RwSignal<AppState>, message: WriteSignal<Option<String>>) 
                 "scale "
                 <select
                     data-testid="export-scale"
-                    aria-label="scale of the saved picture and video"
+                    aria-label="scale of the saved picture"
                     on:change=move |ev| {
                         if let Ok(n) = event_target_value(&ev).parse::<u32>()
                             && SCALES.contains(&n)

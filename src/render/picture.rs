@@ -70,6 +70,10 @@ impl Picture {
         drawing.set_height(height as u32);
         let out = new_canvas()?;
         out.set_width(width as u32);
+        // Opaque: a video encoder then has no alpha channel to carry (Chromium's WebM does).
+        let options = js_sys::Object::new();
+        let _ = js_sys::Reflect::set(&options, &"alpha".into(), &false.into());
+        let _ = out.get_context_with_context_options("2d", &options);
         Ok(Picture { drawing, out, layout: Layout { width, height, dpr: scale }, lines: 0 })
     }
 
@@ -123,7 +127,9 @@ impl Picture {
         }
         // Sizing a canvas resets its context: take it afresh.
         let context = context_of(&self.out)?;
-        context.draw_image_with_html_canvas_element(&self.drawing, 0.0, 0.0).map_err(|_| "copying the drawing failed")?;
+        context
+            .draw_image_with_html_canvas_element(&self.drawing, 0.0, 0.0)
+            .map_err(|_| "copying the drawing failed")?;
         let s = self.layout.dpr;
         let (w, top) = (self.layout.width, self.layout.height);
         context.set_fill_style_str("#ffffff");

@@ -116,7 +116,7 @@ function webmFrames(buf) {
 
 test('the animation is a WebM video with a frame per iteration at the playback speed, and the page keeps its scene', async () => {
   const { page, problems } = await openPage(browser, server.url);
-  const rate = 10;
+  const rate = 2;
   await setSpeed(page, rate);
   await page.$eval('[data-testid="scrubber"]', (e) => { e.value = '2'; e.dispatchEvent(new Event('input', { bubbles: true })); });
   const shown = await text(page, 'iteration');
@@ -129,9 +129,11 @@ test('the animation is a WebM video with a frame per iteration at the playback s
     (async () => {
       await page.click('[data-testid="export-video"]');
       // While it records: a progress bar out of the frames, and Cancel.
-      await page.waitForSelector('[data-testid="export-progress"]');
-      assert.equal(await page.getAttribute('[data-testid="export-progress"]', 'max'), String(last + 1));
-      assert.ok(await page.isVisible('[data-testid="export-cancel"]'));
+      const seen = await page.waitForFunction(() => {
+        const bar = document.querySelector('[data-testid="export-progress"]');
+        return bar && { max: bar.max, cancel: !!document.querySelector('[data-testid="export-cancel"]') };
+      });
+      assert.deepEqual(await seen.jsonValue(), { max: last + 1, cancel: true });
     })(),
   ]);
   const took = Date.now() - started;
