@@ -16,7 +16,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::Closure;
 
-use super::share::{click_link, download_blob};
+use super::download::{click_link, download_blob};
 use crate::export;
 use crate::render::Picture;
 use crate::scene::Scene;

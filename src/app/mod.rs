@@ -3,6 +3,7 @@
 
 mod canvas;
 mod controls;
+mod download;
 mod error_plot;
 mod exports;
 mod help;

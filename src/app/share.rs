@@ -11,6 +11,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::dispatch;
+use super::download::download_blob;
 use crate::export;
 
 use crate::state::{Action, AppState, Notice, SharedScene};
@@ -125,34 +126,6 @@ fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|_| "the browser refused to make the file")?;
     download_blob(name, &blob)
-}
-
-/// Downloads `blob` as a file named `name`.
-pub(super) fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
-    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|_| "the browser refused a link to the file")?;
-    let clicked = click_link(name, &url);
-    // The download reads the Blob after this returns: free it a little later.
-    set_timeout(
-        move || {
-            let _ = web_sys::Url::revoke_object_url(&url);
-        },
-        std::time::Duration::from_secs(30),
-    );
-    clicked
-}
-
-/// Clicks a temporary `<a download>` to `href`.
-pub(super) fn click_link(name: &str, href: &str) -> Result<(), String> {
-    let document = document();
-    let link = document
-        .create_element("a")
-        .ok()
-        .and_then(|e| e.dyn_into::<web_sys::HtmlAnchorElement>().ok())
-        .ok_or("the page could not make a download link")?;
-    link.set_href(href);
-    link.set_download(name);
-    link.click();
-    Ok(())
 }
 
 /// The page's address without its query and fragment, with `query` as the new query.

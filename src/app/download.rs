@@ -1,0 +1,33 @@
+//! Files the page offers for download: a Blob or a URL clicked through a temporary
+//! `<a download>` (www/e2e/downloads.js catches them there in the tests).
+
+use leptos::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// Downloads `blob` as a file named `name`.
+pub(crate) fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|_| "the browser refused a link to the file")?;
+    let clicked = click_link(name, &url);
+    // The download reads the Blob after this returns: free it a little later.
+    set_timeout(
+        move || {
+            let _ = web_sys::Url::revoke_object_url(&url);
+        },
+        std::time::Duration::from_secs(30),
+    );
+    clicked
+}
+
+/// Clicks a temporary `<a download>` to `href`.
+pub(crate) fn click_link(name: &str, href: &str) -> Result<(), String> {
+    let document = document();
+    let link = document
+        .create_element("a")
+        .ok()
+        .and_then(|e| e.dyn_into::<web_sys::HtmlAnchorElement>().ok())
+        .ok_or("the page could not make a download link")?;
+    link.set_href(href);
+    link.set_download(name);
+    link.click();
+    Ok(())
+}
