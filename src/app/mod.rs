@@ -3,7 +3,9 @@
 
 mod canvas;
 mod controls;
+mod download;
 mod error_plot;
+mod exports;
 mod help;
 mod iteration_table;
 mod jacobian;
