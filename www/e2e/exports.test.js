@@ -21,10 +21,14 @@ async function download(page, testid, timeout = 60000) {
 
 const text = (page, testid) => page.textContent(`[data-testid="${testid}"]`);
 
-/** Sets the playback speed (iterations per second) through its slider. */
+/** Sets the playback speed through its slider, at the position nearest to `rate` iterations per
+ * second (logarithmic over 0.5–200 it/s in 100 steps), and returns the rate the page plays at. */
 async function setSpeed(page, rate) {
-  await page.$eval('[data-testid="speed"]', (e, v) => { e.value = v; e.dispatchEvent(new Event('input', { bubbles: true })); }, String(rate));
-  assert.match(await page.textContent('.speed output'), new RegExp(`^${rate} it/s$`));
+  const position = Math.round((100 * Math.log(rate / 0.5)) / Math.log(200 / 0.5));
+  await page.$eval('[data-testid="speed"]', (e, v) => { e.value = v; e.dispatchEvent(new Event('input', { bubbles: true })); }, String(position));
+  const played = Number(await page.getAttribute('[data-testid="speed-rate"]', 'data-rate'));
+  assert.ok(Math.abs(played / (0.5 * 400 ** (position / 100)) - 1) < 1e-9, `the slider at ${position} plays ${played} it/s`);
+  return played;
 }
 
 /** The canvas's CSS size. */
@@ -116,8 +120,7 @@ function webmFrames(buf) {
 
 test('the animation is a WebM video with a frame per iteration at the playback speed, and the page keeps its scene', async () => {
   const { page, problems } = await openPage(browser, server.url);
-  const rate = 2;
-  await setSpeed(page, rate);
+  const rate = await setSpeed(page, 2);
   await page.$eval('[data-testid="scrubber"]', (e) => { e.value = '2'; e.dispatchEvent(new Event('input', { bubbles: true })); });
   const shown = await text(page, 'iteration');
   const last = Number(shown.match(/of (\d+)/)[1]);
@@ -143,8 +146,10 @@ test('the animation is a WebM video with a frame per iteration at the playback s
   const times = webmFrames(bytes);
   // A frame per iteration (0 … last), and the last one pushed again so that it lasts too.
   assert.ok(times.length >= last + 1, `${times.length} frames for ${last + 1} iterations`);
+  // The last iteration comes `last` holds of 1/rate s after the first (its own hold may lose its
+  // closing frame to a busy encoder): 5 % for the frame clock's jitter.
   const duration = times[times.length - 1] - times[0];
-  assert.ok(duration >= 0.9 * (1000 * (last + 1)) / rate, `${duration} ms for ${last + 1} iterations at ${rate} it/s`);
+  assert.ok(duration >= 0.95 * (1000 * last) / rate, `${duration} ms for ${last + 1} iterations at ${rate} it/s`);
   assert.ok(took >= (1000 * last) / rate, `recorded in real time: ${took} ms`);
   assert.match(await text(page, 'share-message'), new RegExp(`^saved finger-ik-index-coupled-iterations\\.webm \\(${last + 1} iterations, `));
   // The page's scene is as it was: the same iteration shown, no progress left.
@@ -210,8 +215,7 @@ test('without MediaRecorder the animation is an animated GIF, a frame per iterat
   assert.equal(await page.evaluate(() => typeof window.MediaRecorder), 'undefined');
   assert.equal(await page.getAttribute('[data-testid="export-video"]', 'data-kind'), 'GIF');
   assert.equal(await text(page, 'export-video'), 'animation (GIF)');
-  const rate = 4;
-  await setSpeed(page, rate);
+  const rate = await setSpeed(page, 4);
   const shown = await text(page, 'iteration');
   const last = Number(shown.match(/of (\d+)/)[1]);
   const gif = await download(page, 'export-video');
@@ -222,7 +226,7 @@ test('without MediaRecorder the animation is an animated GIF, a frame per iterat
   assert.ok(gif.bytes.readUInt16LE(8) > ch, 'with the caption strip below');
   const { images, delays } = gifFrames(gif.bytes);
   assert.equal(images, last + 1, 'a frame per iteration');
-  assert.deepEqual(delays, Array(last + 1).fill(100 / rate), `each held 1/${rate} s`);
+  assert.deepEqual(delays, Array(last + 1).fill(Math.round(100 / rate)), `each held 1/${rate} s, in hundredths`);
   assert.equal(await text(page, 'iteration'), shown);
   assert.deepEqual(problems, []);
   await context.close();

@@ -141,7 +141,9 @@ test('the robust solver reaches what the report cannot, and says why the report 
   const [fx, fy] = await lab.tip();
   const [gx, gy] = await lab.target();
   assert.ok(close(Math.hypot(fx, fy), 78, 0.002), `|tip| = ${Math.hypot(fx, fy)}`);
-  assert.ok(close(Math.atan2(fy, fx), Math.atan2(gy, gx), 1e-4), `tip (${fx}, ${fy}) towards target (${gx}, ${gy})`);
+  // Towards the target to within the solver's tolerance (0.01 mm) and the readouts' rounding
+  // (0.0005 mm) at 78 mm from M: 1.35·10⁻⁴ rad.
+  assert.ok(close(Math.atan2(fy, fx), Math.atan2(gy, gx), 0.0105 / 78), `tip (${fx}, ${fy}) towards target (${gx}, ${gy})`);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -159,7 +161,7 @@ test('choosing the thumb gives two joints and disables the coupled model', async
   const rad = title.match(/-?\d+\.\d+/g).map(Number);
   assert.equal(rad.length, 2);
   rad.forEach((r, i) => assert.ok(Math.abs((r * 180) / Math.PI - deg[i]) < 0.006, `${r} rad vs ${deg[i]}°`));
-  assert.equal(await page.$$eval('[data-testid^="limit-"]', (els) => els.length), 4);
+  assert.equal(await page.$$eval('input[type=range][data-testid^="limit-"]', (els) => els.length), 4);
   await screenshot(page, 'lab-thumb');
   assert.deepEqual(problems, []);
   await context.close();
