@@ -1,6 +1,7 @@
 // The README's screenshots of each view size (node readme-screenshots.js, after bash .ci/build):
 // the lesson "IK run (1)" at iteration 3 of 5, what is in view without scrolling, saved over
-// www/screenshot*.png. Look at each before committing it.
+// www/screenshot*.png, and the same in presentation mode at 1280×720. Look at each before
+// committing it.
 import { join } from 'node:path';
 import { serveDist, launch, openPage, Lab } from './harness.js';
 
@@ -10,12 +11,13 @@ const SHOTS = [
   ['screenshot-1366x768.png', { width: 1366, height: 768, deviceScaleFactor: 1 }],
   ['screenshot-1920x1080.png', { width: 1920, height: 1080, deviceScaleFactor: 1 }],
   ['screenshot-phone.png', { width: 390, height: 844, deviceScaleFactor: 2 }],
+  ['screenshot-presentation.png', { width: 1280, height: 720, deviceScaleFactor: 1 }, { present: true }],
 ];
 
 const server = await serveDist();
 const browser = await launch();
 try {
-  for (const [file, size] of SHOTS) {
+  for (const [file, size, { present = false } = {}] of SHOTS) {
     const { page, context, problems } = await openPage(browser, server.url, size);
     const lab = new Lab(page);
     await lab.click('lesson-run1');
@@ -25,6 +27,11 @@ try {
     await page.waitForFunction(() => /iteration 3 of 5/.test(document.querySelector('[data-testid="iteration"]').textContent));
     // Back to the top of the page (the phone scrolled to the lesson button).
     await page.evaluate(() => window.scrollTo(0, 0));
+    if (present) {
+      await lab.click('presentation-toggle');
+      await page.waitForSelector('body.presenting');
+      await page.waitForFunction(() => document.querySelector('[data-testid="canvas"]').getBoundingClientRect().width >= innerWidth - 2);
+    }
     await page.screenshot({ path: join(www, file) });
     if (problems.length) throw new Error(`${file}: ${problems.join('; ')}`);
     console.log(`wrote www/${file}`);
