@@ -146,6 +146,10 @@ impl AppState {
             Action::RunWallSequence(_) => Some("the wall sequence".to_string()),
             _ => None,
         };
+        // A refused input changes nothing, the history neither: what the steps below change of
+        // it is kept to put back (a whole copy only for the scene-changing actions, not the clock's).
+        let kept = name.is_some().then(|| self.history.clone());
+        let kept_joins = self.history.joins;
         if name.is_some() {
             self.end_drag();
         }
@@ -158,6 +162,13 @@ impl AppState {
         let history = std::mem::take(&mut self.history);
         self.update(action);
         self.history = history;
+        if self.notice.as_ref().is_some_and(|n| n.refused) {
+            if let Some(kept) = kept {
+                self.history = kept;
+            }
+            self.history.joins = kept_joins;
+            return;
+        }
         if self.finger != Finger::Thumb {
             self.four_joint_model = self.model;
         }
