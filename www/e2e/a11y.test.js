@@ -403,15 +403,17 @@ for (const [name, size] of [['projector', PROJECTOR], ['phone', PHONE]]) {
 
 
 test('the touchable part of the wall differs from the wall line by shape and, for colour-blind viewers, by colour', async () => {
-  const { page, problems, context } = await openPage(browser, server.url, PROJECTOR);
+  // The target up and to the left (a link's scene), so that no phalanx crosses the marks measured.
+  const { page, problems, context } = await openPage(browser, `${server.url}?target=-20,40`, PROJECTOR);
   const described = await page.textContent('[data-testid="canvas-description"]');
   const [, a, b] = described.match(/the tip can touch it for x = (-?[\d.]+) to (-?[\d.]+) mm/).map(Number);
   const wallY = -18;
   // A column of canvas pixels (device px) through the wall line at x (mm): the colour on the
   // line and how many pixels of that colour the column has (the mark's thickness).
-  const column = (x) => page.$eval('[data-testid="canvas"]', (c, [x, y]) => {
+  // (`dx` device px beside it: the end tick is 2 px wide, and x = a may round to the pixel next to it.)
+  const column = (x, dx = 0) => page.$eval('[data-testid="canvas"]', (c, [x, y, dx]) => {
     const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
-    const px = Math.round(left + ((x - x0) / (x1 - x0)) * width);
+    const px = Math.round(left + ((x - x0) / (x1 - x0)) * width) + dx;
     const py = Math.round(top + ((y1 - y) / (y1 - y0)) * height);
     const data = c.getContext('2d').getImageData(px, py - 40, 1, 81).data;
     const at = (i) => [data[4 * i], data[4 * i + 1], data[4 * i + 2]];
@@ -419,9 +421,10 @@ test('the touchable part of the wall differs from the wall line by shape and, fo
     let run = 0;
     for (let i = 0; i < 81; i += 1) if (at(i).every((v, k) => Math.abs(v - centre[k]) <= 8)) run += 1;
     return { centre, run, background: at(0), below: at(80) };
-  }, [x, wallY]);
+  }, [x, wallY, dx]);
   const bar = await column(a + 0.8 * (b - a));
-  const end = await column(a);
+  const ends = await Promise.all([-1, 0, 1].map((dx) => column(a, dx)));
+  const end = ends.reduce((tallest, c) => (c.run > tallest.run ? c : tallest));
   const line = await column(-50);
   console.log(`touch bar ${bar.centre} × ${bar.run} px, end tick × ${end.run} px, wall line ${line.centre} × ${line.run} px, shading ${line.below}`);
   assert.ok(bar.run >= 2 * line.run, `bar ${bar.run} px vs line ${line.run} px thick`);
