@@ -93,8 +93,8 @@ test('run (1) capped at 3 is "still closing in", and has no stall to jump to', a
   assert.ok(d[2] < d[1] && d[1] < d[0], `${d}`);
   assert.equal(await page.getAttribute('[data-testid="jump-to-stuck"]', 'aria-disabled'), 'true');
   assert.match(await page.getAttribute('[data-testid="jump-to-stuck"]', 'title'), /still closing in/);
+  // No repeat to tell of: the note is empty (its line stays, so that the canvas keeps its size).
   assert.equal(await lab.text('repeat-note'), '');
-  assert.equal(await page.isVisible('[data-testid="repeat-note"]'), false);
   // (aria-disabled, not disabled: a click still reaches it and says why.)
   await page.$eval('[data-testid="jump-to-stuck"]', (el) => el.click());
   assert.match(await lab.text('notice'), /still closing in/);
