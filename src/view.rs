@@ -120,6 +120,28 @@ impl ViewBox {
         }
     }
 
+    /// The box a fit view (the finger's whole reach) is drawn with on a plot of `plot_css` CSS
+    /// px: the box itself (the viewport grows it to the plot's aspect) when that draws at least
+    /// [`FIT_MIN_PX_PER_MM`] or the plot is a phone's (narrower than [`FIT_MIN_PLOT_WIDTH`]);
+    /// otherwise the aspect-grown box shrunk about its centre to that scale, keeping at least
+    /// [`FIT_MIN_SHOWN`] of it per side. A browser zoomed to 150 % gives the page a window two
+    /// thirds as large in CSS px: the whole reach fitted to it would be drawn *smaller* on the
+    /// screen (the page's text and buttons take 1.5× the screen), so the fit view shows a little
+    /// less of the reach instead, and zoom enlarges the drawing as it enlarges the text.
+    pub fn fit_on(&self, plot_css: [f64; 2]) -> ViewBox {
+        let [w, h] = plot_css;
+        if !(w.is_finite() && h.is_finite() && w >= FIT_MIN_PLOT_WIDTH && h > 0.0) {
+            return *self;
+        }
+        let grown = self.fit_aspect(w, h);
+        let scale = w / (grown.x_max - grown.x_min);
+        if scale >= FIT_MIN_PX_PER_MM || !scale.is_finite() {
+            return *self;
+        }
+        let kept = (scale / FIT_MIN_PX_PER_MM).max(FIT_MIN_SHOWN);
+        grown.zoomed(grown.centre(), 1.0 / kept, 0.0, f64::INFINITY)
+    }
+
     /// The box grown about its centre so that its aspect ratio equals `width_px / height_px`,
     /// keeping millimetres square on screen.
     pub fn fit_aspect(&self, width_px: f64, height_px: f64) -> ViewBox {
@@ -130,6 +152,17 @@ impl ViewBox {
         ViewBox { x_min: cx - w / 2.0, x_max: cx + w / 2.0, y_min: cy - h / 2.0, y_max: cy + h / 2.0 }
     }
 }
+
+/// The least scale of the fit view (CSS px per mm, see [`ViewBox::fit_on`]): a 78 mm index
+/// finger at least 312 CSS px long. 1280×720 draws its whole reach at 3.3 px/mm, 1920×1080 at
+/// 5.5: the first shows 82 % of the reach's height, the second all of it.
+pub const FIT_MIN_PX_PER_MM: f64 = 4.0;
+
+/// The least part of the reach the fit view keeps per side, however small the plot.
+pub const FIT_MIN_SHOWN: f64 = 0.6;
+
+/// Plots narrower than this (CSS px), a phone's, show the whole reach: there a pinch zooms.
+pub const FIT_MIN_PLOT_WIDTH: f64 = 400.0;
 
 /// Where the plot sits on a canvas of a given size: margins for the axis labels, in pixels.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -162,6 +195,12 @@ impl Layout {
     pub fn y_label_area(&self) -> f64 {
         // Room for labels like "−18.005" beside the axis title.
         (84.0 * self.dpr).round()
+    }
+
+    /// The plot's size in CSS px (the canvas less the axes' margins), for [`ViewBox::fit_on`].
+    pub fn plot_css(&self) -> [f64; 2] {
+        let vp = self.viewport(&ViewBox { x_min: 0.0, x_max: 1.0, y_min: 0.0, y_max: 1.0 });
+        [vp.width / self.dpr, vp.height / self.dpr]
     }
 
     /// The viewport of `view` on this canvas, its box grown to keep millimetres square.
@@ -254,6 +293,21 @@ mod tests {
             assert!(((f.x_max - f.x_min) / (f.y_max - f.y_min) - w / h).abs() < 1e-12);
             assert!(f.x_min <= b.x_min && f.x_max >= b.x_max && f.y_min <= b.y_min && f.y_max >= b.y_max);
             assert!(((f.x_min + f.x_max) - (b.x_min + b.x_max)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_fit_view_for_a_plot_never_grows_and_ignores_a_plot_of_no_size() {
+        let b = ViewBox { x_min: -40.0, x_max: 90.0, y_min: -80.0, y_max: 80.0 };
+        for plot in [[f64::NAN, 300.0], [500.0, 0.0], [f64::INFINITY, 500.0], [399.0, 900.0]] {
+            assert_eq!(b.fit_on(plot), b, "{plot:?}");
+        }
+        for plot in [[400.0, 250.0], [450.0, 500.0], [700.0, 500.0], [2000.0, 2000.0]] {
+            let f = b.fit_on(plot);
+            let grown = b.fit_aspect(plot[0], plot[1]);
+            assert!(f.x_min >= grown.x_min - 1e-9 && f.x_max <= grown.x_max + 1e-9, "{plot:?}: {f:?}");
+            let kept = (f.x_max - f.x_min) / (grown.x_max - grown.x_min);
+            assert!((FIT_MIN_SHOWN - 1e-12..=1.0 + 1e-12).contains(&kept), "{plot:?}: {kept}");
         }
     }
 

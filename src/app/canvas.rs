@@ -128,6 +128,12 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 _ => render::fit_canvas(&element),
             };
             layout.set_value(Some(size));
+            // A new plot size redraws through the state: the fit view is drawn for the plot.
+            let plot = size.plot_css();
+            if state.with_untracked(|s| s.plot_css()) != Some(plot) {
+                dispatch(state, Action::PlotResized(plot));
+                return;
+            }
             let scale = if presenting { PRESENT_SCALE } else { 1.0 };
             let drawn = Layout { dpr: size.dpr * scale, ..size };
             let _ = element.set_attribute("data-look", &format!("{look:?}").to_lowercase());

@@ -12,7 +12,7 @@ const KEYS: [(&str, &str); 9] = [
     ("← / →", "previous / next iteration"),
     ("Home / End", "first / last iteration"),
     ("+ / −", "zoom in / out about the centre of the view"),
-    ("0", "fit the finger's whole reach"),
+    ("0", "fit the finger's reach to the canvas (at least 4 px per mm)"),
     ("p", "enter or leave presentation mode (the canvas fills the window, larger and in high contrast)"),
     ("?", "open this help"),
     ("Esc", "close this help; leave presentation mode"),

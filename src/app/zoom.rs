@@ -26,7 +26,7 @@ pub fn ZoomButtons(state: RwSignal<AppState>) -> impl IntoView {
             <button data-testid="zoom-out" aria-label="zoom out" title="zoom out" on:click=move |_| zoom(1.0 / ZOOM_STEP)>
                 "−"
             </button>
-            <button data-testid="zoom-fit" aria-label="fit the finger's reach" title="show the whole reach" on:click=move |_| dispatch(state, Action::FitView)>
+            <button data-testid="zoom-fit" aria-label="fit the finger's reach" title="fit the finger's reach to the canvas" on:click=move |_| dispatch(state, Action::FitView)>
                 "fit"
             </button>
         </div>

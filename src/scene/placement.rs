@@ -613,12 +613,18 @@ fn boxed_labels(
         );
         (a < b && line_shown).then_some([a, b])
     };
+    // The bracket and its end ticks, drawn up to 15 CSS px above the line (render/finger.rs):
+    // no label on them, the bracket's own neither.
+    for [a, b] in scene.must_enter.iter().filter_map(visible) {
+        placer.take(bracket_px([a, b], line_px, dpr));
+    }
     let small = MARK_LABEL_PX * dpr;
     let h = 1.15 * small;
-    let above = [line_px - 8.0 * dpr - h, line_px - 34.0 * dpr - h, line_px - 60.0 * dpr - h];
-    let under = [line_px + 17.0 * dpr, line_px + 43.0 * dpr, line_px + 69.0 * dpr];
+    // Rows 26 CSS px apart, the nearest first.
+    let above = [8.0, 34.0, 60.0, 86.0, 112.0].map(|d| line_px - d * dpr - h);
+    let under = [17.0, 43.0, 69.0, 95.0, 121.0].map(|d| line_px + d * dpr);
     // (text, the mark's visible span in px, the rows to try, what it marks, whether left of the mark first)
-    type Mark<'a> = (&'a str, Option<[f64; 2]>, [f64; 3], BoxedMark, bool);
+    type Mark<'a> = (&'a str, Option<[f64; 2]>, [f64; 5], BoxedMark, bool);
     let marks: [Mark; 3] = [
         ("finger must enter the object", scene.must_enter.iter().find_map(visible), above, BoxedMark::Inside, true),
         (
@@ -643,6 +649,12 @@ fn boxed_labels(
         }
     }
     boxed
+}
+
+/// The wall sequence's bracket over `[a, b]` (device px along the wall line at `line_px`) with
+/// its end ticks: the rectangle it is drawn in, 15 CSS px above the line, 2 px beyond each end.
+fn bracket_px([a, b]: [f64; 2], line_px: f64, dpr: f64) -> [f64; 4] {
+    [a - 2.0 * dpr, line_px - 15.0 * dpr, b - a + 4.0 * dpr, 15.0 * dpr]
 }
 
 #[cfg(test)]
@@ -715,7 +727,10 @@ mod tests {
         let mut sequence = AppState::default();
         sequence.apply(Action::RunWallSequence(WallMode::Cartesian));
         sequence.apply(Action::ShowIteration(usize::MAX));
-        vec![("run (1)", run), ("wall sequence", sequence)]
+        // The fit view as 1280×720 draws it: 4 CSS px per mm, the reach's right end cut off.
+        let mut fitted = sequence.clone();
+        fitted.apply(Action::PlotResized([482.0, 538.0]));
+        vec![("run (1)", run), ("wall sequence", sequence), ("wall sequence", fitted)]
     }
 
     fn place(scene: &Scene, layout: &Layout) -> (Viewport, CanvasLabels, LegendBox) {
@@ -793,6 +808,16 @@ mod tests {
                         );
                     }
                     assert!(!overlap(r, &legend_box.frame), "{what} at {dpr}: {label} on the legend");
+                    let line_px = viewport.to_pixel([0.0, scene.wall_y])[1];
+                    for m in &scene.must_enter {
+                        let [a, b] = [viewport.to_pixel([m[0], 0.0])[0], viewport.to_pixel([m[1], 0.0])[0]];
+                        let bracket = [a - 2.0 * dpr, line_px - 15.0 * dpr, b - a + 4.0 * dpr, 15.0 * dpr];
+                        assert!(
+                            !overlap(r, &bracket),
+                            "{what} at {dpr} ({:?}): {label} {r:?} on the bracket {bracket:?}",
+                            viewport.view
+                        );
+                    }
                 }
             }
         }

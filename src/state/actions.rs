@@ -133,4 +133,7 @@ pub enum Action {
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),
+    /// The canvas's plot is now this many CSS px wide and high: the fit view is drawn for it
+    /// ([`crate::view::ViewBox::fit_on`]). Changes nothing else (not even the notice).
+    PlotResized([f64; 2]),
 }

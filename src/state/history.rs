@@ -105,7 +105,12 @@ fn joins_of(action: &Action) -> Option<Joins> {
 fn automatic(action: &Action) -> bool {
     matches!(
         action,
-        Action::Tick | Action::TickBy(_) | Action::Advance { .. } | Action::Hover(_) | Action::SetReducedMotion(_)
+        Action::Tick
+            | Action::TickBy(_)
+            | Action::Advance { .. }
+            | Action::Hover(_)
+            | Action::SetReducedMotion(_)
+            | Action::PlotResized(_)
     )
 }
 

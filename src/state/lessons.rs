@@ -241,7 +241,7 @@ impl AppState {
                     });
                     if let Some((i, tip)) = farthest {
                         self.apply(Action::ShowIteration(i));
-                        let width = self.view.x_max - self.view.x_min;
+                        let width = self.view().x_max - self.view().x_min;
                         self.apply(Action::ZoomAt { centre: [tip[0], wall_y], factor: width / view_mm });
                     }
                 }

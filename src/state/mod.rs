@@ -178,6 +178,8 @@ pub struct AppState {
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
+    /// The canvas's plot size (CSS px) once the page has laid it out: the fit view is drawn for it.
+    plot_css: Option<[f64; 2]>,
     /// The model of the four-joint fingers, kept while the thumb (free only) is chosen, so that
     /// index → thumb → index comes back with the model it left.
     four_joint_model: ModelKind,
@@ -229,6 +231,7 @@ impl Default for AppState {
             reduced_motion: false,
             presenting: false,
             hover: None,
+            plot_css: None,
             four_joint_model: ModelKind::Coupled,
             history: history::History::default(),
         };
@@ -393,9 +396,19 @@ impl AppState {
         self.headline.as_deref()
     }
 
-    /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect.
+    /// The canvas's plot size (CSS px) the page last laid out, if any.
+    pub fn plot_css(&self) -> Option<[f64; 2]> {
+        self.plot_css
+    }
+
+    /// The region of the plane the canvas shows (mm), before it is grown to the canvas's aspect:
+    /// the view chosen, except that the fit view (the finger's whole reach) is drawn for the
+    /// plot's size ([`ViewBox::fit_on`]: at least 4 CSS px per mm, so that browser zoom enlarges it).
     pub fn view(&self) -> ViewBox {
-        self.view
+        match self.plot_css {
+            Some(plot) if self.view == ViewBox::fit_reach(&self.chain) => self.view.fit_on(plot),
+            _ => self.view,
+        }
     }
 
     /// Whether the canvas shows the reachable workspace.

@@ -18,11 +18,12 @@ impl AppState {
     pub(super) fn update(&mut self, action: Action) {
         // Hovering the canvas or entering presentation mode leaves the notice of a refused
         // input where it is.
-        if !matches!(action, Action::Hover(_) | Action::Present(_)) {
+        if !matches!(action, Action::Hover(_) | Action::Present(_) | Action::PlotResized(_)) {
             self.notice = None;
         }
         match action {
             Action::Hover(at) => self.hover = at,
+            Action::PlotResized(plot) => self.plot_css = Some(plot),
             // The history's own actions: `apply` does them (history.rs), never this update.
             Action::Undo | Action::Redo | Action::BackToScene | Action::StartHistory => {}
             Action::SelectFinger(finger) => {
@@ -321,6 +322,7 @@ impl AppState {
                 let mut pose = Variables::zeros();
                 pose.as_mut_slice()[..chain.dof()].copy_from_slice(&q.as_slice()[..chain.dof()]);
                 self.pose = chain.clamp(&pose);
+                let fitted = self.view == ViewBox::fit_reach(&self.chain);
                 self.finger = finger;
                 self.model = model;
                 self.coupling = coupling;
@@ -337,9 +339,14 @@ impl AppState {
                         refused: false,
                     });
                 }
-                // A shorter finger has a narrower widest view: the view shrinks into it (as a
-                // link of this finger would be read) and its centre stays within it.
-                self.zoom_view(self.view.centre(), 1.0);
+                // The fit view stays the fit view, of the new finger. Any other: a shorter finger
+                // has a narrower widest view, so the view shrinks into it (as a link of this
+                // finger would be read) and its centre stays within it.
+                if fitted {
+                    self.view = ViewBox::fit_reach(&self.chain);
+                } else {
+                    self.zoom_view(self.view.centre(), 1.0);
+                }
                 self.analyse();
                 self.solve();
             }

@@ -17,18 +17,18 @@ impl AppState {
         0.5 * MAX_VIEW_REACHES * self.chain.total_length()
     }
 
-    /// Zooms the view by `factor` about `about`, its sides kept between the narrowest view and
+    /// Zooms the view as drawn by `factor` about `about`, its sides kept between the narrowest view and
     /// the finger's widest, and its centre within the widest view.
     pub(super) fn zoom_view(&mut self, about: [f64; 2], factor: f64) {
-        self.view = self.view.zoomed(about, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
+        self.view = self.view().zoomed(about, factor, MIN_VIEW_MM, MAX_VIEW_REACHES * self.chain.total_length());
         self.pan_by([0.0, 0.0]);
     }
 
-    /// Moves the view by `by` mm, keeping its centre within the widest view of the finger, so
+    /// Moves the view as drawn by `by` mm, keeping its centre within the widest view of the finger, so
     /// it cannot get lost.
     pub(super) fn pan_by(&mut self, by: [f64; 2]) {
         let bound = self.view_centre_bound();
-        let v = self.view;
+        let v = self.view();
         let c = v.centre();
         let dx = (c[0] + by[0]).clamp(-bound, bound) - c[0];
         let dy = (c[1] + by[1]).clamp(-bound, bound) - c[1];

@@ -412,7 +412,7 @@ test('the touchable part of the wall differs from the wall line by shape and, fo
   // line and how many pixels of that colour the column has (the mark's thickness).
   // (`dx` device px beside it: the end tick is 2 px wide, and x = a may round to the pixel next to it.)
   // (`mark`: the colour is the most saturated pixel within 4 rows of the line, the bar's or the
-  // tick's, not the antialiased edge that the line's row may fall on.)
+  // tick's, not the antialiased edge that the line's row may fall on; 'dark': the darkest within 2.)
   const column = (x, dx = 0, mark = false) => page.$eval('[data-testid="canvas"]', (c, [x, y, dx, mark]) => {
     const [x0, x1, y0, y1, left, top, width, height] = c.dataset.viewport.split(',').map(Number);
     const px = Math.round(left + ((x - x0) / (x1 - x0)) * width) + dx;
@@ -421,7 +421,10 @@ test('the touchable part of the wall differs from the wall line by shape and, fo
     const at = (i) => [data[4 * i], data[4 * i + 1], data[4 * i + 2]];
     const saturation = (p) => Math.max(...p) - Math.min(...p);
     let centre = at(40);
-    for (let i = 36; mark && i <= 44; i += 1) if (saturation(at(i)) > saturation(centre)) centre = at(i);
+    const darkness = (p) => -(p[0] + p[1] + p[2]);
+    for (let i = 36; mark === true && i <= 44; i += 1) if (saturation(at(i)) > saturation(centre)) centre = at(i);
+    // The grey wall line: the darkest pixel within 2 rows (at a fractional row it may not be the centre one).
+    for (let i = 38; mark === 'dark' && i <= 42; i += 1) if (darkness(at(i)) > darkness(centre)) centre = at(i);
     let run = 0;
     for (let i = 0; i < 81; i += 1) if (at(i).every((v, k) => Math.abs(v - centre[k]) <= 8)) run += 1;
     return { centre, run, background: at(0), below: at(80) };
@@ -429,7 +432,8 @@ test('the touchable part of the wall differs from the wall line by shape and, fo
   const bar = await column(a + 0.8 * (b - a), 0, true);
   const ends = await Promise.all([-1, 0, 1].map((dx) => column(a, dx, true)));
   const end = ends.reduce((tallest, c) => (c.run > tallest.run ? c : tallest));
-  const line = await column(-50);
+  // The wall line past the bars' far end, clear of the labels, inside the fit view (x = −37 to 83 mm at 1280×720).
+  const line = await column(80, 0, 'dark');
   console.log(`touch bar ${bar.centre} × ${bar.run} px, end tick × ${end.run} px, wall line ${line.centre} × ${line.run} px, shading ${line.below}`);
   // The bar is drawn twice the line's width; antialiasing at a fractional row can take a pixel
   // off the count of either: at least 1.5 times.

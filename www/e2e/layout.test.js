@@ -14,14 +14,16 @@ let browser;
 before(async () => { server = await serveDist(); browser = await launch(); });
 after(async () => { await browser?.close(); await server?.close(); });
 
-/** The four view sizes of the issue, and the projector at 150 % browser zoom: the window's
- * 1280×720 screen pixels are 853×480 CSS px at 1.5 device pixels each. */
+/** The four view sizes of the issue, and each screen at 150 % browser zoom: a window of W×H
+ * screen pixels is W/1.5 × H/1.5 CSS px at 1.5 device pixels each. */
 const SIZES = {
   'projector-1280x720': { width: 1280, height: 720, deviceScaleFactor: 1 },
   'laptop-1366x768': { width: 1366, height: 768, deviceScaleFactor: 1 },
   'large-1920x1080': { width: 1920, height: 1080, deviceScaleFactor: 1 },
   'phone-390x844': { width: 390, height: 844, deviceScaleFactor: 3 },
   'projector-zoom-150': { width: 853, height: 480, deviceScaleFactor: 1.5 },
+  'laptop-zoom-150': { width: 911, height: 512, deviceScaleFactor: 1.5 },
+  'large-zoom-150': { width: 1280, height: 720, deviceScaleFactor: 1.5 },
 };
 
 /** The client box of the first element matching `selector`. */
@@ -81,15 +83,20 @@ test('the canvas grows with the window: wider at 1920×1080 than at 1280×720, t
   const [small, large] = [measured['projector-1280x720'], measured['large-1920x1080']];
   assert.ok(small && large, 'both sizes were measured');
   assert.ok(large.canvasWidth > small.canvasWidth * 1.35, `canvas ${large.canvasWidth} px at 1920, ${small.canvasWidth} px at 1280`);
-  assert.ok(large.proximal > small.proximal * 1.5, `M–P drawn ${large.proximal.toFixed(1)} px at 1920, ${small.proximal.toFixed(1)} px at 1280`);
+  // The window is 1.5× as tall; at 1280×720 the fit view is already drawn at its floor of 4 CSS px
+  // per mm (src/view.rs, FIT_MIN_PX_PER_MM), at 1920×1080 the whole reach fills the height.
+  assert.ok(large.proximal > small.proximal * 1.25, `M–P drawn ${large.proximal.toFixed(1)} px at 1920, ${small.proximal.toFixed(1)} px at 1280`);
 });
 
-test('browser zoom at 150 % draws the finger larger on the screen than at 100 %', () => {
-  const [plain, zoomed] = [measured['projector-1280x720'], measured['projector-zoom-150']];
-  assert.ok(plain && zoomed, 'both were measured');
-  // Both in screen pixels: device pixels of the backing store (1 per CSS px at 100 %, 1.5 at 150 %).
-  assert.ok(zoomed.proximal > plain.proximal * 1.05, `M–P drawn ${zoomed.proximal.toFixed(1)} screen px at 150 %, ${plain.proximal.toFixed(1)} at 100 %`);
-});
+for (const [screen, plainName, zoomedName] of [['1280×720', 'projector-1280x720', 'projector-zoom-150'],
+  ['1366×768', 'laptop-1366x768', 'laptop-zoom-150'], ['1920×1080', 'large-1920x1080', 'large-zoom-150']]) {
+  test(`browser zoom at 150 % draws the finger larger on a ${screen} screen than at 100 %`, () => {
+    const [plain, zoomed] = [measured[plainName], measured[zoomedName]];
+    assert.ok(plain && zoomed, 'both were measured');
+    // Both in screen pixels: device pixels of the backing store (1 per CSS px at 100 %, 1.5 at 150 %).
+    assert.ok(zoomed.proximal > plain.proximal * 1.05, `M–P drawn ${zoomed.proximal.toFixed(1)} screen px at 150 %, ${plain.proximal.toFixed(1)} at 100 %`);
+  });
+}
 
 for (const name of ['projector-1280x720', 'large-1920x1080', 'phone-390x844']) {
   test(`at ${name} a refused limit's notice stands right under its slider, as well as in the status area`, async () => {

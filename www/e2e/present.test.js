@@ -81,7 +81,7 @@ test('the button and the p key enter presentation mode, 1.75× larger; Esc and t
   await page.setViewportSize({ width: 1280, height: 720 });
   assert.equal(normal, 20, 'the joint letters are 20 px on the page');
   const normalBox = await box(page, 'canvas');
-  assert.ok(normalBox.width < 1200 && normalBox.height < 600, `the page's canvas ${JSON.stringify(normalBox)} leaves room for the controls`);
+  assert.ok(normalBox.width < 1000 && normalBox.height < 660, `the page's canvas ${JSON.stringify(normalBox)} leaves room for the controls`);
 
   const big = letterM(await fontsAfter(page, () => page.click('[data-testid="presentation-toggle"]')));
   await assertPresenting(page);

@@ -188,7 +188,7 @@ test('resizing the window redraws the canvas at CSS size × devicePixelRatio', a
   await page.setViewportSize({ width: 800, height: 900 });
   await waitForViewportChange(page, old);
   const [w1, h1, cw1, ch1] = await size();
-  assert.ok(cw1 < cw0, `the canvas got narrower: ${cw0} → ${cw1}`);
+  assert.ok(cw1 !== cw0 && ch1 !== ch0, `the canvas took the new window's size: ${cw0}×${ch0} → ${cw1}×${ch1} CSS px`);
   assert.deepEqual([w1, h1], [Math.round(cw1 * 2), Math.round(ch1 * 2)]);
   const vp = await viewportOf(page);
   assert.ok(vp.left + vp.width <= w1 && vp.top + vp.height <= h1, JSON.stringify(vp));

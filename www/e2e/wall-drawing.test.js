@@ -173,11 +173,13 @@ test('two wall bars: plum where the tip touches, violet where it touches with no
   assert.deepEqual(plain, [7.8, 75.9]);
   assert.deepEqual(clean, [17.7, 75.9]);
   // Along the wall: the plain bar (9 CSS px into the object) over the plain interval only, the
-  // clean bar (on the line) over the clean interval only. (x = 12 to 16, under the tip, its target and its ellipse, is skipped.)
-  for (const x of [9, 40, 60, 72]) assert.ok(near(await pixelAt(page, [x, H], 9), TOUCH, 20), `plain bar at x = ${x}: ${await pixelAt(page, [x, H], 9)}`);
+  // clean bar (on the line) over the clean interval only. (x = 12 to 16, under the tip, its target and its ellipse, is
+  // skipped, and so is x = 40, where run (1)'s first step crosses the plain bar.)
+  for (const x of [9, 48, 60, 72]) assert.ok(near(await pixelAt(page, [x, H], 9), TOUCH, 20), `plain bar at x = ${x}: ${await pixelAt(page, [x, H], 9)}`);
   for (const x of [20, 40, 60, 72]) assert.ok(near(await pixelAt(page, [x, H]), CLEAN, 20), `clean bar at x = ${x}: ${await pixelAt(page, [x, H])}`);
   for (const x of [2, 14, 16]) assert.ok(!near(await pixelAt(page, [x, H]), CLEAN, 60), `no clean bar at x = ${x}`);
-  for (const x of [-40, 3, 90, 120]) {
+  // (Beyond each end, inside the fit view: x = −37 to 83 mm at 1280×720.)
+  for (const x of [-25, 3, 80]) {
     assert.ok(!near(await pixelAt(page, [x, H], 9), TOUCH, 40), `no plain bar at x = ${x}`);
     assert.ok(!near(await pixelAt(page, [x, H]), CLEAN, 60), `no clean bar at x = ${x}`);
   }
