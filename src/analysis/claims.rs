@@ -11,6 +11,7 @@ use std::f64::consts::PI;
 use crate::kinematics::{ChainSpec, Finger, InputError, JointLimit, Model};
 
 use super::wall::{Interval, REPORT_WALL_Y, wall_cases};
+use super::words::{MINUS, num};
 
 /// How far a printed value may be from the exact one and still be right up to rounding (mm):
 /// the report's own convergence tolerance, 0.01 mm.
@@ -87,8 +88,68 @@ pub struct Claim {
     pub exact: String,
     /// How the two compare.
     pub verdict: Verdict,
-    /// One or two sentences saying why.
+    /// One or two sentences saying why, derived from the computed values.
     pub reason: String,
+    /// The numbers the verdict compares: each printed one of the report beside its exact value
+    /// (what the card's digits must tell apart).
+    pub compared: Vec<Compared>,
+    /// The exact value as numbers, for a student's prediction; `None` when only the verdict
+    /// can be predicted.
+    pub answer: Option<Quantity>,
+}
+
+/// One number of the report beside the exact value it is judged against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compared {
+    /// As the report prints it.
+    pub report: Printed,
+    /// Computed here.
+    pub exact: f64,
+}
+
+/// What kind of value a claim's answer is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    /// One number (`value[0]`).
+    Number,
+    /// A point (x, y).
+    Point,
+    /// A range [low, high].
+    Range,
+}
+
+/// The unit of a claim's answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unit {
+    /// Millimetres.
+    Mm,
+    /// Radians (shown with degrees beside them).
+    Rad,
+}
+
+/// A claim's exact value as numbers, with the tolerance within which a prediction is right.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quantity {
+    /// Number, point or range.
+    pub shape: Shape,
+    /// The value (`value[1]` unused for a number).
+    pub value: [f64; 2],
+    /// mm or rad.
+    pub unit: Unit,
+    /// How far a prediction may be and still be right (in `unit`).
+    pub tolerance: f64,
+}
+
+impl Quantity {
+    /// One number.
+    pub fn number(value: f64, unit: Unit, tolerance: f64) -> Quantity {
+        Quantity { shape: Shape::Number, value: [value, 0.0], unit, tolerance }
+    }
+
+    /// A point or a range.
+    pub fn two(shape: Shape, value: [f64; 2], unit: Unit, tolerance: f64) -> Quantity {
+        Quantity { shape, value, unit, tolerance }
+    }
 }
 
 /// A number as the report prints it: its value and its number of decimals.
@@ -126,6 +187,38 @@ impl Printed {
         }
     }
 
+    /// Whether `exact` rounds to the printed value at its digits.
+    pub fn rounds_to(&self, exact: f64) -> bool {
+        (self.value - exact).abs() <= 0.5 * 10f64.powi(-(self.decimals as i32)) + 1e-9
+    }
+
+    /// `exact` printed beside this number on a card: with two digits more than the report's
+    /// when it rounds to the report's value; otherwise with as many digits as it takes to differ
+    /// from it visibly while keeping the exact value's leading digits (67.54998 beside 67.54, not
+    /// 67.5500, whose rounding hides that the report truncated).
+    pub fn show(&self, exact: f64) -> String {
+        let d0 = self.decimals as usize;
+        if self.rounds_to(exact) {
+            return num(exact, d0 + 2);
+        }
+        let head = |text: &str| -> String {
+            let cut = text.find('.').map_or(text.len(), |dot| if d0 == 0 { dot } else { dot + 1 + d0 });
+            text.chars().take(cut).collect()
+        };
+        let precise = format!("{exact:.15}");
+        (d0..=d0 + 10)
+            .find(|&d| {
+                let text = format!("{exact:.d$}");
+                text != format!("{:.d$}", self.value) && head(&text) == head(&precise)
+            })
+            .map_or_else(|| num(exact, d0 + 2), |d| num(exact, d))
+    }
+
+    /// This number beside `exact`, for [`Claim::compared`].
+    pub fn against(self, exact: f64) -> Compared {
+        Compared { report: self, exact }
+    }
+
     /// Whether both ends of a printed range match an exact interval (the weaker verdict).
     pub fn matches_interval(range: [Printed; 2], exact: Interval) -> Option<Verdict> {
         Some(range[0].matches(exact[0])?.worse(range[1].matches(exact[1])?))
@@ -134,7 +227,7 @@ impl Printed {
 
 impl std::fmt::Display for Printed {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{:.*}", self.decimals as usize, self.value)
+        f.write_str(&num(self.value, self.decimals as usize))
     }
 }
 
@@ -145,10 +238,15 @@ fn best_match(range: [Printed; 2], exact: &[Interval]) -> Option<Verdict> {
 
 /// Intervals as people read them: "[34.4883, 62.1611] ∪ [70.0000, 71.0000]", or "none".
 pub fn show_intervals(intervals: &[Interval]) -> String {
+    card_intervals(intervals).replace(MINUS, "-")
+}
+
+/// Intervals as the cards print them, four decimals and U+2212 minus signs, or "none".
+pub fn card_intervals(intervals: &[Interval]) -> String {
     if intervals.is_empty() {
         return "none".into();
     }
-    intervals.iter().map(|i| format!("[{:.4}, {:.4}]", i[0], i[1])).collect::<Vec<_>>().join(" ∪ ")
+    intervals.iter().map(|i| format!("[{}, {}]", num(i[0], 4), num(i[1], 4))).collect::<Vec<_>>().join(" ∪ ")
 }
 
 /// The intervals of `exact` that overlap the printed range (what the claim should have said).
@@ -225,23 +323,26 @@ pub fn wall_claims(h: f64) -> Result<Vec<Claim>, InputError> {
         let shown = if exact.is_empty() {
             "none".to_string()
         } else {
-            exact.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>().join(", ")
+            exact.iter().map(|&x| format!("{} mm", report.show(x))).collect::<Vec<_>>().join(", ")
         };
         let reason = match (verdict, exact.first()) {
             (Verdict::Right, _) => "θP = asin((h + L₃)/L₂) on the cos θP > 0 branch keeps every joint inside its limits, so the report's point is the exact contact.".to_string(),
-            (Verdict::RightUpToRounding, Some(x)) => format!(
-                "The pose is inside all limits, but the report rounded on the way (sin θP to −0.098, cos θP to 0.9952), so it is {:.4} mm off the exact {x:.4}.",
-                (report.value - x).abs()
+            (Verdict::RightUpToRounding, Some(&x)) => format!(
+                "The pose is inside all limits, but the report rounded on the way (sin θP to −0.098, cos θP to 0.9952), so it is {} mm off the exact {} mm.",
+                num((report.value - x).abs(), 4),
+                report.show(x)
             ),
-            _ => format!("Under all limits the contact is at {shown}, not at {report}."),
+            _ => format!("Under all limits the contact is at {shown}, not at {report} mm."),
         };
         claims.push(Claim {
             id: "wall.a",
             statement: "proximal phalanx horizontal (θM = 0) and distal phalanx vertical: the contact x = α".into(),
-            report: format!("α = {report}"),
+            report: format!("α = {report} mm"),
             exact: shown,
             verdict,
             reason,
+            compared: exact.first().map(|&x| report.against(x)).into_iter().collect(),
+            answer: exact.first().map(|&x| Quantity::number(x, Unit::Mm, ROUNDING_TOLERANCE)),
         });
     }
 
@@ -281,7 +382,10 @@ pub fn wall_claims(h: f64) -> Result<Vec<Claim>, InputError> {
     Ok(claims)
 }
 
-fn range_claim(
+/// The claim that a printed `range` is where the tip touches the wall in one case, judged
+/// against the exact intervals under `all` limits and under the `fewer` limits the report
+/// `used`; its reason is derived from the verdict and those intervals.
+pub fn range_claim(
     id: &'static str,
     statement: String,
     range: [Printed; 2],
@@ -291,14 +395,23 @@ fn range_claim(
 ) -> Claim {
     let verdict = Verdict::judge(best_match(range, all), best_match(range, fewer));
     let near_all = overlapping(range, all);
-    let exact = show_intervals(&near_all);
+    let (exact, compared, answer) = match near_all.as_slice() {
+        [one] => (
+            format!("{} ≤ x ≤ {} mm", range[0].show(one[0]), range[1].show(one[1])),
+            vec![range[0].against(one[0]), range[1].against(one[1])],
+            Some(Quantity::two(Shape::Range, *one, Unit::Mm, ROUNDING_TOLERANCE)),
+        ),
+        _ => (format!("{} mm", card_intervals(&near_all)), Vec::new(), None),
+    };
+    let exact = if near_all.is_empty() { "none".to_string() } else { exact };
     let reason = match verdict {
         Verdict::Right => {
             "Every end of the range is attained by a pose inside all joint limits, as the exact computation confirms."
                 .to_string()
         }
         Verdict::RightUpToRounding => format!(
-            "The range is right under all limits; its ends differ from the exact {exact} only by rounding (truncated digits)."
+            "The range is right under all limits; its ends differ from the exact {exact} by less than the tolerance {} mm.",
+            num(ROUNDING_TOLERANCE, 2)
         ),
         Verdict::RightOnlyUnderFewerLimits => {
             let under_all = if near_all.is_empty() {
@@ -307,17 +420,26 @@ fn range_claim(
                 format!("under all limits the range is only {exact}")
             };
             format!(
-                "The derivation used {used}; with only those limits the range is {}, but {under_all}.",
-                show_intervals(&overlapping(range, fewer))
+                "The derivation used {used}; with only those limits the range is {} mm, but {under_all}.",
+                card_intervals(&overlapping(range, fewer))
             )
         }
         Verdict::Wrong => format!(
-            "Neither under all limits ({}) nor under the limits the report used ({}) is this the range.",
-            show_intervals(all),
-            show_intervals(fewer)
+            "Neither under all limits ({} mm) nor under the limits the report used ({} mm) is this the range.",
+            card_intervals(all),
+            card_intervals(fewer)
         ),
     };
-    Claim { id, statement, report: format!("{} ≤ x ≤ {}", range[0], range[1]), exact, verdict, reason }
+    Claim {
+        id,
+        statement,
+        report: format!("{} ≤ x ≤ {} mm", range[0], range[1]),
+        exact,
+        verdict,
+        reason,
+        compared,
+        answer,
+    }
 }
 
 #[cfg(test)]

@@ -9,4 +9,5 @@ pub mod penetration;
 pub mod report;
 pub mod solid;
 pub mod wall;
+pub mod words;
 pub mod workspace;

@@ -14,6 +14,7 @@ use super::choices::{Lesson, ModelKind, StartPose, WallMode};
 use super::solving::WALL_SEQUENCE_START;
 use super::text::{clean_path_words, penetration_words};
 use crate::analysis::claims::Claim;
+use crate::analysis::words::{minus_signs, num, num_shortest};
 use crate::analysis::penetration::{deepest_along, penetrations};
 use crate::analysis::solid::{CleanWorkspace, WallVerdict};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
@@ -99,14 +100,15 @@ impl Lesson {
         let chain = Chain::report_index();
         let h = REPORT_WALL_Y;
         let spans = |v: &[[f64; 2]]| {
-            v.iter().map(|t| format!("x = {:.2} to {:.2} mm", t[0], t[1])).collect::<Vec<_>>().join(" and ")
+            v.iter().map(|t| format!("x = {} to {} mm", num(t[0], 2), num(t[1], 2))).collect::<Vec<_>>().join(" and ")
         };
-        match self {
+        let h_text = num_shortest(h);
+        let note = match self {
             Self::WallCases => {
                 let touch = touch_intervals(&chain, h).ok()?;
                 let clean = touch_intervals_without_penetration(&chain, h).ok()?;
                 Some(format!(
-                    "Computed here: the tip touches y = {h} mm for {}, but with no joint inside the object only for {}; \
+                    "Computed here: the tip touches y = {h_text} mm for {}, but with no joint inside the object only for {}; \
                      between the two, the tip is on the wall only with D below it.",
                     spans(&touch),
                     spans(&clean)
@@ -120,14 +122,15 @@ impl Lesson {
                 let outcome = CleanWorkspace::report().solve(target, &run.q).ok()?;
                 let blocked = match (outcome.verdict, outcome.nearest) {
                     (WallVerdict::BlockedByWall { joint, depth }, Some(p)) => format!(
-                        " Every pose that reaches (12, {h}) puts {joint} inside (at least {depth:.1} mm deep): with the solid wall, \
-                         the robust solver stops at the nearest clean point ({:.2}, {:.2}) mm.",
-                        p.x, p.y
+                        " Every pose that reaches (12, {h_text}) puts {joint} inside (at least {depth:.1} mm deep): with the solid wall, \
+                         the robust solver stops at the nearest clean point ({}, {}) mm.",
+                        num(p.x, 2),
+                        num(p.y, 2)
                     ),
                     _ => String::new(),
                 };
                 Some(format!(
-                    "Computed here: the report's pose for (12, {h}) is not a real touch: {inside} (the object is y ≤ {h} mm; \
+                    "Computed here: the report's pose for (12, {h_text}) is not a real touch: {inside} (the object is y ≤ {h_text} mm; \
                      the report's solver knows nothing of it). Cleanly the tip touches the wall only for {}.{blocked}",
                     spans(&clean)
                 ))
@@ -147,6 +150,35 @@ impl Lesson {
                 ))
             }
             _ => None,
+        };
+        // The status line's phrases inside the note print "-18": typeset for the card.
+        note.map(|n| minus_signs(&n))
+    }
+
+    /// One sentence on why the lesson's claims matter.
+    pub fn why_it_matters(self) -> &'static str {
+        match self {
+            Self::ForwardKinematics => {
+                "Why it matters: every solver step rests on forward kinematics, so a wrong tip makes every later iterate wrong."
+            }
+            Self::WallCases => {
+                "Why it matters: where the tip can touch the wall decides which points of it a finger can press at all, and in which pose."
+            }
+            Self::Reachability => {
+                "Why it matters: a too large inner radius calls reachable targets unreachable, and sends a student hunting a solver bug that is not there."
+            }
+            Self::CoupledModel => {
+                "Why it matters: the coupling leaves the solver two joint variables for two tip coordinates, which is what makes the Jacobian square and the closed form possible."
+            }
+            Self::RunOne => {
+                "Why it matters: it is the report's evidence that its solver works, and reproducing it iterate for iterate shows the code here is the report's algorithm."
+            }
+            Self::RunTwo => {
+                "Why it matters: a solver that stalls silently looks like an unreachable target, and only the cause (a clamped fixed point) tells the two apart."
+            }
+            Self::WallSequence => {
+                "Why it matters: a tip that seems to slide suggests the solver follows the wall, and the departure shows it does not, which is why true sliding needs Cartesian steps."
+            }
         }
     }
 
@@ -287,10 +319,10 @@ mod tests {
         assert!((depth - 6.1).abs() < 0.05, "{depth}");
         let run_one = Lesson::RunOne.wall_note().expect("a note");
         assert!(run_one.contains(&format!("D is {depth:.1} mm inside the wall")), "{run_one}");
-        assert!(run_one.contains("Every pose that reaches (12, -18) puts D inside"), "{run_one}");
+        assert!(run_one.contains("Every pose that reaches (12, −18) puts D inside"), "{run_one}");
         let sequence = Lesson::WallSequence.wall_note().expect("a note");
         assert!(
-            sequence.contains("cleanly, the tip touches y = -18 mm only for x = 17.6")
+            sequence.contains("cleanly, the tip touches y = −18 mm only for x = 17.6")
                 || sequence.contains("only for x = 17.7"),
             "{sequence}"
         );

@@ -24,6 +24,7 @@ mod history;
 pub mod lessons;
 mod notice_place;
 mod playback;
+pub mod quiz;
 #[cfg(test)]
 mod playback_tests;
 mod reducer;

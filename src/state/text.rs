@@ -7,18 +7,7 @@ use crate::kinematics::{Solution, Status, Variables};
 use super::choices::{ModelKind, SolverChoice};
 use super::{AppState, Rescue};
 
-/// A count with its digits grouped by threes with spaces, e.g. "1 000 000 000".
-pub fn grouped(n: u64) -> String {
-    let digits = n.to_string();
-    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(' ');
-        }
-        out.push(c);
-    }
-    out
-}
+pub use crate::analysis::words::grouped;
 
 /// Which passes a trace with a gap keeps, e.g. " (trace: the first 10 000 and last 1 000
 /// passes)"; empty when the trace has every pass.

@@ -88,6 +88,7 @@ fn the_coupled_dip_range_is_judged_from_its_printed_decimals() {
     let claims = fk_claims();
     let claim = claims.iter().find(|c| c.id == "coupled.dip_range").expect("claimed");
     assert_eq!(claim.verdict, Verdict::Right, "{}", claim.exact);
-    assert_eq!(claim.exact, "[-1.3963, 0.0000]");
+    // The exact end with two digits more than the report's, and one minus sign (U+2212).
+    assert_eq!(claim.exact, format!("[{}, 0.00] rad", format!("{lo:.6}").replace('-', "−")));
     assert!(claim.report.contains("−1.3963"), "{}", claim.report);
 }
