@@ -31,3 +31,13 @@ pub(crate) fn click_link(name: &str, href: &str) -> Result<(), String> {
     link.click();
     Ok(())
 }
+
+/// Downloads `text` as a file named `name` of type `mime`.
+pub(crate) fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|_| "the browser refused to make the file")?;
+    download_blob(name, &blob)
+}

@@ -4,9 +4,11 @@
 use leptos::prelude::*;
 
 use super::dispatch;
+use super::quiz::{ClaimCheck, QuizBar};
 use crate::analysis::claims::Claim;
 use crate::analysis::report::all_claims;
 use crate::state::Lesson;
+use crate::state::quiz::Quiz;
 use crate::state::{Action, AppState};
 
 /// The buttons that open a lesson.
@@ -45,6 +47,8 @@ pub fn LessonList(state: RwSignal<AppState>) -> impl IntoView {
 pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
     let claims = StoredValue::new(None::<Result<Vec<Claim>, String>>);
     let open = Memo::new(move |_| state.with(|s| s.lesson()));
+    // The quiz outlives a card: the class summary gathers every card's predictions.
+    let quiz = RwSignal::new(Quiz::default());
     // A card that opens past the bottom of the window is scrolled up into it (the controls'
     // column on a projector, the page on a phone); it scrolls inside itself from there.
     let card = NodeRef::<leptos::html::Section>::new();
@@ -79,6 +83,8 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                     </button>
                 </div>
                 <p class="lesson-text">{lesson.explanation()}</p>
+                <p class="lesson-why" data-testid="lesson-why">{lesson.why_it_matters()}</p>
+                <QuizBar quiz=quiz />
                 {lesson.wall_note().map(|note| view! { <p class="lesson-text" data-testid="lesson-wall-note">{note}</p> })}
                 <p class="error">{error}</p>
                 <ol class="claims">
@@ -87,20 +93,12 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                         .map(|c| {
                             view! {
                                 <li data-testid=format!("claim-{}", c.id)>
-                                    <p class="statement">{c.statement}</p>
+                                    <p class="statement">{c.statement.clone()}</p>
                                     <dl>
                                         <dt>"the report says"</dt>
-                                        <dd data-testid="claim-report">{c.report}</dd>
-                                        <dt>"computed here"</dt>
-                                        <dd data-testid="claim-exact">{c.exact}</dd>
+                                        <dd data-testid="claim-report">{c.report.clone()}</dd>
                                     </dl>
-                                    <p>
-                                        <span class=format!("verdict {}", c.verdict.name()) data-testid="claim-verdict">
-                                            {c.verdict.label()}
-                                        </span>
-                                        " "
-                                        <span class="why">{c.reason}</span>
-                                    </p>
+                                    <ClaimCheck claim=c.clone() quiz=quiz />
                                 </li>
                             }
                         })

@@ -13,6 +13,7 @@ mod layout;
 mod lessons;
 mod playback;
 mod present;
+mod quiz;
 mod readouts;
 mod runs;
 mod share;

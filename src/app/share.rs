@@ -11,7 +11,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::dispatch;
-use super::download::download_blob;
+use super::download::download_text;
 use crate::export;
 
 use crate::state::{Action, AppState, Notice, SharedScene};
@@ -127,16 +127,6 @@ pub fn ReadNotices(restored: RwSignal<Option<Restored>>) -> impl IntoView {
             </div>
         })
     }
-}
-
-/// Downloads `text` as a file named `name` of type `mime`.
-fn download_text(name: &str, mime: &str, text: &str) -> Result<(), String> {
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
-    let options = web_sys::BlobPropertyBag::new();
-    options.set_type(mime);
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
-        .map_err(|_| "the browser refused to make the file")?;
-    download_blob(name, &blob)
 }
 
 /// The page's address without its query and fragment, with `query` as the new query.

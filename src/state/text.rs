@@ -8,6 +8,7 @@ use super::choices::{ModelKind, SolverChoice};
 use super::{AppState, Rescue};
 
 pub use crate::analysis::words::grouped;
+use crate::analysis::words::outcome_words;
 
 /// Which passes a trace with a gap keeps, e.g. " (trace: the first 10 000 and last 1 000
 /// passes)"; empty when the trace has every pass.
@@ -128,7 +129,7 @@ impl AppState {
         let why = s.diagnosis.as_ref().map(|d| format!(" — {}", d.message())).unwrap_or_default();
         match s.status {
             Status::Converged => {
-                format!("converged after {} iterations (tip {:.4} mm from the target)", s.iterations, s.residual)
+                format!("{} (tip {:.4} mm from the target)", outcome_words(s.status, s.iterations), s.residual)
             }
             Status::IterationLimit => {
                 let kept = trace_gap_words(s);
@@ -145,11 +146,11 @@ impl AppState {
                     .and_then(|_| self.repeat_words())
                     .map(|w| format!("; {w}"))
                     .unwrap_or_default();
-                format!("not found after {} iterations{why}{fixed}{kept}{cycle}", grouped(s.iterations))
+                format!("{}{why}{fixed}{kept}{cycle}", outcome_words(s.status, s.iterations))
             }
             Status::OutOfReach => format!("unreachable — nearest reachable point shown{why}"),
             Status::Stagnated => {
-                format!("stopped after {} iterations: no nearer for a long while{why}", grouped(s.iterations))
+                format!("{}: no nearer for a long while{why}", outcome_words(s.status, s.iterations))
             }
         }
     }
