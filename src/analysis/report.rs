@@ -9,8 +9,8 @@ use std::f64::consts::PI;
 use nalgebra::Point2;
 
 use crate::kinematics::{
-    Chain, Finger, InputError, JointAngles, Model, REPORT_START, REPORT_WALL_Y, ReportOptions, WaypointRun, Solution,
-    Status, Variables, slide_waypoints,
+    Chain, Finger, InputError, JointAngles, Model, REPORT_START, REPORT_WALL_Y, ReportOptions, Solution, Status,
+    Variables, WaypointRun, slide_waypoints,
 };
 
 use super::claims::{Claim, Printed, Quantity, ROUNDING_TOLERANCE, Shape, Unit, Verdict, wall_claims};
@@ -147,7 +147,8 @@ pub fn fk_claims() -> Vec<Claim> {
     // The report writes −4π/9; the claim judges its decimal form −1.3963 (what `report` shows)
     // against the computed end, so a wrong coupling or limit makes it wrong.
     let ends = [Printed::new(-1.3963, 4), Printed::new(0.0, 0)];
-    let verdict = verdict_of(&[ends[0].matches_within(lo, ANGLE_TOLERANCE), ends[1].matches_within(hi, ANGLE_TOLERANCE)]);
+    let verdict =
+        verdict_of(&[ends[0].matches_within(lo, ANGLE_TOLERANCE), ends[1].matches_within(hi, ANGLE_TOLERANCE)]);
     claims.push(Claim {
         id: "coupled.dip_range",
         statement: "with θD = 2/3·θP and θP ∈ [−2π/3, 0], θD ∈ [−4π/9, 0]".into(),
@@ -357,7 +358,9 @@ pub fn all_claims() -> Result<Vec<Claim>, InputError> {
 pub fn workspace_claims() -> Result<Vec<Claim>, InputError> {
     let free = Chain::finger(Finger::Index, Model::Free)?;
     let ws = Workspace::of(&free);
-    let deg = |q: &JointAngles| format!("({}°, {}°, {}°)", num(q.x.to_degrees(), 2), num(q.y.to_degrees(), 2), num(q.z.to_degrees(), 2));
+    let deg = |q: &JointAngles| {
+        format!("({}°, {}°, {}°)", num(q.x.to_degrees(), 2), num(q.y.to_degrees(), 2), num(q.z.to_degrees(), 2))
+    };
     // The report's inner radius: |E| at its corner θP = θD = −2π/3.
     let corner = JointAngles::new(0.0, -2.0 * PI / 3.0, -2.0 * PI / 3.0);
     let corner_r = free.tip(&corner).coords.norm();

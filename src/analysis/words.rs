@@ -77,7 +77,7 @@ mod tests {
         assert_eq!(num(-39.0, 2), "−39.00");
         assert_eq!(num(67.549_981, 5), "67.54998");
         assert_eq!(num(-0.000_01, 4), "0.0000");
-        assert_eq!(num_shortest(-1.047_197_55), "−1.04719755");
+        assert_eq!(num_shortest(-17.997_656_16), "−17.99765616");
         assert_eq!(outcome_words(Status::IterationLimit, 10_000), "not found after 10 000 iterations");
         assert_eq!(times(0.031, 0.01), "3.1 times");
         assert_eq!(minus_signs("(12, -18) mm, x-range, -x"), "(12, −18) mm, x-range, -x");

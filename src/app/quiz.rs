@@ -30,7 +30,11 @@ pub fn QuizBar(quiz: RwSignal<Quiz>) -> impl IntoView {
         let promise = clipboard.write_text(&csv_text);
         leptos::task::spawn_local(async move {
             let copied = wasm_bindgen_futures::JsFuture::from(promise).await.is_ok();
-            set_message.set(Some(if copied { format!("class summary copied as CSV ({rows} rows)") } else { download() }));
+            set_message.set(Some(if copied {
+                format!("class summary copied as CSV ({rows} rows)")
+            } else {
+                download()
+            }));
         });
     };
     view! {
@@ -66,7 +70,8 @@ pub fn ClaimCheck(claim: Claim, quiz: RwSignal<Quiz>) -> impl IntoView {
     let (error, set_error) = signal(None::<String>);
     let reveal = move || {
         let text = typed.get_untracked();
-        let result = claim.with_value(|c| quiz.try_update(|q| q.reveal(c, &text).map(|_| ()).map_err(|e| e.to_string())));
+        let result =
+            claim.with_value(|c| quiz.try_update(|q| q.reveal(c, &text).map(|_| ()).map_err(|e| e.to_string())));
         set_error.set(result.and_then(Result::err));
     };
     let shown = move || quiz.with(|q| q.shows(id));
@@ -100,7 +105,8 @@ pub fn ClaimCheck(claim: Claim, quiz: RwSignal<Quiz>) -> impl IntoView {
     move || {
         if shown() {
             let c = claim.get_value();
-            let result = quiz.with(|q| q.entry(id).map(|e| (e.prediction.clone(), e.score.words.clone(), e.score.right)));
+            let result =
+                quiz.with(|q| q.entry(id).map(|e| (e.prediction.clone(), e.score.words.clone(), e.score.right)));
             view! {
                 <dl>
                     <dt>"computed here"</dt>

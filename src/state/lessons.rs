@@ -14,10 +14,10 @@ use super::choices::{Lesson, ModelKind, StartPose, WallMode};
 use super::solving::WALL_SEQUENCE_START;
 use super::text::{clean_path_words, penetration_words};
 use crate::analysis::claims::Claim;
-use crate::analysis::words::{minus_signs, num, num_shortest};
 use crate::analysis::penetration::{deepest_along, penetrations};
 use crate::analysis::solid::{CleanWorkspace, WallVerdict};
 use crate::analysis::wall::{touch_intervals, touch_intervals_without_penetration};
+use crate::analysis::words::{minus_signs, num, num_shortest};
 use crate::analysis::workspace::Workspace;
 use crate::kinematics::{Chain, REPORT_START, REPORT_WALL_Y, ReportOptions, slide_waypoints};
 

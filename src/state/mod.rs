@@ -24,9 +24,9 @@ mod history;
 pub mod lessons;
 mod notice_place;
 mod playback;
-pub mod quiz;
 #[cfg(test)]
 mod playback_tests;
+pub mod quiz;
 mod reducer;
 mod snapshot;
 mod solving;

@@ -58,19 +58,24 @@ pub fn example(q: &Quantity) -> &'static str {
 /// number). An error names the input, the rule it broke and a hint.
 pub fn read_prediction(claim: &Claim, text: &str) -> Result<Prediction, SyntaxError> {
     let Some(q) = claim.answer else {
-        return VERDICTS.into_iter().find(|v| v.name() == text.trim() || v.label() == text.trim()).map(Prediction::Verdict).ok_or_else(|| SyntaxError {
-            what: WHAT.into(),
-            input: text.into(),
-            rule: format!(
-                "is not a verdict (pick one of: {})",
-                VERDICTS.iter().map(|v| v.label()).collect::<Vec<_>>().join(", ")
-            ),
-        });
+        return VERDICTS
+            .into_iter()
+            .find(|v| v.name() == text.trim() || v.label() == text.trim())
+            .map(Prediction::Verdict)
+            .ok_or_else(|| SyntaxError {
+                what: WHAT.into(),
+                input: text.into(),
+                rule: format!(
+                    "is not a verdict (pick one of: {})",
+                    VERDICTS.iter().map(|v| v.label()).collect::<Vec<_>>().join(", ")
+                ),
+            });
     };
     let item = if q.unit == Unit::Rad { parse_angle } else { parse_number };
     let hint = example(&q);
     let typed = plain(text);
-    let rule = |rule: &str| SyntaxError { what: WHAT.into(), input: text.into(), rule: format!("{rule} (type {hint})") };
+    let rule =
+        |rule: &str| SyntaxError { what: WHAT.into(), input: text.into(), rule: format!("{rule} (type {hint})") };
     if typed.is_empty() {
         return Err(rule("is empty"));
     }

@@ -50,7 +50,9 @@ fn no_card_text_has_a_raw_code_word_or_an_ascii_minus() {
     let all = claims();
     let mut texts: Vec<(String, String)> = Vec::new();
     for c in &all {
-        for (part, text) in [("statement", &c.statement), ("report", &c.report), ("exact", &c.exact), ("reason", &c.reason)] {
+        for (part, text) in
+            [("statement", &c.statement), ("report", &c.report), ("exact", &c.exact), ("reason", &c.reason)]
+        {
             texts.push((format!("{} {part}", c.id), text.clone()));
         }
         texts.push((format!("{} verdict", c.id), c.verdict.label().to_string()));
@@ -89,11 +91,14 @@ fn numbers_in(text: &str) -> Vec<(f64, usize, String)> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < chars.len() {
-        let starts = chars[i].is_ascii_digit()
-            || (chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit));
+        let starts =
+            chars[i].is_ascii_digit() || (chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit));
         if starts && (i == 0 || !chars[i - 1].is_alphanumeric()) {
             let mut j = i + 1;
-            while j < chars.len() && (chars[j].is_ascii_digit() || (chars[j] == '.' && chars.get(j + 1).is_some_and(char::is_ascii_digit))) {
+            while j < chars.len()
+                && (chars[j].is_ascii_digit()
+                    || (chars[j] == '.' && chars.get(j + 1).is_some_and(char::is_ascii_digit)))
+            {
                 j += 1;
             }
             let s: String = chars[i..j].iter().collect();
@@ -128,7 +133,13 @@ fn the_computed_numbers_carry_the_digits_their_verdict_needs() {
         for pair in &c.compared {
             let d0 = pair.report.decimals as usize;
             // The report's number is in its column, as printed.
-            assert!(printed.iter().any(|(v, d, _)| *v == pair.report.value && *d == d0), "{}: {:?} not in {}", c.id, pair.report, c.report);
+            assert!(
+                printed.iter().any(|(v, d, _)| *v == pair.report.value && *d == d0),
+                "{}: {:?} not in {}",
+                c.id,
+                pair.report,
+                c.report
+            );
             // Independently: the report's value is the exact one correctly rounded, or not.
             let rounds = (pair.report.value - pair.exact).abs() <= 0.5 * 10f64.powi(-(d0 as i32)) + 1e-9;
             let report_text = format!("{:.*}", d0, pair.report.value);
@@ -140,10 +151,17 @@ fn the_computed_numbers_carry_the_digits_their_verdict_needs() {
                 // (no carry into them: 67.54998, not 67.5500, beside a truncated 67.54) …
                 let keeps = rounds || cut(s, d0) == cut(&exact_text, d0);
                 // … and that differs from the report's printed value where the verdict says they differ.
-                let visible = if rounds { *d == d0 + 2 } else { format!("{:.*}", *d, pair.report.value) != *s && *d >= d0 };
+                let visible =
+                    if rounds { *d == d0 + 2 } else { format!("{:.*}", *d, pair.report.value) != *s && *d >= d0 };
                 honest && keeps && visible
             });
-            assert!(fits.is_some(), "{}: no number in {:?} shows {} beside the report's {report_text}", c.id, c.exact, pair.exact);
+            assert!(
+                fits.is_some(),
+                "{}: no number in {:?} shows {} beside the report's {report_text}",
+                c.id,
+                c.exact,
+                pair.exact
+            );
             checked += 1;
         }
     }
@@ -190,7 +208,11 @@ fn a_wrong_verdict_never_reads_reproduced() {
 fn the_sliding_reason_computes_its_multiple_of_the_tolerance() {
     let all = claims();
     let c = claim(&all, "ik.run_3_illusion");
-    let departure = numbers_in(&c.exact).into_iter().find(|(v, _, _)| *v > 0.01 && *v < 0.1).map(|(v, _, _)| v).expect("a departure");
+    let departure = numbers_in(&c.exact)
+        .into_iter()
+        .find(|(v, _, _)| *v > 0.01 && *v < 0.1)
+        .map(|(v, _, _)| v)
+        .expect("a departure");
     let times = departure / 0.01;
     assert!(c.reason.contains(&format!("{times:.1} times the tolerance")), "{} ({times})", c.reason);
     assert!(!c.reason.contains("about three"), "{}", c.reason);

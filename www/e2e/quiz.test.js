@@ -87,6 +87,7 @@ test('predict, then reveal: hidden, refused, revealed with its distance, and cop
   const run1 = Math.hypot(12 - 11.9951411, -18 + 17.99765616);
   const run1Result = await page.textContent(inClaim('ik.run_1', 'quiz-result'));
   assert.ok(Math.abs(offBy(run1Result) - run1) < 1e-6, `${run1Result} vs ${run1}`);
+  await page.$eval(inClaim('ik.run_1', 'quiz-result'), (el) => el.scrollIntoView({ block: 'center' }));
   await screenshot(page, 'quiz-revealed');
 
   // The class summary, copied and read back.
