@@ -26,6 +26,7 @@ mod notice_place;
 mod playback;
 #[cfg(test)]
 mod playback_tests;
+pub mod quiz;
 mod reducer;
 mod snapshot;
 mod solving;
