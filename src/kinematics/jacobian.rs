@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix2x3, Vector2};
 
-use super::chain::{Chain, Model, Variables};
+use super::chain::{Chain, JointAngles, Model, Variables};
 
 impl Chain {
     /// The 2×3 Jacobian of the tip with respect to the variables `u`. Only the first
@@ -22,7 +22,22 @@ impl Chain {
     /// ```
     #[doc(alias = "jacob0")]
     pub fn jacobian(&self, u: &Variables) -> Matrix2x3<f64> {
-        let q = self.joint_angles(u);
+        let joints = self.joint_jacobian(&self.joint_angles(u));
+        match self.model() {
+            Model::Free => joints,
+            Model::Coupled { ratio } => {
+                let mut jac = Matrix2x3::zeros();
+                jac.set_column(0, &joints.column(0));
+                jac.set_column(1, &(joints.column(1) + ratio * joints.column(2)));
+                jac
+            }
+        }
+    }
+
+    /// The 2×3 Jacobian ∂E/∂q of the tip with respect to the joint angles `q`, one column per
+    /// joint whatever the model (zero past [`joint_count`](Chain::joint_count)). The coupled
+    /// model's [`jacobian`](Chain::jacobian) is this times S = ∂q/∂u.
+    pub fn joint_jacobian(&self, q: &JointAngles) -> Matrix2x3<f64> {
         // Perpendicular of each link, scaled by its length: Lᵢ·(−sin φᵢ, cos φᵢ).
         let mut phi = 0.0;
         let mut perp = [Vector2::zeros(); 3];
@@ -30,24 +45,12 @@ impl Chain {
             phi += q[i];
             perp[i] = l * Vector2::new(-phi.sin(), phi.cos());
         }
-        // Column j of the joint-space Jacobian sums the perpendiculars of links j and beyond.
-        let mut joint_columns = [Vector2::zeros(); 3];
+        // Column j sums the perpendiculars of links j and beyond.
+        let mut jac = Matrix2x3::zeros();
         let mut sum = Vector2::zeros();
         for j in (0..self.joint_count()).rev() {
             sum += perp[j];
-            joint_columns[j] = sum;
-        }
-        let mut jac = Matrix2x3::zeros();
-        match self.model() {
-            Model::Free => {
-                for (j, col) in joint_columns.iter().enumerate() {
-                    jac.set_column(j, col);
-                }
-            }
-            Model::Coupled { ratio } => {
-                jac.set_column(0, &joint_columns[0]);
-                jac.set_column(1, &(joint_columns[1] + ratio * joint_columns[2]));
-            }
+            jac.set_column(j, &sum);
         }
         jac
     }

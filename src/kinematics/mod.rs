@@ -20,6 +20,7 @@
 //! | "illusion of trajectory" | [`slide_waypoints`]; true sliding: [`slide_cartesian`] |
 //! | (beyond the report) a robust damped least-squares solver | [`Chain::solve_dls`] |
 //! | "why not found" | [`Diagnosis`] |
+//! | (beyond the report) τ = Jᵀ·F, the strongest press, the force ellipse | [`Chain::joint_torques`], [`Chain::strongest_press`], [`Chain::force_ellipse`] |
 //!
 //! Shared with the analysis: [`roots`] (bisection, Newton kept in a bracket, golden section),
 //! [`angle`] (angles modulo a turn against joint limits), [`sub_chain`] (the coupled finger's
@@ -44,6 +45,7 @@ mod rng;
 pub mod roots;
 mod slide;
 mod solver;
+mod statics;
 pub mod sub_chain;
 mod weakness;
 
@@ -55,8 +57,8 @@ pub use closed_form::{ClosedForm, ExactPose, Unreachable, joint_jump};
 pub use diagnosis::{CLOSING_GAIN, Diagnosis, HeldJoint, LimitSide};
 pub use dls::{DlsOptions, MAX_RESTARTS};
 pub use error::{
-    ChainError, InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM,
-    OptionsError, TargetError, ValueError, WallError, validate_target,
+    ChainError, ForceError, InputError, MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM,
+    MAX_TORQUE_NMM, MIN_PHALANX_MM, OptionsError, TargetError, ValueError, WallError, validate_target,
 };
 pub use fk::Pose;
 pub use joint_limit::JointLimit;
@@ -71,6 +73,7 @@ pub use solver::{
     Iterate, REPORT_MAX_ITERATIONS, REPORT_START, REPORT_TOLERANCE, REPORT_WALL_Y, ReportOptions, ReportRun,
     STAGNATION_GAIN, STAGNATION_PASSES, Solution, Status, TRACE_HEAD, TRACE_TAIL, TraceGap, pseudo_inverse,
 };
+pub use statics::{DEFAULT_MAX_TORQUE_NMM, ForceEllipse, ForcePolygon, Press, PressOutcome};
 pub use weakness::{
     WeaknessTally, WorkloadSolver, random_reachable_target, reachable_targets, report_weakness, solve_checked,
     workload_chains,

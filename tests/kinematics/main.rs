@@ -16,3 +16,4 @@ mod messages;
 mod report_solver;
 mod slide;
 mod solver_success;
+mod statics;

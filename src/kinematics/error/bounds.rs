@@ -22,3 +22,7 @@ pub const MAX_COUPLING_RATIO: f64 = 100.0;
 
 /// The farthest a target may be from M along either axis (mm): its squared distance stays finite.
 pub const MAX_TARGET_MM: f64 = 1e150;
+
+/// The largest joint torque limit the statics accept (N·mm): a million times a finger's
+/// (about 10³ N·mm), and far from overflow in the force polygon's arithmetic.
+pub const MAX_TORQUE_NMM: f64 = 1e9;

@@ -7,14 +7,16 @@
 
 mod bounds;
 mod chain;
+mod force;
 mod options;
 mod target;
 mod text;
 
 use std::fmt;
 
-pub use bounds::{MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MIN_PHALANX_MM};
+pub use bounds::{MAX_COUPLING_RATIO, MAX_LIMIT_RAD, MAX_PHALANX_MM, MAX_TARGET_MM, MAX_TORQUE_NMM, MIN_PHALANX_MM};
 pub use chain::{ChainError, ValueError};
+pub use force::ForceError;
 pub use options::OptionsError;
 pub use target::{TargetError, WallError, validate_target};
 pub(crate) use text::deg;
@@ -35,6 +37,8 @@ pub enum InputError {
     Wall(WallError),
     /// A solver's or an analysis's options.
     Options(OptionsError),
+    /// A force, a torque limit or a friction coefficient (the statics).
+    Force(ForceError),
 }
 
 impl fmt::Display for InputError {
@@ -45,6 +49,7 @@ impl fmt::Display for InputError {
             Self::Target(e) => e.fmt(f),
             Self::Wall(e) => e.fmt(f),
             Self::Options(e) => e.fmt(f),
+            Self::Force(e) => e.fmt(f),
         }
     }
 }
@@ -62,4 +67,11 @@ macro_rules! concern {
     };
 }
 
-concern!(Chain(ChainError), Value(ValueError), Target(TargetError), Wall(WallError), Options(OptionsError));
+concern!(
+    Chain(ChainError),
+    Value(ValueError),
+    Target(TargetError),
+    Wall(WallError),
+    Options(OptionsError),
+    Force(ForceError)
+);
