@@ -8,8 +8,11 @@ use serde_json::Value;
 
 mod closed_form_and_slide;
 mod ik;
+#[path = "../support/moments.rs"]
+mod moments;
 mod shapes_and_errors;
 mod solid_wall;
+mod statics;
 
 /// Runs `finger` with `args`: its exit code, its stdout read as JSON (`Null` if it is not), and its stderr.
 fn finger(args: &[&str]) -> (i32, Value, String) {

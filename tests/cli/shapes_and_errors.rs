@@ -131,7 +131,7 @@ fn bad_input_with_json_also_prints_an_error_object() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["fk", "ik"] {
+    for sub in ["fk", "ik", "statics"] {
         let out = finger(&[sub, "--help"]);
         assert!(out.status.success(), "finger {sub} --help");
         let text = String::from_utf8_lossy(&out.stdout);

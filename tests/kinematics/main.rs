@@ -13,6 +13,9 @@ mod closed_form;
 mod dls;
 mod fk_and_jacobian;
 mod messages;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "../support/moments.rs"]
+mod moments;
 mod report_solver;
 mod slide;
 mod solver_success;

@@ -6,18 +6,7 @@
 use finger_ik::kinematics::{Chain, Finger, ForcePolygon, Model, PressOutcome, Variables};
 use proptest::prelude::*;
 
-/// The joints and the tip by eq. (1), written out: Pᵢ₊₁ = Pᵢ + Lᵢ·(cos φᵢ, sin φᵢ), φ the
-/// running sum of the joint angles.
-fn points(lengths: &[f64], q: &[f64]) -> Vec<[f64; 2]> {
-    let (mut p, mut phi) = ([0.0, 0.0], 0.0);
-    let mut out = vec![p];
-    for (l, a) in lengths.iter().zip(q) {
-        phi += a;
-        p = [p[0] + l * phi.cos(), p[1] + l * phi.sin()];
-        out.push(p);
-    }
-    out
-}
+use super::moments::{self as oracle, points};
 
 /// The joint angles of the variables u, written out: θD = k·θP when coupled.
 fn joints(chain: &Chain, u: &[f64; 3]) -> Vec<f64> {
@@ -29,9 +18,7 @@ fn joints(chain: &Chain, u: &[f64; 3]) -> Vec<f64> {
 
 /// The torque at each joint that holds F at the tip: the moment (E − Pᵢ) × F.
 fn moments(chain: &Chain, u: &[f64; 3], f: [f64; 2]) -> Vec<f64> {
-    let pts = points(chain.lengths(), &joints(chain, u));
-    let e = pts[pts.len() - 1];
-    pts[..pts.len() - 1].iter().map(|p| (e[0] - p[0]) * f[1] - (e[1] - p[1]) * f[0]).collect()
+    oracle::moments(chain.lengths(), &joints(chain, u), f)
 }
 
 /// Whether the joints, each within its limit, hold F. Coupled: the coupling may add any torque
@@ -286,7 +273,7 @@ fn bad_input_messages() {
         ),
         (
             err(chain.strongest_press(&u, &[1000.0; 3], -0.1)),
-            "friction μ = -0.1: the friction coefficient must be a finite number ≥ 0 (0 for a slippery wall, about 0.5 for skin on wood)",
+            "friction μ = -0.1: the friction coefficient must be a finite number ≥ 0 (0 for a frictionless wall, 1 for a cone of ±45°)",
         ),
         (
             err(chain.generalised_forces(&u, [1.0, f64::NEG_INFINITY])),

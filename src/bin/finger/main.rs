@@ -17,6 +17,8 @@ mod report;
 #[cfg(not(target_arch = "wasm32"))]
 mod slide;
 #[cfg(not(target_arch = "wasm32"))]
+mod statics;
+#[cfg(not(target_arch = "wasm32"))]
 mod targets;
 #[cfg(not(target_arch = "wasm32"))]
 mod wall;
@@ -56,6 +58,8 @@ fn main() -> std::process::ExitCode {
         Workspace(workspace::WorkspaceArgs),
         /// The distal-phalanx angles with which the tip reaches a point.
         Orient(orient::OrientArgs),
+        /// Joint torques τ = Jᵀ·F of a fingertip force, and the strongest press into the wall.
+        Statics(statics::StaticsArgs),
     }
 
     let cli = Cli::parse();
@@ -67,6 +71,7 @@ fn main() -> std::process::ExitCode {
         Command::Wall(a) => (a.chain.json, wall::run(a)),
         Command::Workspace(a) => (a.chain.json, workspace::run(a)),
         Command::Orient(a) => (a.chain.json, orient::run(a)),
+        Command::Statics(a) => (a.chain.json, statics::run(a)),
     };
     match result {
         Ok((value, text)) => {

@@ -66,7 +66,7 @@ impl fmt::Display for ForceError {
                 write!(
                     f,
                     "friction μ = {value}: the friction coefficient must be a finite number ≥ 0 \
-                     (0 for a slippery wall, about 0.5 for skin on wood)"
+                     (0 for a frictionless wall, 1 for a cone of ±45°)"
                 )
             }
         }
