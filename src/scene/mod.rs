@@ -9,6 +9,7 @@ mod axes;
 mod error_plot;
 mod fan;
 mod finger;
+mod forces;
 mod jacobian;
 mod palette;
 mod placement;
@@ -22,6 +23,7 @@ pub use axes::{label_decimals, tick_label};
 pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_tick_label};
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
+pub use forces::{Forces, MAX_MM_PER_N, TorqueBar};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
 pub use palette::{DARK, DEFAULT, Look, PRESENTATION, Palette, Rgb};
 pub use placement::{
