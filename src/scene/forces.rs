@@ -82,7 +82,8 @@ impl Forces {
         let q = chain.joint_angles(u);
         let pose = chain.pose(&q);
         let tip = pose.tip();
-        if !((tip.y - wall_y).abs() <= tolerance) || !press_n.is_finite() {
+        let on_wall = (tip.y - wall_y).abs() <= tolerance;
+        if !on_wall || !press_n.is_finite() {
             return None;
         }
         let press = chain.strongest_press(u, limits, friction).ok()?;
