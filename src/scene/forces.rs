@@ -5,7 +5,8 @@
 //! Forces are drawn at the tip, scaled [`Forces::mm_per_n`] millimetres per newton so that the
 //! polygon fits beside the finger; every number keeps its unit (N, N·mm).
 
-use crate::kinematics::{Chain, ForcePolygon, Model, PressOutcome, Variables, joint_names};
+use crate::kinematics::{Chain, DEFAULT_MAX_TORQUE_NMM, ForcePolygon, Model, PressOutcome, Variables, joint_names};
+use crate::state::AppState;
 
 /// The largest drawing scale of forces (mm per N): 0.5 mm per N, a 10 N press a 5 mm arrow.
 pub const MAX_MM_PER_N: f64 = 0.5;
@@ -154,6 +155,20 @@ impl Forces {
             ellipse,
             ellipse_torque_nmm,
         })
+    }
+
+    /// The overlay of a state: when it is on and the tip is on the wall within the solver's
+    /// tolerance, with the state's μ and pressing force and the default torque limits
+    /// ([`DEFAULT_MAX_TORQUE_NMM`] at every joint: equal round numbers, not a measurement).
+    pub fn of_state(state: &AppState) -> Option<Forces> {
+        let settings = state.forces();
+        if !settings.shown {
+            return None;
+        }
+        let chain = state.chain();
+        let limits = vec![DEFAULT_MAX_TORQUE_NMM; chain.joint_count()];
+        let tolerance = state.options().tolerance;
+        Forces::at(chain, &state.pose(), state.wall_y(), tolerance, settings.press_n, settings.friction, &limits)
     }
 
     /// The end of the contact force arrow (mm).

@@ -73,6 +73,8 @@ pub struct Scene {
     pub ellipse: Option<Ellipse>,
     /// The orientations of the distal phalanx at a hovered point of the workspace, if any.
     pub fan: Option<Fan>,
+    /// The forces at the wall, when the overlay is on and the tip is on the wall.
+    pub forces: Option<Forces>,
 }
 
 impl Scene {
@@ -127,6 +129,7 @@ impl Scene {
             view,
             ellipse: None,
             fan: None,
+            forces: None,
         }
     }
 
@@ -159,6 +162,7 @@ impl Scene {
         }
         scene.must_enter = must_enter_of_state(state);
         scene.ellipse = Some(Ellipse::at(state.chain(), &state.pose(), ELLIPSE_SCALE_RAD));
+        scene.forces = Forces::of_state(state);
         scene.view = state.view();
         scene
     }

@@ -259,6 +259,35 @@ pub(super) fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut V
             _ => bad(notices, source, "present", v, "is not a yes or no", "1 for presentation mode, 0 for the page"),
         }
     }
+    if let Some(v) = get("forces") {
+        match v {
+            "1" | "true" => scene.forces = true,
+            "0" | "false" | "" | "null" => scene.forces = false,
+            _ => bad(
+                notices,
+                source,
+                "forces",
+                v,
+                "is not a yes or no",
+                "1 to show the forces at the wall, 0 to hide them",
+            ),
+        }
+    }
+    if let Some(v) = get("mu").filter(|v| !v.is_empty() && *v != "null")
+        && let Some(mu) = number(notices, source, "mu", v, "a friction coefficient from 0 to 2, e.g. 0.5")
+    {
+        match crate::state::check_friction(mu) {
+            Ok(()) => scene.friction = mu,
+            Err(_) => bad(
+                notices,
+                source,
+                "mu",
+                v,
+                "must be a friction coefficient from 0 to 2",
+                "0 for a frictionless wall, e.g. 0.5",
+            ),
+        }
+    }
     let reach = scene.finger.phalanx_lengths().iter().sum::<f64>();
     scene.view = ViewBox::fit_reach(
         &ChainSpec::finger(scene.finger, Model::Free)

@@ -5,7 +5,8 @@
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
 //! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`); a link
-//! also carries presentation mode (`present=1`), a scene file does not. [`AppState::shared`]
+//! also carries presentation mode (`present=1`), a scene file does not; the forces overlay and
+//! its friction (`forces=1`, `mu=0.5`) are part of both. [`AppState::shared`]
 //! takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
@@ -25,7 +26,7 @@
 
 use std::fmt::Write as _;
 
-use crate::state::{Notice, SharedScene};
+use crate::state::{DEFAULT_FRICTION, Notice, SharedScene};
 
 mod decode;
 mod json;
@@ -42,9 +43,9 @@ use query::{percent_decode, percent_encode};
 pub const MAX_SHARED_LEN: usize = 8 * 1024;
 
 /// The keys of a link and of a scene file, in the order they are written.
-pub(crate) const KEYS: [&str; 17] = [
+pub(crate) const KEYS: [&str; 19] = [
     "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
-    "shown", "view", "present",
+    "shown", "view", "present", "forces", "mu",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.
@@ -82,6 +83,9 @@ impl SharedScene {
             ("shown", self.shown.map(|n| n.to_string())),
             ("view", Some(numbers(&[v.x_min, v.x_max, v.y_min, v.y_max]))),
             ("present", self.present.then(|| "1".to_string())),
+            ("forces", self.forces.then(|| "1".to_string())),
+            // μ only when it says something: the overlay is on or μ is not the default.
+            ("mu", (self.forces || self.friction != DEFAULT_FRICTION).then(|| numbers(&[self.friction]))),
         ]
     }
 
@@ -110,9 +114,9 @@ impl SharedScene {
         for (key, value) in self.fields().into_iter().filter(|(key, _)| *key != "present") {
             let _ = write!(out, ",\"{key}\":");
             match (key, value) {
-                (_, None) if key == "fk" => out.push_str("false"),
+                (_, None) if key == "fk" || key == "forces" => out.push_str("false"),
                 (_, None) => out.push_str("null"),
-                ("fk", Some(_)) => out.push_str("true"),
+                ("fk" | "forces", Some(_)) => out.push_str("true"),
                 ("solid", Some(flag)) => out.push_str(if flag == "1" { "true" } else { "false" }),
                 ("finger" | "model" | "solver" | "start" | "seq", Some(text)) => json_string(&text, &mut out),
                 ("lim" | "target" | "pose" | "view", Some(text)) => {

@@ -3,6 +3,7 @@
 use crate::kinematics::Finger;
 
 use super::choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode};
+use super::forces::ForcesAction;
 use super::snapshot::SharedScene;
 
 /// Everything the user can change, as typed actions.
@@ -133,4 +134,6 @@ pub enum Action {
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),
+    /// Show the forces at the wall, or set their friction μ or pressing force.
+    Forces(ForcesAction),
 }

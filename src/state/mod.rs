@@ -20,6 +20,7 @@
 
 mod actions;
 mod choices;
+mod forces;
 mod history;
 pub mod lessons;
 mod notice_place;
@@ -37,6 +38,10 @@ mod view_ops;
 
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
+pub use forces::{
+    DEFAULT_FRICTION, DEFAULT_PRESS_N, FRICTION_RANGE, ForcesAction, ForcesSettings, PRESS_RANGE_N, check_friction,
+    check_press,
+};
 pub use history::UNDO_STEPS;
 pub use notice_place::NoticeControl;
 pub use playback::{
@@ -181,6 +186,8 @@ pub struct AppState {
     /// The model of the four-joint fingers, kept while the thumb (free only) is chosen, so that
     /// index → thumb → index comes back with the model it left.
     four_joint_model: ModelKind,
+    /// The forces overlay: shown or not, μ and the pressing force.
+    forces: ForcesSettings,
     /// The scenes undo and redo go back and forth to.
     history: history::History,
 }
@@ -230,6 +237,7 @@ impl Default for AppState {
             presenting: false,
             hover: None,
             four_joint_model: ModelKind::Coupled,
+            forces: ForcesSettings::default(),
             history: history::History::default(),
         };
         state.analyse();

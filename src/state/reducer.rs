@@ -195,6 +195,7 @@ impl AppState {
             }
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
             Action::ShowClean(shown) => self.show_clean = shown,
+            Action::Forces(action) => self.update_forces(action),
             Action::SetSolidWall(solid) => {
                 self.solid_wall = solid;
                 // The scene's solve again, from where it started (a wall sequence and a posed

@@ -54,6 +54,10 @@ pub struct SharedScene {
     /// physics: a scene file does not carry it, and loading a scene leaves the mode as it is
     /// unless the scene asks for it.
     pub present: bool,
+    /// Whether the canvas shows the forces at the wall (`forces=1` in a link).
+    pub forces: bool,
+    /// The wall's friction coefficient μ of the forces overlay (`mu=` in a link).
+    pub friction: f64,
 }
 
 impl Default for SharedScene {
@@ -85,6 +89,8 @@ impl SharedScene {
             shown: None,
             view: ViewBox::fit_reach(&crate::kinematics::Chain::report_index()),
             present: false,
+            forces: false,
+            friction: super::forces::DEFAULT_FRICTION,
         }
     }
 }
@@ -114,6 +120,8 @@ impl AppState {
             shown: (!at_end).then_some(self.shown),
             view: self.view,
             present: self.presenting,
+            forces: self.forces.shown,
+            friction: self.forces.friction,
         }
     }
 }
@@ -149,6 +157,7 @@ impl SharedScene {
                 Ok(chain)
             })
             .map_err(|e| e.to_string())?;
+        super::forces::check_friction(self.friction)?;
         check_shared_view(&self.view, chain.total_length()).map_err(|rule| format!("view {:?}: {rule}", self.view))?;
         if self.solver == SolverChoice::Closed && !closed_form_applies(self.model, chain.joint_count()) {
             return Err(CLOSED_NEEDS_TIP_ANGLE.to_string());
@@ -197,6 +206,8 @@ impl AppState {
         }
         self.view = scene.view;
         self.presenting |= scene.present;
+        self.forces.shown = scene.forces;
+        self.forces.friction = scene.friction;
     }
 }
 

@@ -1,6 +1,7 @@
 //! Tests of the app-model layer above the analysis: the page's state and the shared scene
 //! (`finger_ik::state`, `finger_ik::share`), natively and under `wasm-pack test --node`.
 
+mod forces;
 mod history;
 mod notice_place;
 mod open_file;
