@@ -6,6 +6,7 @@ mod controls;
 mod download;
 mod error_plot;
 mod exports;
+mod forces;
 mod help;
 mod iteration_table;
 mod jacobian;
@@ -158,6 +159,7 @@ fn App() -> impl IntoView {
                     </div>
                     <runs::Runs state/>
                     <readouts::Readouts state/>
+                    <forces::ForcesPanel state/>
                     <div class="panels">
                         <iteration_table::IterationTable state/>
                         <error_plot::ErrorPlotCanvas state/>

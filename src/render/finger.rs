@@ -128,6 +128,11 @@ pub fn draw(
             .map_err(err)?;
     }
 
+    // The forces at the wall, when the overlay is on and the tip is on the wall.
+    if let Some(forces) = &scene.forces {
+        super::forces::draw_forces(&mut chart, &view, forces, palette, dpr, mm_per_css_px)?;
+    }
+
     // The palm behind the MCP joint: the metacarpal the proximal phalanx hinges on (a hint, not
     // part of the model: M is fixed).
     // Sized by the proximal phalanx (M to the next joint), so it does not change with the pose.

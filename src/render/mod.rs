@@ -10,6 +10,7 @@ use web_sys::HtmlCanvasElement;
 
 mod error_plot;
 mod finger;
+mod forces;
 mod picture;
 mod static_layer;
 

@@ -18,6 +18,10 @@
 //!   meant for dark backgrounds; the distal phalanx (Tol's mint, lightened to #4BC3A5), the wall
 //!   line and the wall's marks moved until every pair below passes for every viewer.
 //!
+//! - the forces at the wall and the force ellipse (all three looks): picked by a search for the
+//!   colours farthest (CIELAB ΔE) from every other mark and the canvas, dark on white and light
+//!   on the dark canvas, so that they pass the tests below.
+//!
 //! The tests below check that no two marks of a palette look alike (CIELAB ΔE), for normal
 //! vision and, for the phalanges against the wall's marks, for the three colour-blindnesses.
 
@@ -78,6 +82,11 @@ pub struct Palette {
     pub palm: Rgb,
     /// The palm's label.
     pub palm_text: Rgb,
+    /// The forces at the wall: the contact force, the friction cone, the force polygon, the
+    /// strongest press and the torque bars.
+    pub force: Rgb,
+    /// The force ellipse (dashed, beside the manipulability ellipse).
+    pub force_ellipse: Rgb,
 }
 
 /// The default palette (Okabe–Ito on white); the values e2e tests look for.
@@ -102,6 +111,8 @@ pub const DEFAULT: Palette = Palette {
     ghost: [150, 160, 190],
     palm: [222, 205, 190],
     palm_text: [120, 95, 75],
+    force: [250, 0, 160],
+    force_ellipse: [0, 150, 0],
 };
 
 /// Presentation mode's palette (Tol's high-contrast, vibrant and muted schemes on white).
@@ -126,6 +137,8 @@ pub const PRESENTATION: Palette = Palette {
     ghost: [0xBB, 0xBB, 0xBB],
     palm: [0xDD, 0xCC, 0x77],
     palm_text: [90, 70, 40],
+    force: [0, 0, 250],
+    force_ellipse: [190, 30, 240],
 };
 
 /// The dark scheme's palette (Tol's light scheme on a near-black canvas).
@@ -150,6 +163,8 @@ pub const DARK: Palette = Palette {
     ghost: [90, 105, 130],
     palm: [0x6B, 0x5A, 0x4E],
     palm_text: [200, 180, 160],
+    force: [0, 250, 0],
+    force_ellipse: [30, 250, 130],
 };
 
 impl Look {
@@ -175,7 +190,7 @@ impl Look {
 
 impl Palette {
     /// Every kind of mark on the canvas, by name, with its colour: no two may look alike.
-    pub fn marks(&self) -> [(&'static str, Rgb); 16] {
+    pub fn marks(&self) -> [(&'static str, Rgb); 18] {
         [
             ("proximal phalanx", self.links[0]),
             ("intermediate phalanx", self.links[1]),
@@ -193,6 +208,8 @@ impl Palette {
             ("orientation fan", self.fan),
             ("earlier iterations", self.ghost),
             ("palm", self.palm),
+            ("forces at the wall", self.force),
+            ("force ellipse", self.force_ellipse),
         ]
     }
 }
