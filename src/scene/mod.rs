@@ -9,6 +9,7 @@ mod axes;
 mod error_plot;
 mod fan;
 mod finger;
+mod forces;
 mod jacobian;
 mod palette;
 mod placement;
@@ -22,6 +23,7 @@ pub use axes::{label_decimals, tick_label};
 pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_tick_label};
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
+pub use forces::{Forces, MAX_MM_PER_N, TorqueBar};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
 pub use palette::{DARK, DEFAULT, Look, PRESENTATION, Palette, Rgb};
 pub use placement::{
@@ -71,6 +73,8 @@ pub struct Scene {
     pub ellipse: Option<Ellipse>,
     /// The orientations of the distal phalanx at a hovered point of the workspace, if any.
     pub fan: Option<Fan>,
+    /// The forces at the wall, when the overlay is on and the tip is on the wall.
+    pub forces: Option<Forces>,
 }
 
 impl Scene {
@@ -125,6 +129,7 @@ impl Scene {
             view,
             ellipse: None,
             fan: None,
+            forces: None,
         }
     }
 
@@ -157,6 +162,7 @@ impl Scene {
         }
         scene.must_enter = must_enter_of_state(state);
         scene.ellipse = Some(Ellipse::at(state.chain(), &state.pose(), ELLIPSE_SCALE_RAD));
+        scene.forces = Forces::of_state(state);
         scene.view = state.view();
         scene
     }

@@ -3,6 +3,7 @@
 use crate::kinematics::Finger;
 
 use super::choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode};
+use super::forces::ForcesAction;
 use super::snapshot::SharedScene;
 
 /// Everything the user can change, as typed actions.
@@ -136,4 +137,6 @@ pub enum Action {
     /// The canvas's plot is now this many CSS px wide and high: the fit view is drawn for it
     /// ([`crate::view::ViewBox::fit_on`]). Changes nothing else (not even the notice).
     PlotResized([f64; 2]),
+    /// Show the forces at the wall, or set their friction μ or pressing force.
+    Forces(ForcesAction),
 }

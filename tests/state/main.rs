@@ -3,6 +3,7 @@
 
 mod cards;
 mod fit_view;
+mod forces;
 mod history;
 mod notice_place;
 mod open_file;
