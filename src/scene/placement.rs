@@ -166,27 +166,44 @@ impl Placer {
 
     /// Whether `rect` (with a 4 px margin) lies in the plot and clear of everything taken.
     pub fn free(&self, rect: &[f64; 4]) -> bool {
+        self.clear_of_marks(rect) && {
+            let [x, y, w, h] = *rect;
+            let m = 4.0;
+            let grown = ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
+            !self.segments.iter().any(|[a, b]| grown.clip_segment(*a, *b).is_some())
+        }
+    }
+
+    /// Whether `rect` (with a 4 px margin) lies in the plot and clear of the labels and marks
+    /// taken, whatever links it crosses.
+    fn clear_of_marks(&self, rect: &[f64; 4]) -> bool {
         let [x, y, w, h] = *rect;
         let [px, py, pw, ph] = self.plot;
         if x < px + 2.0 || y < py + 2.0 || x + w > px + pw - 2.0 || y + h > py + ph - 2.0 {
             return false;
         }
         let m = 4.0;
-        let grown = ViewBox { x_min: x - m, x_max: x + w + m, y_min: y - m, y_max: y + h + m };
         let overlaps =
             |r: &[f64; 4]| r[0] < x + w + m && x - m < r[0] + r[2] && r[1] < y + h + m && y - m < r[1] + r[3];
-        !self.taken.iter().any(overlaps) && !self.segments.iter().any(|[a, b]| grown.clip_segment(*a, *b).is_some())
+        !self.taken.iter().any(overlaps)
     }
 
-    /// The first free candidate, else the first that lies in the plot, else None.
+    /// The first free candidate, else the first clear of the other labels (crossing a link: a
+    /// crowded phone), else the first that lies in the plot, else None.
     pub fn first_free(&self, candidates: &[[f64; 4]]) -> Option<[f64; 4]> {
-        candidates.iter().find(|r| self.free(r)).copied().or_else(|| {
-            let [px, py, pw, ph] = self.plot;
+        let [px, py, pw, ph] = self.plot;
+        self.first_clear(candidates).or_else(|| {
             candidates
                 .iter()
                 .find(|r| r[0] >= px && r[1] >= py && r[0] + r[2] <= px + pw && r[1] + r[3] <= py + ph)
                 .copied()
         })
+    }
+
+    /// The first free candidate, else the first clear of the other labels, else None: for a
+    /// label that had better be left out than printed over another.
+    pub fn first_clear(&self, candidates: &[[f64; 4]]) -> Option<[f64; 4]> {
+        candidates.iter().find(|r| self.free(r)).or_else(|| candidates.iter().find(|r| self.clear_of_marks(r))).copied()
     }
 }
 
@@ -587,16 +604,26 @@ fn boxed_labels(
         // letter nearest the joint; then below, right of, left of and above the joint.
         let (ox, oy) = (j.outward[0], -j.outward[1]);
         let (cx, cy) = (jx + 30.0 * dpr * ox, jy + 30.0 * dpr * oy);
-        let r = 18.0 * dpr;
-        let candidates = [
-            [cx - letter / 2.0 - (w - letter) * (0.5 - 0.5 * ox), cy - h / 2.0, w, h],
-            [jx - w / 2.0, jy + r, w, h],
-            [jx + r, jy - h / 2.0, w, h],
-            [jx - r - w, jy - h / 2.0, w, h],
-            [jx - w / 2.0, jy - r - h, w, h],
-        ];
+        // Where a finger with every joint inside crowds them (run (1)'s start), the same five
+        // spots 26 and 52 px farther out: the label names its joint, so it reads from there too.
+        let candidates: Vec<[f64; 4]> = [0.0, 26.0, 52.0]
+            .into_iter()
+            .flat_map(|more| {
+                let (cx, cy) = (cx + more * dpr * ox, cy + more * dpr * oy);
+                let r = (18.0 + more) * dpr;
+                [
+                    [cx - letter / 2.0 - (w - letter) * (0.5 - 0.5 * ox), cy - h / 2.0, w, h],
+                    [jx - w / 2.0, jy + r, w, h],
+                    [jx + r, jy - h / 2.0, w, h],
+                    [jx - r - w, jy - h / 2.0, w, h],
+                    [jx - w / 2.0, jy - r - h, w, h],
+                ]
+            })
+            .collect();
+        // Where none is clear of the other labels (three joints inside on a phone) the joint goes
+        // without: its crimson ring and the status line give the depth.
         if view.contains(j.at)
-            && let Some(spot) = placer.first_free(&candidates)
+            && let Some(spot) = placer.first_clear(&candidates)
         {
             boxed.push(BoxedLabel { text, at: [spot[0], spot[1]], width: w, size, mark: BoxedMark::Inside });
             placer.take(spot);
@@ -643,7 +670,7 @@ fn boxed_labels(
         let mut xs = if left_first { vec![a - gap - w, b + gap] } else { vec![b + gap, a - gap - w] };
         xs.extend([b - gap - w, a + gap, 0.5 * (a + b - w)]);
         let candidates: Vec<[f64; 4]> = rows.iter().flat_map(|&y| xs.iter().map(move |&x| [x, y, w, h])).collect();
-        if let Some(spot) = placer.first_free(&candidates) {
+        if let Some(spot) = placer.first_clear(&candidates) {
             boxed.push(BoxedLabel { text: text.to_string(), at: [spot[0], spot[1]], width: w, size: small, mark });
             placer.take(spot);
         }
@@ -716,8 +743,12 @@ mod tests {
 
     /// A desktop canvas (800 × 550 CSS px at 2 device px per CSS px) and the phone's of the e2e
     /// layout test (a 390 × 844 window at 3: 368 × 386 CSS px).
-    const LAYOUTS: [Layout; 2] =
-        [Layout { width: 1600.0, height: 1100.0, dpr: 2.0 }, Layout { width: 1104.0, height: 1158.0, dpr: 3.0 }];
+    /// And the canvas of a 1280×800 window beside the status column (608 × 694 CSS px at 1).
+    const LAYOUTS: [Layout; 3] = [
+        Layout { width: 1600.0, height: 1100.0, dpr: 2.0 },
+        Layout { width: 1104.0, height: 1158.0, dpr: 3.0 },
+        Layout { width: 608.0, height: 694.0, dpr: 1.0 },
+    ];
 
     /// The scenes whose labels e2e tests have caught overlapping: the report's run (1), whose D
     /// ends inside the wall (a boxed warning, both wall bars), and the wall sequence (the
@@ -730,7 +761,11 @@ mod tests {
         // The fit view as 1280×720 draws it: 4 CSS px per mm, the reach's right end cut off.
         let mut fitted = sequence.clone();
         fitted.apply(Action::PlotResized([482.0, 538.0]));
-        vec![("run (1)", run), ("wall sequence", sequence), ("wall sequence", fitted)]
+        // Run (1) from its start, every joint inside the wall, in the fit view of 1280×800.
+        let mut start = AppState::default();
+        start.apply(Action::PlotResized([482.0, 618.0]));
+        start.apply(Action::ShowIteration(0));
+        vec![("run (1)", run), ("run (1) start", start), ("wall sequence", sequence), ("wall sequence", fitted)]
     }
 
     fn place(scene: &Scene, layout: &Layout) -> (Viewport, CanvasLabels, LegendBox) {
@@ -766,9 +801,17 @@ mod tests {
                 let dpr = layout.dpr;
                 let (viewport, labels, legend_box) = place(&scene, &layout);
                 let texts: Vec<&str> = labels.boxed.iter().map(|l| l.text.as_str()).collect();
-                assert!(texts.contains(&"tip touches the wall"), "{what}: {texts:?}");
+                let crowded = what == "run (1) start" && dpr == 3.0;
+                assert!(crowded || texts.contains(&"tip touches the wall"), "{what}: {texts:?}");
                 if what == "run (1)" {
                     assert!(texts.contains(&"D 6.1 mm inside"), "{what}: {texts:?}");
+                } else if what == "run (1) start" {
+                    // All three, except on the phone, whose plot has no room for them clear of each other.
+                    let shown = ["P 1.9 mm inside", "D 13.1 mm inside", "E 21.0 mm inside"]
+                        .iter()
+                        .filter(|label| texts.contains(label))
+                        .count();
+                    assert!(shown == 3 || dpr == 3.0 && shown >= 1, "{what} at {dpr}: {texts:?}");
                 } else {
                     assert!(texts.contains(&"finger must enter the object"), "{what}: {texts:?}");
                     assert!(texts.contains(&"touches with no joint inside"), "{what}: {texts:?}");
@@ -790,9 +833,10 @@ mod tests {
                         assert!(!overlap(r, other), "{what} at {dpr}: {label} overlaps {}", texts[k]);
                     }
                     // On a phone the wall sequence's labels find no free spot beside the bars (each is
-                    // half the plot wide): the placer then takes the first spot in the plot, which
-                    // may cross the finger. Everywhere else they keep clear of it.
-                    if what == "wall sequence" && dpr == 3.0 {
+                    // half the plot wide), nor do run (1)'s three at its start: the placer then takes
+                    // a spot clear of the other labels that may cross the finger. Everywhere else
+                    // they keep clear of it.
+                    if what != "run (1)" && dpr == 3.0 {
                         continue;
                     }
                     let bounds = ViewBox { x_min: r[0], x_max: r[0] + r[2], y_min: r[1], y_max: r[1] + r[3] };
