@@ -4,6 +4,7 @@
 //! Pure, like the kinematics core: no DOM, no clock, no IO, no randomness from the OS.
 
 pub mod claims;
+pub mod joint_space;
 pub mod orientation;
 pub mod penetration;
 pub mod report;

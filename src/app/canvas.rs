@@ -318,6 +318,8 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 Some("where the tip can go with no joint inside the wall"),
                 " show the clean workspace".into_any(),
             )}
+            {super::joint_space::joint_space_toggle(state)}
+            <super::joint_space::JointSpace state/>
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>
     }

@@ -9,6 +9,7 @@ mod exports;
 mod help;
 mod iteration_table;
 mod jacobian;
+mod joint_space;
 mod layout;
 mod lessons;
 mod playback;
@@ -156,6 +157,7 @@ fn App() -> impl IntoView {
                         <playback::Playback state/>
                         <readouts::StatusLine state/>
                     </div>
+                    <joint_space::JointSpace state/>
                     <runs::Runs state/>
                     <readouts::Readouts state/>
                     <div class="panels">

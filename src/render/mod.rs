@@ -10,11 +10,13 @@ use web_sys::HtmlCanvasElement;
 
 mod error_plot;
 mod finger;
+mod joint_space;
 mod picture;
 mod static_layer;
 
 pub use error_plot::draw_error_plot;
 pub use finger::draw;
+pub use joint_space::draw_joint_space;
 pub use picture::Picture;
 
 use crate::scene::Rgb;

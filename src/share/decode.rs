@@ -259,6 +259,13 @@ pub(super) fn decode(pairs: Vec<(String, String)>, source: &str, notices: &mut V
             _ => bad(notices, source, "present", v, "is not a yes or no", "1 for presentation mode, 0 for the page"),
         }
     }
+    if let Some(v) = get("jointspace") {
+        match v {
+            "1" | "true" => scene.joint_space = true,
+            "0" | "false" | "" => scene.joint_space = false,
+            _ => bad(notices, source, "jointspace", v, "is not a yes or no", "1 to open the joint-space panel, 0 not"),
+        }
+    }
     let reach = scene.finger.phalanx_lengths().iter().sum::<f64>();
     scene.view = ViewBox::fit_reach(
         &ChainSpec::finger(scene.finger, Model::Free)

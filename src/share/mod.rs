@@ -5,7 +5,8 @@
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
 //! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`); a link
-//! also carries presentation mode (`present=1`), a scene file does not. [`AppState::shared`]
+//! also carries presentation mode (`present=1`) and the open joint-space panel (`jointspace=1`),
+//! a scene file does not. [`AppState::shared`]
 //! takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
@@ -42,9 +43,9 @@ use query::{percent_decode, percent_encode};
 pub const MAX_SHARED_LEN: usize = 8 * 1024;
 
 /// The keys of a link and of a scene file, in the order they are written.
-pub(crate) const KEYS: [&str; 17] = [
+pub(crate) const KEYS: [&str; 18] = [
     "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
-    "shown", "view", "present",
+    "shown", "view", "present", "jointspace",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.
@@ -82,6 +83,7 @@ impl SharedScene {
             ("shown", self.shown.map(|n| n.to_string())),
             ("view", Some(numbers(&[v.x_min, v.x_max, v.y_min, v.y_max]))),
             ("present", self.present.then(|| "1".to_string())),
+            ("jointspace", self.joint_space.then(|| "1".to_string())),
         ]
     }
 
@@ -107,7 +109,7 @@ impl SharedScene {
     pub fn to_json(&self) -> String {
         let mut out = format!("{{\"format\":\"{SCENE_FORMAT}\"");
         // Presentation mode is how this page shows the scene, not the scene: a file leaves it out.
-        for (key, value) in self.fields().into_iter().filter(|(key, _)| *key != "present") {
+        for (key, value) in self.fields().into_iter().filter(|(key, _)| !matches!(*key, "present" | "jointspace")) {
             let _ = write!(out, ",\"{key}\":");
             match (key, value) {
                 (_, None) if key == "fk" => out.push_str("false"),

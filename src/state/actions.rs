@@ -133,4 +133,17 @@ pub enum Action {
     /// The pointer hovers (or long-presses) this point of the canvas (mm), or none: the canvas
     /// shows the orientation fan there. Changes nothing else (not even the notice).
     Hover(Option<[f64; 2]>),
+    /// Open (true) or close the joint-space panel. Changes nothing else.
+    ShowJointSpace(bool),
+    /// The joint-space panel's plane: the variables on its horizontal and vertical axes.
+    SetJointSpaceAxes([usize; 2]),
+    /// Pose the finger (forward kinematics, clamped to the limits) at these variables (rad,
+    /// palm first, zeros past the model's): the joint-space panel's hover and drag. The moves
+    /// of one `stroke` (one press or one pass of the pointer) in a row are one undo step.
+    SetPose {
+        /// The variables (rad).
+        pose: [f64; 3],
+        /// Which pointer stroke this move belongs to.
+        stroke: u32,
+    },
 }

@@ -42,6 +42,7 @@ struct Entry {
 enum Joins {
     Limit(usize, Bound),
     Angle(usize),
+    Pose(u32),
 }
 
 /// A lesson or the wall sequence switched the finger or the model: what it says, and the scene
@@ -76,6 +77,7 @@ fn step_name(action: &Action) -> Option<&'static str> {
         Action::SetCoupling(_) => "coupling ratio k",
         Action::SetLimit { .. } => "joint limit",
         Action::SetJointAngle { .. } => "joint angle",
+        Action::SetPose { .. } => "pose",
         Action::SetTarget(_) | Action::SnapTargetToWall(_) => "target",
         Action::SetTolerance(_) => "tolerance",
         Action::SetMaxIterations(_) => "max iterations",
@@ -96,6 +98,7 @@ fn joins_of(action: &Action) -> Option<Joins> {
     match *action {
         Action::SetLimit { joint, bound, .. } => Some(Joins::Limit(joint, bound)),
         Action::SetJointAngle { joint, .. } => Some(Joins::Angle(joint)),
+        Action::SetPose { stroke, .. } => Some(Joins::Pose(stroke)),
         _ => None,
     }
 }
@@ -198,7 +201,7 @@ impl AppState {
     /// The scene now, as a history entry. Presentation mode is how the page shows the scene, not
     /// the scene: undo and redo leave it as it is.
     fn entry(&self, what: &'static str) -> Entry {
-        let scene = SharedScene { present: false, ..self.shared() };
+        let scene = SharedScene { present: false, joint_space: false, ..self.shared() };
         Entry { scene, lesson: self.lesson, four_joint_model: self.four_joint_model, what }
     }
 

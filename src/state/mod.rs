@@ -16,11 +16,13 @@
 //! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `lessons`: the report's experiments as data, a script of steps each;
 //! - `reducer`: one action's update of the state, which runs all of the above;
+//! - `joint_space`: the joint-space panel's settings and the pose it sets;
 //! - `history`: [`AppState::apply`]: the update, and undo and redo of the scene-changing steps.
 
 mod actions;
 mod choices;
 mod history;
+mod joint_space;
 pub mod lessons;
 mod notice_place;
 mod playback;
@@ -38,6 +40,7 @@ mod view_ops;
 pub use actions::Action;
 pub use choices::{Bound, Lesson, ModelKind, SolverChoice, StartPose, WallMode, closed_form_applies};
 pub use history::UNDO_STEPS;
+pub use joint_space::{JointSpaceChoice, joint_space_axes};
 pub use notice_place::NoticeControl;
 pub use playback::{
     AUTO_SECONDS, MIN_TICK_SECONDS, SPEED_RANGE, SPEED_SLIDER_STEPS, auto_rate, rate_words, slider_of_speed,
@@ -175,6 +178,8 @@ pub struct AppState {
     /// Presentation mode: the canvas fills the window, larger and in high contrast (a display
     /// setting: the link keeps it, a scene file does not).
     presenting: bool,
+    /// The joint-space panel: open or not, and its plane (a display setting, like `presenting`).
+    joint_space: JointSpaceChoice,
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
@@ -228,6 +233,7 @@ impl Default for AppState {
             sequence: None,
             reduced_motion: false,
             presenting: false,
+            joint_space: JointSpaceChoice::default(),
             hover: None,
             four_joint_model: ModelKind::Coupled,
             history: history::History::default(),

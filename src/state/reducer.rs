@@ -190,11 +190,18 @@ impl AppState {
             }
             Action::FitView => self.view = ViewBox::fit_reach(&self.chain),
             Action::Reset => {
-                *self =
-                    AppState { reduced_motion: self.reduced_motion, presenting: self.presenting, ..AppState::default() }
+                *self = AppState {
+                    reduced_motion: self.reduced_motion,
+                    presenting: self.presenting,
+                    joint_space: self.joint_space,
+                    ..AppState::default()
+                }
             }
             Action::ShowWorkspace(shown) => self.show_workspace = shown,
             Action::ShowClean(shown) => self.show_clean = shown,
+            Action::ShowJointSpace(shown) => self.show_joint_space(shown),
+            Action::SetJointSpaceAxes(axes) => self.set_joint_space_axes(axes),
+            Action::SetPose { pose, .. } => self.set_pose(pose),
             Action::SetSolidWall(solid) => {
                 self.solid_wall = solid;
                 // The scene's solve again, from where it started (a wall sequence and a posed

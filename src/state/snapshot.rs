@@ -54,6 +54,8 @@ pub struct SharedScene {
     /// physics: a scene file does not carry it, and loading a scene leaves the mode as it is
     /// unless the scene asks for it.
     pub present: bool,
+    /// The joint-space panel is open (`jointspace=1` in a link): a display setting, as `present`.
+    pub joint_space: bool,
 }
 
 impl Default for SharedScene {
@@ -85,6 +87,7 @@ impl SharedScene {
             shown: None,
             view: ViewBox::fit_reach(&crate::kinematics::Chain::report_index()),
             present: false,
+            joint_space: false,
         }
     }
 }
@@ -114,6 +117,7 @@ impl AppState {
             shown: (!at_end).then_some(self.shown),
             view: self.view,
             present: self.presenting,
+            joint_space: self.joint_space.shown,
         }
     }
 }
@@ -197,6 +201,7 @@ impl AppState {
         }
         self.view = scene.view;
         self.presenting |= scene.present;
+        self.joint_space.shown |= scene.joint_space;
     }
 }
 

@@ -8,6 +8,7 @@
 mod counted;
 
 mod claims;
+mod joint_space;
 mod solid;
 mod wall;
 mod workspace;
