@@ -82,6 +82,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
         })
     });
     let viewport = StoredValue::new(None::<(Viewport, f64)>);
+    let frames = StoredValue::new(0u64);
     let layout = StoredValue::new(None::<(Layout, u32)>);
     let (size, set_size) = signal(0u32);
     let _resize = window_event_listener(leptos::ev::resize, move |_| set_size.update(|n| *n = n.wrapping_add(1)));
@@ -111,6 +112,9 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
                     );
                     let _ = element.set_attribute("data-limit-box", &format!("{:?}", v.limit_box));
                     viewport.set_value(Some((vp, fitted.dpr)));
+                    // How many frames were drawn, for the frame-time benchmark.
+                    frames.update_value(|n| *n += 1);
+                    let _ = element.set_attribute("data-frame", &frames.get_value().to_string());
                     set_draw_error.set(None);
                 }
                 Err(e) => set_draw_error.set(Some(format!("drawing the joint space failed: {e}"))),
@@ -145,7 +149,11 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
             pose_at(&ev);
         }
     };
-    let on_up = move |_: PointerEvent| pressed.set_value(false);
+    // A press is one step; the hover after it another.
+    let on_up = move |_: PointerEvent| {
+        pressed.set_value(false);
+        stroke.update_value(|n| *n = n.wrapping_add(1));
+    };
     let on_enter = move |_: PointerEvent| stroke.update_value(|n| *n = n.wrapping_add(1));
     let axes_choices = Memo::new(move |_| {
         state.with(|s| {

@@ -8,7 +8,7 @@ use finger_ik::analysis::joint_space::{
 };
 use finger_ik::analysis::wall::touch_intervals;
 use finger_ik::analysis::workspace::Workspace;
-use finger_ik::kinematics::{Chain, Finger, Model, REPORT_WALL_Y, Variables};
+use finger_ik::kinematics::{Chain, ChainSpec, Finger, JointLimit, Model, REPORT_WALL_Y, Variables};
 
 /// The report's index finger: lengths 39.8, 22.4, 15.8 mm, θD = (2/3)·θP.
 const L: [f64; 3] = [39.8, 22.4, 15.8];
@@ -16,15 +16,24 @@ const K: f64 = 2.0 / 3.0;
 
 /// Eq. (1) written out: the coupled tip at (θM, θP).
 fn tip(m: f64, p: f64) -> [f64; 2] {
-    let (a, b, c) = (m, m + p, m + p + K * p);
+    tip_k(m, p, K)
+}
+
+/// Eq. (1) with the coupling θD = k·θP.
+fn tip_k(m: f64, p: f64, k: f64) -> [f64; 2] {
+    let (a, b, c) = (m, m + p, m + p + k * p);
     [L[0] * a.cos() + L[1] * b.cos() + L[2] * c.cos(), L[0] * a.sin() + L[1] * b.sin() + L[2] * c.sin()]
 }
 
 /// det J by central finite differences of eq. (1).
 fn det_fd(m: f64, p: f64) -> f64 {
+    det_fd_k(m, p, K)
+}
+
+fn det_fd_k(m: f64, p: f64, k: f64) -> f64 {
     let h = 1e-6;
-    let (tm1, tm0) = (tip(m + h, p), tip(m - h, p));
-    let (tp1, tp0) = (tip(m, p + h), tip(m, p - h));
+    let (tm1, tm0) = (tip_k(m + h, p, k), tip_k(m - h, p, k));
+    let (tp1, tp0) = (tip_k(m, p + h, k), tip_k(m, p - h, k));
     let jm = [(tm1[0] - tm0[0]) / (2.0 * h), (tm1[1] - tm0[1]) / (2.0 * h)];
     let jp = [(tp1[0] - tp0[0]) / (2.0 * h), (tp1[1] - tp0[1]) / (2.0 * h)];
     jm[0] * jp[1] - jm[1] * jp[0]
@@ -84,14 +93,29 @@ fn every_critical_radius_of_the_workspace_lies_on_a_singular_line() {
             assert!((extreme.value - 78.0).abs() < 1e-9 && on_line, "{name} = {}", extreme.value);
         }
     }
-    // A coupling with an interior turning point: the brute-force det J changes sign there.
-    let wide = Chain::finger(Finger::Index, Model::Coupled { ratio: 1.5 }).expect("a coupled chain");
-    let wide_tps = coupled_singular_tp(wide.lengths(), 1.5, wide.variable_limits()[1]);
-    for &tp in &wide_tps {
-        let h = |s: f64| (tp + s).clamp(wide.variable_limits()[1].min, wide.variable_limits()[1].max);
-        let j = |p: f64| wide.jacobian(&Variables::new(0.3, p, 0.0)).fixed_columns::<2>(0).determinant();
-        assert!(j(tp).abs() < 1e-6 || j(h(-1e-3)).signum() != j(h(1e-3)).signum(), "θP = {tp}: det J = {}", j(tp));
+    // A finger that bends further (PIP and DIP to −170°, k = 1): |w(θP)| turns inside the
+    // limit too. Brute force: det J changes sign along θP only next to the lines found.
+    let mut spec = ChainSpec::finger(Finger::Index, Model::Coupled { ratio: 1.0 });
+    spec.limits[1] = JointLimit { min: -170f64.to_radians(), max: 0.0 };
+    spec.limits[2] = JointLimit { min: -170f64.to_radians(), max: 0.0 };
+    let wide = spec.build().expect("a coupled chain");
+    let limit = wide.variable_limits()[1];
+    let tps = coupled_singular_tp(wide.lengths(), 1.0, limit);
+    assert!(tps.iter().any(|&t| t < -0.1), "an interior turning point: {tps:?}");
+    let n = 2000;
+    let step = (limit.max - limit.min) / f64::from(n);
+    let mut changes = 0;
+    for j in 0..n {
+        let (p0, p1) = (limit.min + step * f64::from(j), limit.min + step * f64::from(j + 1));
+        if det_fd_k(0.3, p0, 1.0).signum() != det_fd_k(0.3, p1, 1.0).signum() && det_fd_k(0.3, p1, 1.0) != 0.0 {
+            changes += 1;
+            assert!(tps.iter().any(|&b| b >= p0 - step && b <= p1 + step), "sign change at θP ≈ {p0}, off {tps:?}");
+        }
     }
+    for &tp in &tps {
+        assert!(det_fd_k(0.3, tp, 1.0).abs() < 1e-4, "det J = {} at θP = {tp}", det_fd_k(0.3, tp, 1.0));
+    }
+    assert_eq!(changes, tps.iter().filter(|&&t| t > limit.min && t < -1e-9).count(), "each interior line is a sign change");
 }
 
 #[test]

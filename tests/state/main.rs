@@ -2,6 +2,7 @@
 //! (`finger_ik::state`, `finger_ik::share`), natively and under `wasm-pack test --node`.
 
 mod history;
+mod joint_space;
 mod notice_place;
 mod open_file;
 mod share;

@@ -11,7 +11,8 @@
 // Prints median and p95 of each, and as a control the input delay of a blank page. Also the time from navigation to the first drawn frame.
 // Run after `bash .ci/build`:  node www/e2e/bench-frames.js   (NO_OVERLAY=1 hides the workspace;
 // SOLVER=robust or SOLVER=closed drags with that solver instead of the report's; the solid wall
-// is on, as by default, unless SOLID=0; WIDTH=1920 HEIGHT=1080 sizes the window, 1280×800 by default)
+// is on, as by default, unless SOLID=0; WIDTH=1920 HEIGHT=1080 sizes the window, 1280×800 by default;
+// JOINTSPACE=1 opens the joint-space panel, and a frame then counts as drawn when both canvases are)
 import { serveDist, launch, pagePoint } from './harness.js';
 
 const STEPS = 200;
@@ -21,17 +22,25 @@ try {
   const context = await browser.newContext({ viewport: { width: Number(process.env.WIDTH ?? 1280), height: Number(process.env.HEIGHT ?? 800) } });
   const page = await context.newPage();
   const t0 = Date.now();
-  await page.goto(server.url);
+  const joint = process.env.JOINTSPACE === '1';
+  await page.goto(joint ? `${server.url}?jointspace=1` : server.url);
   await page.waitForSelector('body[data-ready="true"]');
+  if (joint) await page.waitForSelector('[data-testid="joint-space"][data-frame]');
   const firstFrame = await page.evaluate(() => performance.now());
   const wall = Date.now() - t0;
-  await page.evaluate(() => {
+  await page.evaluate((joint) => {
     const canvas = document.querySelector('[data-testid="canvas"]');
+    const panel = joint ? document.querySelector('[data-testid="joint-space"]') : null;
     window.__frames = [];
     let pending = null;
-    canvas.addEventListener('pointermove', (e) => { pending = { event: e.timeStamp, handler: performance.now() }; }, { capture: true });
-    new MutationObserver(() => {
+    canvas.addEventListener('pointermove', (e) => {
+      pending = { event: e.timeStamp, handler: performance.now(), waiting: new Set(panel ? [canvas, panel] : [canvas]) };
+    }, { capture: true });
+    new MutationObserver((records) => {
       if (pending !== null) {
+        for (const r of records) pending.waiting.delete(r.target);
+        if (pending.waiting.size > 0) return;
+        panel?.getContext('2d').getImageData(0, 0, 1, 1);
         // Reading a pixel makes Chromium rasterise the drawing commands now, so the time
         // includes putting the pixels in the canvas, not only issuing the commands.
         canvas.getContext('2d').getImageData(0, 0, 1, 1);
@@ -39,12 +48,12 @@ try {
         window.__frames.push({ delay: pending.handler - pending.event, redraw: drawn - pending.handler, total: drawn - pending.event });
         pending = null;
       }
-    }).observe(canvas, { attributes: true, attributeFilter: ['data-frame'] });
-  });
+    }).observe(canvas.parentElement, { attributes: true, attributeFilter: ['data-frame'], subtree: true });
+  }, joint);
   if (process.env.NO_OVERLAY) await page.click('[data-testid="workspace-toggle"]');
   if (process.env.SOLVER) await page.selectOption('[data-testid="solver-select"]', process.env.SOLVER);
   if (process.env.SOLID === '0') await page.uncheck('[data-testid="solid-wall"]');
-  console.log(`solver ${process.env.SOLVER ?? 'report'}, solid wall ${process.env.SOLID === '0' ? 'off' : 'on'}`);
+  console.log(`solver ${process.env.SOLVER ?? 'report'}, solid wall ${process.env.SOLID === '0' ? 'off' : 'on'}, joint-space panel ${joint ? 'open' : 'closed'}`);
   // Drag from above the wall on a circle through the workspace, one move per frame.
   const start = await pagePoint(page, [40, 10]);
   await page.mouse.move(start.x, start.y);
