@@ -306,7 +306,13 @@ pub struct ToleranceSpot {
 }
 
 /// The poses in the plane whose tip lies within `tolerance` of `target`, inside the limit box.
-pub fn tolerance_set(chain: &Chain, plane: &JointPlane, target: [f64; 2], tolerance: f64, n: usize) -> Vec<ToleranceSpot> {
+pub fn tolerance_set(
+    chain: &Chain,
+    plane: &JointPlane,
+    target: [f64; 2],
+    tolerance: f64,
+    n: usize,
+) -> Vec<ToleranceSpot> {
     let grid = Grid::over(plane, n);
     let m = grid.n + 1;
     let dist = grid.sample(|a, b| {
@@ -383,10 +389,7 @@ fn outline(chain: &Chain, plane: &JointPlane, centre: [f64; 2], tolerance: f64) 
             .map(|k| {
                 let t = 2.0 * PI * k as f64 / OUTLINE_POINTS as f64;
                 let e = [tolerance * t.cos(), tolerance * t.sin()];
-                [
-                    centre[0] + (jb[1] * e[0] - jb[0] * e[1]) / det,
-                    centre[1] + (-ja[1] * e[0] + ja[0] * e[1]) / det,
-                ]
+                [centre[0] + (jb[1] * e[0] - jb[0] * e[1]) / det, centre[1] + (-ja[1] * e[0] + ja[0] * e[1]) / det]
             })
             .collect(),
     )

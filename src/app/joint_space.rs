@@ -41,7 +41,7 @@ pub fn joint_space_toggle(state: RwSignal<AppState>) -> impl IntoView {
         "joint-space-toggle",
         |s| s.joint_space().shown,
         Action::ShowJointSpace,
-        "toggle",
+        "toggle joint-space-toggle",
         Some("the plane of the joint angles: limits, singular set, wall, tolerance and the solver's iterates"),
         " show the joint space".into_any(),
     )
@@ -64,7 +64,8 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let dark = dark_scheme();
     let key = Memo::new(move |_| state.with(key_of));
     // Cached: a drag along the path changes the pose only, so none of these is recomputed.
-    let walls = Memo::new(move |_| key.with(|k| k.as_ref().map(|k| WallSets::compute(&k.chain, &k.plane, k.wall_y, GRID))));
+    let walls =
+        Memo::new(move |_| key.with(|k| k.as_ref().map(|k| WallSets::compute(&k.chain, &k.plane, k.wall_y, GRID))));
     let singular = Memo::new(move |_| key.with(|k| k.as_ref().map(|k| singular_set(&k.chain, &k.plane))));
     let aim = Memo::new(move |_| state.with(|s| (s.target(), s.options().tolerance)));
     let tolerance = Memo::new(move |_| {
@@ -81,6 +82,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
             })
         })
     });
+    // The mapping, and the canvas's device px per CSS px (its backing store over its box).
     let viewport = StoredValue::new(None::<(Viewport, f64)>);
     let frames = StoredValue::new(0u64);
     let layout = StoredValue::new(None::<(Layout, u32)>);
@@ -95,7 +97,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
         let resized = size.get_untracked();
         let fitted = match layout.get_value() {
             Some((l, at)) if at == resized || state.with_untracked(AppState::dragging) => l,
-            _ => render::fit_canvas(&element),
+            _ => render::fit_panel(&element),
         };
         layout.set_value(Some((fitted, resized)));
         view.with(|v| {
@@ -111,7 +113,15 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
                         ),
                     );
                     let _ = element.set_attribute("data-limit-box", &format!("{:?}", v.limit_box));
-                    viewport.set_value(Some((vp, fitted.dpr)));
+                    let per_css = f64::from(element.width()) / f64::from(element.client_width().max(1));
+                    viewport.set_value(Some((
+                        vp,
+                        if state.with_untracked(AppState::dragging) {
+                            viewport.get_value().map_or(fitted.dpr, |v| v.1)
+                        } else {
+                            per_css
+                        },
+                    )));
                     // How many frames were drawn, for the frame-time benchmark.
                     frames.update_value(|n| *n += 1);
                     let _ = element.set_attribute("data-frame", &frames.get_value().to_string());
@@ -167,7 +177,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let chosen = Memo::new(move |_| state.with(|s| s.joint_space_axes()).map(|a| a.to_string()).concat());
     view! {
         <section class="panel joint-space-panel" aria-label="Joint space">
-            <h2>"Joint space: the plane of the joint angles"</h2>
+            <h2>"Joint space"</h2>
             <Show when=move || axes_choices.with(|c| c.len() > 1)>
                 <label class="joint-axes">
                     "plane "

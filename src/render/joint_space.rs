@@ -58,8 +58,12 @@ pub fn draw_joint_space(canvas: &HtmlCanvasElement, layout: Layout, view: &Joint
     chart
         .draw_series(view.wall_curve.iter().map(|[p, q]| PathElement::new(vec![(p[0], p[1]), (q[0], q[1])], wall)))
         .map_err(err)?;
-    let singular = rgb(c.singular).stroke_width(px(3.0));
     let [bx0, bx1, by0, by1] = view.limit_box;
+    chart
+        .draw_series(std::iter::once(Rectangle::new([(bx0, by0), (bx1, by1)], rgb(c.limit_box).stroke_width(px(2.5)))))
+        .map_err(err)?;
+    // Dashed over the box: the straight finger's line θP = 0 is the box's top edge.
+    let singular = rgb(c.singular).stroke_width(px(3.5));
     for &a in &view.singular.a_lines {
         chart.draw_series(DashedLineSeries::new([(a, by0), (a, by1)], px(9.0), px(5.0), singular)).map_err(err)?;
     }
@@ -68,9 +72,6 @@ pub fn draw_joint_space(canvas: &HtmlCanvasElement, layout: Layout, view: &Joint
     }
     chart
         .draw_series(view.singular.points.iter().map(|p| Circle::new((p[0], p[1]), px(6.0), rgb(c.singular).filled())))
-        .map_err(err)?;
-    chart
-        .draw_series(std::iter::once(Rectangle::new([(bx0, by0), (bx1, by1)], rgb(c.limit_box).stroke_width(px(2.5)))))
         .map_err(err)?;
     let tolerance = rgb(c.tolerance);
     for (outline, centre) in &view.tolerance {
@@ -93,7 +94,9 @@ pub fn draw_joint_space(canvas: &HtmlCanvasElement, layout: Layout, view: &Joint
     }
     let path: Vec<(f64, f64)> = view.path.iter().map(|p| (p[0], p[1])).collect();
     chart.draw_series(LineSeries::new(path.clone(), rgb(c.path).stroke_width(px(2.5)))).map_err(err)?;
-    chart.draw_series(view.stops.iter().map(|s| Circle::new((s.at[0], s.at[1]), px(4.0), rgb(c.path).filled()))).map_err(err)?;
+    chart
+        .draw_series(view.stops.iter().map(|s| Circle::new((s.at[0], s.at[1]), px(4.0), rgb(c.path).filled())))
+        .map_err(err)?;
     // The numbers: beside their stop, skipped where they would sit on one already written.
     let number_font = ("sans-serif", 14.0 * dpr).into_font().color(&rgb(c.numbers));
     let mut placed: Vec<[f64; 2]> = Vec::new();
@@ -108,8 +111,9 @@ pub fn draw_joint_space(canvas: &HtmlCanvasElement, layout: Layout, view: &Joint
     }
     chart
         .draw_series([
-            Circle::new((view.pose[0], view.pose[1]), px(7.0), rgb(c.pose).filled()),
-            Circle::new((view.pose[0], view.pose[1]), px(7.0), rgb(c.limit_box).stroke_width(px(1.5))),
+            // A ring, so that the iterate under it (the path's end) still shows.
+            Circle::new((view.pose[0], view.pose[1]), px(9.0), rgb(c.pose).stroke_width(px(3.5))),
+            Circle::new((view.pose[0], view.pose[1]), px(11.0), rgb(c.background).stroke_width(px(1.0))),
         ])
         .map_err(err)?;
     root.present().map_err(err)?;

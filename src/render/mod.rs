@@ -50,6 +50,21 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     Layout { width: w, height: h, dpr }
 }
 
+/// Sizes a panel's canvas backing store to its CSS box times the device pixel ratio, however
+/// small the box (unlike [`fit_canvas`], no minimum size: the mapping stays one to one).
+pub fn fit_panel(canvas: &HtmlCanvasElement) -> Layout {
+    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
+    let (w, h) = (
+        (f64::from(canvas.client_width().max(1)) * dpr).round(),
+        (f64::from(canvas.client_height().max(1)) * dpr).round(),
+    );
+    if f64::from(canvas.width()) != w || f64::from(canvas.height()) != h {
+        canvas.set_width(w as u32);
+        canvas.set_height(h as u32);
+    }
+    Layout { width: w, height: h, dpr }
+}
+
 /// The finger chart on `root`: the margins and label areas of `layout`, the millimetres of
 /// `view` on both axes.
 fn finger_chart<'a>(

@@ -159,7 +159,8 @@ pub fn path_stops(path: &[[f64; 2]]) -> Vec<PathStop> {
     if stops.len() > PATH_NUMBERS {
         let last = stops.len() - 1;
         let keep = |i: usize, s: &PathStop| i < PATH_NUMBERS - 1 || i == last || s.iterations[0] != s.iterations[1];
-        let kept: Vec<PathStop> = stops.iter().enumerate().filter(|(i, s)| keep(*i, s)).map(|(_, s)| s.clone()).collect();
+        let kept: Vec<PathStop> =
+            stops.iter().enumerate().filter(|(i, s)| keep(*i, s)).map(|(_, s)| s.clone()).collect();
         stops = kept;
     }
     stops
@@ -225,7 +226,9 @@ impl JointSpaceView {
             .map(|sol| sol.trace.iter().take(s.shown() + 1).map(|it| deg(plane.point(&it.variables))).collect())
             .unwrap_or_default();
         let note = match (chain.model(), plane.held_axis(chain)) {
-            (Model::Coupled { ratio }, _) => format!("coupled model: θD = {ratio:.3}·θP, so (θM, θP) is the whole joint space"),
+            (Model::Coupled { ratio }, _) => {
+                format!("coupled model: θD = {ratio:.3}·θP, so (θM, θP) is the whole joint space")
+            }
             (Model::Free, Some(h)) => format!(
                 "a slice of the free model: {} held at {:.1}°, the pose shown's (limit {})",
                 symbols[h],
@@ -255,6 +258,14 @@ impl JointSpaceView {
             b_lines: set.b_lines.iter().map(|v| v.to_degrees()).collect(),
             points: set.points.iter().map(|&p| deg(p)).collect(),
         };
+        let mut stops = path_stops(&path);
+        // A run whose last pass repeats for ever: its last stop holds every pass up to the cap.
+        if let (Some(sol), Some(last)) = (s.solution(), stops.last_mut())
+            && sol.repeats_from.is_some()
+            && s.shown() + 1 >= sol.trace.len()
+        {
+            last.iterations[1] = last.iterations[1].max(sol.iterations.saturating_sub(1) as usize);
+        }
         JointSpaceView {
             ranges,
             limit_box,
@@ -265,7 +276,7 @@ impl JointSpaceView {
             inside: walls.inside.iter().map(|r| r.map(f64::to_degrees)).collect(),
             tolerance: tolerance.iter().map(|t| (t.outline.iter().map(|&p| deg(p)).collect(), deg(t.centre))).collect(),
             tolerance_words,
-            stops: path_stops(&path),
+            stops,
             path,
             pose: deg(plane.point(&s.pose())),
             note,

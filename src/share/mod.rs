@@ -44,8 +44,24 @@ pub const MAX_SHARED_LEN: usize = 8 * 1024;
 
 /// The keys of a link and of a scene file, in the order they are written.
 pub(crate) const KEYS: [&str; 18] = [
-    "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
-    "shown", "view", "present", "jointspace",
+    "finger",
+    "model",
+    "k",
+    "lim",
+    "wall",
+    "solid",
+    "target",
+    "solver",
+    "tol",
+    "iter",
+    "start",
+    "pose",
+    "fk",
+    "seq",
+    "shown",
+    "view",
+    "present",
+    "jointspace",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.

@@ -2,7 +2,6 @@
 //! touch intervals) and against brute-force grids written out here: det J by finite
 //! differences of eq. (1), the tip's height over the wall, the manipulability of the free slices.
 
-
 use finger_ik::analysis::joint_space::{
     GRID, JointPlane, WallSets, coupled_singular_tp, joint_inside, singular_set, tolerance_set,
 };
@@ -115,7 +114,11 @@ fn every_critical_radius_of_the_workspace_lies_on_a_singular_line() {
     for &tp in &tps {
         assert!(det_fd_k(0.3, tp, 1.0).abs() < 1e-4, "det J = {} at θP = {tp}", det_fd_k(0.3, tp, 1.0));
     }
-    assert_eq!(changes, tps.iter().filter(|&&t| t > limit.min && t < -1e-9).count(), "each interior line is a sign change");
+    assert_eq!(
+        changes,
+        tps.iter().filter(|&&t| t > limit.min && t < -1e-9).count(),
+        "each interior line is a sign change"
+    );
 }
 
 #[test]
@@ -142,7 +145,9 @@ fn the_wall_curve_is_where_the_tip_height_over_the_wall_changes_sign() {
         (m, p, tip(m, p)[1] - h)
     };
     let near_curve = |m: f64, p: f64| {
-        sets.wall_curve.iter().any(|s| s.iter().any(|q| (q[0] - m).abs() <= 2.0 * cell && (q[1] - p).abs() <= 2.0 * cell))
+        sets.wall_curve
+            .iter()
+            .any(|s| s.iter().any(|q| (q[0] - m).abs() <= 2.0 * cell && (q[1] - p).abs() <= 2.0 * cell))
     };
     let mut changes = 0;
     for i in 0..n {
@@ -151,7 +156,10 @@ fn the_wall_curve_is_where_the_tip_height_over_the_wall_changes_sign() {
             let (m1, _, f1) = at(i + 1, j);
             if (f0 < 0.0) != (f1 < 0.0) {
                 changes += 1;
-                assert!(near_curve(0.5 * (m0 + m1), p0), "tip y − h changes sign at θM ≈ {m0}, θP = {p0}, off the curve");
+                assert!(
+                    near_curve(0.5 * (m0 + m1), p0),
+                    "tip y − h changes sign at θM ≈ {m0}, θP = {p0}, off the curve"
+                );
             }
         }
     }

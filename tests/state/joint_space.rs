@@ -34,7 +34,10 @@ fn a_pose_outside_the_limits_is_clamped_and_a_non_finite_one_refused() {
     let kept = s.pose();
     s.apply(Action::SetPose { pose: [f64::NAN, 0.0, 0.0], stroke: 0 });
     let notice = s.notice().expect("refused");
-    assert!(notice.refused && notice.input == "pose" && notice.message.contains("NaN is not a finite angle"), "{notice:?}");
+    assert!(
+        notice.refused && notice.input == "pose" && notice.message.contains("NaN is not a finite angle"),
+        "{notice:?}"
+    );
     assert_eq!(s.pose(), kept);
 }
 

@@ -70,8 +70,9 @@ async function openRunTwo(size = { width: 1280, height: 800 }) {
 test('run (2): the iterates end pinned in the corner (−60°, −120°) of the drawn limit box', async () => {
   const { page, problems, lab } = await openRunTwo();
   // The box: its other three corners and a point a quarter along each edge are drawn in ink …
-  const edges = [[M[0], P[1]], [M[1], P[1]], [M[1], P[0]], [M[0] + 30, P[0]], [M[1], -30], [30, P[1]], [M[0], -90]];
-  for (const { at, pixels } of await page.evaluate(panelPixels, { points: edges, r: 2 })) {
+  // (the path runs along the bottom edge from θM = −20° to the corner, so none is taken there).
+  const edges = [[M[0], P[1]], [M[1], P[1]], [M[1], P[0]], [30, P[0]], [M[1], -30], [M[1], -90], [M[0], -60]];
+  for (const { at, pixels } of await page.evaluate(panelPixels, { points: edges, r: 3 })) {
     assert.ok(pixels.some((c) => near(c, INK, 60)), `no box line at pixel ${at}`);
   }
   // … and a little inside the box there is none.
