@@ -135,7 +135,14 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let pressed = StoredValue::new(false);
     let pose_at = move |ev: &PointerEvent| {
         let Some((vp, dpr)) = viewport.get_value() else { return };
-        let deg = vp.to_world([f64::from(ev.offset_x()) * dpr, f64::from(ev.offset_y()) * dpr]);
+        let Some(element) = canvas.get_untracked() else { return };
+        // From the client point and the canvas's box (offsetX is whole pixels here, the box not).
+        let r = element.get_bounding_client_rect();
+        let css = [
+            f64::from(ev.client_x()) - r.left() - f64::from(element.client_left()),
+            f64::from(ev.client_y()) - r.top() - f64::from(element.client_top()),
+        ];
+        let deg = vp.to_world([css[0] * dpr, css[1] * dpr]);
         let pose = state.with_untracked(|s| {
             JointPlane::of(s.chain(), s.joint_space_axes(), &s.pose())
                 .map(|p| p.variables(deg[0].to_radians(), deg[1].to_radians()))

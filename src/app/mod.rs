@@ -157,7 +157,6 @@ fn App() -> impl IntoView {
                         <playback::Playback state/>
                         <readouts::StatusLine state/>
                     </div>
-                    <joint_space::JointSpace state/>
                     <runs::Runs state/>
                     <readouts::Readouts state/>
                     <div class="panels">

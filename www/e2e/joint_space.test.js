@@ -85,11 +85,14 @@ test('run (2): the iterates end pinned in the corner (−60°, −120°) of the 
   assert.ok(corner.pixels.some((c) => near(c, PATH)), `the iterates do not end at the corner ${corner.at}: ${JSON.stringify(corner.pixels)}`);
   const [ring] = await page.evaluate(panelPixels, { points: [CORNER], r: 9 });
   assert.ok(ring.pixels.some((c) => near(c, POSE)), 'the pose shown is not ringed at the corner');
-  // The scrubber at iteration 0: the path is the start (−30°, −45°) only, nothing at the corner.
+  // The scrubber at iteration 0: the path is that pass's pose only (the angles readout's), and
+  // nothing is drawn at the corner yet.
   await lab.setInput('scrubber', 0);
   await pageHadItsChance(page);
-  const [start, empty] = await page.evaluate(panelPixels, { points: [[-30, -45], CORNER], r: 1 });
-  assert.ok(start.pixels.some((c) => near(c, PATH)), 'iteration 0 is not drawn at the start pose');
+  const [m0, p0] = (await shownAngles(page)).map((v) => (v * 180) / Math.PI);
+  assert.ok(Math.hypot(m0 - CORNER[0], p0 - CORNER[1]) > 10, `iteration 0 at (${m0}, ${p0}) is already near the corner`);
+  const [start, empty] = await page.evaluate(panelPixels, { points: [[m0, p0], CORNER], r: 1 });
+  assert.ok(start.pixels.some((c) => near(c, PATH)), `iteration 0 is not drawn at its pose (${m0}, ${p0})`);
   assert.ok(!empty.pixels.some((c) => near(c, PATH)), 'iteration 0 shows the corner already');
   assert.match(await page.textContent('[data-testid="joint-space-legend"]'), /singular \(det J = 0\): θP = 0\.0°/);
   await screenshot(page, 'joint-space-run2');
