@@ -23,6 +23,9 @@ use crate::kinematics::{Chain, JointLimit, Model, Variables};
 
 /// Cells per side of the sampling grid over the limit box.
 pub const GRID: usize = 120;
+/// Cells per side of the coarser grid the tolerance set's search starts from (it follows the
+/// target, so it is recomputed while the target is dragged; Newton's method does the rest).
+pub const TOLERANCE_GRID: usize = 48;
 /// Points on the outline of each tolerance spot.
 const OUTLINE_POINTS: usize = 48;
 /// A held bending joint counts as straight (0 or ±180°) within this (rad).

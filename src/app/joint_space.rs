@@ -9,7 +9,7 @@ use leptos::prelude::*;
 use super::dispatch;
 use super::present::dark_scheme;
 use super::toggle::toggle;
-use crate::analysis::joint_space::{GRID, JointPlane, WallSets, singular_set, tolerance_set};
+use crate::analysis::joint_space::{GRID, JointPlane, TOLERANCE_GRID, WallSets, singular_set, tolerance_set};
 use crate::kinematics::Chain;
 use crate::render;
 use crate::scene::{JointSpaceView, Look};
@@ -70,7 +70,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let aim = Memo::new(move |_| state.with(|s| (s.target(), s.options().tolerance)));
     let tolerance = Memo::new(move |_| {
         let (target, tol) = aim.get();
-        key.with(|k| k.as_ref().map(|k| tolerance_set(&k.chain, &k.plane, target, tol, GRID)).unwrap_or_default())
+        key.with(|k| k.as_ref().map(|k| tolerance_set(&k.chain, &k.plane, target, tol, TOLERANCE_GRID)).unwrap_or_default())
     });
     let view = Memo::new(move |_| {
         let look = Look::of(state.with(AppState::presenting), dark.get());
@@ -85,6 +85,8 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     // The mapping, and the canvas's device px per CSS px (its backing store over its box).
     let viewport = StoredValue::new(None::<(Viewport, f64)>);
     let frames = StoredValue::new(0u64);
+    // The backdrop (what does not move with the pose), drawn offscreen once per chain, plane, wall and look.
+    let backdrop = StoredValue::new_local(None::<render::Backdrop>);
     let layout = StoredValue::new(None::<(Layout, u32)>);
     let (size, set_size) = signal(0u32);
     let _resize = window_event_listener(leptos::ev::resize, move |_| set_size.update(|n| *n = n.wrapping_add(1)));
@@ -102,7 +104,17 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
         layout.set_value(Some((fitted, resized)));
         view.with(|v| {
             let Some(v) = v else { return };
-            match render::draw_joint_space(&element, fitted, v) {
+            if backdrop.with_value(Option::is_none) {
+                match render::Backdrop::new() {
+                    Ok(b) => backdrop.set_value(Some(b)),
+                    Err(e) => return set_draw_error.set(Some(format!("drawing the joint space failed: {e}"))),
+                }
+            }
+            let result = backdrop
+                .try_update_value(|b| b.as_mut().map(|b| render::draw_joint_space(&element, fitted, v, b)))
+                .flatten()
+                .unwrap_or_else(|| Err("no backdrop".to_string()));
+            match result {
                 Ok(vp) => {
                     let b = vp.view;
                     let _ = element.set_attribute(
@@ -112,7 +124,6 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
                             b.x_min, b.x_max, b.y_min, b.y_max, vp.left, vp.top, vp.width, vp.height
                         ),
                     );
-                    let _ = element.set_attribute("data-limit-box", &format!("{:?}", v.limit_box));
                     let per_css = f64::from(element.width()) / f64::from(element.client_width().max(1));
                     viewport.set_value(Some((
                         vp,
@@ -213,7 +224,7 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
                 role="img"
                 aria-label=move || view.with(|v| v.as_ref().map(|v| format!(
                     "The joint angles' plane, {} across and {} up: the limit box, {}, the curve where the tip is on the wall, the poses with a joint inside the wall shaded, {}, and {} stop(s) of the solver's iterates. Press or drag to pose the finger.",
-                    v.titles[0], v.titles[1], v.singular_words, v.tolerance_words, v.stops.len()
+                    v.backdrop.titles[0], v.backdrop.titles[1], v.singular_words, v.tolerance_words, v.stops.len()
                 )))
                 on:pointerdown=on_down
                 on:pointermove=on_move

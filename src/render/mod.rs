@@ -16,7 +16,7 @@ mod static_layer;
 
 pub use error_plot::draw_error_plot;
 pub use finger::draw;
-pub use joint_space::draw_joint_space;
+pub use joint_space::{Backdrop, draw_joint_space};
 pub use picture::Picture;
 
 use crate::scene::Rgb;

@@ -50,9 +50,10 @@ pub struct JointLegend {
     pub text: String,
 }
 
-/// Everything the joint-space panel draws, in degrees.
+/// What the joint-space panel draws that does not move with the pose, the path or the target
+/// (deg): drawn once into a backdrop, and again only when the chain, plane, wall or look change.
 #[derive(Debug, Clone, PartialEq)]
-pub struct JointSpaceView {
+pub struct JointBackdrop {
     /// The horizontal and vertical ranges shown (deg): the limit box and a margin.
     pub ranges: [[f64; 2]; 2],
     /// The limit box [a0, a1, b0, b1] (deg).
@@ -61,12 +62,21 @@ pub struct JointSpaceView {
     pub titles: [String; 2],
     /// The singular set's vertical lines, horizontal lines and points (deg).
     pub singular: SingularSet,
-    /// The singular set in words (for the legend and the canvas's description).
-    pub singular_words: String,
     /// The wall curve's segments (deg).
     pub wall_curve: Vec<[[f64; 2]; 2]>,
     /// The inside-wall rectangles [a0, a1, b0, b1] (deg).
     pub inside: Vec<[f64; 4]>,
+    /// The colours.
+    pub colours: JointColours,
+}
+
+/// Everything the joint-space panel draws, in degrees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointSpaceView {
+    /// What does not move with the pose.
+    pub backdrop: JointBackdrop,
+    /// The singular set in words (for the legend and the canvas's description).
+    pub singular_words: String,
     /// The tolerance spots: centre and outline (deg).
     pub tolerance: Vec<(Vec<[f64; 2]>, [f64; 2])>,
     /// The tolerance set's label: "tip within 0.01 mm of the target" or why it is empty.
@@ -81,8 +91,6 @@ pub struct JointSpaceView {
     pub note: String,
     /// The legend, in drawing order.
     pub legend: Vec<JointLegend>,
-    /// The colours: box, singular, wall curve, inside, tolerance, path, numbers, pose.
-    pub colours: JointColours,
 }
 
 /// The panel's colours, each one of the canvas palette's marks (so the palette's ΔE tests
@@ -267,13 +275,16 @@ impl JointSpaceView {
             last.iterations[1] = last.iterations[1].max(sol.iterations.saturating_sub(1) as usize);
         }
         JointSpaceView {
-            ranges,
-            limit_box,
-            titles: [format!("{} (°)", symbols[plane.axes[0]]), format!("{} (°)", symbols[plane.axes[1]])],
-            singular: to_deg(&singular),
+            backdrop: JointBackdrop {
+                ranges,
+                limit_box,
+                titles: [format!("{} (°)", symbols[plane.axes[0]]), format!("{} (°)", symbols[plane.axes[1]])],
+                singular: to_deg(&singular),
+                wall_curve: walls.wall_curve.iter().map(|[p, q]| [deg(*p), deg(*q)]).collect(),
+                inside: walls.inside.iter().map(|r| r.map(f64::to_degrees)).collect(),
+                colours,
+            },
             singular_words: words,
-            wall_curve: walls.wall_curve.iter().map(|[p, q]| [deg(*p), deg(*q)]).collect(),
-            inside: walls.inside.iter().map(|r| r.map(f64::to_degrees)).collect(),
             tolerance: tolerance.iter().map(|t| (t.outline.iter().map(|&p| deg(p)).collect(), deg(t.centre))).collect(),
             tolerance_words,
             stops,
@@ -281,7 +292,6 @@ impl JointSpaceView {
             pose: deg(plane.point(&s.pose())),
             note,
             legend,
-            colours,
         }
     }
 }
