@@ -70,7 +70,9 @@ fn JointSpaceCanvas(state: RwSignal<AppState>) -> impl IntoView {
     let aim = Memo::new(move |_| state.with(|s| (s.target(), s.options().tolerance)));
     let tolerance = Memo::new(move |_| {
         let (target, tol) = aim.get();
-        key.with(|k| k.as_ref().map(|k| tolerance_set(&k.chain, &k.plane, target, tol, TOLERANCE_GRID)).unwrap_or_default())
+        key.with(|k| {
+            k.as_ref().map(|k| tolerance_set(&k.chain, &k.plane, target, tol, TOLERANCE_GRID)).unwrap_or_default()
+        })
     });
     let view = Memo::new(move |_| {
         let look = Look::of(state.with(AppState::presenting), dark.get());

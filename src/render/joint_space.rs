@@ -38,7 +38,11 @@ impl Backdrop {
     }
 }
 
-fn chart<'a>(root: &'a DrawingArea<CanvasBackend, Shift>, dpr: f64, b: &JointBackdrop) -> Result<JointChart<'a>, String> {
+fn chart<'a>(
+    root: &'a DrawingArea<CanvasBackend, Shift>,
+    dpr: f64,
+    b: &JointBackdrop,
+) -> Result<JointChart<'a>, String> {
     let px = |v: f64| (v * dpr).round() as u32;
     let [[x0, x1], [y0, y1]] = b.ranges;
     ChartBuilder::on(root)
@@ -172,7 +176,9 @@ pub fn draw_joint_space(
         let width = 0.6 * size_px * label.chars().count() as f64;
         let [x, y] = viewport.to_pixel(stop.at);
         let at = [x + 5.0 * dpr, y - 20.0 * dpr];
-        let overlaps = placed.iter().any(|p| at[0] < p[0] + p[2] + 4.0 * dpr && p[0] < at[0] + width + 4.0 * dpr && (p[1] - at[1]).abs() < size_px);
+        let overlaps = placed.iter().any(|p| {
+            at[0] < p[0] + p[2] + 4.0 * dpr && p[0] < at[0] + width + 4.0 * dpr && (p[1] - at[1]).abs() < size_px
+        });
         if overlaps {
             continue;
         }

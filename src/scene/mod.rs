@@ -24,7 +24,9 @@ pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_ti
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
-pub use joint_space::{BOX_MARGIN, JointBackdrop, JointColours, JointLegend, JointSpaceView, PATH_NUMBERS, PathStop, path_stops};
+pub use joint_space::{
+    BOX_MARGIN, JointBackdrop, JointColours, JointLegend, JointSpaceView, PATH_NUMBERS, PathStop, path_stops,
+};
 pub use palette::{DARK, DEFAULT, Look, PRESENTATION, Palette, Rgb};
 pub use placement::{
     BoxedLabel, BoxedMark, CanvasLabels, FAN_LABEL_PX, LegendBox, LegendEntry, MARKED_ITERATES, Measure,

@@ -3,7 +3,7 @@
 //! differences of eq. (1), the tip's height over the wall, the manipulability of the free slices.
 
 use finger_ik::analysis::joint_space::{
-    GRID, JointPlane, WallSets, coupled_singular_tp, joint_inside, singular_set, tolerance_set,
+    GRID, JointPlane, TOLERANCE_GRID, WallSets, coupled_singular_tp, joint_inside, singular_set, tolerance_set,
 };
 use finger_ik::analysis::wall::touch_intervals;
 use finger_ik::analysis::workspace::Workspace;
@@ -51,7 +51,7 @@ fn the_coupled_finger_is_singular_on_the_straight_line_tp_zero_and_nowhere_else_
     let set = singular_set(&chain, &plane);
     assert!(set.a_lines.is_empty() && set.points.is_empty());
     // θP = 0 is the upper PIP limit: the straight finger.
-    assert!(set.b_lines.iter().any(|&b| b == 0.0), "{:?}", set.b_lines);
+    assert!(set.b_lines.contains(&0.0), "{:?}", set.b_lines);
     // Brute force: det J's sign changes along θP, on a 240 × 240 grid over the box, lie next
     // to a singular line; and det J vanishes on every line.
     let [lm, lp] = plane.limits;
@@ -203,7 +203,7 @@ fn the_shaded_cells_are_the_poses_with_a_joint_inside_the_wall() {
 fn the_tolerance_set_surrounds_the_poses_that_reach_the_target_and_is_empty_out_of_reach() {
     let (chain, plane) = report();
     // Run (1)'s target: reachable; the report's tolerance 0.01 mm.
-    let spots = tolerance_set(&chain, &plane, [12.0, -18.0], 0.01, GRID);
+    let spots = tolerance_set(&chain, &plane, [12.0, -18.0], 0.01, TOLERANCE_GRID);
     assert!(!spots.is_empty() && spots.len() <= 2, "{} spots", spots.len());
     for s in &spots {
         let t = tip(s.centre[0], s.centre[1]);
@@ -215,7 +215,7 @@ fn the_tolerance_set_surrounds_the_poses_that_reach_the_target_and_is_empty_out_
         }
     }
     // Run (2)'s target (7, −6) lies inside the inner boundary: no pose within tolerance.
-    assert!(tolerance_set(&chain, &plane, [7.0, -6.0], 0.01, GRID).is_empty());
+    assert!(tolerance_set(&chain, &plane, [7.0, -6.0], 0.01, TOLERANCE_GRID).is_empty());
 }
 
 #[test]
