@@ -10,6 +10,7 @@ mod forces;
 mod help;
 mod iteration_table;
 mod jacobian;
+mod joint_space;
 mod layout;
 mod lessons;
 mod playback;

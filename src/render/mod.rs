@@ -11,11 +11,13 @@ use web_sys::HtmlCanvasElement;
 mod error_plot;
 mod finger;
 mod forces;
+mod joint_space;
 mod picture;
 mod static_layer;
 
 pub use error_plot::draw_error_plot;
 pub use finger::draw;
+pub use joint_space::{Backdrop, draw_joint_space};
 pub use picture::Picture;
 
 use crate::scene::Rgb;
@@ -42,6 +44,21 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement) -> Layout {
     let css_w = f64::from(canvas.client_width().max(320));
     let css_h = f64::from(canvas.client_height().max(240));
     let (w, h) = ((css_w * dpr).round(), (css_h * dpr).round());
+    if f64::from(canvas.width()) != w || f64::from(canvas.height()) != h {
+        canvas.set_width(w as u32);
+        canvas.set_height(h as u32);
+    }
+    Layout { width: w, height: h, dpr }
+}
+
+/// Sizes a panel's canvas backing store to its CSS box times the device pixel ratio, however
+/// small the box (unlike [`fit_canvas`], no minimum size: the mapping stays one to one).
+pub fn fit_panel(canvas: &HtmlCanvasElement) -> Layout {
+    let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
+    let (w, h) = (
+        (f64::from(canvas.client_width().max(1)) * dpr).round(),
+        (f64::from(canvas.client_height().max(1)) * dpr).round(),
+    );
     if f64::from(canvas.width()) != w || f64::from(canvas.height()) != h {
         canvas.set_width(w as u32);
         canvas.set_height(h as u32);

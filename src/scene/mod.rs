@@ -11,6 +11,7 @@ mod fan;
 mod finger;
 mod forces;
 mod jacobian;
+mod joint_space;
 mod palette;
 mod placement;
 mod table;
@@ -25,6 +26,9 @@ pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
 pub use forces::{Forces, MAX_MM_PER_N, TorqueBar};
 pub use jacobian::{ELLIPSE_SCALE_RAD, Ellipse, JacobianPanel, NEAR_SINGULAR_RATIO};
+pub use joint_space::{
+    BOX_MARGIN, JointBackdrop, JointColours, JointLegend, JointSpaceView, PATH_NUMBERS, PathStop, path_stops,
+};
 pub use palette::{DARK, DEFAULT, Look, PRESENTATION, Palette, Rgb};
 pub use placement::{
     BoxedLabel, BoxedMark, CanvasLabels, FAN_LABEL_PX, LegendBox, LegendEntry, MARKED_ITERATES, Measure,

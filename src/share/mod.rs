@@ -5,8 +5,9 @@
 //! [`SharedScene`] holds everything that makes the scene: the finger, its model and ratio, its
 //! joint limits, the wall height, the target, the solver and its options, the start pose,
 //! the iteration shown, the view and whether the wall is solid (`solid=1` / `solid=0`); a link
-//! also carries presentation mode (`present=1`), a scene file does not; the forces overlay and
-//! its friction (`forces=1`, `mu=0.5`) are part of both. [`AppState::shared`]
+//! also carries presentation mode (`present=1`) and the open joint-space panel (`jointspace=1`),
+//! a scene file does not; the forces overlay and its friction (`forces=1`, `mu=0.5`) are part of
+//! both. [`AppState::shared`]
 //! takes it from a state, and
 //! [`Action::LoadShared`](crate::state::Action::LoadShared) applies it through the same checks
 //! the controls use.
@@ -43,9 +44,27 @@ use query::{percent_decode, percent_encode};
 pub const MAX_SHARED_LEN: usize = 8 * 1024;
 
 /// The keys of a link and of a scene file, in the order they are written.
-pub(crate) const KEYS: [&str; 19] = [
-    "finger", "model", "k", "lim", "wall", "solid", "target", "solver", "tol", "iter", "start", "pose", "fk", "seq",
-    "shown", "view", "present", "forces", "mu",
+pub(crate) const KEYS: [&str; 20] = [
+    "finger",
+    "model",
+    "k",
+    "lim",
+    "wall",
+    "solid",
+    "target",
+    "solver",
+    "tol",
+    "iter",
+    "start",
+    "pose",
+    "fk",
+    "seq",
+    "shown",
+    "view",
+    "present",
+    "forces",
+    "mu",
+    "jointspace",
 ];
 
 /// Joins numbers with commas in shortest round-trip form.
@@ -86,6 +105,7 @@ impl SharedScene {
             ("forces", self.forces.then(|| "1".to_string())),
             // μ only when it says something: the overlay is on or μ is not the default.
             ("mu", (self.forces || self.friction != DEFAULT_FRICTION).then(|| numbers(&[self.friction]))),
+            ("jointspace", self.joint_space.then(|| "1".to_string())),
         ]
     }
 
@@ -111,7 +131,7 @@ impl SharedScene {
     pub fn to_json(&self) -> String {
         let mut out = format!("{{\"format\":\"{SCENE_FORMAT}\"");
         // Presentation mode is how this page shows the scene, not the scene: a file leaves it out.
-        for (key, value) in self.fields().into_iter().filter(|(key, _)| *key != "present") {
+        for (key, value) in self.fields().into_iter().filter(|(key, _)| !matches!(*key, "present" | "jointspace")) {
             let _ = write!(out, ",\"{key}\":");
             match (key, value) {
                 (_, None) if key == "fk" || key == "forces" => out.push_str("false"),

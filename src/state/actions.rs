@@ -139,4 +139,17 @@ pub enum Action {
     PlotResized([f64; 2]),
     /// Show the forces at the wall, or set their friction μ or pressing force.
     Forces(ForcesAction),
+    /// Open (true) or close the joint-space panel. Changes nothing else.
+    ShowJointSpace(bool),
+    /// The joint-space panel's plane: the variables on its horizontal and vertical axes.
+    SetJointSpaceAxes([usize; 2]),
+    /// Pose the finger (forward kinematics, clamped to the limits) at these variables (rad,
+    /// palm first, zeros past the model's): the joint-space panel's hover and drag. The moves
+    /// of one `stroke` (one press or one pass of the pointer) in a row are one undo step.
+    SetPose {
+        /// The variables (rad).
+        pose: [f64; 3],
+        /// Which pointer stroke this move belongs to.
+        stroke: u32,
+    },
 }

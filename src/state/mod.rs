@@ -16,12 +16,14 @@
 //! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `lessons`: the report's experiments as data, a script of steps each;
 //! - `reducer`: one action's update of the state, which runs all of the above;
+//! - `joint_space`: the joint-space panel's settings and the pose it sets;
 //! - `history`: [`AppState::apply`]: the update, and undo and redo of the scene-changing steps.
 
 mod actions;
 mod choices;
 mod forces;
 mod history;
+mod joint_space;
 pub mod lessons;
 mod notice_place;
 mod playback;
@@ -44,6 +46,7 @@ pub use forces::{
     check_press,
 };
 pub use history::UNDO_STEPS;
+pub use joint_space::{JointSpaceChoice, joint_space_axes};
 pub use notice_place::NoticeControl;
 pub use playback::{
     AUTO_SECONDS, MIN_TICK_SECONDS, SPEED_RANGE, SPEED_SLIDER_STEPS, auto_rate, rate_words, slider_of_speed,
@@ -181,6 +184,8 @@ pub struct AppState {
     /// Presentation mode: the canvas fills the window, larger and in high contrast (a display
     /// setting: the link keeps it, a scene file does not).
     presenting: bool,
+    /// The joint-space panel: open or not, and its plane (a display setting, like `presenting`).
+    joint_space: JointSpaceChoice,
     /// The point of the canvas hovered (or long-pressed), mm: the canvas shows the orientation
     /// fan there. A new chain drops it (the fan belongs to the chain it was hovered on).
     hover: Option<[f64; 2]>,
@@ -238,6 +243,7 @@ impl Default for AppState {
             sequence: None,
             reduced_motion: false,
             presenting: false,
+            joint_space: JointSpaceChoice::default(),
             hover: None,
             plot_css: None,
             four_joint_model: ModelKind::Coupled,

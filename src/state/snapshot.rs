@@ -58,6 +58,8 @@ pub struct SharedScene {
     pub forces: bool,
     /// The wall's friction coefficient μ of the forces overlay (`mu=` in a link).
     pub friction: f64,
+    /// The joint-space panel is open (`jointspace=1` in a link): a display setting, as `present`.
+    pub joint_space: bool,
 }
 
 impl Default for SharedScene {
@@ -91,6 +93,7 @@ impl SharedScene {
             present: false,
             forces: false,
             friction: super::forces::DEFAULT_FRICTION,
+            joint_space: false,
         }
     }
 }
@@ -122,6 +125,7 @@ impl AppState {
             present: self.presenting,
             forces: self.forces.shown,
             friction: self.forces.friction,
+            joint_space: self.joint_space.shown,
         }
     }
 }
@@ -208,6 +212,7 @@ impl AppState {
         self.presenting |= scene.present;
         self.forces.shown = scene.forces;
         self.forces.friction = scene.friction;
+        self.joint_space.shown |= scene.joint_space;
     }
 }
 

@@ -5,6 +5,7 @@ mod cards;
 mod fit_view;
 mod forces;
 mod history;
+mod joint_space;
 mod notice_place;
 mod open_file;
 mod share;
