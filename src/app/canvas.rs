@@ -17,7 +17,7 @@ use crate::analysis::workspace::Region;
 use crate::gesture::{self, Gestures, Press, Surface, key_action, wheel_zoom};
 use crate::kinematics::Chain;
 use crate::render;
-use crate::scene::{Fan, Look, Scene, solid_wall_description};
+use crate::scene::{Construction, Fan, Look, Scene, solid_wall_description};
 use crate::state::{Action, AppState};
 use crate::view::{Layout, Viewport};
 
@@ -50,6 +50,10 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             fan
         })
     };
+
+    // The construction of the claim shown, computed once per claim (the workspace's take a
+    // few milliseconds), never on a drag's frames.
+    let construction = Memo::new(move |_| state.with(|s| s.claim_shown()).and_then(Construction::of_claim));
 
     // Redraw when the window resizes (the renderer sizes the backing store from the CSS box).
     let (resized, set_resized) = signal(0_u32);
@@ -116,6 +120,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
             })
         });
         scene.fan = state.with(fan_of);
+        scene.construction = construction.get();
         // Presentation mode: the body's class first (the canvas's box changes with it), then
         // every size of the drawing 1.75× (a larger dpr to draw with; pointers map through
         // the screen's own, kept in `layout`).

@@ -4,6 +4,7 @@
 use leptos::prelude::*;
 
 use super::dispatch;
+use super::show_claim::{ShowClaimButton, StaleNote};
 use crate::analysis::claims::Claim;
 use crate::analysis::report::all_claims;
 use crate::state::Lesson;
@@ -80,6 +81,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                 </div>
                 <p class="lesson-text">{lesson.explanation()}</p>
                 {lesson.wall_note().map(|note| view! { <p class="lesson-text" data-testid="lesson-wall-note">{note}</p> })}
+                <StaleNote state lesson />
                 <p class="error">{error}</p>
                 <ol class="claims">
                     {rows
@@ -88,6 +90,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                             view! {
                                 <li data-testid=format!("claim-{}", c.id)>
                                     <p class="statement">{c.statement}</p>
+                                    <ShowClaimButton state id=c.id />
                                     <dl>
                                         <dt>"the report says"</dt>
                                         <dd data-testid="claim-report">{c.report}</dd>

@@ -17,6 +17,7 @@ mod readouts;
 mod runs;
 mod share;
 mod shortcuts;
+mod show_claim;
 mod toggle;
 mod undo;
 mod zoom;

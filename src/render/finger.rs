@@ -5,6 +5,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
+use super::construction::draw_construction;
 use super::static_layer::draw_static;
 use super::{Chart, clip_to_plot, clipped_runs, context_of, css, draw_outlined, finger_chart, rgb, text_width};
 use crate::scene::{
@@ -182,6 +183,10 @@ pub fn draw(
                 rgb(palette.target).stroke_width(px(3.0)),
             )))
             .map_err(err)?;
+    }
+    // The construction of the claim shown, over the finger and under its letters.
+    if let Some(construction) = &scene.construction {
+        draw_construction(&mut chart, &context, construction, &viewport, dpr, palette)?;
     }
     // The joint labels, centred where the scene put them. A joint inside the wall says so in
     // crimson on a white box, "D 6.1 mm inside", its letter where the plain label would be and

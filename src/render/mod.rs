@@ -8,6 +8,7 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
+mod construction;
 mod error_plot;
 mod finger;
 mod picture;

@@ -6,6 +6,7 @@
 //! axes' ticks, the iteration table, the error plot, the Jacobian panel and the canvas's palettes.
 
 mod axes;
+mod construction;
 mod error_plot;
 mod fan;
 mod finger;
@@ -19,6 +20,7 @@ mod text;
 mod wall;
 
 pub use axes::{label_decimals, tick_label};
+pub use construction::{Construction, Label, Mark};
 pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_tick_label};
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
@@ -71,6 +73,9 @@ pub struct Scene {
     pub ellipse: Option<Ellipse>,
     /// The orientations of the distal phalanx at a hovered point of the workspace, if any.
     pub fan: Option<Fan>,
+    /// The construction of the claim shown ("show this"), if any: the page computes it once
+    /// per claim and sets it here (see [`Construction::of_claim`]).
+    pub construction: Option<Construction>,
 }
 
 impl Scene {
@@ -125,6 +130,7 @@ impl Scene {
             view,
             ellipse: None,
             fan: None,
+            construction: None,
         }
     }
 

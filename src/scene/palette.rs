@@ -18,6 +18,10 @@
 //!   meant for dark backgrounds; the distal phalanx (Tol's mint, lightened to #4BC3A5), the wall
 //!   line and the wall's marks moved until every pair below passes for every viewer.
 //!
+//! The construction of a claim shown ("show this") is a dark green on white (#145A14), pure
+//! blue in presentation and a light green on dark: each the colour farthest (CIELAB) from
+//! every other mark of its palette among those dark (light) enough for text.
+//!
 //! The tests below check that no two marks of a palette look alike (CIELAB ΔE), for normal
 //! vision and, for the phalanges against the wall's marks, for the three colour-blindnesses.
 
@@ -78,6 +82,8 @@ pub struct Palette {
     pub palm: Rgb,
     /// The palm's label.
     pub palm_text: Rgb,
+    /// The construction of the claim shown ("show this"): its poses, circles, ranges and labels.
+    pub construction: Rgb,
 }
 
 /// The default palette (Okabe–Ito on white); the values e2e tests look for.
@@ -102,6 +108,7 @@ pub const DEFAULT: Palette = Palette {
     ghost: [150, 160, 190],
     palm: [222, 205, 190],
     palm_text: [120, 95, 75],
+    construction: [20, 90, 20],
 };
 
 /// Presentation mode's palette (Tol's high-contrast, vibrant and muted schemes on white).
@@ -126,6 +133,7 @@ pub const PRESENTATION: Palette = Palette {
     ghost: [0xBB, 0xBB, 0xBB],
     palm: [0xDD, 0xCC, 0x77],
     palm_text: [90, 70, 40],
+    construction: [0, 0, 255],
 };
 
 /// The dark scheme's palette (Tol's light scheme on a near-black canvas).
@@ -150,6 +158,7 @@ pub const DARK: Palette = Palette {
     ghost: [90, 105, 130],
     palm: [0x6B, 0x5A, 0x4E],
     palm_text: [200, 180, 160],
+    construction: [120, 255, 80],
 };
 
 impl Look {
@@ -175,7 +184,7 @@ impl Look {
 
 impl Palette {
     /// Every kind of mark on the canvas, by name, with its colour: no two may look alike.
-    pub fn marks(&self) -> [(&'static str, Rgb); 16] {
+    pub fn marks(&self) -> [(&'static str, Rgb); 17] {
         [
             ("proximal phalanx", self.links[0]),
             ("intermediate phalanx", self.links[1]),
@@ -193,6 +202,7 @@ impl Palette {
             ("orientation fan", self.fan),
             ("earlier iterations", self.ghost),
             ("palm", self.palm),
+            ("construction", self.construction),
         ]
     }
 }

@@ -109,6 +109,9 @@ pub enum Action {
     OpenLesson(Lesson),
     /// Close the lesson card (the scene stays).
     CloseLesson,
+    /// "Show this" on a claim of the report (by its id, e.g. "workspace.r_min"): its lesson's
+    /// scene, the pose the claim is about, and the construction drawn on the canvas.
+    ShowClaim(String),
     /// Text typed into a field could not be read: show why; nothing else changes.
     Unreadable(crate::syntax::SyntaxError),
     /// Load a shared scene (from a link or a scene file): checked like the controls' input,

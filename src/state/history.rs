@@ -31,6 +31,8 @@ struct Entry {
     scene: SharedScene,
     /// The lesson card open on it.
     lesson: Option<Lesson>,
+    /// The claim whose construction is shown on it.
+    claim: Option<&'static str>,
     /// The four-joint fingers' model kept while on the thumb.
     four_joint_model: ModelKind,
     /// The step that left (undo) or reaches (redo) this scene, in words: "reset", "finger" …
@@ -86,6 +88,7 @@ fn step_name(action: &Action) -> Option<&'static str> {
         Action::ResolveWith(_) => "re-solve",
         Action::OpenLesson(_) => "lesson",
         Action::CloseLesson => "lesson closed",
+        Action::ShowClaim(_) => "show this",
         Action::RunWallSequence(_) => "wall sequence",
         Action::LoadShared(_) => "opened scene",
         _ => return None,
@@ -113,7 +116,7 @@ fn automatic(action: &Action) -> bool {
 /// the same scene starts its replay again).
 fn same_scene(a: &Entry, b: &Entry) -> bool {
     let unshown = |e: &Entry| SharedScene { shown: None, ..e.scene.clone() };
-    a.lesson == b.lesson && unshown(a) == unshown(b)
+    a.lesson == b.lesson && a.claim == b.claim && unshown(a) == unshown(b)
 }
 
 fn push_bounded(stack: &mut VecDeque<Entry>, entry: Entry) {
@@ -143,6 +146,7 @@ impl AppState {
         let released = matches!(action, Action::ReleaseTarget);
         let switching = match action {
             Action::OpenLesson(lesson) => Some(format!("the lesson “{}”", lesson.title())),
+            Action::ShowClaim(_) => Some("“show this”".to_string()),
             Action::RunWallSequence(_) => Some("the wall sequence".to_string()),
             _ => None,
         };
@@ -161,6 +165,7 @@ impl AppState {
         // the history is set aside meanwhile (the lesson is one step, reset is undone).
         let history = std::mem::take(&mut self.history);
         self.update(action);
+        self.drop_stale_claim();
         self.history = history;
         if self.notice.as_ref().is_some_and(|n| n.refused) {
             if let Some(kept) = kept {
@@ -199,7 +204,7 @@ impl AppState {
     /// the scene: undo and redo leave it as it is.
     fn entry(&self, what: &'static str) -> Entry {
         let scene = SharedScene { present: false, ..self.shared() };
-        Entry { scene, lesson: self.lesson, four_joint_model: self.four_joint_model, what }
+        Entry { scene, lesson: self.lesson, claim: self.claim, four_joint_model: self.four_joint_model, what }
     }
 
     /// Pushes `before` if the scene has changed since (a slider's move in a row joins the step
@@ -238,6 +243,7 @@ impl AppState {
             return false;
         }
         self.lesson = entry.lesson;
+        self.claim = entry.claim;
         self.four_joint_model = entry.four_joint_model;
         true
     }

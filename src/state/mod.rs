@@ -15,6 +15,7 @@
 //! - `actions`: what the user can do;
 //! - `solving`: the solvers on the target, the wall sequence, the closed-form adapter, the rescue;
 //! - `lessons`: the report's experiments as data, a script of steps each;
+//! - `show_claim`: "show this" on a claim (its scene and construction) and the card's freshness;
 //! - `reducer`: one action's update of the state, which runs all of the above;
 //! - `history`: [`AppState::apply`]: the update, and undo and redo of the scene-changing steps.
 
@@ -27,6 +28,7 @@ mod playback;
 #[cfg(test)]
 mod playback_tests;
 mod reducer;
+mod show_claim;
 mod snapshot;
 mod solving;
 mod starts;
@@ -42,6 +44,10 @@ pub use notice_place::NoticeControl;
 pub use playback::{
     AUTO_SECONDS, MIN_TICK_SECONDS, SPEED_RANGE, SPEED_SLIDER_STEPS, auto_rate, rate_words, slider_of_speed,
     speed_of_slider, tick_plan,
+};
+pub use show_claim::{
+    CLAIM_IDS, INDEX_LENGTHS, TRANSFORM_POSE, case_a_pose, claim_id, distal_vertical_pose, lesson_of_claim,
+    proximal_horizontal_pose,
 };
 pub use snapshot::{SharedScene, check_target};
 pub use solving::{DRAG_PASSES_PER_FRAME, PASSES_PER_FRAME, WALL_SEQUENCE_START};
@@ -164,6 +170,8 @@ pub struct AppState {
     show_workspace: bool,
     /// The lesson whose card is open, if any.
     lesson: Option<Lesson>,
+    /// The claim whose construction the canvas draws ([`Action::ShowClaim`]), if any.
+    claim: Option<&'static str>,
     /// The pose shown when the last solve began: where it starts with [`StartPose::Current`]
     /// and the closed form's reference pose (kept so that a shared scene solves the same).
     solved_from: Variables,
@@ -223,6 +231,7 @@ impl Default for AppState {
             replay_when_solved: false,
             show_workspace: true,
             lesson: None,
+            claim: None,
             headline: None,
             solved_from: REPORT_START,
             sequence: None,

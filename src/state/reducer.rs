@@ -215,7 +215,8 @@ impl AppState {
                 self.solve();
             }
             Action::OpenLesson(lesson) => self.open_lesson(lesson),
-            Action::CloseLesson => self.lesson = None,
+            Action::CloseLesson => (self.lesson, self.claim) = (None, None),
+            Action::ShowClaim(id) => self.show_claim(&id),
             Action::Unreadable(e) => {
                 let input = e.what.clone();
                 self.refuse(&input, e.to_string());
@@ -258,7 +259,10 @@ impl AppState {
                 }
             }
             Action::RunWallSequence(mode) => self.run_wall_sequence(mode),
-            Action::LoadShared(scene) => self.load_shared(scene),
+            Action::LoadShared(scene) => {
+                self.claim = None;
+                self.load_shared(scene)
+            }
             Action::SetReducedMotion(reduce) => {
                 self.reduced_motion = reduce;
                 if reduce {
