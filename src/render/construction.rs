@@ -101,9 +101,9 @@ pub(super) fn draw_construction(
                 labels.extend(label.clone());
             }
             Mark::Range { x, y, row, name } => {
-                // Bars below the wall's own touch bars: 30 CSS px, and 34 more per row; each end a
+                // Bars below the wall's bars and their labels: 48 CSS px, 34 more per row; each end a
                 // tick from the wall line to its bar, its label beside the bar, outside the range.
-                let bar_y = y - (30.0 + 34.0 * f64::from(*row)) * mm;
+                let bar_y = y - (48.0 + 34.0 * f64::from(*row)) * mm;
                 line(chart, &[[x[0], bar_y], [x[1], bar_y]], *row > 0, 4.0)?;
                 for end in x {
                     line(chart, &[[*end, *y], [*end, bar_y]], false, 2.0)?;

@@ -203,11 +203,7 @@ impl Construction {
                         r: 10.0,
                         angles: [phi, 0.0],
                         label: right(
-                            format!(
-                                "θM+θP+θD = {}°: a₁₁ = cos(θM+θP+θD) = {}",
-                                num(phi.to_degrees(), 1),
-                                num(phi.cos(), 4)
-                            ),
+                            format!("θM+θP+θD = {}°, a₁₁ = {}", num(phi.to_degrees(), 1), num(phi.cos(), 4)),
                             [d[0] + 18.0, d[1]],
                         ),
                     });
@@ -228,10 +224,7 @@ impl Construction {
                         centre: d,
                         r: free.lengths()[2],
                         angles: [phi + dip_min, phi],
-                        label: left(
-                            format!("θD = ⅔ θP ∈ [{}°, 0°]", num(dip_min.to_degrees(), 0)),
-                            at_angle(d, free.lengths()[2], phi + dip_min / 2.0),
-                        ),
+                        label: left(format!("θD = ⅔ θP ∈ [{}°, 0°]", num(dip_min.to_degrees(), 0)), end),
                     },
                 ]
             }
@@ -240,13 +233,13 @@ impl Construction {
                 let j = joints(&free, &q);
                 let alpha = j[3][0];
                 vec![
-                    pose(&q, left("(a): θM = 0, distal phalanx vertical".into(), [j[1][0], j[1][1] + 4.0])),
+                    pose(&q, None),
                     Mark::Segment {
                         from: j[2],
                         to: [j[2][0], j[2][1] + 14.0],
                         dashed: true,
                         arrow: false,
-                        label: right("vertical".into(), [j[2][0], j[2][1] + 10.0]),
+                        label: right("(a): θM = 0, distal phalanx vertical".into(), [j[2][0], j[2][1] + 14.0]),
                     },
                     point([alpha, h], right(format!("α = {} mm", num(alpha, 2)), [alpha, h])),
                 ]
@@ -323,7 +316,7 @@ impl Construction {
                 let tip = [ws.y_min.tip.x, ws.y_min.tip.y];
                 vec![
                     pose(&ws.y_min.q, None),
-                    point(tip, right(format!("lowest tip y = {} mm", num(tip[1], 2)), tip)),
+                    point(tip, left(format!("lowest tip y = {} mm", num(tip[1], 2)), tip)),
                     Mark::Segment {
                         from: [tip[0] - 25.0, -50.33],
                         to: [tip[0] + 25.0, -50.33],
@@ -338,8 +331,11 @@ impl Construction {
                 let q = JointAngles::new(-PI / 3.0, -2.0 * PI / 3.0, dip);
                 let j = joints(&free, &q);
                 vec![
-                    pose(&q, left("stuck: θM, θP at their lower limits (−60°, −120°)".into(), j[1])),
-                    point(j[3], right(format!("tip {} mm", pair(j[3], 2)), j[3])),
+                    pose(
+                        &q,
+                        left("stuck: θM, θP at their lower limits (−60°, −120°)".into(), [j[1][0], j[1][1] - 16.0]),
+                    ),
+                    point(j[3], left(format!("tip {} mm", pair(j[3], 2)), j[3])),
                     point([7.0, -6.0], right("target (7, −6) mm: no pose reaches it".into(), [7.0, -6.0])),
                 ]
             }

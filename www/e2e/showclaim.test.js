@@ -53,7 +53,7 @@ const startTip = [78 * Math.cos(Math.PI / 6), -78 * Math.sin(Math.PI / 6)];
  * points that must not. */
 async function expected(page, id) {
   const k = await mmPerCssPx(page);
-  const tick = (x, row = 1) => [x, H - (30 + 34 * row) * k]; // a range's end on its bar (row 0 exact, 1 the report's)
+  const tick = (x, row = 1) => [x, H - (48 + 34 * row) * k]; // a range's end on its bar (row 0 exact, 1 the report's)
   const d0 = joints([-Math.PI / 6, 0, 0], LENGTHS.index)[2];
   const q = [0.3, -0.8, -0.6];
   const jq = joints(q, LENGTHS.index);
