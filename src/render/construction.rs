@@ -1,5 +1,5 @@
 //! The construction of the claim shown ("show this"), drawn over the finger in the palette's
-//! construction colour: poses as thin lines, circles, rings at points, ranges on the wall with
+//! construction colour: poses as thin dashed lines, circles, discs at points, ranges on the wall with
 //! their ends labelled, segments, arcs, and every label on a box of the canvas's colour.
 
 use plotters::prelude::*;
@@ -97,7 +97,12 @@ pub(super) fn draw_construction(
                 labels.extend(label.clone());
             }
             Mark::Point { at, label } => {
-                ring(chart, *at, 7.0)?;
+                // A disc over whatever is there (the finger's tip, the target): the point itself.
+                if view.contains(*at) {
+                    chart
+                        .draw_series(std::iter::once(Circle::new((at[0], at[1]), px(6.0), colour.filled())))
+                        .map_err(err)?;
+                }
                 labels.extend(label.clone());
             }
             Mark::Range { x, y, row, name } => {

@@ -52,7 +52,7 @@ pub enum Mark {
         /// Its radius in words.
         label: Option<Label>,
     },
-    /// A point (mm), drawn as a ring.
+    /// A point (mm), drawn as a disc.
     Point {
         /// Where (mm).
         at: [f64; 2],
@@ -170,7 +170,6 @@ impl Construction {
             "fk.start_error" => {
                 let target = [12.0, h];
                 let e = [target[0] - start_tip[0], target[1] - start_tip[1]];
-                let mid = [(start_tip[0] + target[0]) / 2.0, (start_tip[1] + target[1]) / 2.0 + 2.0];
                 vec![
                     pose(&start, None),
                     point(start_tip, right(format!("tip {} mm", pair(start_tip, 2)), start_tip)),
@@ -179,7 +178,10 @@ impl Construction {
                         to: target,
                         dashed: false,
                         arrow: true,
-                        label: left(format!("σT = target − tip = {} mm", pair(e, 2)), mid),
+                        label: right(
+                            format!("σT = target − tip = {} mm", pair(e, 2)),
+                            [start_tip[0], start_tip[1] - 6.0],
+                        ),
                     },
                 ]
             }
@@ -285,7 +287,7 @@ impl Construction {
                         ),
                     },
                     pose(&ws.r_min.q, None),
-                    point(tip, right("nearest tip".into(), tip)),
+                    point(tip, None),
                 ]
             }
             "workspace.r_max" => {

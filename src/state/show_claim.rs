@@ -109,6 +109,8 @@ fn claim_steps(id: &str, wall_x: impl Fn(&str) -> Option<f64>) -> Vec<Action> {
         "wall.a" => of(case_a_pose(h)),
         "wall.b.positive" | "wall.b.negative" => of(wall_x(id).and_then(|x| distal_vertical_pose(x, h))),
         "wall.c.far" | "wall.c.near" => of(wall_x(id).and_then(|x| proximal_horizontal_pose(x, h))),
+        // The circles about M are small at the whole reach's view: zoomed about M until they read.
+        "workspace.r_min" => vec![Action::ZoomAt { centre: [0.0, -10.0], factor: 2.5 }],
         "workspace.r_max" | "workspace.x_max" => pose([0.0, 0.0, 0.0]),
         "workspace.y_min" => pose([-PI / 3.0, -PI / 6.0, 0.0]),
         _ => Vec::new(),

@@ -49,18 +49,20 @@ const EIGHT = [...Array(8).keys()].map((k) => (k * Math.PI) / 4 + 0.2);
 const startTip = [78 * Math.cos(Math.PI / 6), -78 * Math.sin(Math.PI / 6)];
 
 /** What each claim's construction must show: points (mm) that must have the colour near them
- * (`rings`: within 9 px, the ring of a point; `lines`: within 2 px, on a line), and `none`
- * points that must not. */
+ * (`rings`: a point's disc, every pixel of the 5 × 5 about it; a line of 2.5 px cannot fill
+ * that; `lines`: within 2 px, on a line), and `none` points that must not. */
 async function expected(page, id) {
   const k = await mmPerCssPx(page);
-  const tick = (x, row = 1) => [x, H - (48 + 34 * row) * k]; // a range's end on its bar (row 0 exact, 1 the report's)
+  // A range's end tick, between the wall line and its bar (bars 48 + 34·row CSS px below the
+  // wall: row 0 the exact range, row 1 the report's), clear of the labels beside the bars.
+  const tick = (x, row = 1) => [x, H - (row === 0 ? 40 : 65) * k];
   const d0 = joints([-Math.PI / 6, 0, 0], LENGTHS.index)[2];
   const q = [0.3, -0.8, -0.6];
   const jq = joints(q, LENGTHS.index);
   switch (id) {
     case 'fk.start_tip': case 'ik.run_1': return { rings: [startTip] };
     case 'fk.start_error': {
-      const t = 0.3;
+      const t = 0.6;
       return { rings: [startTip], lines: [[startTip[0] + t * (12 - startTip[0]), startTip[1] + t * (H - startTip[1])]] };
     }
     case 'fk.transform_rotation': return { lines: [[jq[2][0] + 10 * Math.cos(-0.55), jq[2][1] + 10 * Math.sin(-0.55)]] };
@@ -107,7 +109,10 @@ async function pressed(page, id) {
 async function check(page, id) {
   const want = await expected(page, id);
   const fails = [];
-  for (const [i, ok] of (await greenAt(page, want.rings ?? [], 9)).entries()) if (!ok) fails.push(`ring ${JSON.stringify(want.rings[i])}`);
+  const discs = await page.evaluate(canvasPixelsAt, { points: want.rings ?? [], r: 2 });
+  for (const [i, d] of discs.entries()) {
+    if (d.pixels === null || !d.pixels.every(isGreen)) fails.push(`no disc at ${JSON.stringify(want.rings[i])}`);
+  }
   for (const [i, ok] of (await greenAt(page, want.lines ?? [], 2)).entries()) if (!ok) fails.push(`line at ${JSON.stringify(want.lines[i])}`);
   for (const [r, atLeast] of want.circles ?? []) {
     const hits = (await greenAt(page, onCircle(r, EIGHT), 1)).filter(Boolean).length;
