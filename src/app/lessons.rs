@@ -5,6 +5,7 @@ use leptos::prelude::*;
 
 use super::dispatch;
 use super::quiz::{ClaimCheck, QuizBar};
+use super::show_claim::{ShowClaimButton, StaleNote};
 use crate::analysis::claims::Claim;
 use crate::analysis::report::all_claims;
 use crate::state::Lesson;
@@ -86,6 +87,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                 <p class="lesson-why" data-testid="lesson-why">{lesson.why_it_matters()}</p>
                 <QuizBar quiz=quiz />
                 {lesson.wall_note().map(|note| view! { <p class="lesson-text" data-testid="lesson-wall-note">{note}</p> })}
+                <StaleNote state lesson />
                 <p class="error">{error}</p>
                 <ol class="claims">
                     {rows
@@ -94,6 +96,7 @@ pub fn LessonCard(state: RwSignal<AppState>) -> impl IntoView {
                             view! {
                                 <li data-testid=format!("claim-{}", c.id)>
                                     <p class="statement">{c.statement.clone()}</p>
+                                    <ShowClaimButton state id=c.id />
                                     <dl>
                                         <dt>"the report says"</dt>
                                         <dd data-testid="claim-report">{c.report.clone()}</dd>

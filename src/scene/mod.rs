@@ -6,6 +6,7 @@
 //! axes' ticks, the iteration table, the error plot, the Jacobian panel and the canvas's palettes.
 
 mod axes;
+mod construction;
 mod error_plot;
 mod fan;
 mod finger;
@@ -21,6 +22,7 @@ mod text;
 mod wall;
 
 pub use axes::{label_decimals, tick_label};
+pub use construction::{Construction, Label, Mark};
 pub use error_plot::{ERROR_FLOOR_MM, ERROR_PLOT_BUCKETS, ErrorPlot, iteration_tick_label};
 pub use fan::Fan;
 pub use finger::{Joint, MAX_GHOSTS};
@@ -79,6 +81,9 @@ pub struct Scene {
     pub fan: Option<Fan>,
     /// The forces at the wall, when the overlay is on and the tip is on the wall.
     pub forces: Option<Forces>,
+    /// The construction of the claim shown ("show this"), if any: the page computes it once
+    /// per claim and sets it here (see [`Construction::of_claim`]).
+    pub construction: Option<Construction>,
 }
 
 impl Scene {
@@ -134,6 +139,7 @@ impl Scene {
             ellipse: None,
             fan: None,
             forces: None,
+            construction: None,
         }
     }
 

@@ -21,6 +21,8 @@
 //! - the forces at the wall and the force ellipse (all three looks): picked by a search for the
 //!   colours farthest (CIELAB ΔE) from every other mark and the canvas, dark on white and light
 //!   on the dark canvas, so that they pass the tests below.
+//! - the construction of a claim shown ("show this"): in each look the colour farthest (CIELAB
+//!   ΔE) from every other mark of its palette among those dark (light) enough for text.
 //!
 //! The tests below check that no two marks of a palette look alike (CIELAB ΔE), for normal
 //! vision and, for the phalanges against the wall's marks, for the three colour-blindnesses.
@@ -87,6 +89,8 @@ pub struct Palette {
     pub force: Rgb,
     /// The force ellipse (dashed, beside the manipulability ellipse).
     pub force_ellipse: Rgb,
+    /// The construction of the claim shown ("show this"): its poses, circles, ranges and labels.
+    pub construction: Rgb,
 }
 
 /// The default palette (Okabe–Ito on white); the values e2e tests look for.
@@ -113,6 +117,7 @@ pub const DEFAULT: Palette = Palette {
     palm_text: [120, 95, 75],
     force: [250, 0, 160],
     force_ellipse: [0, 150, 0],
+    construction: [20, 90, 20],
 };
 
 /// Presentation mode's palette (Tol's high-contrast, vibrant and muted schemes on white).
@@ -139,6 +144,7 @@ pub const PRESENTATION: Palette = Palette {
     palm_text: [90, 70, 40],
     force: [0, 0, 250],
     force_ellipse: [190, 30, 240],
+    construction: [0, 90, 255],
 };
 
 /// The dark scheme's palette (Tol's light scheme on a near-black canvas).
@@ -165,6 +171,7 @@ pub const DARK: Palette = Palette {
     palm_text: [200, 180, 160],
     force: [0, 250, 0],
     force_ellipse: [30, 250, 130],
+    construction: [120, 255, 80],
 };
 
 impl Look {
@@ -190,7 +197,7 @@ impl Look {
 
 impl Palette {
     /// Every kind of mark on the canvas, by name, with its colour: no two may look alike.
-    pub fn marks(&self) -> [(&'static str, Rgb); 18] {
+    pub fn marks(&self) -> [(&'static str, Rgb); 19] {
         [
             ("proximal phalanx", self.links[0]),
             ("intermediate phalanx", self.links[1]),
@@ -210,6 +217,7 @@ impl Palette {
             ("palm", self.palm),
             ("forces at the wall", self.force),
             ("force ellipse", self.force_ellipse),
+            ("construction", self.construction),
         ]
     }
 }
