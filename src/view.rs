@@ -26,6 +26,13 @@ impl ViewBox {
         ViewBox { x_min: -0.55 * reach, x_max: 1.1 * reach, y_min: -reach, y_max: 0.95 * reach }
     }
 
+    /// The finger's whole reach however small the plot: the fit view grown by 1 %, so that no
+    /// plot crops it ([`ViewBox::fit_on`] crops only the fit view itself).
+    pub fn whole_reach(chain: &Chain) -> ViewBox {
+        let f = ViewBox::fit_reach(chain);
+        f.zoomed(f.centre(), 1.0 / 1.01, 0.0, f64::INFINITY)
+    }
+
     /// Whether `p` lies in the box (edges included).
     pub fn contains(&self, p: [f64; 2]) -> bool {
         (self.x_min..=self.x_max).contains(&p[0]) && (self.y_min..=self.y_max).contains(&p[1])

@@ -318,7 +318,7 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 Action::ShowWorkspace,
                 "toggle",
                 None,
-                " show the reachable workspace".into_any(),
+                " reachable workspace".into_any(),
             )}
             {toggle(
                 state,
@@ -327,10 +327,9 @@ pub fn FingerCanvas(state: RwSignal<AppState>, on_drawn: impl Fn() + 'static) ->
                 Action::ShowClean,
                 "toggle",
                 Some("where the tip can go with no joint inside the wall"),
-                " show the clean workspace".into_any(),
+                " clean workspace".into_any(),
             )}
             {super::joint_space::joint_space_toggle(state)}
-            <super::joint_space::JointSpace state/>
             <p class="error" data-testid="draw-error">{move || draw_error.get()}</p>
         </div>
     }

@@ -43,7 +43,7 @@ pub fn joint_space_toggle(state: RwSignal<AppState>) -> impl IntoView {
         Action::ShowJointSpace,
         "toggle joint-space-toggle",
         Some("the plane of the joint angles: limits, singular set, wall, tolerance and the solver's iterates"),
-        " show the joint space".into_any(),
+        " joint space".into_any(),
     )
 }
 

@@ -158,6 +158,7 @@ fn App() -> impl IntoView {
                             }
                         }/>
                         <playback::Playback state/>
+                        <joint_space::JointSpace state/>
                         <readouts::StatusLine state/>
                     </div>
                     <runs::Runs state/>

@@ -203,7 +203,22 @@ impl Placer {
     /// The first free candidate, else the first clear of the other labels, else None: for a
     /// label that had better be left out than printed over another.
     pub fn first_clear(&self, candidates: &[[f64; 4]]) -> Option<[f64; 4]> {
-        candidates.iter().find(|r| self.free(r)).or_else(|| candidates.iter().find(|r| self.clear_of_marks(r))).copied()
+        let moved_in: Vec<[f64; 4]> = candidates.iter().map(|r| self.moved_into_plot(r)).collect();
+        candidates
+            .iter()
+            .chain(&moved_in)
+            .find(|r| self.free(r))
+            .or_else(|| candidates.iter().chain(&moved_in).find(|r| self.clear_of_marks(r)))
+            .copied()
+    }
+
+    /// `rect` moved the least way into the plot (2 px in from its edges), where it fits.
+    fn moved_into_plot(&self, rect: &[f64; 4]) -> [f64; 4] {
+        let [x, y, w, h] = *rect;
+        let [px, py, pw, ph] = self.plot;
+        let x = x.min(px + pw - 2.0 - w).max(px + 2.0);
+        let y = y.min(py + ph - 2.0 - h).max(py + 2.0);
+        [x, y, w, h]
     }
 }
 

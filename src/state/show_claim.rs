@@ -14,6 +14,7 @@ use super::AppState;
 use super::actions::Action;
 use super::choices::{Lesson, ModelKind, SolverChoice};
 use crate::kinematics::{Finger, JointAngles, REPORT_COUPLING, REPORT_MAX_ITERATIONS, REPORT_TOLERANCE, REPORT_WALL_Y};
+use crate::view::ViewBox;
 
 /// Every claim of the report the lessons show, by id (the ids of
 /// [`crate::analysis::report::all_claims`], in its order; a test checks the two agree).
@@ -107,7 +108,14 @@ fn claim_steps(id: &str, wall_x: impl Fn(&str) -> Option<f64>) -> Vec<Action> {
         "fk.transform_rotation" | "fk.transform_tip" => pose(TRANSFORM_POSE),
         "coupled.dip_range" => vec![Action::ShowIteration(0)],
         "wall.a" => of(case_a_pose(h)),
-        "wall.b.positive" | "wall.b.negative" => of(wall_x(id).and_then(|x| distal_vertical_pose(x, h))),
+        "wall.b.positive" => of(wall_x(id).and_then(|x| distal_vertical_pose(x, h))),
+        // The report's range for x < 0 reaches x = −62 mm, past the reach's box: zoomed out about
+        // the box's centre (23, −2) until it shows.
+        "wall.b.negative" => {
+            let mut steps = of(wall_x(id).and_then(|x| distal_vertical_pose(x, h)));
+            steps.push(Action::ZoomAt { centre: [23.0, -2.0], factor: 0.72 });
+            steps
+        }
         "wall.c.far" | "wall.c.near" => of(wall_x(id).and_then(|x| proximal_horizontal_pose(x, h))),
         // The circles about M are small at the whole reach's view: zoomed about M until they read.
         "workspace.r_min" => vec![Action::ZoomAt { centre: [0.0, -10.0], factor: 2.5 }],
@@ -133,6 +141,11 @@ impl AppState {
             );
         };
         self.open_lesson(lesson);
+        // A construction may reach the edge of the finger's reach (case (b)'s x = −62 mm): the
+        // fit view, which a small plot draws cropped, becomes the whole reach, uncropped.
+        if self.view == ViewBox::fit_reach(&self.chain) {
+            self.view = ViewBox::whole_reach(&self.chain);
+        }
         // Where the finger goes on the wall for the ranges: the first exact end of the case,
         // on the wall line (the lesson's own scene already has the touch bars).
         let wall_x = |id: &str| {

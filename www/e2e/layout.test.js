@@ -130,7 +130,10 @@ for (const name of ['projector-1280x720', 'laptop-1366x768', 'large-1920x1080', 
     assert.ok(card.bottom <= SIZES[name].height, `the card ends at ${card.bottom} px, inside the window`);
     const before = await box(page, '[data-testid="canvas"]');
     // Read claim 4: the card scrolls to it.
-    await page.$eval('[data-testid="lesson-card"] .claims li:nth-child(4)', (li) => { li.closest('[data-testid="lesson-card"]').scrollTop = li.offsetTop; });
+    await page.$eval('[data-testid="lesson-card"] .claims li:nth-child(4)', (li) => {
+      const card = li.closest('[data-testid="lesson-card"]');
+      card.scrollTop += li.getBoundingClientRect().top - card.getBoundingClientRect().top;
+    });
     const claim = await box(page, '[data-testid="lesson-card"] .claims li:nth-child(4)');
     const cardBox = await box(page, '[data-testid="lesson-card"]');
     assert.ok(claim.top >= cardBox.top - 1 && claim.top < cardBox.bottom, 'claim 4 is in the card\'s view');

@@ -82,7 +82,8 @@ async function expected(page, id) {
     case 'wall.b.negative': return { lines: [tick(-62.16), tick(-34.48)] };
     case 'wall.c.far': return { lines: [tick(48.37), tick(73.49)] };
     case 'wall.c.near': return { lines: [tick(6.11), tick(31.23)] };
-    case 'workspace.r_min': return { circles: [[R_MIN, 5], [Math.sqrt(461.16), 5]], none: onCircle(R_MIN / 2, EIGHT) };
+    // The report's circle is dashed: where the 8 angles fall on its dashes moves with the scale, at least 4.
+    case 'workspace.r_min': return { circles: [[R_MIN, 5], [Math.sqrt(461.16), 4]], none: onCircle(R_MIN / 2, EIGHT) };
     case 'workspace.r_max': return { circles: [[78, 4]], none: onCircle(50, EIGHT) };
     case 'workspace.x_max': return { rings: [[78, 0]] };
     case 'workspace.y_min': return { rings: [joints([-Math.PI / 3, -Math.PI / 6, 0], LENGTHS.index)[3]] };
