@@ -8,6 +8,7 @@
 //!   ARCHITECTURE.md, and the CLI uses only the modules listed there for it.
 //! - `cycles`: inside each module folder, the files use each other one way only.
 //! - `size`: no source file in `src/` has more than 600 lines of code.
+//! - `style`: the style sheet's blocks close before each next section.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::fs;
@@ -18,6 +19,7 @@ mod doc_lines;
 mod layers;
 mod purity;
 mod size;
+mod style;
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     let entries = fs::read_dir(dir).unwrap_or_else(|e| panic!("reading {}: {e}", dir.display()));
