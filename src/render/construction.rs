@@ -31,9 +31,15 @@ fn boxed(
     let width = text_width(context, &label.text, size);
     context.set_font(&format!("{size}px sans-serif"));
     let [px, py] = viewport.to_pixel(label.at);
-    let x = if label.left { px - 8.0 * dpr - width } else { px + 8.0 * dpr };
-    let y = py - 0.6 * size;
     let pad = 0.2 * size;
+    // Kept whole inside the plot: a label cut at the edge would read as another number
+    // ("8.76 mm" for r_min = 18.76 mm).
+    // On its side of the point; one that would run off the plot's left edge (over the axis'
+    // numbers, which cover it) goes right of its point instead.
+    let lo = viewport.left + pad;
+    let x = if label.left { px - 8.0 * dpr - width } else { px + 8.0 * dpr };
+    let x = if x < lo { (px + 8.0 * dpr).max(lo) } else { x };
+    let y = py - 0.6 * size;
     context.set_fill_style_str(&css(background, 0.85));
     context.fill_rect(x - pad, y - pad, width + 2.0 * pad, 1.2 * size + 2.0 * pad);
     context.set_fill_style_str(&css(colour, 1.0));
