@@ -64,8 +64,12 @@ fn draw_backdrop(canvas: &HtmlCanvasElement, layout: Layout, b: &JointBackdrop) 
     let font = ("sans-serif", 14.0 * dpr).into_font().color(&rgb(c.text));
     let mut chart = chart(&root, dpr, b)?;
     let degrees = |v: &f64| format!("{v:.0}").replace('-', "−");
+    // About one number per 36 CSS px of axis, at least 4: a small panel's "−60 −40 … 60" must not run together.
+    let per_axis = |side_px: f64| ((side_px / dpr - 72.0) / 36.0).clamp(4.0, 10.0) as usize;
     chart
         .configure_mesh()
+        .x_labels(per_axis(layout.width))
+        .y_labels(per_axis(layout.height))
         .x_desc(b.titles[0].as_str())
         .y_desc(b.titles[1].as_str())
         .x_label_formatter(&degrees)
